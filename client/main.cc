@@ -1,0 +1,19 @@
+// dynderiv: the command-line client.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "client/identify_command.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"dynderiv - dynamic stability derivatives"};
+  app.set_version_flag("--version", "dynderiv 0.1.0");
+  app.require_subcommand(1);
+  dynderiv::client::IdentifyFlags identify;
+  CLI::App* identify_cmd = dynderiv::client::AddIdentifyCommand(app, identify);
+  CLI11_PARSE(app, argc, argv);
+  if (identify_cmd->parsed()) {
+    return dynderiv::client::RunIdentify(identify, std::cout, std::cerr);
+  }
+  return 0;
+}

@@ -1,0 +1,12 @@
+# Compiler settings shared by every dynderiv target, through one interface
+# library so that warnings and sanitizers are set in one place.
+add_library(dynderiv_options INTERFACE)
+target_compile_options(dynderiv_options INTERFACE -Wall -Wextra -Wpedantic)
+if(DYNDERIV_WERROR)
+  target_compile_options(dynderiv_options INTERFACE -Werror)
+endif()
+if(DYNDERIV_SANITIZE)
+  target_compile_options(dynderiv_options INTERFACE
+    -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  target_link_options(dynderiv_options INTERFACE -fsanitize=address,undefined)
+endif()

@@ -1,0 +1,78 @@
+#include "absl/strings/string_view.h"
+#include "solver/ident/time_history.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_join.h"
+
+namespace dynderiv::ident {
+
+std::vector<std::string> TimeHistory::ChannelNames() const {
+  std::vector<std::string> names;
+  names.reserve(channels_.size());
+  for (const auto& [name, values] : channels_) names.push_back(name);
+  return names;
+}
+
+absl::Status TimeHistory::Validate(size_t min_samples) const {
+  if (time_.size() < min_samples) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("history has ", time_.size(), " samples; at least ",
+                     min_samples, " are needed"));
+  }
+  for (size_t i = 0; i < time_.size(); ++i) {
+    if (!std::isfinite(time_[i])) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "column 't' sample ", i, " is ", time_[i], ", not a finite number"));
+    }
+    if (i > 0 && time_[i] <= time_[i - 1]) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "column 't' must increase strictly: sample ", i, " has t=",
+          time_[i], " after t=", time_[i - 1]));
+    }
+  }
+  for (const auto& [name, values] : channels_) {
+    if (values.size() != time_.size()) {
+      return absl::InvalidArgumentError(
+          absl::StrCat("column '", name, "' has ", values.size(),
+                       " samples but 't' has ", time_.size()));
+    }
+    for (size_t i = 0; i < values.size(); ++i) {
+      if (!std::isfinite(values[i])) {
+        return absl::InvalidArgumentError(
+            absl::StrCat("column '", name, "' sample ", i, " is ", values[i],
+                         ", not a finite number"));
+      }
+    }
+  }
+  return absl::OkStatus();
+}
+
+absl::StatusOr<const std::vector<double>*> RequireChannel(
+    const TimeHistory& history, absl::string_view name) {
+  if (!history.Has(name)) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("history has no column '", name, "' (columns: ",
+                     absl::StrJoin(history.ChannelNames(), ", "), ")"));
+  }
+  return &history.Channel(name);
+}
+
+absl::Status RequireVarying(const std::vector<double>& values,
+                            absl::string_view name) {
+  if (values.empty()) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("column '", name, "' is empty"));
+  }
+  const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+  if (*hi - *lo <= 1e-12 * std::max(1.0, std::abs(*hi))) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("column '", name, "' is constant (", *lo,
+                     " at every sample): there is no response to identify"));
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace dynderiv::ident

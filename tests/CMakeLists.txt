@@ -1,0 +1,3 @@
+add_subdirectory(solver)
+add_subdirectory(client)
+add_subdirectory(bench)

@@ -1,0 +1,40 @@
+#include "solver/ident/cubic_spline.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace dynderiv::ident {
+namespace {
+
+TEST(CubicSplineTest, ReproducesLinearDataExactly) {
+  const std::vector<double> x = {0.0, 0.3, 1.1, 1.2, 2.5};
+  std::vector<double> y;
+  for (double v : x) y.push_back(3.0 - 2.0 * v);
+  const CubicSpline s(x, y);
+  for (double v : {0.1, 0.77, 1.15, 2.4}) {
+    EXPECT_NEAR(s(v), 3.0 - 2.0 * v, 1e-14);
+  }
+  const auto integral = s.CumulativeIntegral();
+  EXPECT_NEAR(integral.back(), 3.0 * 2.5 - 2.5 * 2.5, 1e-13);
+}
+
+// Fourth-order convergence of the integral for a smooth function away from
+// the natural end conditions' influence: the error must fall by ~16 per
+// halving (at least 12, allowing for the O(h²) end effect decaying).
+TEST(CubicSplineTest, IntegralConvergesAtHighOrder) {
+  auto error = [](int n) {
+    std::vector<double> x, y;
+    for (int i = 0; i <= n; ++i) {
+      x.push_back(2.0 * M_PI * i / n);
+      y.push_back(std::sin(x.back()) + 1.0);  // natural ends: y'' = 0 at 0, 2π
+    }
+    return std::abs(CubicSpline(x, y).CumulativeIntegral().back() - 2 * M_PI);
+  };
+  const double e1 = error(32), e2 = error(64);
+  EXPECT_GT(e1 / e2, 12.0);
+  EXPECT_LT(e2, 1e-6);
+}
+
+}  // namespace
+}  // namespace dynderiv::ident
