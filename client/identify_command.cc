@@ -1,4 +1,3 @@
-#include "absl/strings/string_view.h"
 #include "client/identify_command.h"
 
 #include <ostream>
@@ -7,6 +6,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_split.h"
+#include "absl/strings/string_view.h"
 #include "solver/ident/forced_identification.h"
 #include "solver/ident/free_identification.h"
 #include "solver/ident/history_csv.h"
@@ -44,9 +44,8 @@ absl::StatusOr<ident::IdentificationResult> Identify(
   }
   const std::vector<std::string> methods = SplitMethods(flags.methods);
   if (flags.motion == "free") {
-    for (const CLI::Option* o :
-         {flags.k_option, flags.amplitude_option, flags.mean_option,
-          flags.skip_option}) {
+    for (const CLI::Option* o : {flags.k_option, flags.amplitude_option,
+                                 flags.mean_option, flags.skip_option}) {
       if (Given(o)) {
         return absl::InvalidArgumentError(absl::StrCat(
             o->get_name(), " applies to forced motions, not to --motion free"));
@@ -71,14 +70,15 @@ absl::StatusOr<ident::IdentificationResult> Identify(
   if (!motion.ok()) return motion.status();
   for (const CLI::Option* o : {flags.inertia_option, flags.damping_option}) {
     if (Given(o)) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          o->get_name(), " applies to --motion free only"));
+      return absl::InvalidArgumentError(
+          absl::StrCat(o->get_name(), " applies to --motion free only"));
     }
   }
   ident::ForcedOptions options;
   options.motion = *motion;
   if (Given(flags.k_option)) options.reduced_frequency = flags.k;
-  if (Given(flags.amplitude_option)) options.amplitude_deg = flags.amplitude_deg;
+  if (Given(flags.amplitude_option))
+    options.amplitude_deg = flags.amplitude_deg;
   if (Given(flags.mean_option)) options.mean_deg = flags.mean_deg;
   if (Given(flags.skip_option)) {
     if (flags.skip_cycles < 0) {
@@ -103,11 +103,12 @@ void PrintTable(const ident::IdentificationResult& r, const IdentifyFlags& f,
         "motion    free vibration, I* = %g, c* = %g, response %s", f.inertia,
         f.damping, r.regime);
     if (r.frequency > 0) out << absl::StrFormat(", nu = %.6g", r.frequency);
-    out << absl::StrFormat("\nwindow    t* = [%.6g, %.6g], %d oscillation cycles\n",
-                           r.window_start, r.window_end, r.cycles_used);
+    out << absl::StrFormat(
+        "\nwindow    t* = [%.6g, %.6g], %d oscillation cycles\n",
+        r.window_start, r.window_end, r.cycles_used);
   } else {
     out << absl::StrFormat(
-        "motion    %s, k = %.6g, amplitude %.6g deg, mean %.6g deg\n", f.motion,
+        "motion    %s, k = %.6g, amplitude %.6g deg, mean %.4f deg\n", f.motion,
         r.frequency, r.amplitude_deg, r.mean_deg);
     out << absl::StrFormat(
         "window    t* = [%.6g, %.6g], %d whole cycles, harmonics %.2f%%, "
@@ -119,10 +120,10 @@ void PrintTable(const ident::IdentificationResult& r, const IdentifyFlags& f,
       << absl::StrFormat("%-22s %-11s %14s %12s  %s\n", "derivative", "method",
                          "value", "std_error", "per");
   for (const auto& d : r.derivatives) {
-    out << absl::StrFormat("%-22s %-11s %14.6f %12.3e  %s\n", d.name, d.method,
-                           d.value, d.std_error,
-                           d.is_rate ? ident::NormalizationName(d.normalization)
-                                     : "rad");
+    out << absl::StrFormat(
+        "%-22s %-11s %14.6f %12.3e  %s\n", d.name, d.method, d.value,
+        d.std_error,
+        d.is_rate ? ident::NormalizationName(d.normalization) : "rad");
   }
   if (!r.warnings.empty()) {
     out << "\nwarnings\n";
@@ -137,15 +138,14 @@ CLI::App* AddIdentifyCommand(CLI::App& app, IdentifyFlags& flags) {
       "identify",
       "Identify stability derivatives from a time history (CSV with columns "
       "t, alpha_deg, theta_deg, q, CN, CA, Cm; others ignored)");
-  cmd->add_option("--history", flags.history, "CSV time history")
-      ->required();
+  cmd->add_option("--history", flags.history, "CSV time history")->required();
   cmd->add_option("--motion", flags.motion, "pitch, plunge, flap or free")
       ->required();
   flags.k_option = cmd->add_option(
       "--k", flags.k, "reduced frequency k = w L/V (default: estimated)");
-  flags.amplitude_option = cmd->add_option(
-      "--amplitude-deg", flags.amplitude_deg,
-      "motion amplitude, degrees (default: estimated)");
+  flags.amplitude_option =
+      cmd->add_option("--amplitude-deg", flags.amplitude_deg,
+                      "motion amplitude, degrees (default: estimated)");
   flags.mean_option = cmd->add_option(
       "--mean-deg", flags.mean_deg, "mean angle, degrees (default: estimated)");
   flags.inertia_option =
@@ -168,12 +168,12 @@ nlohmann::json IdentificationToJson(const ident::IdentificationResult& r,
                                     const std::string& motion) {
   nlohmann::json derivatives = nlohmann::json::array();
   for (const auto& d : r.derivatives) {
-    derivatives.push_back({{"name", d.name},
-                           {"method", d.method},
-                           {"value", d.value},
-                           {"std_error", d.std_error},
-                           {"normalization",
-                            ident::NormalizationName(d.normalization)}});
+    derivatives.push_back(
+        {{"name", d.name},
+         {"method", d.method},
+         {"value", d.value},
+         {"std_error", d.std_error},
+         {"normalization", ident::NormalizationName(d.normalization)}});
   }
   nlohmann::json j = {{"motion", motion},
                       {"derivatives", derivatives},

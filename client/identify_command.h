@@ -1,11 +1,10 @@
 #ifndef DYNDERIV_CLIENT_IDENTIFY_COMMAND_H_
 #define DYNDERIV_CLIENT_IDENTIFY_COMMAND_H_
 
-#include <iosfwd>
-#include <string>
-
 #include <CLI/CLI.hpp>
+#include <iosfwd>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "solver/ident/derivative.h"
 

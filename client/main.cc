@@ -1,7 +1,6 @@
 // dynderiv: the command-line client.
-#include <iostream>
-
 #include <CLI/CLI.hpp>
+#include <iostream>
 
 #include "client/identify_command.h"
 

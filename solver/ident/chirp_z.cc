@@ -1,8 +1,7 @@
 #include "solver/ident/chirp_z.h"
 
-#include <unsupported/Eigen/FFT>
-
 #include <cmath>
+#include <unsupported/Eigen/FFT>
 
 namespace dynderiv::ident {
 namespace {

@@ -28,7 +28,8 @@ std::vector<std::complex<double>> Resample(const std::vector<double>& t,
 
 absl::StatusOr<ForcedEstimate> ChirpZMethod(const ForcedProblem& problem,
                                             const std::string& response) {
-  const int inside = static_cast<int>(problem.inside_end - problem.inside_begin);
+  const int inside =
+      static_cast<int>(problem.inside_end - problem.inside_begin);
   const int n = std::max(16 * problem.cycles, inside);
   const double a = problem.window_start;
   const double dtau = (problem.window_end - a) / n;
@@ -38,9 +39,8 @@ absl::StatusOr<ForcedEstimate> ChirpZMethod(const ForcedProblem& problem,
 
   // Spectra on the band of the response and of each regressor (the constant
   // regressor resamples to itself).
-  const std::vector<double>* columns[] = {&problem.responses.at(response),
-                                          &problem.dx_model,
-                                          &problem.rate_model};
+  const std::vector<double>* columns[] = {
+      &problem.responses.at(response), &problem.dx_model, &problem.rate_model};
   std::vector<std::complex<double>> at_forcing(3);
   std::vector<double> response_magnitude;
   double means[3] = {0.0, 0.0, 0.0};
@@ -60,7 +60,7 @@ absl::StatusOr<ForcedEstimate> ChirpZMethod(const ForcedProblem& problem,
   // to (1, Δx, ẋ) and to the response.
   const double length = n * dtau;
   Eigen::Matrix3d M;
-  M << length, means[1], means[2],  //
+  M << length, means[1], means[2],                      //
       0.0, at_forcing[1].real(), at_forcing[2].real(),  //
       0.0, at_forcing[1].imag(), at_forcing[2].imag();
   // The uniform ∑ e^{−iωτ_j} over whole cycles vanishes; computed, not
@@ -78,14 +78,13 @@ absl::StatusOr<ForcedEstimate> ChirpZMethod(const ForcedProblem& problem,
   }
   M(1, 0) = ones_transform.real();
   M(2, 0) = ones_transform.imag();
-  const Eigen::Vector3d b(means[0], at_forcing[0].real(),
-                          at_forcing[0].imag());
+  const Eigen::Vector3d b(means[0], at_forcing[0].real(), at_forcing[0].imag());
   Eigen::Matrix3d gram;
   gram << n * dtau * dtau, sum_cos, sum_sin,  //
       sum_cos, cos2, cos_sin,                 //
       sum_sin, cos_sin, sin2;
-  absl::StatusOr<ProjectionEstimate> e = SolveProjectionSystem(
-      M, b, gram, problem.noise_sigma.at(response));
+  absl::StatusOr<ProjectionEstimate> e =
+      SolveProjectionSystem(M, b, gram, problem.noise_sigma.at(response));
   if (!e.ok()) return e.status();
 
   ForcedEstimate out;

@@ -1,11 +1,11 @@
 #ifndef DYNDERIV_SOLVER_IDENT_DERIVATIVE_H_
 #define DYNDERIV_SOLVER_IDENT_DERIVATIVE_H_
 
-#include "absl/strings/string_view.h"
 #include <string>
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
 
 namespace dynderiv::ident {
 

@@ -44,7 +44,8 @@ absl::StatusOr<IdentificationResult> IdentifyForced(
   result.cycles_used = problem->cycles;
   result.window_start = problem->window_start;
   result.window_end = problem->window_end;
-  result.amplitude_deg = std::abs(problem->x_amplitude) * 180.0 / std::numbers::pi;
+  result.amplitude_deg =
+      std::abs(problem->x_amplitude) * 180.0 / std::numbers::pi;
   result.mean_deg = problem->x_mean * 180.0 / std::numbers::pi;
   result.warnings = problem->warnings;
 
@@ -76,10 +77,10 @@ absl::StatusOr<IdentificationResult> IdentifyForced(
             options.normalization));
         result.cycle_spread = std::max(result.cycle_spread, e->static_spread);
       }
-      result.derivatives.push_back(ToNormalization(
-          {rate_name, std::string(method->key), e->rate_value, e->rate_se,
-           Normalization::kLOverV, true},
-          options.normalization));
+      result.derivatives.push_back(
+          ToNormalization({rate_name, std::string(method->key), e->rate_value,
+                           e->rate_se, Normalization::kLOverV, true},
+                          options.normalization));
       result.cycle_spread = std::max(result.cycle_spread, e->rate_spread);
       result.warnings.insert(result.warnings.end(), e->warnings.begin(),
                              e->warnings.end());

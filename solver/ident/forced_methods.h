@@ -1,12 +1,12 @@
 #ifndef DYNDERIV_SOLVER_IDENT_FORCED_METHODS_H_
 #define DYNDERIV_SOLVER_IDENT_FORCED_METHODS_H_
 
-#include "absl/strings/string_view.h"
 #include <span>
 #include <string>
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
 #include "solver/ident/forced_problem.h"
 
 namespace dynderiv::ident {

@@ -1,4 +1,3 @@
-#include "absl/strings/string_view.h"
 #include "solver/ident/forced_problem.h"
 
 #include <algorithm>
@@ -7,6 +6,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "absl/strings/string_view.h"
 #include "solver/ident/frequency_estimate.h"
 #include "solver/ident/harmonic_fit.h"
 
@@ -35,8 +35,8 @@ absl::Status CheckOptions(const ForcedOptions& o) {
   auto positive = [](const std::optional<double>& v, absl::string_view flag,
                      double max) -> absl::Status {
     if (v && !(std::isfinite(*v) && *v > 0.0 && *v <= max)) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          flag, " must be in (0, ", max, "] (got ", *v, ")"));
+      return absl::InvalidArgumentError(
+          absl::StrCat(flag, " must be in (0, ", max, "] (got ", *v, ")"));
     }
     return absl::OkStatus();
   };
@@ -45,7 +45,8 @@ absl::Status CheckOptions(const ForcedOptions& o) {
     return s;
   if (auto s = positive(o.amplitude_deg, "amplitude_deg", 90.0); !s.ok())
     return s;
-  if (o.mean_deg && !(std::isfinite(*o.mean_deg) && std::abs(*o.mean_deg) <= 90)) {
+  if (o.mean_deg &&
+      !(std::isfinite(*o.mean_deg) && std::abs(*o.mean_deg) <= 90)) {
     return absl::InvalidArgumentError(
         absl::StrCat("mean_deg must be in [-90, 90] (got ", *o.mean_deg, ")"));
   }
@@ -54,21 +55,21 @@ absl::Status CheckOptions(const ForcedOptions& o) {
         absl::StrCat("min_cycles must be >= 1 (got ", o.min_cycles, ")"));
   }
   if (!(o.periodicity_tolerance > 0.0 && o.periodicity_tolerance <= 0.5)) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "periodicity_tolerance must be in (0, 0.5] (got ",
-        o.periodicity_tolerance, ")"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("periodicity_tolerance must be in (0, 0.5] (got ",
+                     o.periodicity_tolerance, ")"));
   }
   if (!(o.harmonic_warning_ratio > 0.0 && o.harmonic_warning_ratio <= 1.0)) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "harmonic_warning_ratio must be in (0, 1] (got ",
-        o.harmonic_warning_ratio, ")"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("harmonic_warning_ratio must be in (0, 1] (got ",
+                     o.harmonic_warning_ratio, ")"));
   }
   return absl::OkStatus();
 }
 
 // Index range [begin, end) of the samples with a - eps <= t <= b + eps.
-std::pair<size_t, size_t> SamplesWithin(const std::vector<double>& t,
-                                        double a, double b, double eps) {
+std::pair<size_t, size_t> SamplesWithin(const std::vector<double>& t, double a,
+                                        double b, double eps) {
   const auto lo = std::lower_bound(t.begin(), t.end(), a - eps);
   const auto hi = std::upper_bound(t.begin(), t.end(), b + eps);
   return {static_cast<size_t>(lo - t.begin()),
@@ -96,7 +97,8 @@ absl::StatusOr<CycleSignature> Signature(const std::vector<double>& t,
   }
   const std::span<const double> ts(t.data() + begin, n);
   const std::span<const double> ys(y.data() + begin, n);
-  absl::StatusOr<HarmonicFit> fit = FitHarmonics(ts, ys, omega, kNoiseHarmonics);
+  absl::StatusOr<HarmonicFit> fit =
+      FitHarmonics(ts, ys, omega, kNoiseHarmonics);
   if (!fit.ok()) return fit.status();
   CycleSignature s;
   s.mean = fit->mean;
@@ -132,10 +134,10 @@ absl::StatusOr<int> PeriodicCycles(
           std::max(std::abs(cycle->mean - last->mean),
                    std::abs(cycle->fundamental - last->fundamental)) /
           scale;
-      const double noise =
-          6.0 * std::sqrt(2.0 * (cycle->noise_variance_of_mean +
-                                 last->noise_variance_of_mean)) /
-          scale;
+      const double noise = 4.0 *
+                           std::sqrt(2.0 * (cycle->noise_variance_of_mean +
+                                            last->noise_variance_of_mean)) /
+                           scale;
       if (deviation > std::max(tolerance, noise)) {
         periodic = j;
         break;
@@ -229,16 +231,17 @@ absl::StatusOr<ForcedProblem> PrepareForcedProblem(
   if (options.transient_cycles >= 0) {
     cycles = available - options.transient_cycles;
     if (cycles < options.min_cycles) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          "after discarding ", options.transient_cycles,
-          " transient cycles only ", std::max(cycles, 0), " of ", available,
-          " whole cycles remain; at least ", options.min_cycles,
-          " are needed"));
+      return absl::InvalidArgumentError(
+          absl::StrCat("after discarding ", options.transient_cycles,
+                       " transient cycles only ", std::max(cycles, 0), " of ",
+                       available, " whole cycles remain; at least ",
+                       options.min_cycles, " are needed"));
     }
   } else {
     std::vector<std::pair<std::string, const std::vector<double>*>> checked =
         responses;
-    if (!x_rad.empty()) checked.emplace_back(std::string(motion_column), &x_rad);
+    if (!x_rad.empty())
+      checked.emplace_back(std::string(motion_column), &x_rad);
     absl::StatusOr<int> periodic = PeriodicCycles(
         t, checked, p.omega, available, options.periodicity_tolerance);
     if (!periodic.ok()) return periodic.status();
@@ -277,8 +280,8 @@ absl::StatusOr<ForcedProblem> PrepareForcedProblem(
     p.x_amplitude = fit->amplitude[0];
     const double measured_deg = std::abs(p.x_amplitude) / kDegToRad;
     if (options.amplitude_deg) {
-      const double mismatch =
-          std::abs(measured_deg - *options.amplitude_deg) / *options.amplitude_deg;
+      const double mismatch = std::abs(measured_deg - *options.amplitude_deg) /
+                              *options.amplitude_deg;
       if (mismatch > 0.01) {
         p.warnings.push_back(absl::StrFormat(
             "the given amplitude %.6g deg differs from the %.6g deg measured "
@@ -322,9 +325,9 @@ absl::StatusOr<ForcedProblem> PrepareForcedProblem(
     p.noise_sigma[name] = fit->fit.sigma;
     const double fundamental = fit->Magnitude(1);
     p.harmonic_ratio[name] =
-        fundamental > 0.0 ? std::hypot(fit->Magnitude(2), fit->Magnitude(3)) /
-                                fundamental
-                          : 0.0;
+        fundamental > 0.0
+            ? std::hypot(fit->Magnitude(2), fit->Magnitude(3)) / fundamental
+            : 0.0;
     p.responses.emplace(name, std::move(y));
   }
   return p;

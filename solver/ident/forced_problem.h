@@ -1,7 +1,6 @@
 #ifndef DYNDERIV_SOLVER_IDENT_FORCED_PROBLEM_H_
 #define DYNDERIV_SOLVER_IDENT_FORCED_PROBLEM_H_
 
-#include "absl/strings/string_view.h"
 #include <complex>
 #include <map>
 #include <optional>
@@ -9,6 +8,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
 #include "solver/ident/derivative.h"
 #include "solver/ident/time_history.h"
 

@@ -7,8 +7,8 @@ namespace dynderiv::ident {
 absl::StatusOr<ForcedEstimate> FourierMethod(const ForcedProblem& problem,
                                              const std::string& response) {
   const std::vector<double>& y = problem.responses.at(response);
-  const std::vector<std::complex<double>> w0 = FourierWeights(
-      problem.t, problem.window_start, problem.window_end, 0.0);
+  const std::vector<std::complex<double>> w0 =
+      FourierWeights(problem.t, problem.window_start, problem.window_end, 0.0);
   const std::vector<std::complex<double>> w1 = FourierWeights(
       problem.t, problem.window_start, problem.window_end, problem.omega);
   const Eigen::Index n = static_cast<Eigen::Index>(y.size());

@@ -9,7 +9,8 @@ namespace dynderiv::ident {
 
 // Weights w_j on the raw samples such that Σ_j w_j·f_j = ∫_a^b f̃(t)·e^{−iωt} dt
 // where f̃ is the piecewise-linear interpolant of (t_j, f_j): a Filon-type
-// finite Fourier transform (Filon 1928) that is exact on any sampling,
+// finite Fourier transform (Filon 1928), in closed form, exact for
+// piecewise-linear data on any sampling,
 // uniform or not, and with a window that need not fall on samples. ω = 0
 // gives the trapezoidal rule on the window.
 // REQUIRES: t strictly increasing, t.front() <= a < b <= t.back().

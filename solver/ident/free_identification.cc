@@ -41,17 +41,18 @@ absl::StatusOr<IdentificationResult> IdentifyFree(const TimeHistory& history,
             absl::StrCat(method->key, " skipped: ", e.status().message()));
         continue;
       }
-      return absl::Status(e.status().code(),
-                          absl::StrCat(method->key, ": ", e.status().message()));
+      return absl::Status(
+          e.status().code(),
+          absl::StrCat(method->key, ": ", e.status().message()));
     }
     if (method->key == "fit" &&
         e->roots.regime == DampingRegime::kOscillatory) {
       result.frequency = e->roots.nu;
     }
-    result.derivatives.push_back(ToNormalization(
-        {"Cm_alpha", std::string(method->key), e->cm_alpha, e->cm_alpha_se,
-         Normalization::kLOverV, false},
-        options.normalization));
+    result.derivatives.push_back(
+        ToNormalization({"Cm_alpha", std::string(method->key), e->cm_alpha,
+                         e->cm_alpha_se, Normalization::kLOverV, false},
+                        options.normalization));
     result.derivatives.push_back(ToNormalization(
         {"Cm_q_plus_alphadot", std::string(method->key), e->cm_damping,
          e->cm_damping_se, Normalization::kLOverV, true},

@@ -1,10 +1,10 @@
 #ifndef DYNDERIV_SOLVER_IDENT_FREE_METHODS_H_
 #define DYNDERIV_SOLVER_IDENT_FREE_METHODS_H_
 
-#include "absl/strings/string_view.h"
 #include <span>
 
 #include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
 #include "solver/ident/free_problem.h"
 
 namespace dynderiv::ident {
@@ -15,9 +15,15 @@ using FreeMethodFn = absl::StatusOr<FreeEstimate> (*)(const FreeProblem&);
 //   θ(τ) = c0 + c1·τ + c2·τ² + a1·∫θ + a2·∬θ
 // (integrals by cubic spline, which average the noise rather than amplify it
 // as differentiation would). Valid in every damping regime; it decides the
-// regime from the discriminant a1² + 4·a2. `equilibrium` receives θ_eq.
-absl::StatusOr<FreeEstimate> IntegralEquationRegression(
-    const FreeProblem& problem, double* equilibrium);
+// regime from the discriminant a1² + 4·a2. Also returns θ_eq and the
+// residual standard deviation.
+struct RegressionOutput {
+  FreeEstimate estimate;
+  double equilibrium = 0.0;
+  double noise_sigma = 0.0;
+};
+absl::StatusOr<RegressionOutput> IntegralEquationRegression(
+    const FreeProblem& problem);
 
 // The regression above, as a registry entry.
 absl::StatusOr<FreeEstimate> FreeRegressionMethod(const FreeProblem& problem);

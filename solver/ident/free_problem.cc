@@ -1,10 +1,10 @@
-#include "absl/strings/string_view.h"
 #include "solver/ident/free_problem.h"
 
 #include <cmath>
 #include <numbers>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/string_view.h"
 #include "solver/ident/free_methods.h"
 
 namespace dynderiv::ident {
@@ -24,19 +24,19 @@ absl::string_view DampingRegimeName(DampingRegime regime) {
 absl::StatusOr<FreeProblem> PrepareFreeProblem(const TimeHistory& history,
                                                const FreeOptions& options) {
   if (!(std::isfinite(options.inertia) && options.inertia > 0.0)) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "inertia I* must be > 0 (got ", options.inertia,
-        "); it is I·V²/(q·S·L³)"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("inertia I* must be > 0 (got ", options.inertia,
+                     "); it is I·V²/(q·S·L³)"));
   }
   if (!(std::isfinite(options.damping) && options.damping >= 0.0)) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "damping c* must be >= 0 (got ", options.damping,
-        "); it is c·V/(q·S·L²)"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("damping c* must be >= 0 (got ", options.damping,
+                     "); it is c·V/(q·S·L²)"));
   }
   if (absl::Status s = history.Validate(20); !s.ok()) return s;
   const absl::string_view column = history.Has(kThetaDeg)   ? kThetaDeg
-                                  : history.Has(kAlphaDeg) ? kAlphaDeg
-                                                           : "";
+                                   : history.Has(kAlphaDeg) ? kAlphaDeg
+                                                            : "";
   if (column.empty()) {
     return absl::InvalidArgumentError(absl::StrCat(
         "free-vibration identification needs the response angle: a column '",
@@ -53,10 +53,11 @@ absl::StatusOr<FreeProblem> PrepareFreeProblem(const TimeHistory& history,
     p.tau.push_back(history.time()[i] - p.t0);
     p.theta.push_back(deg[i] * std::numbers::pi / 180.0);
   }
-  absl::StatusOr<FreeEstimate> regression =
-      IntegralEquationRegression(p, &p.equilibrium);
+  absl::StatusOr<RegressionOutput> regression = IntegralEquationRegression(p);
   if (!regression.ok()) return regression.status();
-  p.regression = *std::move(regression);
+  p.regression = std::move(regression->estimate);
+  p.equilibrium = regression->equilibrium;
+  p.noise_sigma = regression->noise_sigma;
   return p;
 }
 
@@ -86,8 +87,10 @@ void DerivativesFromRoots(const FreeProblem& problem, const ModalRoots& roots,
       break;
   }
   out.roots = roots;
-  out.cm_alpha_se = std::sqrt((g_alpha * root_covariance * g_alpha.transpose())(0));
-  out.cm_damping_se = std::sqrt((g_damp * root_covariance * g_damp.transpose())(0));
+  out.cm_alpha_se =
+      std::sqrt((g_alpha * root_covariance * g_alpha.transpose())(0));
+  out.cm_damping_se =
+      std::sqrt((g_damp * root_covariance * g_damp.transpose())(0));
 }
 
 }  // namespace dynderiv::ident

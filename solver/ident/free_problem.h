@@ -1,13 +1,12 @@
 #ifndef DYNDERIV_SOLVER_IDENT_FREE_PROBLEM_H_
 #define DYNDERIV_SOLVER_IDENT_FREE_PROBLEM_H_
 
-#include "absl/strings/string_view.h"
+#include <Eigen/Dense>
 #include <string>
 #include <vector>
 
-#include <Eigen/Dense>
-
 #include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
 #include "solver/ident/derivative.h"
 #include "solver/ident/time_history.h"
 
@@ -18,8 +17,8 @@ namespace dynderiv::ident {
 // so θ'' = a1·θ' + a2·θ + a3 with a1 = (Cd − c*)/I*, a2 = Cmα/I*, and the
 // characteristic roots s satisfy s² − a1·s − a2 = 0.
 struct FreeOptions {
-  double inertia = 0.0;  // I* = I·V∞²/(q∞·S·L³), > 0
-  double damping = 0.0;  // c* = c·V∞/(q∞·S·L²), >= 0
+  double inertia = 0.0;              // I* = I·V∞²/(q∞·S·L³), > 0
+  double damping = 0.0;              // c* = c·V∞/(q∞·S·L²), >= 0
   std::vector<std::string> methods;  // empty = every free method
   Normalization normalization = Normalization::kLOverV;
 };
@@ -58,8 +57,10 @@ struct FreeProblem {
   // decides the damping regime and seeds the nonlinear fits.
   FreeEstimate regression;
   double equilibrium = 0.0;  // θ_eq = −a3/a2, radians
+  double noise_sigma = 0.0;  // residual standard deviation of the regression
 };
 
+// Validates and converts the history, then runs the regression.
 absl::StatusOr<FreeProblem> PrepareFreeProblem(const TimeHistory& history,
                                                const FreeOptions& options);
 

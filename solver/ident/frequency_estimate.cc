@@ -1,4 +1,3 @@
-#include "absl/strings/string_view.h"
 #include "solver/ident/frequency_estimate.h"
 
 #include <algorithm>
@@ -8,6 +7,7 @@
 #include <vector>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/string_view.h"
 #include "solver/ident/harmonic_fit.h"
 #include "solver/ident/least_squares.h"
 
@@ -81,9 +81,9 @@ absl::StatusOr<double> EstimateFrequency(std::span<const double> t,
     if (std::abs(d_omega) < 1e-14 * omega) break;
   }
   if (!(omega > 0.0) || !std::isfinite(omega)) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "cannot estimate the frequency from column '", channel,
-        "'; give the reduced frequency (--k)"));
+    return absl::InvalidArgumentError(
+        absl::StrCat("cannot estimate the frequency from column '", channel,
+                     "'; give the reduced frequency (--k)"));
   }
   return omega;
 }

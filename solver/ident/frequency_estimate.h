@@ -1,10 +1,10 @@
 #ifndef DYNDERIV_SOLVER_IDENT_FREQUENCY_ESTIMATE_H_
 #define DYNDERIV_SOLVER_IDENT_FREQUENCY_ESTIMATE_H_
 
-#include "absl/strings/string_view.h"
 #include <span>
 
 #include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
 
 namespace dynderiv::ident {
 

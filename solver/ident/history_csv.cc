@@ -1,4 +1,3 @@
-#include "absl/strings/string_view.h"
 #include "solver/ident/history_csv.h"
 
 #include <cmath>
@@ -9,7 +8,9 @@
 #include "absl/strings/ascii.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
 #include "absl/strings/str_split.h"
+#include "absl/strings/string_view.h"
 
 namespace dynderiv::ident {
 namespace {
@@ -53,8 +54,8 @@ absl::StatusOr<TimeHistory> ReadHistoryCsv(std::istream& in,
     }
     if (!seen.emplace(header[c], c).second) {
       return absl::InvalidArgumentError(
-          absl::StrCat(source_name, ":", line_number, ": column '",
-                       header[c], "' appears twice"));
+          absl::StrCat(source_name, ":", line_number, ": column '", header[c],
+                       "' appears twice"));
     }
     if (header[c] == kTime) time_column = c;
   }
@@ -76,17 +77,19 @@ absl::StatusOr<TimeHistory> ReadHistoryCsv(std::istream& in,
     for (size_t c = 0; c < cells.size(); ++c) {
       double value = 0.0;
       if (!absl::SimpleAtod(cells[c], &value) || !std::isfinite(value)) {
-        return absl::InvalidArgumentError(absl::StrCat(
-            source_name, ":", line_number, ": column '", header[c], "': '",
-            cells[c], "' is not a finite number"));
+        return absl::InvalidArgumentError(
+            absl::StrCat(source_name, ":", line_number, ": column '", header[c],
+                         "': '", cells[c], "' is not a finite number"));
       }
       columns[c].push_back(value);
     }
     const std::vector<double>& t = columns[time_column];
     if (t.size() > 1 && t.back() <= t[t.size() - 2]) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          source_name, ":", line_number, ": column 't' must increase "
-          "strictly, but t=", t.back(), " follows t=", t[t.size() - 2]));
+      return absl::InvalidArgumentError(
+          absl::StrCat(source_name, ":", line_number,
+                       ": column 't' must increase "
+                       "strictly, but t=",
+                       t.back(), " follows t=", t[t.size() - 2]));
     }
   }
   if (columns[time_column].empty()) {
@@ -100,6 +103,25 @@ absl::StatusOr<TimeHistory> ReadHistoryCsv(std::istream& in,
     channels.emplace(header[c], std::move(columns[c]));
   }
   return TimeHistory(std::move(columns[time_column]), std::move(channels));
+}
+
+absl::Status WriteHistoryCsv(const TimeHistory& history,
+                             const std::vector<std::string>& comments,
+                             std::ostream& out) {
+  for (const std::string& comment : comments) out << "# " << comment << "\n";
+  const std::vector<std::string> names = history.ChannelNames();
+  out << kTime;
+  for (const std::string& name : names) out << "," << name;
+  out << "\n";
+  for (size_t i = 0; i < history.size(); ++i) {
+    out << absl::StrFormat("%.17g", history.time()[i]);
+    for (const std::string& name : names) {
+      out << absl::StrFormat(",%.17g", history.Channel(name)[i]);
+    }
+    out << "\n";
+  }
+  if (!out) return absl::DataLossError("writing the history failed");
+  return absl::OkStatus();
 }
 
 absl::StatusOr<TimeHistory> ReadHistoryCsvFile(const std::string& path) {

@@ -1,11 +1,12 @@
 #ifndef DYNDERIV_SOLVER_IDENT_HISTORY_CSV_H_
 #define DYNDERIV_SOLVER_IDENT_HISTORY_CSV_H_
 
-#include "absl/strings/string_view.h"
 #include <istream>
 #include <string>
+#include <vector>
 
 #include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
 #include "solver/ident/time_history.h"
 
 namespace dynderiv::ident {
@@ -20,6 +21,13 @@ absl::StatusOr<TimeHistory> ReadHistoryCsv(std::istream& in,
                                            absl::string_view source_name);
 
 absl::StatusOr<TimeHistory> ReadHistoryCsvFile(const std::string& path);
+
+// Writes `history` in the format ReadHistoryCsv reads: optional '#' comment
+// lines, the header (t first, then the channels in name order), and 17
+// significant digits so that a round trip is exact.
+absl::Status WriteHistoryCsv(const TimeHistory& history,
+                             const std::vector<std::string>& comments,
+                             std::ostream& out);
 
 }  // namespace dynderiv::ident
 

@@ -53,8 +53,7 @@ absl::StatusOr<ForcedEstimate> IntegralMethod(const ForcedProblem& problem,
   std::vector<double> a_values, b_values, a_var, b_var;
   for (int c = 0; c < problem.cycles; ++c) {
     const double b = problem.window_end - c * problem.period;
-    const double a =
-        std::max(problem.window_start, b - problem.period);
+    const double a = std::max(problem.window_start, b - problem.period);
     const std::vector<std::complex<double>> w =
         FourierWeights(problem.t, a, b, 0.0);
     Eigen::MatrixXd W(3, basis.rows());

@@ -1,9 +1,9 @@
-#include "absl/strings/string_view.h"
 #include "solver/ident/least_squares.h"
 
 #include <cmath>
 
 #include "absl/strings/str_cat.h"
+#include "absl/strings/string_view.h"
 
 namespace dynderiv::ident {
 
@@ -43,9 +43,8 @@ absl::StatusOr<LinearFit> FitLeastSquares(const Eigen::MatrixXd& A,
   // (AsᵀAs)⁻¹ = P R⁻¹ R⁻ᵀ Pᵀ.
   const Eigen::MatrixXd R =
       qr.matrixR().topLeftCorner(cols, cols).triangularView<Eigen::Upper>();
-  const Eigen::MatrixXd Rinv =
-      R.triangularView<Eigen::Upper>().solve(
-          Eigen::MatrixXd::Identity(cols, cols));
+  const Eigen::MatrixXd Rinv = R.triangularView<Eigen::Upper>().solve(
+      Eigen::MatrixXd::Identity(cols, cols));
   const Eigen::MatrixXd inner = Rinv * Rinv.transpose();
   const auto& P = qr.colsPermutation();
   const Eigen::MatrixXd unscaled_inv = P * inner * P.transpose();

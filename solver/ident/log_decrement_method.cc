@@ -14,8 +14,9 @@ struct Extremum {
   double value = 0.0;
 };
 
-// Refines a sampled extremum near index `center` by a least-squares quartic
-// over the samples within ±half_width (quadratic when few samples), then
+// Refines a sampled extremum near index `center` by a least-squares
+// polynomial (degree 6, or 4 or 2 when few samples) over the samples within
+// ±half_width, then
 // Newton on its derivative. Returns false when the window leaves the record
 // (the release point is not a free extremum) or the fit fails.
 bool RefineExtremum(const FreeProblem& p, size_t center, double half_width,
@@ -26,7 +27,7 @@ bool RefineExtremum(const FreeProblem& p, size_t center, double half_width,
   const auto lo = std::lower_bound(t.begin(), t.end(), tc - half_width);
   const auto hi = std::upper_bound(t.begin(), t.end(), tc + half_width);
   const Eigen::Index n = hi - lo;
-  const int degree = n >= 9 ? 4 : 2;
+  const int degree = n >= 15 ? 6 : n >= 9 ? 4 : 2;
   if (n < degree + 2) return false;
   Eigen::MatrixXd A(n, degree + 1);
   Eigen::VectorXd y(n);
@@ -43,7 +44,8 @@ bool RefineExtremum(const FreeProblem& p, size_t center, double half_width,
   for (int iteration = 0; iteration < 20; ++iteration) {
     double d1 = 0.0, d2 = 0.0;
     for (int d = 1; d <= degree; ++d) d1 += d * c(d) * std::pow(x, d - 1);
-    for (int d = 2; d <= degree; ++d) d2 += d * (d - 1) * c(d) * std::pow(x, d - 2);
+    for (int d = 2; d <= degree; ++d)
+      d2 += d * (d - 1) * c(d) * std::pow(x, d - 2);
     if (d2 == 0.0) return false;
     const double dx = d1 / d2;
     x -= dx;
@@ -56,24 +58,32 @@ bool RefineExtremum(const FreeProblem& p, size_t center, double half_width,
   return true;
 }
 
-// One extremum per half period: the sample farthest from the equilibrium
-// between successive crossings of it, refined.
+// One extremum per half period: starting half a period after the previous
+// one, the sample farthest from the equilibrium within the next half period
+// window of length π/ν, refined. Stops once the amplitude sinks to within
+// five noise standard deviations.
 std::vector<Extremum> FindExtrema(const FreeProblem& p, double half_period) {
   std::vector<Extremum> extrema;
+  const std::vector<double>& t = p.tau;
   const double e = p.equilibrium;
-  size_t segment_start = 0;
-  for (size_t i = 1; i <= p.theta.size(); ++i) {
-    const bool crossing =
-        i == p.theta.size() ||
-        (p.theta[i] - e) * (p.theta[segment_start] - e) < 0.0;
-    if (!crossing) continue;
-    size_t best = segment_start;
-    for (size_t j = segment_start; j < i; ++j) {
+  const double floor = 5.0 * p.noise_sigma;
+  double search = t.front();
+  while (search + half_period <= t.back()) {
+    const auto lo = std::lower_bound(t.begin(), t.end(), search);
+    const auto hi = std::upper_bound(t.begin(), t.end(), search + half_period);
+    size_t best = static_cast<size_t>(lo - t.begin());
+    for (auto it = lo; it != hi; ++it) {
+      const size_t j = static_cast<size_t>(it - t.begin());
       if (std::abs(p.theta[j] - e) > std::abs(p.theta[best] - e)) best = j;
     }
+    if (std::abs(p.theta[best] - e) <= floor) break;
     Extremum x;
-    if (RefineExtremum(p, best, 0.25 * half_period, x)) extrema.push_back(x);
-    segment_start = i;
+    if (RefineExtremum(p, best, 0.25 * half_period, x)) {
+      extrema.push_back(x);
+      search = x.time + 0.5 * half_period;
+    } else {
+      search = t[best] + 0.5 * half_period;
+    }
   }
   return extrema;
 }

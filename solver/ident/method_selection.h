@@ -1,7 +1,6 @@
 #ifndef DYNDERIV_SOLVER_IDENT_METHOD_SELECTION_H_
 #define DYNDERIV_SOLVER_IDENT_METHOD_SELECTION_H_
 
-#include "absl/strings/string_view.h"
 #include <span>
 #include <string>
 #include <vector>
@@ -9,6 +8,7 @@
 #include "absl/status/statusor.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "absl/strings/string_view.h"
 
 namespace dynderiv::ident {
 
@@ -27,9 +27,8 @@ absl::StatusOr<std::vector<const Method*>> SelectMethods(
     for (const Method& m : registry) found = found || m.key == key;
     if (!found) {
       return absl::InvalidArgumentError(
-          absl::StrCat("unknown identification method '", key, "' for ",
-                       motion, " motion; allowed: ",
-                       absl::StrJoin(allowed, ", ")));
+          absl::StrCat("unknown identification method '", key, "' for ", motion,
+                       " motion; allowed: ", absl::StrJoin(allowed, ", ")));
     }
   }
   for (const Method& m : registry) {

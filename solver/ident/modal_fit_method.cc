@@ -120,7 +120,8 @@ absl::StatusOr<FreeEstimate> ModalFitMethod(const FreeProblem& problem) {
       FitLeastSquares(lin.J, lin.residual, "modal fit");
   if (!final_step.ok()) return final_step.status();
   const Eigen::Index k = roots0.size();
-  const Eigen::MatrixXd root_cov = final_step->covariance.bottomRightCorner(k, k);
+  const Eigen::MatrixXd root_cov =
+      final_step->covariance.bottomRightCorner(k, k);
 
   ModalRoots roots;
   roots.regime = regime;

@@ -6,8 +6,7 @@ namespace dynderiv::ident {
 absl::StatusOr<ForcedEstimate> PhaseMethod(const ForcedProblem& problem,
                                            const std::string& response) {
   const std::vector<double> t = problem.Inside(problem.t);
-  const std::vector<double> y =
-      problem.Inside(problem.responses.at(response));
+  const std::vector<double> y = problem.Inside(problem.responses.at(response));
   absl::StatusOr<HarmonicFit> fit = FitHarmonics(t, y, problem.omega, 1);
   if (!fit.ok()) return fit.status();
   // H = C1 / X1 = |H|·e^{iφ}: |H| is the amplitude ratio, φ the phase lead
@@ -23,8 +22,7 @@ absl::StatusOr<ForcedEstimate> PhaseMethod(const ForcedProblem& problem,
   // 1/X1 = p + i·q.
   const std::complex<double> g = 1.0 / problem.x_amplitude;
   Eigen::Matrix2d J;
-  J << g.real(), g.imag(), g.imag() / problem.omega,
-      -g.real() / problem.omega;
+  J << g.real(), g.imag(), g.imag() / problem.omega, -g.real() / problem.omega;
   const Eigen::Matrix2d cov =
       J * fit->fit.covariance.block<2, 2>(1, 1) * J.transpose();
   out.static_se = std::sqrt(cov(0, 0));

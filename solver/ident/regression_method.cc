@@ -6,13 +6,12 @@ namespace dynderiv::ident {
 
 absl::StatusOr<ForcedEstimate> RegressionMethod(const ForcedProblem& problem,
                                                 const std::string& response) {
-  const std::vector<double> y =
-      problem.Inside(problem.responses.at(response));
+  const std::vector<double> y = problem.Inside(problem.responses.at(response));
   const Eigen::MatrixXd A = MotionBasis(problem.Inside(problem.dx_measured),
                                         problem.Inside(problem.rate_measured));
-  absl::StatusOr<LinearFit> fit = FitLeastSquares(
-      A, Eigen::Map<const Eigen::VectorXd>(y.data(), A.rows()),
-      "regression on (1, alpha, rate)");
+  absl::StatusOr<LinearFit> fit =
+      FitLeastSquares(A, Eigen::Map<const Eigen::VectorXd>(y.data(), A.rows()),
+                      "regression on (1, alpha, rate)");
   if (!fit.ok()) return fit.status();
   ForcedEstimate out;
   out.static_value = fit->coef(1);

@@ -1,4 +1,3 @@
-#include "absl/strings/string_view.h"
 #include "solver/ident/time_history.h"
 
 #include <algorithm>
@@ -6,6 +5,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "absl/strings/string_view.h"
 
 namespace dynderiv::ident {
 
@@ -18,9 +18,9 @@ std::vector<std::string> TimeHistory::ChannelNames() const {
 
 absl::Status TimeHistory::Validate(size_t min_samples) const {
   if (time_.size() < min_samples) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("history has ", time_.size(), " samples; at least ",
-                     min_samples, " are needed"));
+    return absl::InvalidArgumentError(absl::StrCat("history has ", time_.size(),
+                                                   " samples; at least ",
+                                                   min_samples, " are needed"));
   }
   for (size_t i = 0; i < time_.size(); ++i) {
     if (!std::isfinite(time_[i])) {
@@ -28,9 +28,9 @@ absl::Status TimeHistory::Validate(size_t min_samples) const {
           "column 't' sample ", i, " is ", time_[i], ", not a finite number"));
     }
     if (i > 0 && time_[i] <= time_[i - 1]) {
-      return absl::InvalidArgumentError(absl::StrCat(
-          "column 't' must increase strictly: sample ", i, " has t=",
-          time_[i], " after t=", time_[i - 1]));
+      return absl::InvalidArgumentError(
+          absl::StrCat("column 't' must increase strictly: sample ", i,
+                       " has t=", time_[i], " after t=", time_[i - 1]));
     }
   }
   for (const auto& [name, values] : channels_) {
@@ -53,9 +53,9 @@ absl::Status TimeHistory::Validate(size_t min_samples) const {
 absl::StatusOr<const std::vector<double>*> RequireChannel(
     const TimeHistory& history, absl::string_view name) {
   if (!history.Has(name)) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("history has no column '", name, "' (columns: ",
-                     absl::StrJoin(history.ChannelNames(), ", "), ")"));
+    return absl::InvalidArgumentError(absl::StrCat(
+        "history has no column '", name,
+        "' (columns: ", absl::StrJoin(history.ChannelNames(), ", "), ")"));
   }
   return &history.Channel(name);
 }

@@ -1,21 +1,21 @@
 #ifndef DYNDERIV_SOLVER_IDENT_TIME_HISTORY_H_
 #define DYNDERIV_SOLVER_IDENT_TIME_HISTORY_H_
 
-#include "absl/strings/string_view.h"
 #include <map>
 #include <string>
 #include <vector>
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
+#include "absl/strings/string_view.h"
 
 namespace dynderiv::ident {
 
 // Channel names shared by the CSV reader, the runner's samples and the API.
-inline constexpr absl::string_view kTime = "t";               // t* = t·V∞/L
-inline constexpr absl::string_view kAlphaDeg = "alpha_deg";   // degrees
-inline constexpr absl::string_view kThetaDeg = "theta_deg";   // degrees
-inline constexpr absl::string_view kPitchRate = "q";          // q·L/V∞
+inline constexpr absl::string_view kTime = "t";              // t* = t·V∞/L
+inline constexpr absl::string_view kAlphaDeg = "alpha_deg";  // degrees
+inline constexpr absl::string_view kThetaDeg = "theta_deg";  // degrees
+inline constexpr absl::string_view kPitchRate = "q";         // q·L/V∞
 inline constexpr absl::string_view kNormalForce = "CN";
 inline constexpr absl::string_view kAxialForce = "CA";
 inline constexpr absl::string_view kPitchMoment = "Cm";

@@ -1,15 +1,14 @@
 // End to end: `dynderiv identify` on CSV files, as a user runs it.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <string>
-
-#include <gmock/gmock.h>
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "tests/support/synthetic_history.h"
 
@@ -24,10 +23,16 @@ struct CliRun {
   std::string err;
 };
 
+// Per-test scratch names: ctest runs the tests of this file in parallel.
+std::filesystem::path Scratch(const std::string& name) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return std::filesystem::temp_directory_path() /
+         (std::string("dynderiv_") + info->name() + "_" + name);
+}
+
 CliRun RunCli(const std::string& args) {
-  const auto dir = std::filesystem::temp_directory_path();
-  const std::string out = (dir / "dynderiv_cli_out.txt").string();
-  const std::string err = (dir / "dynderiv_cli_err.txt").string();
+  const std::string out = Scratch("out.txt").string();
+  const std::string err = Scratch("err.txt").string();
   const std::string command =
       std::string(DYNDERIV_CLI) + " " + args + " >" + out + " 2>" + err;
   const int status = std::system(command.c_str());
@@ -41,7 +46,7 @@ CliRun RunCli(const std::string& args) {
 
 std::string WriteCsv(const ident::TimeHistory& h, const std::string& name,
                      const std::vector<std::string>& columns) {
-  const auto path = std::filesystem::temp_directory_path() / name;
+  const auto path = Scratch(name);
   std::ofstream f(path);
   f << "# synthetic\nt";
   for (const auto& c : columns) f << "," << c;
@@ -59,7 +64,8 @@ TEST(IdentifyCliTest, PitchJsonHasTheDocumentedShapeAndValues) {
   testing::ForcedSignal s;
   const std::string csv = WriteCsv(testing::MakeForcedHistory(s), "pitch.csv",
                                    {"alpha_deg", "q", "CN", "Cm"});
-  const CliRun r = RunCli("identify --history " + csv + " --motion pitch --json");
+  const CliRun r =
+      RunCli("identify --history " + csv + " --motion pitch --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   ASSERT_TRUE(j.contains("derivatives"));
@@ -68,13 +74,14 @@ TEST(IdentifyCliTest, PitchJsonHasTheDocumentedShapeAndValues) {
   EXPECT_TRUE(j["warnings"].is_array());
   int seen = 0;
   for (const auto& d : j["derivatives"]) {
-    for (const char* key : {"name", "method", "value", "std_error",
-                            "normalization"}) {
+    for (const char* key :
+         {"name", "method", "value", "std_error", "normalization"}) {
       ASSERT_TRUE(d.contains(key)) << key;
     }
     EXPECT_EQ(d["normalization"], "L/V");
     if (d["name"] == "Cm_q_plus_alphadot") {
-      EXPECT_NEAR(d["value"].get<double>(), s.cm_rate, 1e-6 * std::abs(s.cm_rate))
+      EXPECT_NEAR(d["value"].get<double>(), s.cm_rate,
+                  1e-6 * std::abs(s.cm_rate))
           << d["method"];
       ++seen;
     }
@@ -88,15 +95,16 @@ TEST(IdentifyCliTest, TableAndNormalizationAndMethodSubset) {
   const std::string csv = WriteCsv(testing::MakeForcedHistory(s), "plunge.csv",
                                    {"alpha_deg", "Cm"});
   const CliRun table = RunCli("identify --history " + csv +
-                           " --motion plunge --methods fft,phase");
+                              " --motion plunge --methods fft,phase");
   ASSERT_EQ(table.exit_code, 0) << table.err;
   EXPECT_THAT(table.out, HasSubstr("Cm_alphadot"));
   EXPECT_THAT(table.out, HasSubstr("phase"));
   EXPECT_THAT(table.out, ::testing::Not(HasSubstr("regression")));
 
-  const CliRun j2 = RunCli("identify --history " + csv +
-                        " --motion plunge --methods fft --normalization L/2V "
-                        "--json");
+  const CliRun j2 =
+      RunCli("identify --history " + csv +
+             " --motion plunge --methods fft --normalization L/2V "
+             "--json");
   ASSERT_EQ(j2.exit_code, 0) << j2.err;
   const auto j = nlohmann::json::parse(j2.out);
   for (const auto& d : j["derivatives"]) {
@@ -112,7 +120,7 @@ TEST(IdentifyCliTest, FreeMotion) {
   const std::string csv =
       WriteCsv(testing::MakeFreeHistory(s), "free.csv", {"theta_deg"});
   const CliRun r = RunCli("identify --history " + csv +
-                       " --motion free --inertia 20 --damping 0.5 --json");
+                          " --motion free --inertia 20 --damping 0.5 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["regime"], "oscillatory");
@@ -128,19 +136,23 @@ TEST(IdentifyCliTest, FreeMotion) {
 
 TEST(IdentifyCliTest, BadInputExitsTwoWithAClearMessage) {
   testing::ForcedSignal s;
-  const std::string csv = WriteCsv(testing::MakeForcedHistory(s), "bad.csv",
-                                   {"alpha_deg", "Cm"});
+  const std::string csv =
+      WriteCsv(testing::MakeForcedHistory(s), "bad.csv", {"alpha_deg", "Cm"});
   struct Expectation {
     std::string args;
     std::string message;
   };
   const std::vector<Expectation> cases = {
-      {"--motion pitch --methods integral,magic", "unknown identification method 'magic'"},
+      {"--motion pitch --methods integral,magic",
+       "unknown identification method 'magic'"},
       {"--motion yaw", "--motion 'yaw' is not known"},
-      {"--motion pitch --amplitude-deg 0", "amplitude_deg must be in (0, 90] (got 0)"},
-      {"--motion pitch --normalization L/3V", "normalization 'L/3V' is not known"},
+      {"--motion pitch --amplitude-deg 0",
+       "amplitude_deg must be in (0, 90] (got 0)"},
+      {"--motion pitch --normalization L/3V",
+       "normalization 'L/3V' is not known"},
       {"--motion free", "needs --inertia"},
-      {"--motion free --inertia 1 --damping 0 --k 0.2", "--k applies to forced"},
+      {"--motion free --inertia 1 --damping 0 --k 0.2",
+       "--k applies to forced"},
       {"--motion pitch --inertia 3", "--inertia applies to --motion free only"},
       {"--motion flap", "'theta_deg'"},
   };
@@ -150,7 +162,8 @@ TEST(IdentifyCliTest, BadInputExitsTwoWithAClearMessage) {
     EXPECT_THAT(r.err, HasSubstr(c.message)) << c.args;
     EXPECT_TRUE(r.out.empty()) << c.args;
   }
-  const CliRun missing = RunCli("identify --history /nonexistent.csv --motion pitch");
+  const CliRun missing =
+      RunCli("identify --history /nonexistent.csv --motion pitch");
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_THAT(missing.err, HasSubstr("cannot open history file"));
 }
@@ -158,11 +171,11 @@ TEST(IdentifyCliTest, BadInputExitsTwoWithAClearMessage) {
 TEST(IdentifyCliTest, BundledDemoHistoriesIdentify) {
   const std::string dir = std::string(DYNDERIV_SOURCE_DIR) + "/cases/histories";
   const CliRun pitch = RunCli("identify --history " + dir +
-                           "/flat_plate_m2_pitch.csv --motion pitch --json");
+                              "/flat_plate_m2_pitch.csv --motion pitch --json");
   ASSERT_EQ(pitch.exit_code, 0) << pitch.err;
   const CliRun free = RunCli("identify --history " + dir +
-                          "/blunt_cone_free.csv --motion free --inertia 40 "
-                          "--damping 0 --json");
+                             "/blunt_cone_free.csv --motion free --inertia 40 "
+                             "--damping 0 --json");
   ASSERT_EQ(free.exit_code, 0) << free.err;
 }
 

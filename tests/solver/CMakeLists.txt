@@ -3,3 +3,7 @@ target_link_libraries(dynderiv_test_support PUBLIC dynderiv_solver
   PRIVATE dynderiv_options)
 
 add_subdirectory(ident)
+
+add_executable(make_demo_histories ../support/make_demo_histories.cc)
+target_link_libraries(make_demo_histories PRIVATE dynderiv_test_support
+  dynderiv_options)

@@ -111,7 +111,8 @@ ident::TimeHistory MakeFreeHistory(const FreeSignal& s) {
       y = e * (y0 * c + b * sn);
       v = e * (lambda * (y0 * c + b * sn) + nu * (-y0 * sn + b * c));
     } else {
-      const double s1 = 0.5 * (a1 + std::sqrt(d)), s2 = 0.5 * (a1 - std::sqrt(d));
+      const double s1 = 0.5 * (a1 + std::sqrt(d)),
+                   s2 = 0.5 * (a1 - std::sqrt(d));
       const double A = (v0 - s2 * y0) / (s1 - s2), B = y0 - A;
       y = A * std::exp(s1 * ti) + B * std::exp(s2 * ti);
       v = A * s1 * std::exp(s1 * ti) + B * s2 * std::exp(s2 * ti);

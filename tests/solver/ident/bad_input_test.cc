@@ -1,10 +1,10 @@
 // Bad input gets an error that names the problem — never a crash, a hang or
 // a silently wrong number.
-#include <cmath>
-#include <limits>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
 
 #include "solver/ident/forced_identification.h"
 #include "solver/ident/free_identification.h"
@@ -13,8 +13,8 @@
 namespace dynderiv::ident {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::ForcedSignal;
+using ::testing::HasSubstr;
 using testing::MakeForcedHistory;
 
 absl::Status Forced(const TimeHistory& h, ForcedOptions o = {}) {
@@ -103,7 +103,8 @@ TEST(BadInputTest, UnknownOrRepeatedMethod) {
   ForcedOptions o;
   o.methods = {"fft", "wavelet"};
   const absl::Status s = Forced(h, o);
-  EXPECT_THAT(s.message(), HasSubstr("unknown identification method 'wavelet'"));
+  EXPECT_THAT(s.message(),
+              HasSubstr("unknown identification method 'wavelet'"));
   EXPECT_THAT(s.message(), HasSubstr("integral, fft, czt, phase, regression"));
   o.methods = {"fft", "fft"};
   EXPECT_THAT(Forced(h, o).message(), HasSubstr("listed 2 times"));

@@ -1,10 +1,10 @@
 #include "solver/ident/chirp_z.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <complex>
 #include <random>
-
-#include <gtest/gtest.h>
 
 namespace dynderiv::ident {
 namespace {
@@ -30,7 +30,8 @@ TEST(ChirpZTest, MatchesDirectSumOnABand) {
   ASSERT_EQ(X.size(), static_cast<size_t>(bins));
   for (int k = 0; k < bins; ++k) {
     const auto expected = DirectSum(x, omega0 + k * d_omega, dt);
-    EXPECT_NEAR(std::abs(X[k] - expected), 0.0, 1e-10 * std::abs(expected) + 1e-10)
+    EXPECT_NEAR(std::abs(X[k] - expected), 0.0,
+                1e-10 * std::abs(expected) + 1e-10)
         << "bin " << k;
   }
 }
@@ -39,14 +40,15 @@ TEST(ChirpZTest, PureToneOverWholeCyclesPeaksAtItsFrequency) {
   const int n = 400;
   const double dt = 0.05, omega = 2.0 * M_PI * 5 / (n * dt);  // 5 cycles
   std::vector<std::complex<double>> x(n);
-  for (int j = 0; j < n; ++j) x[j] = std::cos(omega * j * dt);
+  // A complex tone: no negative-frequency image to pull the peak aside.
+  for (int j = 0; j < n; ++j) x[j] = std::polar(1.0, omega * j * dt);
   const auto X = ChirpZ(x, 41, 0.9 * omega, 0.005 * omega, dt);
   size_t peak = 0;
   for (size_t k = 0; k < X.size(); ++k) {
     if (std::abs(X[k]) > std::abs(X[peak])) peak = k;
   }
   EXPECT_EQ(peak, 20u);
-  EXPECT_NEAR(std::abs(X[20]), n / 2.0, 1e-9 * n);
+  EXPECT_NEAR(std::abs(X[20]), n, 1e-9 * n);
 }
 
 }  // namespace

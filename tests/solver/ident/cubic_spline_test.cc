@@ -1,8 +1,8 @@
 #include "solver/ident/cubic_spline.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace dynderiv::ident {
 namespace {
@@ -26,14 +26,14 @@ TEST(CubicSplineTest, IntegralConvergesAtHighOrder) {
   auto error = [](int n) {
     std::vector<double> x, y;
     for (int i = 0; i <= n; ++i) {
-      x.push_back(2.0 * M_PI * i / n);
-      y.push_back(std::sin(x.back()) + 1.0);  // natural ends: y'' = 0 at 0, 2π
+      x.push_back(static_cast<double>(i) / n);
+      y.push_back(std::sin(M_PI * x.back()));  // natural ends: y'' = 0 at 0, 1
     }
-    return std::abs(CubicSpline(x, y).CumulativeIntegral().back() - 2 * M_PI);
+    return std::abs(CubicSpline(x, y).CumulativeIntegral().back() - 2 / M_PI);
   };
   const double e1 = error(32), e2 = error(64);
   EXPECT_GT(e1 / e2, 12.0);
-  EXPECT_LT(e2, 1e-6);
+  EXPECT_LT(e2, 1e-7);
 }
 
 }  // namespace

@@ -2,19 +2,19 @@
 // from synthetic histories of Etkin's linear model.
 #include "solver/ident/forced_identification.h"
 
-#include <cmath>
-#include <string>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
 
 #include "tests/support/synthetic_history.h"
 
 namespace dynderiv::ident {
 namespace {
 
-using ::testing::HasSubstr;
 using testing::ForcedSignal;
+using ::testing::HasSubstr;
 using testing::MakeForcedHistory;
 
 const char* const kMethods[] = {"integral", "fft", "czt", "phase",
@@ -98,7 +98,12 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{ForcedMotion::kPlunge, false, 0.6},
                       Case{ForcedMotion::kPlunge, true, 0.0},
                       Case{ForcedMotion::kFlap, false, 0.0},
-                      Case{ForcedMotion::kFlap, true, 0.6}));
+                      Case{ForcedMotion::kFlap, true, 0.6}),
+    [](const ::testing::TestParamInfo<Case>& info) {
+      return std::string(ForcedMotionName(info.param.motion)) +
+             (info.param.estimate_k ? "_estimated_k" : "_given_k") +
+             (info.param.jitter > 0 ? "_nonuniform" : "_uniform");
+    });
 
 class NoisyTest : public ::testing::TestWithParam<ForcedMotion> {};
 
@@ -124,7 +129,8 @@ TEST_P(NoisyTest, RobustToNoiseTransientAndHarmonic) {
   EXPECT_NEAR(r->harmonic_ratio, 0.10, 0.01);
   bool harmonic_warned = false;
   for (const auto& w : r->warnings) {
-    harmonic_warned = harmonic_warned || w.find("harmonics") != std::string::npos;
+    harmonic_warned =
+        harmonic_warned || w.find("harmonics") != std::string::npos;
   }
   EXPECT_TRUE(harmonic_warned);
   for (const Truth& t : Expected(s)) {
@@ -132,7 +138,8 @@ TEST_P(NoisyTest, RobustToNoiseTransientAndHarmonic) {
       const IdentifiedDerivative* d = Find(*r, t.name, m);
       ASSERT_NE(d, nullptr);
       const double error = std::abs(d->value - t.value);
-      const bool strict = std::string(m) == "regression" || std::string(m) == "fft";
+      const bool strict =
+          std::string(m) == "regression" || std::string(m) == "fft";
       EXPECT_LT(error, (strict ? 0.01 : 0.02) * std::abs(t.value))
           << t.name << " by " << m << " = " << d->value;
       EXPECT_GT(d->std_error, 0.0) << t.name << " by " << m;
@@ -145,10 +152,13 @@ TEST_P(NoisyTest, RobustToNoiseTransientAndHarmonic) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Motions, NoisyTest,
-                         ::testing::Values(ForcedMotion::kPitch,
-                                           ForcedMotion::kPlunge,
-                                           ForcedMotion::kFlap));
+INSTANTIATE_TEST_SUITE_P(
+    Motions, NoisyTest,
+    ::testing::Values(ForcedMotion::kPitch, ForcedMotion::kPlunge,
+                      ForcedMotion::kFlap),
+    [](const ::testing::TestParamInfo<ForcedMotion>& info) {
+      return std::string(ForcedMotionName(info.param));
+    });
 
 TEST(ForcedIdentificationTest, NormalizationHalfChordDoublesRateDerivatives) {
   ForcedSignal s;

@@ -1,9 +1,9 @@
 #include "solver/ident/fourier_weights.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <complex>
-
-#include <gtest/gtest.h>
 
 namespace dynderiv::ident {
 namespace {
@@ -19,8 +19,8 @@ TEST(FourierWeightsTest, ExactForLinearDataOnACutWindow) {
   const std::complex<double> i(0.0, 1.0);
   auto antiderivative = [&](double s) {
     // ∫(α + βs)e^{−iωs} ds = e^{−iωs}[i(α + βs)/ω + β/ω²].
-    return std::exp(-i * omega * s) * (i * (alpha + beta * s) / omega +
-                                       beta / (omega * omega));
+    return std::exp(-i * omega * s) *
+           (i * (alpha + beta * s) / omega + beta / (omega * omega));
   };
   const std::complex<double> exact = antiderivative(b) - antiderivative(a);
   EXPECT_NEAR(std::abs(sum - exact), 0.0, 1e-13);

@@ -2,10 +2,10 @@
 // responses in each damping regime.
 #include "solver/ident/free_identification.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "tests/support/synthetic_history.h"
 
@@ -21,8 +21,12 @@ struct Regime {
   std::vector<std::string> methods;  // those that must apply
 };
 
-// Small damping: ζ ≈ 0.08, ~6 cycles in the record. Large: two real roots.
-// Critical: Cmα set to the critical value of the other parameters.
+// Small damping: ζ ≈ 0.08, ~6 cycles in the record. Large: two real roots
+// (−0.5 and −1.5; separating exponentials grows ill-conditioned as their
+// ratio grows, so with 1 % noise the 1 % claim is for ratios of this order).
+// Critical: Cmα set to the critical value of the other parameters. The
+// non-oscillating records need 40000 samples: at 4000 the best possible
+// (maximum-likelihood) standard error is 1.5 %.
 std::vector<Regime> Regimes() {
   Regime small{"oscillatory", FreeSignal{}, {"fit", "logdec", "regression"}};
   small.signal.duration = 120.0;
@@ -31,11 +35,10 @@ std::vector<Regime> Regimes() {
   Regime large{"overdamped", FreeSignal{}, {"fit", "regression"}};
   large.signal.inertia = 2.0;
   large.signal.damping = 1.0;
-  large.signal.cm_alpha = -0.5;
+  large.signal.cm_alpha = -1.5;
   large.signal.cm_damping = -3.0;
-  large.signal.duration = 25.0;
-  large.signal.samples = 1000;
-  large.signal.rate0 = 0.05;
+  large.signal.duration = 15.0;
+  large.signal.samples = 40000;
 
   Regime critical{"critical", FreeSignal{}, {"fit", "regression"}};
   critical.signal.inertia = 2.0;
@@ -43,7 +46,7 @@ std::vector<Regime> Regimes() {
   critical.signal.cm_damping = -1.0;
   critical.signal.cm_alpha = testing::CriticalCmAlpha(critical.signal);
   critical.signal.duration = 12.0;
-  critical.signal.samples = 800;
+  critical.signal.samples = 40000;
   return {small, large, critical};
 }
 
@@ -105,8 +108,8 @@ TEST(FreeIdentificationTest, OnePercentNoiseWithinOnePercent) {
 
 TEST(FreeIdentificationTest, NonOscillatingResponseSkipsLogDecrement) {
   const Regime large = Regimes()[1];
-  FreeOptions o{large.signal.inertia, large.signal.damping, {},
-                Normalization::kLOverV};
+  FreeOptions o{
+      large.signal.inertia, large.signal.damping, {}, Normalization::kLOverV};
   auto r = IdentifyFree(MakeFreeHistory(large.signal), o);
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(Find(*r, "Cm_alpha", "logdec"), nullptr);

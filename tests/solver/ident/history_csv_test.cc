@@ -1,9 +1,9 @@
 #include "solver/ident/history_csv.h"
 
-#include <sstream>
-
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <sstream>
 
 namespace dynderiv::ident {
 namespace {
@@ -68,6 +68,18 @@ TEST(HistoryCsvTest, DuplicateAndEmptyHeaders) {
               HasSubstr("appears twice"));
   EXPECT_THAT(Parse("").status().message(), HasSubstr("no header"));
   EXPECT_THAT(Parse("t,Cm\n").status().message(), HasSubstr("no data rows"));
+}
+
+TEST(HistoryCsvTest, WriteThenReadIsExact) {
+  const TimeHistory h({0.0, 0.1, 0.30000000000000004},
+                      {{"Cm", {1.0 / 3.0, -2e-17, 5.0}}, {"q", {0, 1, 2}}});
+  std::stringstream io;
+  ASSERT_TRUE(WriteHistoryCsv(h, {"made by a test"}, io).ok());
+  auto back = ReadHistoryCsv(io, "round-trip");
+  ASSERT_TRUE(back.ok()) << back.status();
+  EXPECT_EQ(back->time(), h.time());
+  EXPECT_EQ(back->Channel("Cm"), h.Channel("Cm"));
+  EXPECT_EQ(back->Channel("q"), h.Channel("q"));
 }
 
 TEST(HistoryCsvTest, MissingFileIsNotFound) {

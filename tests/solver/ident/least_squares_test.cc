@@ -1,8 +1,8 @@
 #include "solver/ident/least_squares.h"
 
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace dynderiv::ident {
 namespace {

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Installs the dependencies, configures, builds (warnings are errors) and runs
+# every test that fits CI; prints the ctest summary and exits non-zero on any
+# failure. DYNDERIV_PRESET picks another preset (e.g. debug for ASan+UBSan).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+./deploy/install-deps.sh
+
+preset="${DYNDERIV_PRESET:-ci}"
+jobs="$(nproc)"
+cmake --preset "$preset"
+cmake --build --preset "$preset" -j "$jobs"
+ctest --preset "$preset" -j "$jobs"
