@@ -87,11 +87,7 @@ absl::StatusOr<ForcedEstimate> ChirpZMethod(const ForcedProblem& problem,
       SolveProjectionSystem(M, b, gram, problem.noise_sigma.at(response));
   if (!e.ok()) return e.status();
 
-  ForcedEstimate out;
-  out.static_value = e->theta(1);
-  out.static_se = std::sqrt(e->covariance(1, 1));
-  out.rate_value = e->theta(2);
-  out.rate_se = std::sqrt(e->covariance(2, 2));
+  ForcedEstimate out = ToForcedEstimate(*e);
 
   const int peak = static_cast<int>(
       std::max_element(response_magnitude.begin(), response_magnitude.end()) -

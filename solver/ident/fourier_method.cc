@@ -21,11 +21,7 @@ absl::StatusOr<ForcedEstimate> FourierMethod(const ForcedProblem& problem,
       Eigen::Map<const Eigen::VectorXd>(y.data(), n),
       problem.noise_sigma.at(response));
   if (!e.ok()) return e.status();
-  ForcedEstimate out;
-  out.static_value = e->theta(1);
-  out.static_se = std::sqrt(e->covariance(1, 1));
-  out.rate_value = e->theta(2);
-  out.rate_se = std::sqrt(e->covariance(2, 2));
+  ForcedEstimate out = ToForcedEstimate(*e);
   return out;
 }
 

@@ -1,5 +1,7 @@
 #include "solver/ident/motion_projection.h"
 
+#include <cmath>
+
 namespace dynderiv::ident {
 
 absl::StatusOr<ProjectionEstimate> SolveMotionProjection(
@@ -22,6 +24,15 @@ absl::StatusOr<ProjectionEstimate> SolveProjectionSystem(
   const Eigen::Matrix3d Minv = lu.inverse();
   e.covariance = sigma * sigma * Minv * gram * Minv.transpose();
   return e;
+}
+
+ForcedEstimate ToForcedEstimate(const ProjectionEstimate& e) {
+  ForcedEstimate out;
+  out.static_value = e.theta(1);
+  out.static_se = std::sqrt(e.covariance(1, 1));
+  out.rate_value = e.theta(2);
+  out.rate_se = std::sqrt(e.covariance(2, 2));
+  return out;
 }
 
 Eigen::MatrixXd MotionBasis(const std::vector<double>& dx,

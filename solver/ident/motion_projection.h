@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 
 #include "absl/status/statusor.h"
+#include "solver/ident/forced_methods.h"
 
 namespace dynderiv::ident {
 
@@ -27,6 +28,10 @@ absl::StatusOr<ProjectionEstimate> SolveMotionProjection(
 absl::StatusOr<ProjectionEstimate> SolveProjectionSystem(
     const Eigen::Matrix3d& M, const Eigen::Vector3d& b,
     const Eigen::Matrix3d& gram, double sigma);
+
+// The static (A) and rate (B) parts of a projection with their standard
+// errors.
+ForcedEstimate ToForcedEstimate(const ProjectionEstimate& e);
 
 // (1, Δx, ẋ) as an n×3 matrix.
 Eigen::MatrixXd MotionBasis(const std::vector<double>& dx,

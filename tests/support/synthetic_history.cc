@@ -76,6 +76,15 @@ ident::TimeHistory MakeForcedHistory(const ForcedSignal& s) {
                                 {"CA", std::vector<double>(t.size(), 0.3)}});
 }
 
+const ident::IdentifiedDerivative* FindDerivative(
+    const ident::IdentificationResult& result, const std::string& name,
+    const std::string& method) {
+  for (const auto& d : result.derivatives) {
+    if (d.name == name && d.method == method) return &d;
+  }
+  return nullptr;
+}
+
 double CriticalCmAlpha(const FreeSignal& s) {
   const double a1 = (s.cm_damping - s.damping) / s.inertia;
   return -s.inertia * a1 * a1 / 4.0;

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 
+#include "solver/ident/derivative.h"
 #include "solver/ident/forced_problem.h"
 #include "solver/ident/time_history.h"
 
@@ -56,6 +57,11 @@ ident::TimeHistory MakeFreeHistory(const FreeSignal& s);
 
 // Cmα that makes the free response critically damped for the other fields.
 double CriticalCmAlpha(const FreeSignal& s);
+
+// The derivative `name` identified by `method`, or nullptr.
+const ident::IdentifiedDerivative* FindDerivative(
+    const ident::IdentificationResult& result, const std::string& name,
+    const std::string& method);
 
 }  // namespace dynderiv::testing
 

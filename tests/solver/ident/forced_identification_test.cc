@@ -48,10 +48,7 @@ std::vector<Truth> Expected(const ForcedSignal& s) {
 const IdentifiedDerivative* Find(const IdentificationResult& r,
                                  const std::string& name,
                                  const std::string& method) {
-  for (const auto& d : r.derivatives) {
-    if (d.name == name && d.method == method) return &d;
-  }
-  return nullptr;
+  return testing::FindDerivative(r, name, method);
 }
 
 struct Case {

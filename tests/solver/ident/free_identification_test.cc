@@ -53,10 +53,7 @@ std::vector<Regime> Regimes() {
 const IdentifiedDerivative* Find(const IdentificationResult& r,
                                  const std::string& name,
                                  const std::string& method) {
-  for (const auto& d : r.derivatives) {
-    if (d.name == name && d.method == method) return &d;
-  }
-  return nullptr;
+  return testing::FindDerivative(r, name, method);
 }
 
 void ExpectRecovered(const Regime& regime, const IdentificationResult& r,
