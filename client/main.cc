@@ -1,10 +1,13 @@
 // dynderiv: the command-line client.
 #include <CLI/CLI.hpp>
+#include <exception>
 #include <iostream>
 
 #include "client/identify_command.h"
 
-int main(int argc, char** argv) {
+namespace {
+
+int Run(int argc, char** argv) {
   CLI::App app{"dynderiv - dynamic stability derivatives"};
   app.set_version_flag("--version", "dynderiv 0.1.0");
   app.require_subcommand(1);
@@ -15,4 +18,17 @@ int main(int argc, char** argv) {
     return dynderiv::client::RunIdentify(identify, std::cout, std::cerr);
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // The library reports errors by status; anything thrown (allocation
+  // failure, a CLI11 corner case) still ends with a message, not abort().
+  try {
+    return Run(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "dynderiv: internal error: " << e.what() << "\n";
+    return 1;
+  }
 }

@@ -23,12 +23,12 @@ absl::StatusOr<IdentificationResult> IdentifyFree(const TimeHistory& history,
   result.window_start = problem->t0;
   result.window_end = problem->t0 + problem->tau.back();
   if (roots.regime == DampingRegime::kOscillatory && roots.lambda > 0.0) {
-    result.warnings.push_back(
+    result.warnings.emplace_back(
         "the oscillation grows (positive real root): the body is dynamically "
         "unstable at this condition");
   }
   if (roots.regime == DampingRegime::kCritical) {
-    result.warnings.push_back(
+    result.warnings.emplace_back(
         "the damping is critical within its uncertainty; the roots were "
         "taken as a double root");
   }

@@ -12,9 +12,9 @@ absl::StatusOr<HarmonicFit> FitHarmonics(std::span<const double> t,
   Eigen::VectorXd b(n);
   for (Eigen::Index i = 0; i < n; ++i) {
     A(i, 0) = 1.0;
-    for (int h = 1; h <= harmonics; ++h) {
-      A(i, 2 * h - 1) = std::cos(h * omega * t[i]);
-      A(i, 2 * h) = std::sin(h * omega * t[i]);
+    for (Eigen::Index h = 1; h <= harmonics; ++h) {
+      A(i, 2 * h - 1) = std::cos(static_cast<double>(h) * omega * t[i]);
+      A(i, 2 * h) = std::sin(static_cast<double>(h) * omega * t[i]);
     }
     b(i) = y[i];
   }
@@ -22,7 +22,7 @@ absl::StatusOr<HarmonicFit> FitHarmonics(std::span<const double> t,
   if (!fit.ok()) return fit.status();
   HarmonicFit out;
   out.mean = fit->coef(0);
-  for (int h = 1; h <= harmonics; ++h) {
+  for (Eigen::Index h = 1; h <= harmonics; ++h) {
     out.amplitude.emplace_back(fit->coef(2 * h - 1), -fit->coef(2 * h));
   }
   out.fit = *std::move(fit);

@@ -139,7 +139,7 @@ absl::StatusOr<FreeEstimate> ModalFitMethod(const FreeProblem& problem) {
                                   (2.0 * std::numbers::pi));
   }
   if (!converged) {
-    out.warnings.push_back(
+    out.warnings.emplace_back(
         "fit: Gauss-Newton did not converge in 100 iterations; the modal "
         "fit is unreliable");
   }
