@@ -39,6 +39,7 @@ struct Coefficients {
   Eigen::VectorXd coef;
   Eigen::Matrix2d cov;  // of (a1, a2)
   double sigma = 0.0;
+  Eigen::VectorXd residual;
 };
 
 absl::StatusOr<Coefficients> Regress(const std::vector<double>& tau,
@@ -55,7 +56,8 @@ absl::StatusOr<Coefficients> Regress(const std::vector<double>& tau,
   absl::StatusOr<LinearFit> fit =
       FitLeastSquares(A, y, "free-vibration regression");
   if (!fit.ok()) return fit.status();
-  return Coefficients{fit->coef, fit->covariance.block<2, 2>(3, 3), fit->sigma};
+  return Coefficients{fit->coef, fit->covariance.block<2, 2>(3, 3), fit->sigma,
+                      fit->residual};
 }
 
 // The regressors ∫θ and ∬θ carry integrated noise, which the classical OLS
@@ -65,29 +67,26 @@ absl::StatusOr<Coefficients> Regress(const std::vector<double>& tau,
 // measures the spread honestly. Seeded, so results are reproducible.
 Eigen::Matrix2d BootstrapCovariance(const std::vector<double>& tau,
                                     const std::vector<double>& theta,
-                                    const Eigen::VectorXd& coef,
-                                    const Eigen::Matrix2d& ols_cov) {
+                                    const Coefficients& fit) {
   constexpr int kReplicates = 40;
-  const std::vector<double> j1 = CubicSpline(tau, theta).CumulativeIntegral();
-  const std::vector<double> j2 = CubicSpline(tau, j1).CumulativeIntegral();
   const size_t n = tau.size();
-  std::vector<double> fitted(n), residual(n);
+  std::vector<double> fitted(n);
   for (size_t i = 0; i < n; ++i) {
-    fitted[i] = coef(0) + coef(1) * tau[i] + coef(2) * tau[i] * tau[i] +
-                coef(3) * j1[i] + coef(4) * j2[i];
-    residual[i] = theta[i] - fitted[i];
+    fitted[i] = theta[i] - fit.residual(static_cast<Eigen::Index>(i));
   }
   std::mt19937 rng(20261214);
   std::uniform_int_distribution<size_t> pick(0, n - 1);
   std::vector<Eigen::Vector2d> samples;
   std::vector<double> replicate(n);
   for (int b = 0; b < kReplicates; ++b) {
-    for (size_t i = 0; i < n; ++i)
-      replicate[i] = fitted[i] + residual[pick(rng)];
+    for (size_t i = 0; i < n; ++i) {
+      replicate[i] =
+          fitted[i] + fit.residual(static_cast<Eigen::Index>(pick(rng)));
+    }
     absl::StatusOr<Coefficients> r = Regress(tau, replicate);
     if (r.ok()) samples.emplace_back(r->coef(3), r->coef(4));
   }
-  if (samples.size() < 10) return ols_cov;
+  if (samples.size() < 10) return fit.cov;
   Eigen::Vector2d mean = Eigen::Vector2d::Zero();
   for (const auto& s : samples) mean += s / static_cast<double>(samples.size());
   Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
@@ -96,7 +95,7 @@ Eigen::Matrix2d BootstrapCovariance(const std::vector<double>& tau,
            static_cast<double>(samples.size() - 1);
   }
   // Never report less than the classical figure.
-  for (int i = 0; i < 2; ++i) cov(i, i) = std::max(cov(i, i), ols_cov(i, i));
+  for (int i = 0; i < 2; ++i) cov(i, i) = std::max(cov(i, i), fit.cov(i, i));
   return cov;
 }
 
@@ -109,7 +108,7 @@ absl::StatusOr<RegressionOutput> IntegralEquationRegression(
   const double a1 = fit->coef(3);
   const double a2 = fit->coef(4);
   const Eigen::Matrix2d cov =
-      BootstrapCovariance(problem.tau, problem.theta, fit->coef, fit->cov);
+      BootstrapCovariance(problem.tau, problem.theta, *fit);
 
   RegressionOutput result;
   FreeEstimate& out = result.estimate;
