@@ -44,7 +44,7 @@ struct IdentificationResult {
   int cycles_used = 0;
   double window_start = 0.0;  // t* range analysed
   double window_end = 0.0;
-  // Forced: max over responses of (|2nd| + |3rd| harmonic) / |fundamental|.
+  // Forced: max over responses of √(|C2|² + |C3|²) / |C1| (harmonics).
   double harmonic_ratio = 0.0;
   // Forced: max over derivatives of the relative cycle-to-cycle standard
   // deviation (0 with one cycle).

@@ -37,7 +37,7 @@ struct ForcedOptions {
   int min_cycles = 1;
   // Relative deviation from the last cycle under which a cycle is periodic.
   double periodicity_tolerance = 0.002;
-  // Warn when (2nd + 3rd) / fundamental harmonic exceeds this.
+  // Warn when √(|C2|² + |C3|²) / |C1| of a response exceeds this.
   double harmonic_warning_ratio = 0.05;
 };
 
@@ -75,7 +75,7 @@ struct ForcedProblem {
   // Noise standard deviation of each response: residual after removing the
   // mean and the first three harmonics over the window.
   std::map<std::string, double> noise_sigma;
-  // (|2nd| + |3rd|) / |1st| harmonic of each response over the window.
+  // √(|C2|² + |C3|²) / |C1| of each response over the window.
   std::map<std::string, double> harmonic_ratio;
   std::vector<std::string> warnings;
 
