@@ -1,8 +1,23 @@
 # dynderiv_solver: the numerical core. No gRPC, no SQLite, never prints.
 add_library(dynderiv_solver
+  geometry/analytic_bodies.cc
+  geometry/profile_body.cc
+  geometry/section_shape.cc
+  geometry/segmented_body.cc
+  grid/block_metrics.cc
+  grid/body_of_revolution_grid.cc
+  grid/elliptic_smoothing.cc
+  grid/grid_quality.cc
+  grid/normal_line_mesh.cc
+  grid/outer_boundary.cc
+  grid/output_file.cc
+  grid/plot3d.cc
+  grid/section_grid.cc
+  grid/structured_block.cc
+  grid/vtk_writer.cc
+  grid/wall_clustering.cc
   ident/chirp_z.cc
   ident/chirp_z_method.cc
-  ident/cubic_spline.cc
   ident/derivative.cc
   ident/forced_identification.cc
   ident/forced_method_registry.cc
@@ -23,7 +38,9 @@ add_library(dynderiv_solver
   ident/motion_projection.cc
   ident/phase_method.cc
   ident/regression_method.cc
-  ident/time_history.cc)
+  ident/time_history.cc
+  numerics/arc_length.cc
+  numerics/cubic_spline.cc)
 target_include_directories(dynderiv_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dynderiv_solver
   PUBLIC absl::status absl::statusor absl::strings absl::str_format Eigen3::Eigen

@@ -3,12 +3,14 @@
 
 #include "absl/strings/str_format.h"
 #include "solver/ident/chirp_z.h"
-#include "solver/ident/cubic_spline.h"
+#include "solver/numerics/cubic_spline.h"
 #include "solver/ident/forced_methods.h"
 #include "solver/ident/motion_projection.h"
 
 namespace dynderiv::ident {
 namespace {
+
+using numerics::CubicSpline;
 
 constexpr double kHalfBand = 0.10;  // band = ω·(1 ± kHalfBand)
 constexpr int kHalfBins = 40;       // the forcing frequency is bin kHalfBins

@@ -2,12 +2,14 @@
 #include <numbers>
 #include <random>
 
-#include "solver/ident/cubic_spline.h"
+#include "solver/numerics/cubic_spline.h"
 #include "solver/ident/free_methods.h"
 #include "solver/ident/least_squares.h"
 
 namespace dynderiv::ident {
 namespace {
+
+using numerics::CubicSpline;
 
 // Relative size of the discriminant under which round-off alone could make a
 // critically damped response look over- or underdamped.

@@ -2,7 +2,10 @@ add_library(dynderiv_test_support ../support/synthetic_history.cc)
 target_link_libraries(dynderiv_test_support PUBLIC dynderiv_solver
   PRIVATE dynderiv_options)
 
+add_subdirectory(numerics)
 add_subdirectory(ident)
+add_subdirectory(geometry)
+add_subdirectory(grid)
 
 add_executable(make_demo_histories ../support/make_demo_histories.cc)
 target_link_libraries(make_demo_histories PRIVATE dynderiv_test_support

@@ -1,7 +1,6 @@
 # Unit tests of the numerical building blocks.
 add_executable(ident_unit_test
   chirp_z_test.cc
-  cubic_spline_test.cc
   fourier_weights_test.cc
   history_csv_test.cc
   least_squares_test.cc)

@@ -1,10 +1,10 @@
-#include "solver/ident/cubic_spline.h"
+#include "solver/numerics/cubic_spline.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-namespace dynderiv::ident {
+namespace dynderiv::numerics {
 namespace {
 
 TEST(CubicSplineTest, ReproducesLinearDataExactly) {
@@ -36,5 +36,23 @@ TEST(CubicSplineTest, IntegralConvergesAtHighOrder) {
   EXPECT_LT(e2, 1e-7);
 }
 
+// The derivatives must agree with a centred difference of the spline itself
+// (an independent evaluation), and converge to the function's at O(h^3).
+TEST(CubicSplineTest, DerivativesMatchTheSplineAndTheFunction) {
+  std::vector<double> x, y;
+  for (int i = 0; i <= 40; ++i) {
+    x.push_back(i / 40.0);
+    y.push_back(std::sin(M_PI * x.back()));
+  }
+  const CubicSpline s(x, y);
+  const double h = 1e-5;
+  for (double v : {0.013, 0.31, 0.5, 0.777, 0.99}) {
+    EXPECT_NEAR(s.Derivative(v), (s(v + h) - s(v - h)) / (2 * h), 1e-8);
+    EXPECT_NEAR(s.SecondDerivative(v),
+                (s.Derivative(v + h) - s.Derivative(v - h)) / (2 * h), 1e-5);
+    EXPECT_NEAR(s.Derivative(v), M_PI * std::cos(M_PI * v), 1e-4);
+  }
+}
+
 }  // namespace
-}  // namespace dynderiv::ident
+}  // namespace dynderiv::numerics

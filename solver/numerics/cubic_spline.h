@@ -1,10 +1,10 @@
-#ifndef DYNDERIV_SOLVER_IDENT_CUBIC_SPLINE_H_
-#define DYNDERIV_SOLVER_IDENT_CUBIC_SPLINE_H_
+#ifndef DYNDERIV_SOLVER_NUMERICS_CUBIC_SPLINE_H_
+#define DYNDERIV_SOLVER_NUMERICS_CUBIC_SPLINE_H_
 
 #include <cstddef>
 #include <vector>
 
-namespace dynderiv::ident {
+namespace dynderiv::numerics {
 
 // Natural cubic spline through (x_i, y_i) (de Boor, "A Practical Guide to
 // Splines", 1978, ch. IV). Linear in y, which the identification relies on:
@@ -16,6 +16,10 @@ class CubicSpline {
   CubicSpline(std::vector<double> x, std::vector<double> y);
 
   double operator()(double x) const;
+  // dy/dx of the spline.
+  double Derivative(double x) const;
+  // d²y/dx² of the spline (piecewise linear).
+  double SecondDerivative(double x) const;
 
   // ∫ from x_0 to x_i of the spline, for every knot i.
   std::vector<double> CumulativeIntegral() const;
@@ -28,6 +32,6 @@ class CubicSpline {
   std::vector<double> m_;  // second derivatives at the knots
 };
 
-}  // namespace dynderiv::ident
+}  // namespace dynderiv::numerics
 
-#endif  // DYNDERIV_SOLVER_IDENT_CUBIC_SPLINE_H_
+#endif  // DYNDERIV_SOLVER_NUMERICS_CUBIC_SPLINE_H_

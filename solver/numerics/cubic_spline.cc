@@ -1,9 +1,9 @@
-#include "solver/ident/cubic_spline.h"
+#include "solver/numerics/cubic_spline.h"
 
 #include <algorithm>
 #include <cassert>
 
-namespace dynderiv::ident {
+namespace dynderiv::numerics {
 
 CubicSpline::CubicSpline(std::vector<double> x, std::vector<double> y)
     : x_(std::move(x)), y_(std::move(y)), m_(x_.size(), 0.0) {
@@ -42,6 +42,23 @@ double CubicSpline::operator()(double x) const {
          ((a * a * a - a) * m_[i] + (b * b * b - b) * m_[i + 1]) * h * h / 6.0;
 }
 
+double CubicSpline::Derivative(double x) const {
+  const size_t i = Interval(x);
+  const double h = x_[i + 1] - x_[i];
+  const double a = (x_[i + 1] - x) / h;
+  const double b = (x - x_[i]) / h;
+  return (y_[i + 1] - y_[i]) / h +
+         ((1.0 - 3.0 * a * a) * m_[i] + (3.0 * b * b - 1.0) * m_[i + 1]) * h /
+             6.0;
+}
+
+double CubicSpline::SecondDerivative(double x) const {
+  const size_t i = Interval(x);
+  const double h = x_[i + 1] - x_[i];
+  const double a = (x_[i + 1] - x) / h;
+  return a * m_[i] + (1.0 - a) * m_[i + 1];
+}
+
 std::vector<double> CubicSpline::CumulativeIntegral() const {
   std::vector<double> integral(x_.size(), 0.0);
   for (size_t i = 0; i + 1 < x_.size(); ++i) {
@@ -52,4 +69,4 @@ std::vector<double> CubicSpline::CumulativeIntegral() const {
   return integral;
 }
 
-}  // namespace dynderiv::ident
+}  // namespace dynderiv::numerics

@@ -1,0 +1,56 @@
+#ifndef DYNDERIV_SOLVER_GRID_BODY_OF_REVOLUTION_GRID_H_
+#define DYNDERIV_SOLVER_GRID_BODY_OF_REVOLUTION_GRID_H_
+
+#include "absl/status/statusor.h"
+#include "solver/geometry/body_of_revolution.h"
+#include "solver/grid/normal_line_mesh.h"
+#include "solver/grid/structured_block.h"
+
+namespace dynderiv::grid {
+
+// Lengths in geometry units.
+struct BodyGridOptions {
+  int axial = 64;            // cells along the body (i)
+  int circumferential = 48;  // cells around it (j)
+  int normal = 48;           // cells from the wall outward (k)
+  bool half_body = true;     // 180° with symmetry planes, else 360° periodic
+  double wall_spacing = 1e-3;
+  double growth_limit = 1.15;
+  // Radial gap to the outer boundary in the base plane; 0 = automatic.
+  double outer_gap = 0.0;
+  int smoothing_iterations = 0;
+  double mach = 2.0;
+  double gamma = 1.4;
+  double reference_length = 1.0;
+};
+
+// The meridian-plane mesh: i from the nose (i = 0 is the axis line ahead of
+// the nose point) to the base plane, k from the wall (k = 0) to the outer
+// boundary; x along the axis, the second coordinate the radius.
+//
+// Along the body the stations follow s = S·(ξ − ½·sin(πξ)/π), ξ = i/axial:
+// twice as fine at the nose as on average (the nose carries the gradients).
+// The lines leave the wall along the surface normal, except at the ends:
+// the first line is the axis and the last lies in the base plane, so that
+// the axis and base faces are exact; at a pointed nose and at the base the
+// directions blend smoothly into those over the end tenth of the body.
+absl::StatusOr<Mesh2d> BuildMeridianMesh(const geometry::BodyOfRevolution& body,
+                                         const BodyGridOptions& options);
+
+// The whole grid: the meridian mesh revolved about the x axis,
+// y = r·sin φ, z = r·cos φ with φ = 0 on +z (the windward side at α > 0)
+// through +y, so (i, j, k) is right-handed. One block; boundary patches:
+// i_min axis, i_max supersonic_outflow, j_min/j_max symmetry (half body) or
+// periodic (the seam, whose nodes coincide exactly), k_min wall,
+// k_max far_field. The circumferential angles are mirror-exact, so the grid
+// is exactly symmetric about the pitch plane.
+//
+// INVALID_ARGUMENT for a subsonic or sonic freestream (forebody grids end at
+// the base plane with supersonic outflow; a subsonic flow needs a wake grid)
+// and when the wall clustering cannot fill the lines.
+absl::StatusOr<StructuredGrid> GenerateBodyOfRevolutionGrid(
+    const geometry::BodyOfRevolution& body, const BodyGridOptions& options);
+
+}  // namespace dynderiv::grid
+
+#endif  // DYNDERIV_SOLVER_GRID_BODY_OF_REVOLUTION_GRID_H_

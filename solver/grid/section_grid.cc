@@ -1,0 +1,86 @@
+#include "solver/grid/section_grid.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "absl/status/status.h"
+#include "absl/strings/str_format.h"
+#include "solver/grid/elliptic_smoothing.h"
+#include "solver/grid/normal_line_mesh.h"
+
+namespace dynderiv::grid {
+namespace {
+
+constexpr double kDefaultFarFieldChords = 10.0;
+constexpr double kSpan = 1.0;
+
+}  // namespace
+
+absl::StatusOr<StructuredGrid> GenerateSectionGrid(
+    const geometry::SectionShape& section, const SectionGridOptions& options) {
+  const double chord = section.Chord();
+  const double radius = options.far_field_radius > 0.0
+                            ? options.far_field_radius
+                            : kDefaultFarFieldChords * chord;
+  if (radius <= chord) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "grid.outer_distance: a far-field radius of %g must exceed the chord "
+        "%g (it is measured from mid-chord)",
+        radius, chord));
+  }
+  const int n = options.around;
+  std::vector<geometry::ContourPoint> contour(n);
+  std::vector<double> arc(n + 1, 0.0);
+  for (int i = 0; i < n; ++i) {
+    contour[i] = section.AtParameter(static_cast<double>(i) / n);
+    if (i > 0) {
+      arc[i] = arc[i - 1] + std::hypot(contour[i].x - contour[i - 1].x,
+                                       contour[i].y - contour[i - 1].y);
+    }
+  }
+  arc[n] = arc[n - 1] + std::hypot(contour[0].x - contour[n - 1].x,
+                                   contour[0].y - contour[n - 1].y);
+
+  std::vector<GridLine> lines(n + 1);
+  for (int i = 0; i < n; ++i) {
+    const double phi = 2.0 * std::numbers::pi * arc[i] / arc[n];
+    lines[i].wall = {contour[i].x, contour[i].y};
+    lines[i].direction = {contour[i].normal_x, contour[i].normal_y};
+    lines[i].outer = {0.5 * chord + radius * std::cos(phi),
+                      radius * std::sin(phi)};
+  }
+  lines[0].outer = {0.5 * chord + radius, 0.0};
+  lines[n] = lines[0];
+  const WallClustering clustering{options.normal, options.wall_spacing,
+                                  options.growth_limit};
+  auto mesh = BuildNormalLineMesh(lines, clustering);
+  if (!mesh.ok()) return mesh.status();
+  if (options.smoothing_iterations > 0) {
+    if (auto s = SmoothMesh(options.smoothing_iterations, clustering,
+                            /*periodic_i=*/true, &*mesh);
+        !s.ok()) {
+      return s;
+    }
+  }
+
+  StructuredGrid grid;
+  grid.blocks.emplace_back(mesh->ni, 2, mesh->nk);
+  StructuredBlock& block = grid.blocks.back();
+  for (int k = 0; k < mesh->nk; ++k) {
+    for (int j = 0; j < 2; ++j) {
+      for (int i = 0; i < mesh->ni; ++i) {
+        const Eigen::Vector2d& p = mesh->at(i, k);
+        block.SetPoint(i, j, k, {p.x(), p.y(), j * kSpan});
+      }
+    }
+  }
+  grid.patches = {{0, BlockFace::kIMin, "periodic"},
+                  {0, BlockFace::kIMax, "periodic"},
+                  {0, BlockFace::kJMin, "symmetry"},
+                  {0, BlockFace::kJMax, "symmetry"},
+                  {0, BlockFace::kKMin, "wall"},
+                  {0, BlockFace::kKMax, "far_field"}};
+  return grid;
+}
+
+}  // namespace dynderiv::grid

@@ -1,0 +1,85 @@
+#ifndef DYNDERIV_SOLVER_GRID_STRUCTURED_BLOCK_H_
+#define DYNDERIV_SOLVER_GRID_STRUCTURED_BLOCK_H_
+
+#include <Eigen/Core>
+#include <cassert>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace dynderiv::grid {
+
+// The nodes of one structured block: ni × nj × nk points, i varying fastest
+// (the Plot3D order), coordinates stored as three arrays (x, y, z) so that
+// file I/O and the metric loops stream through contiguous memory.
+// Cells are (ni − 1) × (nj − 1) × (nk − 1).
+class StructuredBlock {
+ public:
+  StructuredBlock() = default;
+  // REQUIRES: ni, nj, nk >= 2.
+  StructuredBlock(int ni, int nj, int nk);
+
+  int ni() const { return ni_; }
+  int nj() const { return nj_; }
+  int nk() const { return nk_; }
+  int64_t PointCount() const { return int64_t{ni_} * nj_ * nk_; }
+  int64_t CellCount() const {
+    return int64_t{ni_ - 1} * (nj_ - 1) * (nk_ - 1);
+  }
+
+  int64_t Index(int i, int j, int k) const {
+    assert(i >= 0 && i < ni_ && j >= 0 && j < nj_ && k >= 0 && k < nk_);
+    return i + int64_t{ni_} * (j + int64_t{nj_} * k);
+  }
+  Eigen::Vector3d Point(int i, int j, int k) const {
+    const int64_t n = Index(i, j, k);
+    return {x_[n], y_[n], z_[n]};
+  }
+  void SetPoint(int i, int j, int k, const Eigen::Vector3d& p) {
+    const int64_t n = Index(i, j, k);
+    x_[n] = p.x();
+    y_[n] = p.y();
+    z_[n] = p.z();
+  }
+
+  std::vector<double>& x() { return x_; }
+  std::vector<double>& y() { return y_; }
+  std::vector<double>& z() { return z_; }
+  const std::vector<double>& x() const { return x_; }
+  const std::vector<double>& y() const { return y_; }
+  const std::vector<double>& z() const { return z_; }
+
+  friend bool operator==(const StructuredBlock&,
+                         const StructuredBlock&) = default;
+
+ private:
+  int ni_ = 0, nj_ = 0, nk_ = 0;
+  std::vector<double> x_, y_, z_;
+};
+
+// The six faces of a block, in the order of the case spec's BoundaryPatch.
+enum class BlockFace { kIMin, kIMax, kJMin, kJMax, kKMin, kKMax };
+
+const char* BlockFaceName(BlockFace face);  // "i_min", …
+
+// A boundary condition on a whole block face. `kind` is a boundary registry
+// key: "wall", "far_field", "supersonic_inflow", "supersonic_outflow",
+// "symmetry", "axis", "periodic".
+struct BoundaryPatch {
+  int block = 0;
+  BlockFace face = BlockFace::kIMin;
+  std::string kind;
+};
+
+// A multi-block structured grid with the boundary conditions of its faces.
+struct StructuredGrid {
+  std::vector<StructuredBlock> blocks;
+  std::vector<BoundaryPatch> patches;
+
+  int64_t CellCount() const;
+  int64_t PointCount() const;
+};
+
+}  // namespace dynderiv::grid
+
+#endif  // DYNDERIV_SOLVER_GRID_STRUCTURED_BLOCK_H_
