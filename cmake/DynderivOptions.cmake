@@ -1,7 +1,10 @@
 # Compiler settings shared by every dynderiv target, through one interface
 # library so that warnings and sanitizers are set in one place.
 add_library(dynderiv_options INTERFACE)
-target_compile_options(dynderiv_options INTERFACE -Wall -Wextra -Wpedantic)
+# Designated initializers leave defaulted members out on purpose; GCC 12's
+# -Wmissing-field-initializers (part of -Wextra) would flag every such use.
+target_compile_options(dynderiv_options INTERFACE -Wall -Wextra -Wpedantic
+  -Wno-missing-field-initializers)
 if(DYNDERIV_WERROR)
   target_compile_options(dynderiv_options INTERFACE -Werror)
 endif()

@@ -23,7 +23,10 @@ class DiamondSection final : public SectionShape {
   double HalfThickness(double xi) const override {
     return t_ * std::min(xi, 1.0 - xi);
   }
+  // At the ridge the mean of the one-sided slopes, so that the normal there
+  // is the bisector.
   double HalfThicknessSlope(double xi) const override {
+    if (std::abs(xi - 0.5) < 1e-12) return 0.0;
     return xi < 0.5 ? t_ : -t_;
   }
 

@@ -1,6 +1,7 @@
 #include "solver/grid/plot3d.h"
 
 #include <bit>
+#include <cerrno>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
