@@ -1,5 +1,8 @@
 #include "solver/grid/normal_line_mesh.h"
 
+#include <algorithm>
+#include <limits>
+
 #include "solver/numerics/arc_length.h"
 
 namespace dynderiv::grid {
@@ -32,24 +35,35 @@ absl::StatusOr<Mesh2d> BuildNormalLineMesh(const std::vector<GridLine>& lines,
   for (int m = 0; m <= kArcIntervals; ++m) {
     breakpoints.push_back(static_cast<double>(m) / kArcIntervals);
   }
-  for (int i = 0; i < mesh.ni; ++i) {
-    const GridLine& line = lines[i];
+  std::vector<QuadraticBezier> curves;
+  std::vector<numerics::ArcLengthTable> arcs;
+  double shortest = std::numeric_limits<double>::infinity(), longest = 0.0;
+  for (const GridLine& line : lines) {
     const double reach = (line.outer - line.wall).norm();
-    const QuadraticBezier curve{line.wall,
-                                line.wall + (reach / 3.0) * line.direction,
-                                line.outer};
-    const numerics::ArcLengthTable arc(
-        [&curve](double t) { return curve.Speed(t); }, breakpoints,
-        kArcPieces);
-    auto distances = GeometricDistribution(arc.Total(), clustering);
+    curves.push_back(
+        {line.wall, line.wall + (reach / 3.0) * line.direction, line.outer});
+    const QuadraticBezier& curve = curves.back();
+    arcs.emplace_back([curve](double t) { return curve.Speed(t); },
+                      breakpoints, kArcPieces);
+    shortest = std::min(shortest, arcs.back().Total());
+    longest = std::max(longest, arcs.back().Total());
+  }
+  // The extreme lines first, so that an error states what fits every line.
+  for (double length : {shortest, longest}) {
+    if (auto d = GeometricDistribution(length, clustering); !d.ok()) {
+      return d.status();
+    }
+  }
+  for (int i = 0; i < mesh.ni; ++i) {
+    auto distances = GeometricDistribution(arcs[i].Total(), clustering);
     if (!distances.ok()) return distances.status();
     for (int k = 0; k < mesh.nk; ++k) {
-      mesh.at(i, k) = curve(arc.ParameterAt((*distances)[k]));
+      mesh.at(i, k) = curves[i](arcs[i].ParameterAt((*distances)[k]));
     }
     // The ends exactly: the wall point on the body, the outer point on the
     // outer boundary, without the Bézier sum's round-off.
-    mesh.at(i, 0) = line.wall;
-    mesh.at(i, mesh.nk - 1) = line.outer;
+    mesh.at(i, 0) = lines[i].wall;
+    mesh.at(i, mesh.nk - 1) = lines[i].outer;
   }
   return mesh;
 }
