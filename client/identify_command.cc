@@ -3,6 +3,7 @@
 #include <ostream>
 
 #include "absl/status/statusor.h"
+#include "client/exit_code.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_split.h"
@@ -197,10 +198,7 @@ int RunIdentify(const IdentifyFlags& flags, std::ostream& out,
   absl::StatusOr<ident::IdentificationResult> result = Identify(flags);
   if (!result.ok()) {
     err << "dynderiv identify: error: " << result.status().message() << "\n";
-    return absl::IsInvalidArgument(result.status()) ||
-                   absl::IsNotFound(result.status())
-               ? 2
-               : 1;
+    return ExitCodeFor(result.status());
   }
   if (flags.json) {
     out << IdentificationToJson(*result, flags.motion).dump(2) << "\n";

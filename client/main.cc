@@ -3,6 +3,7 @@
 #include <exception>
 #include <iostream>
 
+#include "client/grid_command.h"
 #include "client/identify_command.h"
 
 namespace {
@@ -13,9 +14,14 @@ int Run(int argc, char** argv) {
   app.require_subcommand(1);
   dynderiv::client::IdentifyFlags identify;
   CLI::App* identify_cmd = dynderiv::client::AddIdentifyCommand(app, identify);
+  dynderiv::client::GridFlags grid;
+  CLI::App* grid_cmd = dynderiv::client::AddGridCommand(app, grid);
   CLI11_PARSE(app, argc, argv);
   if (identify_cmd->parsed()) {
     return dynderiv::client::RunIdentify(identify, std::cout, std::cerr);
+  }
+  if (grid_cmd->parsed()) {
+    return dynderiv::client::RunGrid(grid, std::cout, std::cerr);
   }
   return 0;
 }

@@ -1,12 +1,14 @@
 # dynderiv_solver: the numerical core. No gRPC, no SQLite, never prints.
 add_library(dynderiv_solver
   geometry/analytic_bodies.cc
+  geometry/geometry_from_spec.cc
   geometry/profile_body.cc
   geometry/section_shape.cc
   geometry/segmented_body.cc
   grid/block_metrics.cc
   grid/body_of_revolution_grid.cc
   grid/elliptic_smoothing.cc
+  grid/grid_from_spec.cc
   grid/grid_quality.cc
   grid/normal_line_mesh.cc
   grid/outer_boundary.cc
@@ -40,8 +42,10 @@ add_library(dynderiv_solver
   ident/regression_method.cc
   ident/time_history.cc
   numerics/arc_length.cc
+  run/case_file.cc
   numerics/cubic_spline.cc)
 target_include_directories(dynderiv_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dynderiv_solver
-  PUBLIC absl::status absl::statusor absl::strings absl::str_format Eigen3::Eigen
+  PUBLIC dynderiv_proto absl::status absl::statusor absl::strings
+    absl::str_format Eigen3::Eigen
   PRIVATE dynderiv_options)

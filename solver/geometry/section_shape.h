@@ -34,6 +34,10 @@ class SectionShape {
   // Enclosed area: exact for the diamond and the biconvex section, Gauss
   // quadrature of the thickness for the NACA sections.
   virtual double Area() const;
+  // True when the leading edge is rounded (the thickness slope is infinite
+  // there and the normal is the camber line's backward direction); the
+  // trailing edge is always sharp.
+  virtual bool RoundLeadingEdge() const { return false; }
 
  protected:
   explicit SectionShape(double chord) : chord_(chord) {}
@@ -44,9 +48,6 @@ class SectionShape {
   virtual double Camber(double /*xi*/) const { return 0.0; }
   virtual double CamberSlope(double /*xi*/) const { return 0.0; }
   virtual double CamberCurvature(double /*xi*/) const { return 0.0; }
-  // True when the leading edge is rounded (the thickness slope is infinite
-  // there and the normal is the camber line's backward direction).
-  virtual bool RoundLeadingEdge() const { return false; }
 
  private:
   // Surface point and tangent dP/dξ (unnormalized) at xi on one side.

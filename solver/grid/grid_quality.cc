@@ -66,8 +66,10 @@ class BlockAssessor {
       const double mean = 0.5 * (*lo[d] + *hi[d]).norm();
       const double h = mean > 0.0 ? std::abs(v) / mean : 0.0;
       extent_[d][c] = h;
-      smallest = std::min(smallest, h);
-      largest = std::max(largest, h);
+      if (cells_along_[d] > 1) {
+        smallest = std::min(smallest, h);
+        largest = std::max(largest, h);
+      }
       total_area += lo[d]->norm() + hi[d]->norm();
     }
     if (smallest > 0.0) {
@@ -144,6 +146,7 @@ class BlockAssessor {
   }
 
   const BlockMetrics& m_;
+  const int cells_along_[3] = {m_.ci, m_.cj, m_.ck};
   int block_;
   GridQuality* q_;
   std::vector<std::vector<double>> extent_;

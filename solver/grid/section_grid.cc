@@ -1,5 +1,6 @@
 #include "solver/grid/section_grid.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -13,6 +14,16 @@ namespace {
 
 constexpr double kDefaultFarFieldChords = 10.0;
 constexpr double kSpan = 1.0;
+// Near a sharp edge the line directions fan from the surface normal into the
+// edge's bisector over this much of the contour parameter on either side;
+// without it the lines next to a thin trailing edge leave at 90° to the
+// edge line and the cells between them degenerate.
+constexpr double kEdgeFan = 0.08;
+
+double SmoothStep(double t) {
+  t = std::clamp(t, 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
 
 }  // namespace
 
@@ -41,11 +52,23 @@ absl::StatusOr<StructuredGrid> GenerateSectionGrid(
   arc[n] = arc[n - 1] + std::hypot(contour[0].x - contour[n - 1].x,
                                    contour[0].y - contour[n - 1].y);
 
+  const geometry::ContourPoint trailing = section.AtParameter(0.0);
+  const geometry::ContourPoint leading = section.AtParameter(0.5);
   std::vector<GridLine> lines(n + 1);
   for (int i = 0; i < n; ++i) {
+    const double u = static_cast<double>(i) / n;
     const double phi = 2.0 * std::numbers::pi * arc[i] / arc[n];
     lines[i].wall = {contour[i].x, contour[i].y};
-    lines[i].direction = {contour[i].normal_x, contour[i].normal_y};
+    Eigen::Vector2d direction(contour[i].normal_x, contour[i].normal_y);
+    const auto fan = [&](const geometry::ContourPoint& edge, double distance) {
+      const double w = 1.0 - SmoothStep(distance / kEdgeFan);
+      direction = ((1.0 - w) * direction +
+                   w * Eigen::Vector2d(edge.normal_x, edge.normal_y))
+                      .normalized();
+    };
+    fan(trailing, std::min(u, 1.0 - u));
+    if (!section.RoundLeadingEdge()) fan(leading, std::abs(u - 0.5));
+    lines[i].direction = direction;
     lines[i].outer = {0.5 * chord + radius * std::cos(phi),
                       radius * std::sin(phi)};
   }

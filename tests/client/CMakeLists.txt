@@ -1,9 +1,18 @@
 # End-to-end tests of the `dynderiv` executable.
-add_executable(identify_cli_test identify_cli_test.cc)
-target_link_libraries(identify_cli_test PRIVATE dynderiv_test_support
-  GTest::gmock_main nlohmann_json::nlohmann_json dynderiv_options)
-target_compile_definitions(identify_cli_test PRIVATE
-  DYNDERIV_CLI="$<TARGET_FILE:dynderiv>"
-  DYNDERIV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-add_dependencies(identify_cli_test dynderiv)
-gtest_discover_tests(identify_cli_test PROPERTIES LABELS e2e)
+foreach(name identify_cli_test grid_cli_test)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE dynderiv_test_support
+    GTest::gmock_main nlohmann_json::nlohmann_json dynderiv_options)
+  target_compile_definitions(${name} PRIVATE
+    DYNDERIV_CLI="$<TARGET_FILE:dynderiv>"
+    DYNDERIV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(${name} dynderiv)
+  gtest_discover_tests(${name} PROPERTIES LABELS e2e)
+endforeach()
+
+# The VTK output parsed by an independent XML parser (Python's ElementTree)
+# and compared point by point with the ASCII Plot3D output.
+add_test(NAME vtk_output_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vtk_output_test.py
+          $<TARGET_FILE:dynderiv> ${PROJECT_SOURCE_DIR}/cases)
+set_tests_properties(vtk_output_test PROPERTIES LABELS e2e)

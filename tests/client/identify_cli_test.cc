@@ -1,7 +1,6 @@
 // End to end: `dynderiv identify` on CSV files, as a user runs it.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
 #include <cstdio>
@@ -10,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "tests/support/cli_run.h"
 #include "tests/support/synthetic_history.h"
 
 namespace dynderiv {
@@ -17,31 +17,11 @@ namespace {
 
 using ::testing::HasSubstr;
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
-
-// Per-test scratch names: ctest runs the tests of this file in parallel.
-std::filesystem::path Scratch(const std::string& name) {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  return std::filesystem::temp_directory_path() /
-         (std::string("dynderiv_") + info->name() + "_" + name);
-}
+using testing::CliRun;
+using testing::Scratch;
 
 CliRun RunCli(const std::string& args) {
-  const std::string out = Scratch("out.txt").string();
-  const std::string err = Scratch("err.txt").string();
-  const std::string command =
-      std::string(DYNDERIV_CLI) + " " + args + " >" + out + " 2>" + err;
-  const int status = std::system(command.c_str());
-  CliRun r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  std::ifstream o(out), e(err);
-  r.out.assign(std::istreambuf_iterator<char>(o), {});
-  r.err.assign(std::istreambuf_iterator<char>(e), {});
-  return r;
+  return testing::RunCli(DYNDERIV_CLI, args);
 }
 
 std::string WriteCsv(const ident::TimeHistory& h, const std::string& name,

@@ -1,5 +1,6 @@
-add_library(dynderiv_test_support ../support/synthetic_history.cc)
-target_link_libraries(dynderiv_test_support PUBLIC dynderiv_solver
+add_library(dynderiv_test_support ../support/cli_run.cc
+  ../support/synthetic_history.cc)
+target_link_libraries(dynderiv_test_support PUBLIC dynderiv_solver GTest::gtest
   PRIVATE dynderiv_options)
 
 add_subdirectory(numerics)

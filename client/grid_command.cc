@@ -1,0 +1,223 @@
+#include "client/grid_command.h"
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <ostream>
+
+#include "absl/status/status.h"
+#include "absl/status/statusor.h"
+#include "absl/strings/ascii.h"
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "client/exit_code.h"
+#include "solver/grid/block_metrics.h"
+#include "solver/grid/grid_from_spec.h"
+#include "solver/grid/grid_quality.h"
+#include "solver/grid/plot3d.h"
+#include "solver/grid/vtk_writer.h"
+#include "solver/run/case_file.h"
+
+namespace dynderiv::client {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct GridReport {
+  grid::CaseGrid grid;
+  grid::GridQuality quality;
+  std::vector<std::string> files;
+};
+
+std::string FaceKey(grid::BlockFace face) {
+  // The case spec's enum spelling, so boundaries.json pastes into a case.
+  return absl::AsciiStrToUpper(grid::BlockFaceName(face));
+}
+
+nlohmann::json PatchesJson(const grid::StructuredGrid& g) {
+  nlohmann::json patches = nlohmann::json::array();
+  for (const grid::BoundaryPatch& p : g.patches) {
+    patches.push_back(
+        {{"block", p.block}, {"face", FaceKey(p.face)}, {"kind", p.kind}});
+  }
+  return patches;
+}
+
+absl::Status WriteGridFiles(const GridFlags& flags,
+                            const std::vector<grid::BlockMetrics>& metrics,
+                            GridReport* report) {
+  std::error_code ec;
+  fs::create_directories(flags.out_dir, ec);
+  if (ec) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "--out ", flags.out_dir, ": cannot create the directory: ",
+        ec.message()));
+  }
+  const fs::path dir(flags.out_dir);
+  const auto& blocks = report->grid.grid.blocks;
+  if (flags.format == "vtk") {
+    std::vector<std::string> pieces;
+    for (size_t b = 0; b < blocks.size(); ++b) {
+      const std::string name =
+          blocks.size() == 1 ? "grid.vts" : absl::StrFormat("grid_b%d.vts", b);
+      grid::CellField volume{"volume", 1, metrics[b].volume};
+      if (auto s = grid::WriteVtkStructuredGrid(blocks[b], {volume},
+                                                (dir / name).string());
+          !s.ok()) {
+        return s;
+      }
+      pieces.push_back(name);
+      report->files.push_back((dir / name).string());
+    }
+    if (blocks.size() > 1) {
+      const std::string index = (dir / "grid.vtm").string();
+      if (auto s = grid::WriteVtkMultiBlockIndex(pieces, index); !s.ok()) {
+        return s;
+      }
+      report->files.push_back(index);
+    }
+  } else {
+    const std::string path = (dir / "grid.xyz").string();
+    if (auto s = grid::WritePlot3d(blocks, path,
+                                   flags.format == "plot3d-ascii"
+                                       ? grid::Plot3dFormat::kAscii
+                                       : grid::Plot3dFormat::kBinary);
+        !s.ok()) {
+      return s;
+    }
+    report->files.push_back(path);
+  }
+  const std::string boundaries = (dir / "boundaries.json").string();
+  std::ofstream bout(boundaries);
+  bout << nlohmann::json{{"boundaries", PatchesJson(report->grid.grid)}}.dump(2)
+       << "\n";
+  bout.close();
+  if (!bout) {
+    return absl::InternalError(absl::StrCat(boundaries, ": write failed"));
+  }
+  report->files.push_back(boundaries);
+  return absl::OkStatus();
+}
+
+absl::StatusOr<GridReport> MakeGrid(const GridFlags& flags) {
+  if (flags.format != "plot3d-binary" && flags.format != "plot3d-ascii" &&
+      flags.format != "vtk") {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "--format '", flags.format,
+        "' is not known; allowed: plot3d-ascii, plot3d-binary, vtk"));
+  }
+  if (flags.max_cells < 1) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("--max-cells ", flags.max_cells, " must be >= 1"));
+  }
+  auto spec = run::ReadCaseFile(flags.case_file);
+  if (!spec.ok()) return spec.status();
+  grid::GridLimits limits;
+  limits.max_cells = flags.max_cells;
+  auto grid = grid::BuildCaseGrid(
+      *spec, limits, fs::path(flags.case_file).parent_path().string());
+  if (!grid.ok()) {
+    return absl::Status(grid.status().code(),
+                        absl::StrCat(flags.case_file, ": ",
+                                     grid.status().message()));
+  }
+  GridReport report;
+  report.grid = std::move(*grid);
+  std::vector<grid::BlockMetrics> metrics;
+  for (const grid::StructuredBlock& b : report.grid.grid.blocks) {
+    metrics.push_back(grid::ComputeMetrics(b));
+  }
+  report.quality = grid::AssessQuality(report.grid.grid, metrics);
+  if (auto s = WriteGridFiles(flags, metrics, &report); !s.ok()) return s;
+  return report;
+}
+
+nlohmann::json QualityJson(const grid::GridQuality& q) {
+  return {{"cells", q.cells},
+          {"total_volume", q.total_volume},
+          {"min_volume", q.min_volume},
+          {"max_volume", q.max_volume},
+          {"non_positive_volumes", q.non_positive_volumes},
+          {"max_aspect_ratio", q.max_aspect_ratio},
+          {"max_growth_ratio", q.max_growth_ratio},
+          {"min_orthogonality_deg", q.min_orthogonality_deg},
+          {"max_closure_error", q.max_closure_error},
+          {"degenerate_faces", q.degenerate_faces}};
+}
+
+void PrintText(const GridFlags& flags, const GridReport& r, std::ostream& out) {
+  out << r.grid.description << "\n";
+  const auto& blocks = r.grid.grid.blocks;
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    out << absl::StrFormat("  block %d: %d x %d x %d points, %d cells\n", b,
+                           blocks[b].ni(), blocks[b].nj(), blocks[b].nk(),
+                           blocks[b].CellCount());
+  }
+  for (const grid::BoundaryPatch& p : r.grid.grid.patches) {
+    out << absl::StrFormat("  block %d %-6s %s\n", p.block,
+                           grid::BlockFaceName(p.face), p.kind);
+  }
+  for (const std::string& f : r.files) out << "  wrote " << f << "\n";
+  if (!flags.quality) return;
+  const grid::GridQuality& q = r.quality;
+  out << "quality\n"
+      << absl::StrFormat("  cells                  %d\n", q.cells)
+      << absl::StrFormat("  volume                 min %.4g  max %.4g  "
+                         "total %.6g\n",
+                         q.min_volume, q.max_volume, q.total_volume)
+      << absl::StrFormat("  non-positive volumes   %d\n",
+                         q.non_positive_volumes)
+      << absl::StrFormat("  max aspect ratio       %.4g\n", q.max_aspect_ratio)
+      << absl::StrFormat("  max growth ratio       %.4g\n", q.max_growth_ratio)
+      << absl::StrFormat("  min orthogonality      %.2f deg\n",
+                         q.min_orthogonality_deg)
+      << absl::StrFormat("  max closure error      %.2e (|sum S| / sum |S|)\n",
+                         q.max_closure_error)
+      << absl::StrFormat("  degenerate (axis) faces %d\n", q.degenerate_faces);
+}
+
+}  // namespace
+
+CLI::App* AddGridCommand(CLI::App& app, GridFlags& flags) {
+  CLI::App* cmd = app.add_subcommand(
+      "grid", "Generate (or load) a case's grid, write it and report quality");
+  cmd->add_option("case", flags.case_file, "Case file (JSON CaseSpec)")
+      ->required();
+  cmd->add_option("--out", flags.out_dir, "Output directory")->required();
+  cmd->add_option("--format", flags.format,
+                  "plot3d-binary (default), plot3d-ascii or vtk");
+  cmd->add_flag("--quality", flags.quality, "Print the grid quality report");
+  cmd->add_flag("--json", flags.json, "Machine-readable output");
+  cmd->add_option("--max-cells", flags.max_cells,
+                  "Refuse grids with more cells (default 10000000)");
+  return cmd;
+}
+
+int RunGrid(const GridFlags& flags, std::ostream& out, std::ostream& err) {
+  absl::StatusOr<GridReport> report = MakeGrid(flags);
+  if (!report.ok()) {
+    err << "dynderiv grid: error: " << report.status().message() << "\n";
+    return ExitCodeFor(report.status());
+  }
+  if (flags.json) {
+    nlohmann::json blocks = nlohmann::json::array();
+    for (const grid::StructuredBlock& b : report->grid.grid.blocks) {
+      blocks.push_back({{"ni", b.ni()},
+                        {"nj", b.nj()},
+                        {"nk", b.nk()},
+                        {"cells", b.CellCount()}});
+    }
+    nlohmann::json doc = {{"description", report->grid.description},
+                          {"cells", report->grid.grid.CellCount()},
+                          {"blocks", blocks},
+                          {"boundaries", PatchesJson(report->grid.grid)},
+                          {"files", report->files}};
+    if (flags.quality) doc["quality"] = QualityJson(report->quality);
+    out << doc.dump(2) << "\n";
+  } else {
+    PrintText(flags, *report, out);
+  }
+  return 0;
+}
+
+}  // namespace dynderiv::client

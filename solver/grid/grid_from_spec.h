@@ -1,0 +1,46 @@
+#ifndef DYNDERIV_SOLVER_GRID_GRID_FROM_SPEC_H_
+#define DYNDERIV_SOLVER_GRID_GRID_FROM_SPEC_H_
+
+#include <cstdint>
+#include <string>
+
+#include "absl/status/statusor.h"
+#include "dynderiv/v1/case.pb.h"
+#include "solver/grid/structured_block.h"
+
+namespace dynderiv::grid {
+
+// Limits set by whoever runs the case (the CLI's --max-cells, the daemon's
+// per-case limit), not by the case itself.
+struct GridLimits {
+  int64_t max_cells = 10'000'000;
+};
+
+struct CaseGrid {
+  StructuredGrid grid;
+  // One line for people: "body of revolution, half body (180°), …".
+  std::string description;
+};
+
+// The grid of a case: generated from `geometry` and `grid` (defaults applied
+// as case.proto documents them), or read from `grid.plot3d_file` (relative
+// to `case_dir`) with the boundary conditions of `grid.boundaries`.
+//
+// Every bad field is an INVALID_ARGUMENT naming its path in the spec
+// ("grid.normal", "geometry.blunt_cone.nose_radius", …), the value and what
+// is allowed: counts below the minimum or cells beyond `limits`, bad
+// dimensions, a subsonic Mach number for a forebody grid, an unreadable or
+// inconsistent Plot3D file, patches that leave a face without a condition.
+// A grid with a cell volume <= 0 is never returned.
+absl::StatusOr<CaseGrid> BuildCaseGrid(const v1::CaseSpec& spec,
+                                       const GridLimits& limits,
+                                       const std::string& case_dir);
+
+// The reference length a case uses: reference.length, or by default the
+// body's base diameter (bodies of revolution; the largest diameter of a
+// profile) or the chord (sections).
+absl::StatusOr<double> ReferenceLength(const v1::CaseSpec& spec);
+
+}  // namespace dynderiv::grid
+
+#endif  // DYNDERIV_SOLVER_GRID_GRID_FROM_SPEC_H_
