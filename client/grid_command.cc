@@ -49,9 +49,9 @@ absl::Status WriteGridFiles(const GridFlags& flags,
   std::error_code ec;
   fs::create_directories(flags.out_dir, ec);
   if (ec) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "--out ", flags.out_dir, ": cannot create the directory: ",
-        ec.message()));
+    return absl::InvalidArgumentError(
+        absl::StrCat("--out ", flags.out_dir,
+                     ": cannot create the directory: ", ec.message()));
   }
   const fs::path dir(flags.out_dir);
   const auto& blocks = report->grid.grid.blocks;
@@ -117,9 +117,9 @@ absl::StatusOr<GridReport> MakeGrid(const GridFlags& flags) {
   auto grid = grid::BuildCaseGrid(
       *spec, limits, fs::path(flags.case_file).parent_path().string());
   if (!grid.ok()) {
-    return absl::Status(grid.status().code(),
-                        absl::StrCat(flags.case_file, ": ",
-                                     grid.status().message()));
+    return absl::Status(
+        grid.status().code(),
+        absl::StrCat(flags.case_file, ": ", grid.status().message()));
   }
   GridReport report;
   report.grid = std::move(*grid);
@@ -162,9 +162,10 @@ void PrintText(const GridFlags& flags, const GridReport& r, std::ostream& out) {
   const grid::GridQuality& q = r.quality;
   out << "quality\n"
       << absl::StrFormat("  cells                  %d\n", q.cells)
-      << absl::StrFormat("  volume                 min %.4g  max %.4g  "
-                         "total %.6g\n",
-                         q.min_volume, q.max_volume, q.total_volume)
+      << absl::StrFormat(
+             "  volume                 min %.4g  max %.4g  "
+             "total %.6g\n",
+             q.min_volume, q.max_volume, q.total_volume)
       << absl::StrFormat("  non-positive volumes   %d\n",
                          q.non_positive_volumes)
       << absl::StrFormat("  max aspect ratio       %.4g\n", q.max_aspect_ratio)

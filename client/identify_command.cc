@@ -3,11 +3,11 @@
 #include <ostream>
 
 #include "absl/status/statusor.h"
-#include "client/exit_code.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_split.h"
 #include "absl/strings/string_view.h"
+#include "client/exit_code.h"
 #include "solver/ident/forced_identification.h"
 #include "solver/ident/free_identification.h"
 #include "solver/ident/history_csv.h"

@@ -86,8 +86,8 @@ absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeBluntCone(
 absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeOgiveCylinder(
     const OgiveCylinderParams& params) {
   if (auto s = RequirePositive("diameter", params.diameter); !s.ok()) return s;
-  if (auto s = RequirePositive("nose_length_calibers",
-                               params.nose_length_calibers);
+  if (auto s =
+          RequirePositive("nose_length_calibers", params.nose_length_calibers);
       !s.ok()) {
     return s;
   }
@@ -102,8 +102,8 @@ absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeOgiveCylinder(
   const double nose_length = params.nose_length_calibers * params.diameter;
   const double total_length = params.total_length_calibers * params.diameter;
   // Tangent ogive: arc radius ρ = (R² + Ln²)/(2R), centre (Ln, R − ρ).
-  const double rho = (radius * radius + nose_length * nose_length) /
-                     (2.0 * radius);
+  const double rho =
+      (radius * radius + nose_length * nose_length) / (2.0 * radius);
   const double rc = radius - rho;
   const double phi_tip = std::atan2(-rc, -nose_length);
   std::vector<MeridianSegment> segments = {
@@ -129,8 +129,8 @@ absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeSphereConeThrough(
         x_base, r_base, nose_radius));
   }
   // Upper tangent from the base point to the nose sphere.
-  const double theta = std::atan2(r_base, x_base - xc) +
-                       std::asin(nose_radius / distance);
+  const double theta =
+      std::atan2(r_base, x_base - xc) + std::asin(nose_radius / distance);
   if (theta >= kPi / 2.0) {
     return absl::InvalidArgumentError(absl::StrFormat(
         "a flank through (%g, %g) tangent to a sphere of radius %g leans "

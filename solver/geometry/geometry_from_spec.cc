@@ -12,8 +12,7 @@ namespace {
 
 // The factories name the parameter; the spec path goes in front.
 template <typename T>
-absl::StatusOr<T> WithPath(absl::StatusOr<T> result,
-                           absl::string_view path) {
+absl::StatusOr<T> WithPath(absl::StatusOr<T> result, absl::string_view path) {
   if (result.ok()) return result;
   return absl::Status(result.status().code(),
                       absl::StrCat(path, ".", result.status().message()));
@@ -51,12 +50,11 @@ absl::StatusOr<CaseGeometry> GeometryFromSpec(const v1::Geometry& geometry) {
     }
     case v1::Geometry::kOgiveCylinder: {
       const auto& c = geometry.ogive_cylinder();
-      return FromBody(
-          MakeOgiveCylinder(
-              {.diameter = c.diameter(),
-               .nose_length_calibers = c.nose_length_calibers(),
-               .total_length_calibers = c.total_length_calibers()}),
-          "ogive_cylinder", c.diameter());
+      return FromBody(MakeOgiveCylinder(
+                          {.diameter = c.diameter(),
+                           .nose_length_calibers = c.nose_length_calibers(),
+                           .total_length_calibers = c.total_length_calibers()}),
+                      "ogive_cylinder", c.diameter());
     }
     case v1::Geometry::kProfile: {
       std::vector<ProfilePoint> points;

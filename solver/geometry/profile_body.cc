@@ -40,9 +40,8 @@ absl::StatusOr<std::unique_ptr<BodyOfRevolution>> ProfileBody::Create(
   }
   for (size_t i = 0; i < points.size(); ++i) {
     if (!std::isfinite(points[i].x) || !std::isfinite(points[i].r)) {
-      return absl::InvalidArgumentError(
-          absl::StrFormat("points[%d] = (%g, %g) is not finite", i,
-                          points[i].x, points[i].r));
+      return absl::InvalidArgumentError(absl::StrFormat(
+          "points[%d] = (%g, %g) is not finite", i, points[i].x, points[i].r));
     }
     if (i > 0 && points[i].x <= points[i - 1].x) {
       return absl::InvalidArgumentError(absl::StrFormat(
@@ -76,9 +75,9 @@ ProfileBody::ProfileBody(const std::vector<ProfilePoint>& points)
   const bool blunt = dr > dx;
   if (blunt) nose_radius_ = (dx * dx + dr * dr) / (2.0 * dx);
   for (size_t i = blunt ? 1 : 0; i + 1 < points.size(); ++i) {
-    flank_angle_ = std::max(
-        flank_angle_, std::atan2(points[i + 1].r - points[i].r,
-                                 points[i + 1].x - points[i].x));
+    flank_angle_ =
+        std::max(flank_angle_, std::atan2(points[i + 1].r - points[i].r,
+                                          points[i + 1].x - points[i].x));
   }
 }
 

@@ -74,7 +74,8 @@ double MeridianSegment::Volume() const {
     return -rc * rc * c + rc * rho * (phi - std::sin(2.0 * phi) / 2.0) +
            rho * rho * (-c + c * c * c / 3.0);
   };
-  return -std::numbers::pi * rho * (antiderivative(phi1) - antiderivative(phi0));
+  return -std::numbers::pi * rho *
+         (antiderivative(phi1) - antiderivative(phi0));
 }
 
 double MeridianSegment::LateralArea() const {
@@ -85,8 +86,7 @@ double MeridianSegment::LateralArea() const {
          std::abs(rc * (phi1 - phi0) - rho * (std::cos(phi1) - std::cos(phi0)));
 }
 
-SegmentedBody::SegmentedBody(std::vector<MeridianSegment> segments,
-                             Shape shape)
+SegmentedBody::SegmentedBody(std::vector<MeridianSegment> segments, Shape shape)
     : segments_(std::move(segments)), shape_(shape) {
   assert(!segments_.empty());
   cumulative_.push_back(0.0);

@@ -13,7 +13,7 @@ namespace dynderiv::geometry {
 struct MeridianSegment {
   enum class Kind { kLine, kArc };
   Kind kind = Kind::kLine;
-  double x0 = 0, r0 = 0, x1 = 0, r1 = 0;              // line
+  double x0 = 0, r0 = 0, x1 = 0, r1 = 0;               // line
   double xc = 0, rc = 0, rho = 0, phi0 = 0, phi1 = 0;  // arc
 
   static MeridianSegment Line(double x0, double r0, double x1, double r1);

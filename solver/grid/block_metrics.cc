@@ -82,19 +82,18 @@ BlockMetrics ComputeMetrics(const StructuredBlock& block) {
                               const Eigen::Vector3d& face_centre) {
           return area.dot(face_centre - centre);
         };
-        const double volume =
-            flux(m.i_face_area[m.IFace(i + 1, j, k)],
-                 m.i_face_centre[m.IFace(i + 1, j, k)]) -
-            flux(m.i_face_area[m.IFace(i, j, k)],
-                 m.i_face_centre[m.IFace(i, j, k)]) +
-            flux(m.j_face_area[m.JFace(i, j + 1, k)],
-                 m.j_face_centre[m.JFace(i, j + 1, k)]) -
-            flux(m.j_face_area[m.JFace(i, j, k)],
-                 m.j_face_centre[m.JFace(i, j, k)]) +
-            flux(m.k_face_area[m.KFace(i, j, k + 1)],
-                 m.k_face_centre[m.KFace(i, j, k + 1)]) -
-            flux(m.k_face_area[m.KFace(i, j, k)],
-                 m.k_face_centre[m.KFace(i, j, k)]);
+        const double volume = flux(m.i_face_area[m.IFace(i + 1, j, k)],
+                                   m.i_face_centre[m.IFace(i + 1, j, k)]) -
+                              flux(m.i_face_area[m.IFace(i, j, k)],
+                                   m.i_face_centre[m.IFace(i, j, k)]) +
+                              flux(m.j_face_area[m.JFace(i, j + 1, k)],
+                                   m.j_face_centre[m.JFace(i, j + 1, k)]) -
+                              flux(m.j_face_area[m.JFace(i, j, k)],
+                                   m.j_face_centre[m.JFace(i, j, k)]) +
+                              flux(m.k_face_area[m.KFace(i, j, k + 1)],
+                                   m.k_face_centre[m.KFace(i, j, k + 1)]) -
+                              flux(m.k_face_area[m.KFace(i, j, k)],
+                                   m.k_face_centre[m.KFace(i, j, k)]);
         const int64_t c = m.Cell(i, j, k);
         m.volume[c] = volume / 3.0;
         m.cell_centre[c] = centre;

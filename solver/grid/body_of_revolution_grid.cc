@@ -70,9 +70,9 @@ absl::StatusOr<Mesh2d> BuildMeridianMesh(const geometry::BodyOfRevolution& body,
       line.direction =
           Blend(forward, line.direction, SmoothStep(xi / kBlendFraction));
     }
-    line.direction = Blend(line.direction, radial,
-                           SmoothStep((xi - 1.0 + kBlendFraction) /
-                                      kBlendFraction));
+    line.direction =
+        Blend(line.direction, radial,
+              SmoothStep((xi - 1.0 + kBlendFraction) / kBlendFraction));
   }
   lines.front().wall.y() = 0.0;
   lines.front().outer.y() = 0.0;

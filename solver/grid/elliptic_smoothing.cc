@@ -78,7 +78,8 @@ absl::Status SmoothMesh(int sweeps, const WallClustering& clustering,
     Repopulate(i, *distances, false, mesh);
   }
   if (periodic_i) {
-    for (int k = 0; k < mesh->nk; ++k) mesh->at(mesh->ni - 1, k) = mesh->at(0, k);
+    for (int k = 0; k < mesh->nk; ++k)
+      mesh->at(mesh->ni - 1, k) = mesh->at(0, k);
   }
   return absl::OkStatus();
 }

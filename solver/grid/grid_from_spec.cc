@@ -44,8 +44,8 @@ absl::StatusOr<int> Count(const char* field, uint32_t value, int fallback,
         field, value, minimum, fallback));
   }
   if (value > kMaxCount) {
-    return Invalid(absl::StrFormat("grid.%s = %d is more than %d cells",
-                                   field, value, kMaxCount));
+    return Invalid(absl::StrFormat("grid.%s = %d is more than %d cells", field,
+                                   value, kMaxCount));
   }
   return static_cast<int>(value);
 }
@@ -84,8 +84,8 @@ absl::StatusOr<Resolved> ResolveGridSpec(const v1::GridSpec& g, bool section,
   r.growth_limit = g.growth_limit() == 0.0 ? 1.15 : g.growth_limit();
   if (!std::isfinite(r.growth_limit) || r.growth_limit <= 1.0 ||
       r.growth_limit > 1.5) {
-    return Invalid(absl::StrFormat(
-        "grid.growth_limit = %g is outside (1, 1.5]", g.growth_limit()));
+    return Invalid(absl::StrFormat("grid.growth_limit = %g is outside (1, 1.5]",
+                                   g.growth_limit()));
   }
   r.outer_distance = g.outer_distance();
   if (!std::isfinite(r.outer_distance) || r.outer_distance < 0.0 ||
@@ -96,9 +96,9 @@ absl::StatusOr<Resolved> ResolveGridSpec(const v1::GridSpec& g, bool section,
         g.outer_distance()));
   }
   if (g.smoothing_iterations() > kMaxSmoothing) {
-    return Invalid(absl::StrFormat(
-        "grid.smoothing_iterations = %d is outside [0, %d]",
-        g.smoothing_iterations(), kMaxSmoothing));
+    return Invalid(
+        absl::StrFormat("grid.smoothing_iterations = %d is outside [0, %d]",
+                        g.smoothing_iterations(), kMaxSmoothing));
   }
   r.smoothing = static_cast<int>(g.smoothing_iterations());
   const int64_t cells = int64_t{r.axial} * r.circumferential * r.normal;
@@ -106,11 +106,10 @@ absl::StatusOr<Resolved> ResolveGridSpec(const v1::GridSpec& g, bool section,
     return Invalid(absl::StrFormat(
         "grid: %s = %d cells exceeds the configured maximum of %d cells per "
         "case",
-        section ? absl::StrFormat("axial x normal = %d x %d", r.axial,
-                                  r.normal)
-                : absl::StrFormat(
-                      "axial x circumferential x normal = %d x %d x %d",
-                      r.axial, r.circumferential, r.normal),
+        section
+            ? absl::StrFormat("axial x normal = %d x %d", r.axial, r.normal)
+            : absl::StrFormat("axial x circumferential x normal = %d x %d x %d",
+                              r.axial, r.circumferential, r.normal),
         cells, limits.max_cells));
   }
   return r;
@@ -120,9 +119,9 @@ absl::StatusOr<std::pair<double, double>> MachAndGamma(
     const v1::FlowSpec& flow) {
   const double mach = flow.mach();
   if (!std::isfinite(mach) || mach <= 0.0 || mach > kMaxMach) {
-    return Invalid(absl::StrFormat(
-        "flow.mach = %g is outside (0, %g]%s", mach, kMaxMach,
-        mach == 0.0 ? " (it is required)" : ""));
+    return Invalid(absl::StrFormat("flow.mach = %g is outside (0, %g]%s", mach,
+                                   kMaxMach,
+                                   mach == 0.0 ? " (it is required)" : ""));
   }
   const double gamma = flow.gamma() == 0.0 ? 1.4 : flow.gamma();
   if (!std::isfinite(gamma) || gamma <= 1.0 || gamma > 2.0) {
@@ -179,8 +178,7 @@ absl::StatusOr<std::vector<BoundaryPatch>> PatchesFromSpec(
           "grid.boundaries[%d]: block %d face %s already has a condition", n,
           p.block(), v1::BoundaryPatch::Face_Name(p.face())));
     }
-    patches.push_back(
-        {int(p.block()), static_cast<BlockFace>(face), p.kind()});
+    patches.push_back({int(p.block()), static_cast<BlockFace>(face), p.kind()});
   }
   for (int b = 0; b < int(blocks.size()); ++b) {
     for (int face = 0; face < 6; ++face) {
@@ -203,9 +201,9 @@ absl::StatusOr<CaseGrid> LoadPlot3dGrid(const v1::GridSpec& g,
   // Points bound the allocation before the cells can be counted.
   auto blocks = ReadPlot3d(path.string(), 2 * limits.max_cells + 1'000'000);
   if (!blocks.ok()) {
-    return absl::Status(blocks.status().code(),
-                        absl::StrCat("grid.plot3d_file: ",
-                                     blocks.status().message()));
+    return absl::Status(
+        blocks.status().code(),
+        absl::StrCat("grid.plot3d_file: ", blocks.status().message()));
   }
   CaseGrid result;
   result.grid.blocks = std::move(*blocks);
@@ -223,8 +221,8 @@ absl::StatusOr<CaseGrid> LoadPlot3dGrid(const v1::GridSpec& g,
       !s.ok()) {
     return s;
   }
-  result.description = absl::StrFormat("Plot3D file %s, %d block(s)",
-                                       path.string(), result.grid.blocks.size());
+  result.description = absl::StrFormat(
+      "Plot3D file %s, %d block(s)", path.string(), result.grid.blocks.size());
   return result;
 }
 
@@ -307,9 +305,10 @@ absl::StatusOr<CaseGrid> BuildCaseGrid(const v1::CaseSpec& spec,
   }
   if (!grid.ok()) return grid.status();
   result.grid = std::move(*grid);
-  if (auto s = CheckVolumes(result.grid, "the generated grid folds over"
-                                         " (refine grid.axial or smooth the"
-                                         " profile)");
+  if (auto s = CheckVolumes(result.grid,
+                            "the generated grid folds over"
+                            " (refine grid.axial or smooth the"
+                            " profile)");
       !s.ok()) {
     return s;
   }

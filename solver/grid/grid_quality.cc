@@ -13,7 +13,8 @@ namespace {
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 // 90° minus the angle between the face normal and `joint`.
-double Orthogonality(const Eigen::Vector3d& area, const Eigen::Vector3d& joint) {
+double Orthogonality(const Eigen::Vector3d& area,
+                     const Eigen::Vector3d& joint) {
   const double norm = area.norm() * joint.norm();
   if (norm == 0.0) return 90.0;
   const double c = std::clamp(std::abs(area.dot(joint)) / norm, 0.0, 1.0);
@@ -85,9 +86,9 @@ class BlockAssessor {
     const int64_t c = m_.Cell(i, j, k);
     const int next[3] = {i + 1 < m_.ci ? 1 : 0, j + 1 < m_.cj ? 1 : 0,
                          k + 1 < m_.ck ? 1 : 0};
-    const int64_t neighbour[3] = {
-        next[0] ? m_.Cell(i + 1, j, k) : -1, next[1] ? m_.Cell(i, j + 1, k) : -1,
-        next[2] ? m_.Cell(i, j, k + 1) : -1};
+    const int64_t neighbour[3] = {next[0] ? m_.Cell(i + 1, j, k) : -1,
+                                  next[1] ? m_.Cell(i, j + 1, k) : -1,
+                                  next[2] ? m_.Cell(i, j, k + 1) : -1};
     for (int d = 0; d < 3; ++d) {
       if (neighbour[d] < 0) continue;
       const double a = extent_[d][c], b = extent_[d][neighbour[d]];
@@ -117,8 +118,8 @@ class BlockAssessor {
               left >= 0 ? m_.cell_centre[left] : centre[f];
           const Eigen::Vector3d b =
               right >= 0 ? m_.cell_centre[right] : centre[f];
-          q_->min_orthogonality_deg =
-              std::min(q_->min_orthogonality_deg, Orthogonality(area[f], b - a));
+          q_->min_orthogonality_deg = std::min(q_->min_orthogonality_deg,
+                                               Orthogonality(area[f], b - a));
         }
       }
     }

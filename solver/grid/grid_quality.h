@@ -16,10 +16,11 @@ namespace dynderiv::grid {
 // Per cell, the extent along index direction d is h_d = V / |S̄_d| with S̄_d
 // the mean of the cell's two d-faces (well defined at a degenerate axis
 // face). Aspect ratio = max h / min h over the directions with more than one
-// cell (a one-cell-thick 2-D grid's span does not count). Growth ratio = the largest ratio of
-// h_d between neighbours along d (>= 1). Orthogonality at a face = 90° minus
-// the angle between its normal and the line joining the centres on either
-// side (a cell centre and the face centre on a boundary): 90° is orthogonal.
+// cell (a one-cell-thick 2-D grid's span does not count). Growth ratio = the
+// largest ratio of h_d between neighbours along d (>= 1). Orthogonality at a
+// face = 90° minus the angle between its normal and the line joining the
+// centres on either side (a cell centre and the face centre on a boundary): 90°
+// is orthogonal.
 struct GridQuality {
   int64_t cells = 0;
   double total_volume = 0.0;

@@ -43,8 +43,8 @@ absl::StatusOr<Mesh2d> BuildNormalLineMesh(const std::vector<GridLine>& lines,
     curves.push_back(
         {line.wall, line.wall + (reach / 3.0) * line.direction, line.outer});
     const QuadraticBezier& curve = curves.back();
-    arcs.emplace_back([curve](double t) { return curve.Speed(t); },
-                      breakpoints, kArcPieces);
+    arcs.emplace_back([curve](double t) { return curve.Speed(t); }, breakpoints,
+                      kArcPieces);
     shortest = std::min(shortest, arcs.back().Total());
     longest = std::max(longest, arcs.back().Total());
   }

@@ -41,12 +41,13 @@ double ShockEstimate::RadiusAt(double x) const {
   return vertex_radius / t * std::sqrt(u * u - 1.0);
 }
 
-ShockEstimate EstimateShock(const geometry::BodyOfRevolution& body,
-                            double mach, double gamma) {
+ShockEstimate EstimateShock(const geometry::BodyOfRevolution& body, double mach,
+                            double gamma) {
   ShockEstimate shock;
   const double sd = std::sin(body.FlankAngle());
-  const double s2 = std::min(0.5 * (gamma + 1.0) * sd * sd + 1.0 / (mach * mach),
-                             std::pow(std::sin(kMaxShockAngle), 2));
+  const double s2 =
+      std::min(0.5 * (gamma + 1.0) * sd * sd + 1.0 / (mach * mach),
+               std::pow(std::sin(kMaxShockAngle), 2));
   shock.angle = std::asin(std::sqrt(s2));
   shock.x_vertex = body.NoseX();
   const double rn = body.NoseRadius();
@@ -86,7 +87,8 @@ absl::StatusOr<std::unique_ptr<geometry::BodyOfRevolution>> MakeOuterBoundary(
   if (!outer.ok() || !EnclosesShock(**outer, shock)) {
     return absl::InternalError(absl::StrFormat(
         "no sphere-cone outer boundary encloses the estimated shock (angle "
-        "%g deg)", shock.angle * 180.0 / std::numbers::pi));
+        "%g deg)",
+        shock.angle * 180.0 / std::numbers::pi));
   }
   if (req.base_gap == 0.0) return outer;
 
@@ -95,10 +97,11 @@ absl::StatusOr<std::unique_ptr<geometry::BodyOfRevolution>> MakeOuterBoundary(
   if (!given.ok() || !EnclosesShock(**given, shock)) {
     return absl::InvalidArgumentError(absl::StrFormat(
         "grid.outer_distance = %g reference lengths puts the outer boundary "
-        "inside the estimated shock (%.1f deg at Mach %g, with a 20 %% margin); "
+        "inside the estimated shock (%.1f deg at Mach %g, with a 20 %% "
+        "margin); "
         "it needs >= %.3g, or 0 to choose automatically",
-        req.base_gap / req.reference_length, shock.angle * 180 / std::numbers::pi,
-        req.mach, needed));
+        req.base_gap / req.reference_length,
+        shock.angle * 180 / std::numbers::pi, req.mach, needed));
   }
   return given;
 }

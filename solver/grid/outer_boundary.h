@@ -25,8 +25,8 @@ struct ShockEstimate {
   double RadiusAt(double x) const;
 };
 
-ShockEstimate EstimateShock(const geometry::BodyOfRevolution& body,
-                            double mach, double gamma);
+ShockEstimate EstimateShock(const geometry::BodyOfRevolution& body, double mach,
+                            double gamma);
 
 struct OuterBoundaryRequest {
   double mach = 0.0;
@@ -47,7 +47,8 @@ struct OuterBoundaryRequest {
 // base_gap that cuts the estimated shock is an INVALID_ARGUMENT naming
 // grid.outer_distance and the distance that would do.
 absl::StatusOr<std::unique_ptr<geometry::BodyOfRevolution>> MakeOuterBoundary(
-    const geometry::BodyOfRevolution& body, const OuterBoundaryRequest& request);
+    const geometry::BodyOfRevolution& body,
+    const OuterBoundaryRequest& request);
 
 }  // namespace dynderiv::grid
 

@@ -16,8 +16,7 @@ struct FileCloser {
 using OutputFile = std::unique_ptr<std::FILE, FileCloser>;
 
 // PERMISSION_DENIED naming the path and the system's reason on failure.
-absl::StatusOr<OutputFile> OpenForWriting(const std::string& path,
-                                          bool binary);
+absl::StatusOr<OutputFile> OpenForWriting(const std::string& path, bool binary);
 
 // Closes the file; INTERNAL when any write or the close failed (disk full),
 // so a truncated file is never reported as written.

@@ -113,9 +113,9 @@ absl::Status CheckFinite(const std::string& path,
          {&blocks[b].x(), &blocks[b].y(), &blocks[b].z()}) {
       for (size_t n = 0; n < c->size(); ++n) {
         if (!std::isfinite((*c)[n])) {
-          return absl::InvalidArgumentError(absl::StrFormat(
-              "%s: block %d point %d has %s = %g (not finite)", path, b, n,
-              names[axis], (*c)[n]));
+          return absl::InvalidArgumentError(
+              absl::StrFormat("%s: block %d point %d has %s = %g (not finite)",
+                              path, b, n, names[axis], (*c)[n]));
         }
       }
       ++axis;
@@ -186,9 +186,9 @@ class AsciiReader {
     }
     const auto [next, ec] = std::from_chars(p_, end_, *value);
     if (ec != std::errc()) {
-      return absl::InvalidArgumentError(absl::StrFormat(
-          "%s: expected a number in block %d at byte %d", path_, block,
-          Offset()));
+      return absl::InvalidArgumentError(
+          absl::StrFormat("%s: expected a number in block %d at byte %d", path_,
+                          block, Offset()));
     }
     p_ = next;
     return absl::OkStatus();
@@ -307,8 +307,8 @@ absl::Status WritePlot3d(const std::vector<StructuredBlock>& blocks,
   return CloseChecked(std::move(*file), path);
 }
 
-absl::StatusOr<std::vector<StructuredBlock>> ReadPlot3d(
-    const std::string& path, int64_t max_points) {
+absl::StatusOr<std::vector<StructuredBlock>> ReadPlot3d(const std::string& path,
+                                                        int64_t max_points) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     return absl::NotFoundError(

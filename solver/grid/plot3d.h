@@ -35,8 +35,8 @@ absl::Status WritePlot3d(const std::vector<StructuredBlock>& blocks,
 // precision, iblanked, dimensions < 2, non-finite coordinates, more than
 // `max_points` points in all — is an INVALID_ARGUMENT naming the file and
 // what is wrong with it; an unreadable file is NOT_FOUND.
-absl::StatusOr<std::vector<StructuredBlock>> ReadPlot3d(
-    const std::string& path, int64_t max_points);
+absl::StatusOr<std::vector<StructuredBlock>> ReadPlot3d(const std::string& path,
+                                                        int64_t max_points);
 
 }  // namespace dynderiv::grid
 

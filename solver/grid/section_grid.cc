@@ -97,12 +97,10 @@ absl::StatusOr<StructuredGrid> GenerateSectionGrid(
       }
     }
   }
-  grid.patches = {{0, BlockFace::kIMin, "periodic"},
-                  {0, BlockFace::kIMax, "periodic"},
-                  {0, BlockFace::kJMin, "symmetry"},
-                  {0, BlockFace::kJMax, "symmetry"},
-                  {0, BlockFace::kKMin, "wall"},
-                  {0, BlockFace::kKMax, "far_field"}};
+  grid.patches = {
+      {0, BlockFace::kIMin, "periodic"}, {0, BlockFace::kIMax, "periodic"},
+      {0, BlockFace::kJMin, "symmetry"}, {0, BlockFace::kJMax, "symmetry"},
+      {0, BlockFace::kKMin, "wall"},     {0, BlockFace::kKMax, "far_field"}};
   return grid;
 }
 

@@ -13,12 +13,18 @@ StructuredBlock::StructuredBlock(int ni, int nj, int nk)
 
 const char* BlockFaceName(BlockFace face) {
   switch (face) {
-    case BlockFace::kIMin: return "i_min";
-    case BlockFace::kIMax: return "i_max";
-    case BlockFace::kJMin: return "j_min";
-    case BlockFace::kJMax: return "j_max";
-    case BlockFace::kKMin: return "k_min";
-    case BlockFace::kKMax: return "k_max";
+    case BlockFace::kIMin:
+      return "i_min";
+    case BlockFace::kIMax:
+      return "i_max";
+    case BlockFace::kJMin:
+      return "j_min";
+    case BlockFace::kJMax:
+      return "j_max";
+    case BlockFace::kKMin:
+      return "k_min";
+    case BlockFace::kKMax:
+      return "k_max";
   }
   return "?";
 }

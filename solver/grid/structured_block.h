@@ -23,9 +23,7 @@ class StructuredBlock {
   int nj() const { return nj_; }
   int nk() const { return nk_; }
   int64_t PointCount() const { return int64_t{ni_} * nj_ * nk_; }
-  int64_t CellCount() const {
-    return int64_t{ni_ - 1} * (nj_ - 1) * (nk_ - 1);
-  }
+  int64_t CellCount() const { return int64_t{ni_ - 1} * (nj_ - 1) * (nk_ - 1); }
 
   int64_t Index(int i, int j, int k) const {
     assert(i >= 0 && i < ni_ && j >= 0 && j < nj_ && k >= 0 && k < nk_);

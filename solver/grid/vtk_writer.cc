@@ -44,8 +44,8 @@ absl::Status WriteVtkStructuredGrid(const StructuredBlock& block,
   auto file = OpenForWriting(path, /*binary=*/false);
   if (!file.ok()) return file.status();
   std::FILE* f = file->get();
-  const std::string extent = absl::StrFormat(
-      "0 %d 0 %d 0 %d", block.ni() - 1, block.nj() - 1, block.nk() - 1);
+  const std::string extent = absl::StrFormat("0 %d 0 %d 0 %d", block.ni() - 1,
+                                             block.nj() - 1, block.nk() - 1);
   std::fprintf(f,
                "<?xml version=\"1.0\"?>\n"
                "<VTKFile type=\"StructuredGrid\" version=\"1.0\" "

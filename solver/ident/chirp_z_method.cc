@@ -3,9 +3,9 @@
 
 #include "absl/strings/str_format.h"
 #include "solver/ident/chirp_z.h"
-#include "solver/numerics/cubic_spline.h"
 #include "solver/ident/forced_methods.h"
 #include "solver/ident/motion_projection.h"
+#include "solver/numerics/cubic_spline.h"
 
 namespace dynderiv::ident {
 namespace {

@@ -2,9 +2,9 @@
 #include <numbers>
 #include <random>
 
-#include "solver/numerics/cubic_spline.h"
 #include "solver/ident/free_methods.h"
 #include "solver/ident/least_squares.h"
+#include "solver/numerics/cubic_spline.h"
 
 namespace dynderiv::ident {
 namespace {

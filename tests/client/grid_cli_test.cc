@@ -14,8 +14,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::CliRun;
-using testing::Scratch;
 using ::testing::HasSubstr;
+using testing::Scratch;
 
 CliRun RunCli(const std::string& args) {
   return testing::RunCli(DYNDERIV_CLI, args);
@@ -49,7 +49,8 @@ TEST(GridCliTest, EveryExampleCaseMakesAGrid) {
     const auto doc = nlohmann::json::parse(r.out);
     const auto& block = doc["blocks"][0];
     EXPECT_EQ(doc["cells"].get<int64_t>(),
-              (block["ni"].get<int64_t>() - 1) * (block["nj"].get<int64_t>() - 1) *
+              (block["ni"].get<int64_t>() - 1) *
+                  (block["nj"].get<int64_t>() - 1) *
                   (block["nk"].get<int64_t>() - 1));
     EXPECT_EQ(doc["quality"]["non_positive_volumes"], 0);
     EXPECT_LT(doc["quality"]["max_closure_error"].get<double>(), 1e-14);
@@ -64,9 +65,9 @@ TEST(GridCliTest, EveryExampleCaseMakesAGrid) {
 TEST(GridCliTest, Plot3dFileRoundTripGivesIdenticalQuality) {
   for (const std::string format : {"plot3d-binary", "plot3d-ascii"}) {
     const fs::path out = Scratch(format);
-    const CliRun made = RunCli("grid " + WriteCase("cone.json", BluntCone()) +
-                               " --out " + out.string() + " --format " +
-                               format + " --quality --json");
+    const CliRun made =
+        RunCli("grid " + WriteCase("cone.json", BluntCone()) + " --out " +
+               out.string() + " --format " + format + " --quality --json");
     ASSERT_EQ(made.exit_code, 0) << made.err;
     nlohmann::json loaded_case = {
         {"name", "loaded"},
@@ -128,8 +129,9 @@ TEST(GridCliTest, BadSpecsNameTheField) {
       {"/grid/circumferential", 2, "grid.circumferential = 2: too few cells"},
       {"/grid/growth_limit", 2.0, "grid.growth_limit = 2 is outside (1, 1.5]"},
       {"/grid/wall_spacing", -0.001, "grid.wall_spacing = -0.001"},
-      {"/grid/outer_distance", 0.1, "grid.outer_distance = 0.1 reference "
-                                    "lengths puts the outer boundary inside"},
+      {"/grid/outer_distance", 0.1,
+       "grid.outer_distance = 0.1 reference "
+       "lengths puts the outer boundary inside"},
       {"/flow/mach", 0.8, "a subsonic freestream needs a wake grid"},
       {"/flow/mach", 0, "flow.mach = 0 is outside (0, 20] (it is required)"},
       {"/grid/plot3d_file", "/nonexistent/grid.xyz",
@@ -156,8 +158,8 @@ TEST(GridCliTest, BadSpecsNameTheField) {
                                Scratch("f").string() + " --format cgns");
   EXPECT_EQ(format.exit_code, 2);
   EXPECT_THAT(format.err, HasSubstr("--format 'cgns' is not known"));
-  const CliRun missing = RunCli("grid /nonexistent.json --out " +
-                                Scratch("m").string());
+  const CliRun missing =
+      RunCli("grid /nonexistent.json --out " + Scratch("m").string());
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_THAT(missing.err, HasSubstr("/nonexistent.json: cannot open"));
 }

@@ -73,9 +73,9 @@ TEST(SectionShapeTest, Naca) {
   ASSERT_TRUE(naca.ok()) << naca.status();
   // Abbott & von Doenhoff's thickness integral with the closed trailing edge:
   // 2·5t·(0.2969·2/3 − 0.126/2 − 0.3516/3 + 0.2843/4 − 0.1036/5).
-  const double exact = 10 * 0.12 *
-                       (0.2969 * 2 / 3 - 0.126 / 2 - 0.3516 / 3 + 0.2843 / 4 -
-                        0.1036 / 5);
+  const double exact =
+      10 * 0.12 *
+      (0.2969 * 2 / 3 - 0.126 / 2 - 0.3516 / 3 + 0.2843 / 4 - 0.1036 / 5);
   EXPECT_NEAR((*naca)->Area(), exact, 1e-9);
   EXPECT_NEAR(GreenArea(**naca, 4000), exact, 1e-6);
   EXPECT_NEAR((*naca)->AtParameter(0.5).normal_x, -1.0, 1e-15);

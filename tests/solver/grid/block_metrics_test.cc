@@ -33,7 +33,8 @@ StructuredBlock Lattice(int n, const Eigen::Matrix3d& map,
 }
 
 TEST(BlockMetricsTest, UnitLattice) {
-  const BlockMetrics m = ComputeMetrics(Lattice(3, Eigen::Matrix3d::Identity()));
+  const BlockMetrics m =
+      ComputeMetrics(Lattice(3, Eigen::Matrix3d::Identity()));
   for (double v : m.volume) EXPECT_NEAR(v, 1.0, 1e-13);
   for (const auto& s : m.i_face_area) {
     EXPECT_TRUE(s.isApprox(Eigen::Vector3d::UnitX(), 1e-14));
@@ -120,7 +121,8 @@ TEST(GridQualityTest, StretchedLatticeReportsAspectAndGrowth) {
   StructuredBlock b(3, 3, 5);
   for (int k = 0; k < 5; ++k) {
     for (int j = 0; j < 3; ++j) {
-      for (int i = 0; i < 3; ++i) b.SetPoint(i, j, k, {1.0 * i, 1.0 * j, (1 << k) - 1.0});
+      for (int i = 0; i < 3; ++i)
+        b.SetPoint(i, j, k, {1.0 * i, 1.0 * j, (1 << k) - 1.0});
     }
   }
   StructuredGrid grid;

@@ -106,7 +106,8 @@ TEST_P(BodyGridTest, CellsAreClosedAndPositiveAndBoundariesExact) {
         EXPECT_EQ(b.y()[first], 0.0);
         EXPECT_EQ(b.y()[last], 0.0);
         for (int j = 0; j < b.nj(); ++j) {
-          const int64_t n = b.Index(i, j, k), mirror = b.Index(i, b.nj() - 1 - j, k);
+          const int64_t n = b.Index(i, j, k),
+                        mirror = b.Index(i, b.nj() - 1 - j, k);
           ASSERT_EQ(b.y()[n], b.y()[mirror]);
           ASSERT_EQ(b.z()[n], -b.z()[mirror]);
         }
@@ -225,8 +226,8 @@ TEST(BodyGridTest, SmoothingKeepsTheGridValidAndTheWallSpacing) {
     EXPECT_EQ(s.Point(i, 3, s.nk() - 1), a.Point(i, 3, a.nk() - 1));
     EXPECT_NEAR((s.Point(i, 3, 1) - s.Point(i, 3, 0)).norm(),
                 options.wall_spacing, 2e-3 * options.wall_spacing);
-    moved = std::max(moved,
-                     (s.Point(i, 3, s.nk() / 2) - a.Point(i, 3, a.nk() / 2)).norm());
+    moved = std::max(
+        moved, (s.Point(i, 3, s.nk() / 2) - a.Point(i, 3, a.nk() / 2)).norm());
   }
   EXPECT_GT(moved, 1e-3);
 }

@@ -141,7 +141,8 @@ TEST_F(Plot3dTest, BadFilesGetClearErrors) {
     return b;
   };
   const uint32_t n = uint32_t(blocks[0].PointCount());
-  EXPECT_THAT(ErrorOf(with_block_marker(12 * n)), HasSubstr("single precision"));
+  EXPECT_THAT(ErrorOf(with_block_marker(12 * n)),
+              HasSubstr("single precision"));
   EXPECT_THAT(ErrorOf(with_block_marker(28 * n)), HasSubstr("iblank"));
   EXPECT_THAT(ErrorOf(with_block_marker(24 * n - 8)), HasSubstr("need"));
 

@@ -35,9 +35,9 @@ SectionGridOptions Options(int around) {
 }
 
 TEST(SectionGridTest, ValidClosedPeriodicAndPlanar) {
-  for (auto shape : {SectionParams::Shape::kDiamond,
-                     SectionParams::Shape::kBiconvex,
-                     SectionParams::Shape::kNaca4Digit}) {
+  for (auto shape :
+       {SectionParams::Shape::kDiamond, SectionParams::Shape::kBiconvex,
+        SectionParams::Shape::kNaca4Digit}) {
     const auto section = Section(shape);
     auto grid = GenerateSectionGrid(*section, Options(96));
     ASSERT_TRUE(grid.ok()) << grid.status();
@@ -58,8 +58,9 @@ TEST(SectionGridTest, ValidClosedPeriodicAndPlanar) {
     }
     for (int i = 0; i < b.ni(); ++i) {
       EXPECT_NEAR((b.Point(i, 0, 1) - b.Point(i, 0, 0)).norm(), 2e-3, 2e-7);
-      EXPECT_NEAR((b.Point(i, 0, b.nk() - 1) - Eigen::Vector3d(0.5, 0, 0)).norm(),
-                  8.0, 1e-12);
+      EXPECT_NEAR(
+          (b.Point(i, 0, b.nk() - 1) - Eigen::Vector3d(0.5, 0, 0)).norm(), 8.0,
+          1e-12);
     }
     EXPECT_EQ(grid->patches[0].kind, "periodic");
     EXPECT_EQ(grid->patches[2].kind, "symmetry");

@@ -9,8 +9,8 @@ namespace {
 using ::testing::HasSubstr;
 
 TEST(WallClusteringTest, FirstSpacingExactAndOneGrowthRatio) {
-  auto s = GeometricDistribution(5.0, {.cells = 48, .first_spacing = 1e-3,
-                                       .growth_limit = 1.25});
+  auto s = GeometricDistribution(
+      5.0, {.cells = 48, .first_spacing = 1e-3, .growth_limit = 1.25});
   ASSERT_TRUE(s.ok()) << s.status();
   ASSERT_EQ(s->size(), 49u);
   EXPECT_EQ((*s)[0], 0.0);
@@ -24,8 +24,8 @@ TEST(WallClusteringTest, FirstSpacingExactAndOneGrowthRatio) {
 }
 
 TEST(WallClusteringTest, TooFewCellsNamesTheFieldsAndTheRemedy) {
-  auto s = GeometricDistribution(6.6, {.cells = 48, .first_spacing = 1e-3,
-                                       .growth_limit = 1.15});
+  auto s = GeometricDistribution(
+      6.6, {.cells = 48, .first_spacing = 1e-3, .growth_limit = 1.15});
   ASSERT_FALSE(s.ok());
   EXPECT_THAT(s.status().message(), HasSubstr("grid.normal = 48"));
   EXPECT_THAT(s.status().message(), HasSubstr("grid.growth_limit = 1.15"));
@@ -37,8 +37,8 @@ TEST(WallClusteringTest, TooFewCellsNamesTheFieldsAndTheRemedy) {
 }
 
 TEST(WallClusteringTest, SpacingTooLargeForTheLine) {
-  auto s = GeometricDistribution(1.0, {.cells = 20, .first_spacing = 0.1,
-                                       .growth_limit = 1.15});
+  auto s = GeometricDistribution(
+      1.0, {.cells = 20, .first_spacing = 0.1, .growth_limit = 1.15});
   ASSERT_FALSE(s.ok());
   EXPECT_THAT(s.status().message(), HasSubstr("grid.wall_spacing"));
 }

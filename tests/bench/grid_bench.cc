@@ -1,0 +1,102 @@
+// Grid generation, metrics and I/O throughput. Read the numbers; tests never
+// assert them. The 0.3-million-cell case is the ANSR 9-caliber grid of
+// cases/ansr_9cal_pitch_m2.5.json refined to 96 x 64 x 48.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "solver/geometry/analytic_bodies.h"
+#include "solver/grid/block_metrics.h"
+#include "solver/grid/body_of_revolution_grid.h"
+#include "solver/grid/grid_quality.h"
+#include "solver/grid/plot3d.h"
+
+namespace dynderiv {
+namespace {
+
+// axial x (2/3 axial) x 48 cells: 96 gives 294 912.
+grid::BodyGridOptions AnsrOptions(int axial) {
+  grid::BodyGridOptions o;
+  o.axial = axial;
+  o.circumferential = 2 * axial / 3;
+  o.normal = 48;
+  o.half_body = true;
+  o.wall_spacing = 2e-3;
+  o.growth_limit = 1.15;
+  o.mach = 2.5;
+  return o;
+}
+
+std::unique_ptr<geometry::BodyOfRevolution> Ansr() {
+  return *geometry::MakeOgiveCylinder({.diameter = 1.0,
+                                       .nose_length_calibers = 3.0,
+                                       .total_length_calibers = 9.0});
+}
+
+void BM_GenerateBodyGrid(benchmark::State& state) {
+  const auto body = Ansr();
+  const grid::BodyGridOptions o = AnsrOptions(int(state.range(0)));
+  int64_t cells = 0;
+  for (auto _ : state) {
+    auto g = grid::GenerateBodyOfRevolutionGrid(*body, o);
+    cells = g->CellCount();
+    benchmark::DoNotOptimize(g);
+  }
+  state.counters["cells"] = double(cells);
+  state.SetItemsProcessed(state.iterations() * cells);
+}
+BENCHMARK(BM_GenerateBodyGrid)
+    ->Arg(48)
+    ->Arg(96)
+    ->Arg(192)
+    ->Unit(benchmark::kMillisecond);
+
+void BM_GenerateSmoothedBodyGrid(benchmark::State& state) {
+  const auto body = Ansr();
+  grid::BodyGridOptions o = AnsrOptions(96);
+  o.smoothing_iterations = int(state.range(0));
+  for (auto _ : state) {
+    auto g = grid::GenerateBodyOfRevolutionGrid(*body, o);
+    benchmark::DoNotOptimize(g);
+  }
+}
+BENCHMARK(BM_GenerateSmoothedBodyGrid)->Arg(100)->Unit(benchmark::kMillisecond);
+
+void BM_Metrics(benchmark::State& state) {
+  const auto g = *grid::GenerateBodyOfRevolutionGrid(*Ansr(), AnsrOptions(96));
+  for (auto _ : state) {
+    auto m = grid::ComputeMetrics(g.blocks[0]);
+    benchmark::DoNotOptimize(m);
+  }
+  state.SetItemsProcessed(state.iterations() * g.CellCount());
+}
+BENCHMARK(BM_Metrics)->Unit(benchmark::kMillisecond);
+
+void BM_QualityReport(benchmark::State& state) {
+  const auto g = *grid::GenerateBodyOfRevolutionGrid(*Ansr(), AnsrOptions(96));
+  const std::vector<grid::BlockMetrics> m = {grid::ComputeMetrics(g.blocks[0])};
+  for (auto _ : state) {
+    auto q = grid::AssessQuality(g, m);
+    benchmark::DoNotOptimize(q);
+  }
+}
+BENCHMARK(BM_QualityReport)->Unit(benchmark::kMillisecond);
+
+void BM_Plot3dBinaryRoundTrip(benchmark::State& state) {
+  const auto g = *grid::GenerateBodyOfRevolutionGrid(*Ansr(), AnsrOptions(96));
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "dynderiv_bench_grid.xyz")
+          .string();
+  for (auto _ : state) {
+    auto s = grid::WritePlot3d(g.blocks, path, grid::Plot3dFormat::kBinary);
+    auto back = grid::ReadPlot3d(path, 1 << 26);
+    benchmark::DoNotOptimize(back);
+  }
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_Plot3dBinaryRoundTrip)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace dynderiv
+
+BENCHMARK_MAIN();
