@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The main job end to end, until the daemon and the flow solver land:
-# installs the dependencies, builds the CLI, and identifies the derivatives
-# of the two bundled histories (cases/histories/) — a forced pitching flat
-# plate at Mach 2 and a free pitch vibration — printing them beside the
-# values the histories were built from.
+# installs the dependencies, builds the CLI, generates the grid of the
+# Army-Navy Spinner Rocket case (Plot3D and VTK, with its quality report),
+# and identifies the derivatives of the two bundled histories
+# (cases/histories/) — a forced pitching flat plate at Mach 2 and a free
+# pitch vibration — printing them beside the values they were built from.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -11,6 +12,11 @@ cd "$(dirname "$0")/.."
 cmake --preset release >/dev/null
 cmake --build --preset release --target dynderiv -j "$(nproc)"
 cli=build/release/client/dynderiv
+
+echo
+echo "== Grid: ANSR 9 calibers, M = 2.5 (build/demo/grid: grid.xyz, then grid.vts for ParaView)"
+"$cli" grid cases/ansr_9cal_pitch_m2.5.json --out build/demo/grid --quality
+"$cli" grid cases/ansr_9cal_pitch_m2.5.json --out build/demo/grid --format vtk >/dev/null
 
 echo
 echo "== Forced pitch: flat plate, M = 2, pivot at quarter chord, k = 0.1"
