@@ -13,6 +13,7 @@ option(DYNDERIV_BUILD_TESTS "Build tests and benchmarks" ON)
 include(cmake/DynderivOptions.cmake)
 
 find_package(Threads REQUIRED)
+find_package(OpenMP REQUIRED)
 find_package(absl CONFIG REQUIRED)
 find_package(Protobuf REQUIRED)
 find_package(gRPC CONFIG REQUIRED)

@@ -1,5 +1,9 @@
 # dynderiv_solver: the numerical core. No gRPC, no SQLite, never prints.
 add_library(dynderiv_solver
+  flow/boundary_conditions.cc
+  flow/flow_block.cc
+  flow/flux_scheme.cc
+  flow/residual.cc
   geometry/analytic_bodies.cc
   geometry/geometry_from_spec.cc
   geometry/profile_body.cc
@@ -47,5 +51,5 @@ add_library(dynderiv_solver
 target_include_directories(dynderiv_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dynderiv_solver
   PUBLIC dynderiv_proto absl::status absl::statusor absl::strings
-    absl::str_format Eigen3::Eigen
+    absl::str_format Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE dynderiv_options)

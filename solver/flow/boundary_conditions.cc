@@ -1,0 +1,176 @@
+#include "solver/flow/boundary_conditions.h"
+
+#include <cmath>
+
+#include "absl/status/status.h"
+#include "absl/strings/str_format.h"
+
+namespace dynderiv::flow {
+namespace {
+
+void Store(const IdealGas& gas, const Primitive& w, double* u) {
+  const Conservative c = gas.ToConservative(w);
+  for (int m = 0; m < kVars; ++m) u[m] = c[m];
+}
+
+// Velocity mirrored about the face plane in the frame of the moving face.
+Primitive Mirror(const Primitive& w, const Eigen::Vector3d& n,
+                 const Eigen::Vector3d& face_velocity) {
+  const Eigen::Vector3d rel =
+      Eigen::Vector3d(w[1], w[2], w[3]) - face_velocity;
+  const Eigen::Vector3d mirrored = rel - 2.0 * rel.dot(n) * n + face_velocity;
+  return {w[0], mirrored.x(), mirrored.y(), mirrored.z(), w[4]};
+}
+
+// Riemann-invariant state at a far-field face; n points out of the domain.
+Primitive FarFieldState(const IdealGas& gas, const Primitive& inside,
+                        const Primitive& outside, const Eigen::Vector3d& n,
+                        double grid_speed) {
+  const double g = gas.gamma;
+  const Eigen::Vector3d ui(inside[1], inside[2], inside[3]);
+  const Eigen::Vector3d uo(outside[1], outside[2], outside[3]);
+  const double ci = gas.SoundSpeed(inside), co = gas.SoundSpeed(outside);
+  const double ti = ui.dot(n) - grid_speed, to = uo.dot(n) - grid_speed;
+  if (ti <= -ci) return outside;  // supersonic inflow
+  if (ti >= ci) return inside;    // supersonic outflow
+  const double r_plus = ti + 2.0 * ci / (g - 1.0);
+  const double r_minus = to - 2.0 * co / (g - 1.0);
+  const double theta = 0.5 * (r_plus + r_minus);
+  const double c = 0.25 * (g - 1.0) * (r_plus - r_minus);
+  const Primitive& up = theta < 0.0 ? outside : inside;  // upstream side
+  const Eigen::Vector3d uu(up[1], up[2], up[3]);
+  const double entropy = up[4] / std::pow(up[0], g);
+  const Eigen::Vector3d u = uu + (theta + grid_speed - uu.dot(n)) * n;
+  const double rho = std::pow(c * c / (g * entropy), 1.0 / (g - 1.0));
+  return {rho, u.x(), u.y(), u.z(), rho * c * c / g};
+}
+
+}  // namespace
+
+absl::StatusOr<BoundaryKind> ParseBoundaryKind(const std::string& key) {
+  if (key == "wall") return BoundaryKind::kWall;
+  if (key == "far_field") return BoundaryKind::kFarField;
+  if (key == "supersonic_inflow") return BoundaryKind::kSupersonicInflow;
+  if (key == "supersonic_outflow") return BoundaryKind::kSupersonicOutflow;
+  if (key == "symmetry") return BoundaryKind::kSymmetry;
+  if (key == "axis") return BoundaryKind::kAxis;
+  if (key == "periodic") return BoundaryKind::kPeriodic;
+  return absl::InvalidArgumentError(absl::StrFormat(
+      "boundary kind \"%s\" is not known; use wall, far_field, "
+      "supersonic_inflow, supersonic_outflow, symmetry, axis or periodic",
+      key));
+}
+
+std::vector<BoundaryRow> BoundaryRows(const FlowBlock& block,
+                                      const grid::BoundaryPatch& patch) {
+  const int face = static_cast<int>(patch.face);
+  const int d = face / 2;
+  const bool max_side = face % 2 == 1;
+  const int cells[3] = {block.ci(), block.cj(), block.ck()};
+  const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
+  const FaceSet& faces = block.Faces(d);
+  std::vector<BoundaryRow> rows;
+  rows.reserve(size_t(cells[t1]) * cells[t2]);
+  for (int b = 0; b < cells[t2]; ++b) {
+    for (int a = 0; a < cells[t1]; ++a) {
+      auto at = [&](int along) {
+        int ijk[3];
+        ijk[d] = along;
+        ijk[t1] = a;
+        ijk[t2] = b;
+        return std::array<int, 3>{ijk[0], ijk[1], ijk[2]};
+      };
+      auto cell = [&](int along) {
+        const auto c = at(along);
+        return block.Cell(c[0], c[1], c[2]);
+      };
+      const int n = cells[d];
+      BoundaryRow row;
+      row.d = d;
+      const auto f = at(max_side ? n : 0);
+      row.face = faces.Index(f[0], f[1], f[2]);
+      row.outward = max_side ? 1.0 : -1.0;
+      for (int l = 0; l < 2; ++l) {
+        const int inside = max_side ? n - 1 - l : l;
+        row.inside[l] = cell(inside);
+        row.ghost[l] = cell(max_side ? n + l : -1 - l);
+        row.opposite[l] = cell(max_side ? l : n - 1 - l);
+        const auto c = at(std::min(inside, n - 1));
+        row.depth[l] = std::abs((faces.centre0[row.face] -
+                                 block.CentreReference(c[0], c[1], c[2]))
+                                    .dot(faces.normal0[row.face]));
+      }
+      rows.push_back(row);
+    }
+  }
+  return rows;
+}
+
+void ApplyBoundaryConditions(const FlowBlock& block, const IdealGas& gas,
+                             const Primitive& freestream,
+                             const std::vector<BoundaryKind>& kinds,
+                             const std::vector<std::vector<BoundaryRow>>& rows,
+                             std::vector<double>& u) {
+  double* q = u.data();
+  for (size_t p = 0; p < kinds.size(); ++p) {
+    const BoundaryKind kind = kinds[p];
+    const std::vector<BoundaryRow>& patch_rows = rows[p];
+#pragma omp parallel for schedule(static)
+    for (size_t r = 0; r < patch_rows.size(); ++r) {
+      const BoundaryRow& row = patch_rows[r];
+      const FaceSet& faces = block.Faces(row.d);
+      double* g0 = q + kVars * row.ghost[0];
+      double* g1 = q + kVars * row.ghost[1];
+      const double* i0 = q + kVars * row.inside[0];
+      const double* i1 = q + kVars * row.inside[1];
+      switch (kind) {
+        case BoundaryKind::kPeriodic: {
+          const double* o0 = q + kVars * row.opposite[0];
+          const double* o1 = q + kVars * row.opposite[1];
+          for (int m = 0; m < kVars; ++m) {
+            g0[m] = o0[m];
+            g1[m] = o1[m];
+          }
+          break;
+        }
+        case BoundaryKind::kAxis:
+        case BoundaryKind::kSupersonicOutflow:
+          for (int m = 0; m < kVars; ++m) g0[m] = g1[m] = i0[m];
+          break;
+        case BoundaryKind::kSupersonicInflow:
+          Store(gas, freestream, g0);
+          Store(gas, freestream, g1);
+          break;
+        case BoundaryKind::kFarField: {
+          const Eigen::Vector3d n = row.outward * faces.normal[row.face];
+          const Primitive b =
+              FarFieldState(gas, gas.ToPrimitive(i0), freestream, n,
+                            row.outward * faces.grid_speed[row.face]);
+          Store(gas, b, g0);
+          Store(gas, b, g1);
+          break;
+        }
+        case BoundaryKind::kWall:
+        case BoundaryKind::kSymmetry: {
+          const Eigen::Vector3d n = faces.normal[row.face];
+          const Eigen::Vector3d& x0 = faces.centre0[row.face];
+          const Eigen::Vector3d v = block.GridVelocity(x0);
+          Primitive w0 = Mirror(gas.ToPrimitive(i0), n, v);
+          Primitive w1 = Mirror(gas.ToPrimitive(i1), n, v);
+          if (kind == BoundaryKind::kWall) {
+            // p_ghost = p_inside + ∂p/∂n_out · 2·depth, ∂p/∂n_out = −ρ a·n_out.
+            const double an =
+                row.outward * block.GridAcceleration(x0).dot(n);
+            w0[4] -= 2.0 * row.depth[0] * w0[0] * an;
+            w1[4] -= 2.0 * row.depth[1] * w1[0] * an;
+          }
+          Store(gas, w0, g0);
+          Store(gas, w1, g1);
+          break;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace dynderiv::flow

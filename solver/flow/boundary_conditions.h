@@ -1,0 +1,62 @@
+#ifndef DYNDERIV_SOLVER_FLOW_BOUNDARY_CONDITIONS_H_
+#define DYNDERIV_SOLVER_FLOW_BOUNDARY_CONDITIONS_H_
+
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "solver/flow/flow_block.h"
+#include "solver/flow/ideal_gas.h"
+
+namespace dynderiv::flow {
+
+// The boundary registry: case-spec keys to conditions.
+enum class BoundaryKind {
+  kWall,               // slip wall, moving with the grid
+  kFarField,           // characteristic (Riemann invariants), moving grid
+  kSupersonicInflow,   // freestream imposed
+  kSupersonicOutflow,  // extrapolated
+  kSymmetry,           // mirror plane
+  kAxis,               // degenerate faces (zero area); ghosts extrapolated
+  kPeriodic,           // seam: ghosts from the opposite face
+};
+
+absl::StatusOr<BoundaryKind> ParseBoundaryKind(const std::string& key);
+
+// One cell row normal to a boundary face: the face, and the cells at depth
+// 0 and 1 inside and outside (ghosts), as FlowBlock::Cell indices.
+struct BoundaryRow {
+  int d = 0;
+  int64_t face = 0;
+  // +1 when the stored face normal points out of the block (max faces).
+  double outward = 1.0;
+  int64_t inside[2] = {0, 0};
+  int64_t ghost[2] = {0, 0};
+  // The cells at the opposite end of the block (periodic partner):
+  // opposite[0] is the one the first ghost copies.
+  int64_t opposite[2] = {0, 0};
+  // Distances of inside[0], inside[1] centres from the face plane.
+  double depth[2] = {0.0, 0.0};
+};
+
+// All rows of a patch, in the order the loads and tests see them.
+std::vector<BoundaryRow> BoundaryRows(const FlowBlock& block,
+                                      const grid::BoundaryPatch& patch);
+
+// Fills the ghost layers of every patch of `block` in `u` (conservative,
+// FlowBlock::Cell indexing). Walls and symmetry planes mirror the velocity
+// relative to the moving face; the wall ghost pressure carries the normal
+// momentum balance with the wall's acceleration, ∂p/∂n = −ρ·a_wall·n
+// (the curvature term ρu_t²/R is left out, as usual for slip walls).
+// The far field uses the Riemann invariants Θ ± 2a/(γ−1) of the motion
+// relative to the face, with entropy and tangential velocity taken from
+// upstream.
+void ApplyBoundaryConditions(const FlowBlock& block, const IdealGas& gas,
+                             const Primitive& freestream,
+                             const std::vector<BoundaryKind>& kinds,
+                             const std::vector<std::vector<BoundaryRow>>& rows,
+                             std::vector<double>& u);
+
+}  // namespace dynderiv::flow
+
+#endif  // DYNDERIV_SOLVER_FLOW_BOUNDARY_CONDITIONS_H_

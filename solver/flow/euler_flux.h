@@ -1,0 +1,134 @@
+#ifndef DYNDERIV_SOLVER_FLOW_EULER_FLUX_H_
+#define DYNDERIV_SOLVER_FLOW_EULER_FLUX_H_
+
+#include <algorithm>
+#include <cmath>
+
+#include "solver/flow/ideal_gas.h"
+
+// Inviscid numerical fluxes through a moving face, per unit area. Inline:
+// they are the innermost loop of the solver.
+namespace dynderiv::flow {
+
+// A face: unit normal, area, and the normal speed of the grid v_g·n̂. The
+// fluxes see the relative contravariant velocity Θ = u·n̂ − v_g·n̂.
+struct FaceFrame {
+  double nx = 0.0, ny = 0.0, nz = 0.0;
+  double grid_speed = 0.0;
+};
+
+// F·n̂ of the Euler equations on a moving face (ALE form):
+// (ρΘ, ρuΘ + p n̂, ρEΘ + p u·n̂).
+inline void PhysicalFlux(const IdealGas& gas, const Primitive& w,
+                         const FaceFrame& f, double* flux) {
+  const double un = w[1] * f.nx + w[2] * f.ny + w[3] * f.nz;
+  const double theta = un - f.grid_speed;
+  const double kinetic = 0.5 * (w[1] * w[1] + w[2] * w[2] + w[3] * w[3]);
+  const double energy = w[4] / (gas.gamma - 1.0) + w[0] * kinetic;
+  const double mass = w[0] * theta;
+  flux[0] = mass;
+  flux[1] = mass * w[1] + w[4] * f.nx;
+  flux[2] = mass * w[2] + w[4] * f.ny;
+  flux[3] = mass * w[3] + w[4] * f.nz;
+  flux[4] = energy * theta + w[4] * un;
+}
+
+// Steger–Warming flux-vector splitting (Steger & Warming, J. Comput. Phys.
+// 40, 1981) on a moving face: the static splitting formula with the
+// eigenvalues Θ, Θ ± a of the relative motion (the eigenvectors do not
+// change). sign = +1 gives F⁺, −1 gives F⁻; F⁺ + F⁻ = PhysicalFlux.
+inline void StegerWarmingFlux(const IdealGas& gas, const Primitive& w,
+                              const FaceFrame& f, double sign, double* flux) {
+  const double g = gas.gamma;
+  const double c = std::sqrt(g * w[4] / w[0]);
+  const double un = w[1] * f.nx + w[2] * f.ny + w[3] * f.nz;
+  const double theta = un - f.grid_speed;
+  auto split = [sign](double lambda) {
+    return 0.5 * (lambda + sign * std::abs(lambda));
+  };
+  const double l1 = split(theta), l4 = split(theta + c), l5 = split(theta - c);
+  const double s = w[0] / (2.0 * g);
+  const double a = 2.0 * (g - 1.0) * l1 + l4 + l5;
+  const double q2 = w[1] * w[1] + w[2] * w[2] + w[3] * w[3];
+  const double cn = c * un;
+  flux[0] = s * a;
+  flux[1] = s * (a * w[1] + c * f.nx * (l4 - l5));
+  flux[2] = s * (a * w[2] + c * f.ny * (l4 - l5));
+  flux[3] = s * (a * w[3] + c * f.nz * (l4 - l5));
+  // ½|u ± c n̂|² = ½q² ± c·u_n + ½c².
+  flux[4] = s * ((g - 1.0) * l1 * q2 + l4 * (0.5 * q2 + cn + 0.5 * c * c) +
+                 l5 * (0.5 * q2 - cn + 0.5 * c * c) +
+                 (3.0 - g) * (l4 + l5) * c * c / (2.0 * (g - 1.0)));
+}
+
+// Roe's approximate Riemann solver (Roe, J. Comput. Phys. 43, 1981) on a
+// moving face, with Harten's entropy fix (Harten, J. Comput. Phys. 49,
+// 1983): |λ| below δ = entropy_fix·(|Θ̃| + ã) is replaced by (λ² + δ²)/2δ.
+inline void RoeFlux(const IdealGas& gas, const Primitive& wl,
+                    const Primitive& wr, const FaceFrame& f,
+                    double entropy_fix, double* flux) {
+  const double g = gas.gamma;
+  double fl[5], fr[5];
+  PhysicalFlux(gas, wl, f, fl);
+  PhysicalFlux(gas, wr, f, fr);
+  const double hl =
+      g / (g - 1.0) * wl[4] / wl[0] +
+      0.5 * (wl[1] * wl[1] + wl[2] * wl[2] + wl[3] * wl[3]);
+  const double hr =
+      g / (g - 1.0) * wr[4] / wr[0] +
+      0.5 * (wr[1] * wr[1] + wr[2] * wr[2] + wr[3] * wr[3]);
+  const double sl = std::sqrt(wl[0]), sr = std::sqrt(wr[0]);
+  const double inv = 1.0 / (sl + sr);
+  const double rho = sl * sr;
+  const double u = (sl * wl[1] + sr * wr[1]) * inv;
+  const double v = (sl * wl[2] + sr * wr[2]) * inv;
+  const double w = (sl * wl[3] + sr * wr[3]) * inv;
+  const double h = (sl * hl + sr * hr) * inv;
+  const double q2 = u * u + v * v + w * w;
+  const double c2 = std::max((g - 1.0) * (h - 0.5 * q2), 1e-300);
+  const double c = std::sqrt(c2);
+  const double un = u * f.nx + v * f.ny + w * f.nz;
+  const double theta = un - f.grid_speed;
+  const double delta = entropy_fix * (std::abs(theta) + c);
+  auto fix = [delta](double lambda) {
+    const double a = std::abs(lambda);
+    return a < delta ? 0.5 * (lambda * lambda + delta * delta) / delta : a;
+  };
+  const double l1 = fix(theta), l4 = fix(theta + c), l5 = fix(theta - c);
+
+  const double dr = wr[0] - wl[0], dp = wr[4] - wl[4];
+  const double du = wr[1] - wl[1], dv = wr[2] - wl[2], dw = wr[3] - wl[3];
+  const double dun = du * f.nx + dv * f.ny + dw * f.nz;
+  const double a1 = l1 * (dr - dp / c2);
+  const double a4 = l4 * (dp + rho * c * dun) / (2.0 * c2);
+  const double a5 = l5 * (dp - rho * c * dun) / (2.0 * c2);
+  // Shear waves: ρ̃ (Δu − Δu_n n̂), carried at λ1.
+  const double sx = l1 * rho * (du - dun * f.nx);
+  const double sy = l1 * rho * (dv - dun * f.ny);
+  const double sz = l1 * rho * (dw - dun * f.nz);
+  double d[5];
+  d[0] = a1 + a4 + a5;
+  d[1] = a1 * u + a4 * (u + c * f.nx) + a5 * (u - c * f.nx) + sx;
+  d[2] = a1 * v + a4 * (v + c * f.ny) + a5 * (v - c * f.ny) + sy;
+  d[3] = a1 * w + a4 * (w + c * f.nz) + a5 * (w - c * f.nz) + sz;
+  d[4] = a1 * 0.5 * q2 + a4 * (h + c * un) + a5 * (h - c * un) + u * sx +
+         v * sy + w * sz;
+  for (int m = 0; m < 5; ++m) flux[m] = 0.5 * (fl[m] + fr[m] - d[m]);
+}
+
+// Limiters of the slope ratio, as functions of the two one-sided
+// differences: minmod (the NND scheme's) and van Albada's (smooth).
+inline double Minmod(double a, double b) {
+  if (a * b <= 0.0) return 0.0;
+  return std::abs(a) < std::abs(b) ? a : b;
+}
+
+inline double VanAlbada(double a, double b) {
+  const double ab = a * b;
+  if (ab <= 0.0) return 0.0;
+  return ab * (a + b) / (a * a + b * b);
+}
+
+}  // namespace dynderiv::flow
+
+#endif  // DYNDERIV_SOLVER_FLOW_EULER_FLUX_H_

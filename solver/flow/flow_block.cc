@@ -1,0 +1,128 @@
+#include "solver/flow/flow_block.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace dynderiv::flow {
+namespace {
+
+// ∫ (x − pivot) × n dA over the bilinear face a-b-c-d (cyclic), oriented as
+// ½(c − a) × (d − b). The integrand is of degree 2 in each parameter, so
+// the 2 × 2 Gauss rule is exact.
+Eigen::Vector3d FaceMoment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                           const Eigen::Vector3d& c, const Eigen::Vector3d& d,
+                           const Eigen::Vector3d& pivot) {
+  constexpr double kG = 0.21132486540518713;  // (1 − 1/√3)/2
+  const double nodes[2] = {kG, 1.0 - kG};
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (double u : nodes) {
+    for (double v : nodes) {
+      const Eigen::Vector3d x = (1 - u) * (1 - v) * a + u * (1 - v) * b +
+                                u * v * c + (1 - u) * v * d;
+      const Eigen::Vector3d xu = (1 - v) * (b - a) + v * (c - d);
+      const Eigen::Vector3d xv = (1 - u) * (d - a) + u * (c - b);
+      sum += 0.25 * (x - pivot).cross(xu.cross(xv));
+    }
+  }
+  return sum;
+}
+
+}  // namespace
+
+FlowBlock::FlowBlock(const grid::StructuredBlock& block,
+                     const std::vector<grid::BoundaryPatch>& patches,
+                     const Eigen::Vector3d& pivot)
+    : ci_(block.ni() - 1),
+      cj_(block.nj() - 1),
+      ck_(block.nk() - 1),
+      patches_(patches),
+      pivot0_(pivot) {
+  stride_ = {1, ci_ + 2 * kGhost,
+             int64_t{ci_ + 2 * kGhost} * (cj_ + 2 * kGhost)};
+  grid::BlockMetrics m = grid::ComputeMetrics(block);
+  volume_ = std::move(m.volume);
+  centre0_ = std::move(m.cell_centre);
+  const std::vector<Eigen::Vector3d>* areas[3] = {
+      &m.i_face_area, &m.j_face_area, &m.k_face_area};
+  const std::vector<Eigen::Vector3d>* centres[3] = {
+      &m.i_face_centre, &m.j_face_centre, &m.k_face_centre};
+  const int dims[3][3] = {{ci_ + 1, cj_, ck_},
+                          {ci_, cj_ + 1, ck_},
+                          {ci_, cj_, ck_ + 1}};
+  const auto p = [&](int i, int j, int k) { return block.Point(i, j, k); };
+  for (int d = 0; d < 3; ++d) {
+    FaceSet& f = faces_[d];
+    f.ni = dims[d][0];
+    f.nj = dims[d][1];
+    f.nk = dims[d][2];
+    const size_t n = areas[d]->size();
+    f.area.resize(n);
+    f.normal0.resize(n);
+    f.moment0.resize(n);
+    f.centre0 = *centres[d];
+    for (int k = 0; k < f.nk; ++k) {
+      for (int j = 0; j < f.nj; ++j) {
+        for (int i = 0; i < f.ni; ++i) {
+          const int64_t e = f.Index(i, j, k);
+          const Eigen::Vector3d& s = (*areas[d])[e];
+          f.area[e] = s.norm();
+          f.normal0[e] = f.area[e] > 0.0 ? Eigen::Vector3d(s / f.area[e])
+                                         : Eigen::Vector3d::Zero();
+          // The same cyclic node order as the metrics' area vectors.
+          if (d == 0) {
+            f.moment0[e] = FaceMoment(p(i, j, k), p(i, j + 1, k),
+                                      p(i, j + 1, k + 1), p(i, j, k + 1),
+                                      pivot);
+          } else if (d == 1) {
+            f.moment0[e] = FaceMoment(p(i, j, k), p(i, j, k + 1),
+                                      p(i + 1, j, k + 1), p(i + 1, j, k),
+                                      pivot);
+          } else {
+            f.moment0[e] = FaceMoment(p(i, j, k), p(i + 1, j, k),
+                                      p(i + 1, j + 1, k), p(i, j + 1, k),
+                                      pivot);
+          }
+        }
+      }
+    }
+  }
+  pose_.pivot = pivot;
+  SetPose(pose_);
+}
+
+void FlowBlock::SetPose(const RigidPose& pose) {
+  pose_ = pose;
+  const Eigen::Matrix3d& r = pose.rotation;
+  const Eigen::Vector3d v = r.transpose() * pose.velocity;
+  const Eigen::Vector3d w = r.transpose() * pose.angular_velocity;
+  for (FaceSet& f : faces_) {
+    const size_t n = f.area.size();
+    f.normal.resize(n);
+    f.grid_speed.resize(n);
+    for (size_t e = 0; e < n; ++e) {
+      f.normal[e] = r * f.normal0[e];
+      f.grid_speed[e] =
+          f.area[e] > 0.0
+              ? v.dot(f.normal0[e]) + w.dot(f.moment0[e]) / f.area[e]
+              : 0.0;
+    }
+  }
+}
+
+Eigen::Vector3d FlowBlock::Position(const Eigen::Vector3d& x0) const {
+  return pose_.pivot + pose_.rotation * (x0 - pivot0_);
+}
+
+Eigen::Vector3d FlowBlock::GridVelocity(const Eigen::Vector3d& x0) const {
+  const Eigen::Vector3d r = pose_.rotation * (x0 - pivot0_);
+  return pose_.velocity + pose_.angular_velocity.cross(r);
+}
+
+Eigen::Vector3d FlowBlock::GridAcceleration(const Eigen::Vector3d& x0) const {
+  const Eigen::Vector3d r = pose_.rotation * (x0 - pivot0_);
+  const Eigen::Vector3d& w = pose_.angular_velocity;
+  return pose_.acceleration + pose_.angular_acceleration.cross(r) +
+         w.cross(w.cross(r));
+}
+
+}  // namespace dynderiv::flow

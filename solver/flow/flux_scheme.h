@@ -1,0 +1,41 @@
+#ifndef DYNDERIV_SOLVER_FLOW_FLUX_SCHEME_H_
+#define DYNDERIV_SOLVER_FLOW_FLUX_SCHEME_H_
+
+#include <string>
+
+#include "absl/status/statusor.h"
+
+namespace dynderiv::flow {
+
+// The inviscid discretization, chosen by numerics.scheme / .limiter.
+//
+// "nnd": the NND scheme of Zhang & Zhuang (Acta Aerodynamica Sinica 9(4),
+// 1991, "Non-oscillatory, containing no free parameters, and dissipative"),
+// in its variable-reconstruction form: primitive variables reconstructed to
+// the face with minmod-limited slopes, then Steger–Warming flux-vector
+// splitting F⁺(W_L) + F⁻(W_R). (The flux-reconstruction form limits the split
+// fluxes instead; on moving curvilinear grids it needs four split-flux
+// evaluations per face against two, for the same order and the same minmod
+// switch to first order at extrema.)
+// "roe": Roe's flux with MUSCL reconstruction of the primitive variables,
+// van Albada's limiter by default, and Harten's entropy fix.
+struct SchemeOptions {
+  enum class Flux { kStegerWarming, kRoe };
+  enum class Limiter { kMinmod, kVanAlbada };
+  Flux flux = Flux::kStegerWarming;
+  Limiter limiter = Limiter::kMinmod;
+  double entropy_fix = 0.1;
+  // False: first-order (piecewise-constant) reconstruction.
+  bool second_order = true;
+};
+
+// Registry lookup: scheme key "nnd" or "roe" (empty = "nnd"), limiter key
+// "minmod" or "van_albada" (empty = the scheme's default). INVALID_ARGUMENT
+// naming numerics.scheme / numerics.limiter / numerics.entropy_fix.
+absl::StatusOr<SchemeOptions> MakeSchemeOptions(const std::string& scheme,
+                                                const std::string& limiter,
+                                                double entropy_fix);
+
+}  // namespace dynderiv::flow
+
+#endif  // DYNDERIV_SOLVER_FLOW_FLUX_SCHEME_H_

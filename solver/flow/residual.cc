@@ -1,0 +1,177 @@
+#include "solver/flow/residual.h"
+
+#include <cassert>
+#include <cmath>
+
+#include "solver/flow/euler_flux.h"
+
+namespace dynderiv::flow {
+namespace {
+
+template <typename Limiter>
+void Reconstruct(const double* wm, const double* w0, const double* w1,
+                 const double* w2, Limiter limiter, Primitive& left,
+                 Primitive& right) {
+  for (int m = 0; m < kVars; ++m) {
+    const double d0 = w0[m] - wm[m], d1 = w1[m] - w0[m], d2 = w2[m] - w1[m];
+    left[m] = w0[m] + 0.5 * limiter(d0, d1);
+    right[m] = w1[m] - 0.5 * limiter(d2, d1);
+  }
+}
+
+}  // namespace
+
+ResidualEvaluator::ResidualEvaluator(const FlowBlock& block,
+                                     const IdealGas& gas,
+                                     const SchemeOptions& scheme,
+                                     const Primitive& freestream)
+    : block_(block), gas_(gas), scheme_(scheme), freestream_(freestream) {
+  w_.assign(size_t(kVars * block.StoredCells()), 0.0);
+  for (int d = 0; d < 3; ++d) {
+    flux_[d].assign(kVars * block.Faces(d).area.size(), 0.0);
+    lambda_[d].assign(block.Faces(d).area.size(), 0.0);
+  }
+  for (const grid::BoundaryPatch& patch : block.patches()) {
+    // Patch kinds were validated by the spec layer.
+    const auto kind = ParseBoundaryKind(patch.kind);
+    assert(kind.ok());
+    kinds_.push_back(kind.ok() ? *kind : BoundaryKind::kSupersonicOutflow);
+    rows_.push_back(BoundaryRows(block, patch));
+  }
+}
+
+void ResidualEvaluator::ApplyBoundaryConditions(std::vector<double>& u) {
+  flow::ApplyBoundaryConditions(block_, gas_, freestream_, kinds_, rows_, u);
+}
+
+void ResidualEvaluator::ComputeFaceFluxes(int d) {
+  const FaceSet& faces = block_.Faces(d);
+  const int64_t s = block_.Stride(d);
+  const double* w = w_.data();
+  double* flux = flux_[d].data();
+  double* lambda = lambda_[d].data();
+  const SchemeOptions scheme = scheme_;
+  const IdealGas gas = gas_;
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < faces.nk; ++k) {
+    for (int j = 0; j < faces.nj; ++j) {
+      for (int i = 0; i < faces.ni; ++i) {
+        const int64_t e = faces.Index(i, j, k);
+        const double area = faces.area[e];
+        double* f = flux + kVars * e;
+        if (area == 0.0) {  // the axis: no flux, no wave speed
+          for (int m = 0; m < kVars; ++m) f[m] = 0.0;
+          lambda[e] = 0.0;
+          continue;
+        }
+        const int64_t c1 = block_.Cell(i, j, k);
+        const double* wm = w + kVars * (c1 - 2 * s);
+        const double* w0 = w + kVars * (c1 - s);
+        const double* w1 = w + kVars * c1;
+        const double* w2 = w + kVars * (c1 + s);
+        Primitive left, right;
+        if (scheme.second_order) {
+          if (scheme.limiter == SchemeOptions::Limiter::kMinmod) {
+            Reconstruct(wm, w0, w1, w2, Minmod, left, right);
+          } else {
+            Reconstruct(wm, w0, w1, w2, VanAlbada, left, right);
+          }
+          // Positivity: fall back to first order on this face.
+          if (!(left[0] > 0.0 && left[4] > 0.0 && right[0] > 0.0 &&
+                right[4] > 0.0)) {
+            for (int m = 0; m < kVars; ++m) {
+              left[m] = w0[m];
+              right[m] = w1[m];
+            }
+          }
+        } else {
+          for (int m = 0; m < kVars; ++m) {
+            left[m] = w0[m];
+            right[m] = w1[m];
+          }
+        }
+        const Eigen::Vector3d& n = faces.normal[e];
+        const FaceFrame frame{n.x(), n.y(), n.z(), faces.grid_speed[e]};
+        if (scheme.flux == SchemeOptions::Flux::kStegerWarming) {
+          double fp[kVars], fm[kVars];
+          StegerWarmingFlux(gas, left, frame, 1.0, fp);
+          StegerWarmingFlux(gas, right, frame, -1.0, fm);
+          for (int m = 0; m < kVars; ++m) f[m] = (fp[m] + fm[m]) * area;
+        } else {
+          RoeFlux(gas, left, right, frame, scheme.entropy_fix, f);
+          for (int m = 0; m < kVars; ++m) f[m] *= area;
+        }
+        // Spectral radius from the mean of the two cell states.
+        const double rho = 0.5 * (w0[0] + w1[0]), p = 0.5 * (w0[4] + w1[4]);
+        const double un = 0.5 * ((w0[1] + w1[1]) * n.x() +
+                                 (w0[2] + w1[2]) * n.y() +
+                                 (w0[3] + w1[3]) * n.z());
+        lambda[e] = (std::abs(un - frame.grid_speed) +
+                     std::sqrt(gas.gamma * p / rho)) *
+                    area;
+      }
+    }
+  }
+}
+
+void ResidualEvaluator::Evaluate(std::vector<double>& u,
+                                 std::vector<double>& r) {
+  ApplyBoundaryConditions(u);
+  const int64_t stored = block_.StoredCells();
+  const double* q = u.data();
+  double* w = w_.data();
+  const IdealGas gas = gas_;
+#pragma omp parallel for schedule(static)
+  for (int64_t c = 0; c < stored; ++c) {
+    const Primitive p = gas.ToPrimitive(q + kVars * c);
+    for (int m = 0; m < kVars; ++m) w[kVars * c + m] = p[m];
+  }
+  for (int d = 0; d < 3; ++d) ComputeFaceFluxes(d);
+
+  // Walls: exactly impermeable. The pressure is the normal momentum flux
+  // the scheme computed (the Riemann-solver compression included).
+  wall_faces_.clear();
+  for (size_t p = 0; p < kinds_.size(); ++p) {
+    if (kinds_[p] != BoundaryKind::kWall) continue;
+    for (const BoundaryRow& row : rows_[p]) {
+      const FaceSet& faces = block_.Faces(row.d);
+      double* f = flux_[row.d].data() + kVars * row.face;
+      const double area = faces.area[row.face];
+      if (area == 0.0) continue;
+      const Eigen::Vector3d& n = faces.normal[row.face];
+      const double pw = (f[1] * n.x() + f[2] * n.y() + f[3] * n.z()) / area;
+      f[0] = 0.0;
+      f[1] = pw * n.x() * area;
+      f[2] = pw * n.y() * area;
+      f[3] = pw * n.z() * area;
+      f[4] = pw * faces.grid_speed[row.face] * area;
+      wall_faces_.push_back({row.d, row.face, pw});
+    }
+  }
+
+  const int ci = block_.ci(), cj = block_.cj(), ck = block_.ck();
+  const FaceSet &fi = block_.Faces(0), &fj = block_.Faces(1),
+                &fk = block_.Faces(2);
+  const double *xi = flux_[0].data(), *xj = flux_[1].data(),
+               *xk = flux_[2].data();
+  double* res = r.data();
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < ck; ++k) {
+    for (int j = 0; j < cj; ++j) {
+      for (int i = 0; i < ci; ++i) {
+        const double* a0 = xi + kVars * fi.Index(i, j, k);
+        const double* a1 = xi + kVars * fi.Index(i + 1, j, k);
+        const double* b0 = xj + kVars * fj.Index(i, j, k);
+        const double* b1 = xj + kVars * fj.Index(i, j + 1, k);
+        const double* c0 = xk + kVars * fk.Index(i, j, k);
+        const double* c1 = xk + kVars * fk.Index(i, j, k + 1);
+        double* out = res + kVars * block_.Cell(i, j, k);
+        for (int m = 0; m < kVars; ++m) {
+          out[m] = (a1[m] - a0[m]) + (b1[m] - b0[m]) + (c1[m] - c0[m]);
+        }
+      }
+    }
+  }
+}
+
+}  // namespace dynderiv::flow

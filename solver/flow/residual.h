@@ -1,0 +1,72 @@
+#ifndef DYNDERIV_SOLVER_FLOW_RESIDUAL_H_
+#define DYNDERIV_SOLVER_FLOW_RESIDUAL_H_
+
+#include <array>
+#include <vector>
+
+#include "solver/flow/boundary_conditions.h"
+#include "solver/flow/flow_block.h"
+#include "solver/flow/flux_scheme.h"
+#include "solver/flow/ideal_gas.h"
+
+namespace dynderiv::flow {
+
+// The spatial discretization of one block: R(U) = Σ_faces F·A, the net
+// outflow of mass, momentum and energy of every cell (cell-centred finite
+// volume). Before the fluxes the boundary conditions fill the two ghost
+// layers; after them the wall faces are made exactly impermeable (their
+// flux is the pressure part only) and their pressures kept for the loads.
+//
+// Conservative variables are stored per cell, five consecutive doubles
+// (ρ, ρu, ρv, ρw, ρE), at FlowBlock::Cell indices with ghosts; R uses the
+// same indexing. Face fluxes are computed once per face into per-direction
+// arrays and gathered per cell, so the threads never write the same cell
+// and the result does not depend on their number.
+class ResidualEvaluator {
+ public:
+  // REQUIRES: `block` outlives this; every patch kind is a known boundary.
+  ResidualEvaluator(const FlowBlock& block, const IdealGas& gas,
+                    const SchemeOptions& scheme, const Primitive& freestream);
+
+  // Fills ghosts of `u` (so it is not const), then writes R into `r`
+  // (interior cells). Also refreshes the face spectral radii.
+  void Evaluate(std::vector<double>& u, std::vector<double>& r);
+
+  // (|Θ| + a)·A of every face of direction d, from the last Evaluate.
+  const std::vector<double>& SpectralRadius(int d) const {
+    return lambda_[d];
+  }
+  // Pressure on each wall face (patch order, then row order), from the last
+  // Evaluate.
+  struct WallFace {
+    int d;
+    int64_t face;
+    double pressure;
+  };
+  const std::vector<WallFace>& wall_faces() const { return wall_faces_; }
+
+  const IdealGas& gas() const { return gas_; }
+  const Primitive& freestream() const { return freestream_; }
+  const FlowBlock& block() const { return block_; }
+  // Primitive variables of every stored cell from the last Evaluate.
+  const std::vector<double>& primitive() const { return w_; }
+
+ private:
+  void ApplyBoundaryConditions(std::vector<double>& u);
+  void ComputeFaceFluxes(int d);
+
+  const FlowBlock& block_;
+  IdealGas gas_;
+  SchemeOptions scheme_;
+  Primitive freestream_;
+  std::vector<double> w_;  // primitive, stored cells
+  std::array<std::vector<double>, 3> flux_;    // 5 per face, × area
+  std::array<std::vector<double>, 3> lambda_;  // per face
+  std::vector<WallFace> wall_faces_;
+  std::vector<BoundaryKind> kinds_;
+  std::vector<std::vector<BoundaryRow>> rows_;
+};
+
+}  // namespace dynderiv::flow
+
+#endif  // DYNDERIV_SOLVER_FLOW_RESIDUAL_H_
