@@ -47,6 +47,7 @@ add_library(dynderiv_solver
   ident/time_history.cc
   numerics/arc_length.cc
   run/case_file.cc
+  time/lu_sgs.cc
   numerics/cubic_spline.cc)
 target_include_directories(dynderiv_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dynderiv_solver

@@ -145,7 +145,7 @@ void ResidualEvaluator::Evaluate(std::vector<double>& u,
       f[2] = pw * n.y() * area;
       f[3] = pw * n.z() * area;
       f[4] = pw * faces.grid_speed[row.face] * area;
-      wall_faces_.push_back({row.d, row.face, pw});
+      wall_faces_.push_back({row.d, row.face, row.outward, pw});
     }
   }
 

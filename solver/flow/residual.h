@@ -41,6 +41,8 @@ class ResidualEvaluator {
   struct WallFace {
     int d;
     int64_t face;
+    // +1 when the stored face normal points out of the fluid (into the body).
+    double outward;
     double pressure;
   };
   const std::vector<WallFace>& wall_faces() const { return wall_faces_; }

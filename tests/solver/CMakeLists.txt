@@ -7,6 +7,7 @@ add_subdirectory(numerics)
 add_subdirectory(ident)
 add_subdirectory(geometry)
 add_subdirectory(grid)
+add_subdirectory(flow)
 
 add_executable(make_demo_histories ../support/make_demo_histories.cc)
 target_link_libraries(make_demo_histories PRIVATE dynderiv_test_support

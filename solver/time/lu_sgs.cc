@@ -1,0 +1,164 @@
+#include "solver/time/lu_sgs.h"
+
+#include <cmath>
+
+#include "absl/status/status.h"
+#include "absl/strings/str_format.h"
+#include "solver/flow/euler_flux.h"
+
+namespace dynderiv::time {
+namespace {
+
+using flow::kVars;
+
+// Slabs of the sweep partition; fixed, so results do not depend on threads.
+constexpr int kSlabs = 16;
+
+}  // namespace
+
+LuSgsSolver::LuSgsSolver(flow::ResidualEvaluator& residual)
+    : residual_(residual), block_(residual.block()) {
+  const size_t n = size_t(kVars * block_.StoredCells());
+  r_.assign(n, 0.0);
+  du_.assign(n, 0.0);
+  diagonal_.assign(size_t(block_.StoredCells()), 0.0);
+  // Split the direction with more cells of j and k.
+  const int cells = std::max(block_.cj(), block_.ck());
+  const int slabs = std::min(kSlabs, cells);
+  for (int s = 0; s <= slabs; ++s) {
+    slab_edges_.push_back(static_cast<int>(int64_t{cells} * s / slabs));
+  }
+}
+
+void LuSgsSolver::Sweep(int slab_begin, int slab_end,
+                        const std::vector<double>& u, bool forward) {
+  const flow::IdealGas& gas = residual_.gas();
+  const std::vector<double>& w = residual_.primitive();
+  const bool split_j = block_.cj() >= block_.ck();
+  const int ci = block_.ci(), cj = block_.cj(), ck = block_.ck();
+  const int j0 = split_j ? slab_begin : 0, j1 = split_j ? slab_end : cj;
+  const int k0 = split_j ? 0 : slab_begin, k1 = split_j ? ck : slab_end;
+  const int lo[3] = {0, j0, k0}, hi[3] = {ci, j1, k1};
+  const int count = (k1 - k0) * (j1 - j0) * ci;
+  for (int n = 0; n < count; ++n) {
+    const int m = forward ? n : count - 1 - n;
+    const int i = m % ci;
+    const int j = j0 + (m / ci) % (j1 - j0);
+    const int k = k0 + m / (ci * (j1 - j0));
+    const int ijk[3] = {i, j, k};
+    const int64_t c = block_.Cell(i, j, k);
+    double sum[kVars] = {0, 0, 0, 0, 0};
+    for (int d = 0; d < 3; ++d) {
+      const int step = forward ? -1 : 1;
+      const int along = ijk[d] + step;
+      if (along < lo[d] || along >= hi[d]) continue;  // boundary or slab edge
+      const flow::FaceSet& faces = block_.Faces(d);
+      int f[3] = {i, j, k};
+      if (!forward) f[d] += 1;
+      const int64_t e = faces.Index(f[0], f[1], f[2]);
+      const double area = faces.area[e];
+      if (area == 0.0) continue;
+      const int64_t nb = c + step * block_.Stride(d);
+      // Normal from this cell towards the neighbour.
+      const double sign = static_cast<double>(step);
+      const Eigen::Vector3d& nf = faces.normal[e];
+      const flow::FaceFrame frame{sign * nf.x(), sign * nf.y(), sign * nf.z(),
+                                  sign * faces.grid_speed[e]};
+      const double* dun = du_.data() + kVars * nb;
+      const double* un = u.data() + kVars * nb;
+      double shifted[kVars];
+      for (int v = 0; v < kVars; ++v) shifted[v] = un[v] + dun[v];
+      flow::Primitive w_nb, w_shift;
+      for (int v = 0; v < kVars; ++v) w_nb[v] = w[kVars * nb + v];
+      w_shift = gas.ToPrimitive(shifted);
+      double f0[kVars], f1[kVars];
+      flow::PhysicalFlux(gas, w_nb, frame, f0);
+      flow::PhysicalFlux(gas, w_shift, frame, f1);
+      const double lambda = residual_.SpectralRadius(d)[e];
+      for (int v = 0; v < kVars; ++v) {
+        sum[v] += 0.5 * ((f1[v] - f0[v]) * area - lambda * dun[v]);
+      }
+    }
+    double* du = du_.data() + kVars * c;
+    const double inv = 1.0 / diagonal_[c];
+    if (forward) {
+      for (int v = 0; v < kVars; ++v) du[v] = (-r_[kVars * c + v] - sum[v]) * inv;
+    } else {
+      for (int v = 0; v < kVars; ++v) du[v] -= sum[v] * inv;
+    }
+  }
+}
+
+absl::StatusOr<IterationReport> LuSgsSolver::Iterate(
+    std::vector<double>& u, double cfl, const PhysicalTimeTerms* physical) {
+  residual_.Evaluate(u, r_);
+  const int ci = block_.ci(), cj = block_.cj(), ck = block_.ck();
+  const flow::FaceSet &fi = block_.Faces(0), &fj = block_.Faces(1),
+                      &fk = block_.Faces(2);
+  const std::vector<double> &li = residual_.SpectralRadius(0),
+                            &lj = residual_.SpectralRadius(1),
+                            &lk = residual_.SpectralRadius(2);
+  double sum_squares = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : sum_squares)
+  for (int k = 0; k < ck; ++k) {
+    for (int j = 0; j < cj; ++j) {
+      for (int i = 0; i < ci; ++i) {
+        const int64_t c = block_.Cell(i, j, k);
+        const double volume = block_.Volume(i, j, k);
+        const double lambda =
+            li[fi.Index(i, j, k)] + li[fi.Index(i + 1, j, k)] +
+            lj[fj.Index(i, j, k)] + lj[fj.Index(i, j + 1, k)] +
+            lk[fk.Index(i, j, k)] + lk[fk.Index(i, j, k + 1)];
+        double d = lambda * (1.0 / cfl + 0.5);
+        if (physical != nullptr) {
+          const double* un = physical->u_n->data() + kVars * c;
+          const double* unm1 = physical->a2 != 0.0
+                                   ? physical->u_nm1->data() + kVars * c
+                                   : un;
+          const double* uc = u.data() + kVars * c;
+          for (int v = 0; v < kVars; ++v) {
+            r_[kVars * c + v] += volume *
+                                 (physical->a0 * uc[v] + physical->a1 * un[v] +
+                                  physical->a2 * unm1[v]) /
+                                 physical->dt;
+          }
+          d += physical->a0 * volume / physical->dt;
+        }
+        diagonal_[c] = d;
+        const double rho = r_[kVars * c] / volume;
+        sum_squares += rho * rho;
+      }
+    }
+  }
+  IterationReport report;
+  report.residual = std::sqrt(sum_squares / double(block_.CellCount()));
+
+  const int slabs = static_cast<int>(slab_edges_.size()) - 1;
+#pragma omp parallel for schedule(static, 1)
+  for (int s = 0; s < slabs; ++s) {
+    Sweep(slab_edges_[s], slab_edges_[s + 1], u, /*forward=*/true);
+    Sweep(slab_edges_[s], slab_edges_[s + 1], u, /*forward=*/false);
+  }
+
+  const flow::IdealGas& gas = residual_.gas();
+  int64_t bad = -1;
+  for (int k = 0; k < ck && bad < 0; ++k) {
+    for (int j = 0; j < cj && bad < 0; ++j) {
+      for (int i = 0; i < ci; ++i) {
+        const int64_t c = block_.Cell(i, j, k);
+        double* q = u.data() + kVars * c;
+        for (int v = 0; v < kVars; ++v) q[v] += du_[kVars * c + v];
+        const double p = gas.Pressure(q);
+        if (!(q[0] > 0.0) || !(p > 0.0) || !std::isfinite(q[4])) {
+          return absl::FailedPreconditionError(absl::StrFormat(
+              "the solution lost positivity at cell i=%d j=%d k=%d "
+              "(density %g, pressure %g)",
+              i, j, k, q[0], p));
+        }
+      }
+    }
+  }
+  return report;
+}
+
+}  // namespace dynderiv::time

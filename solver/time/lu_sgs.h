@@ -1,0 +1,62 @@
+#ifndef DYNDERIV_SOLVER_TIME_LU_SGS_H_
+#define DYNDERIV_SOLVER_TIME_LU_SGS_H_
+
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "solver/flow/residual.h"
+
+namespace dynderiv::time {
+
+// The physical-time terms of dual time stepping: dU/dt ≈ (a0·U + a1·Uⁿ +
+// a2·Uⁿ⁻¹)/Δt, so BDF2 is (3/2, −2, 1/2) and BDF1 (1, −1, 0).
+struct PhysicalTimeTerms {
+  double dt = 0.0;
+  double a0 = 1.5, a1 = -2.0, a2 = 0.5;
+  const std::vector<double>* u_n = nullptr;
+  const std::vector<double>* u_nm1 = nullptr;  // unused when a2 == 0
+};
+
+struct IterationReport {
+  // RMS over the cells of the density residual per unit volume, before
+  // the update.
+  double residual = 0.0;
+};
+
+// Matrix-free LU-SGS (Yoon & Jameson, AIAA J. 26(9), 1988) in pseudo time
+// with local time steps Δτ = CFL·V/Σλ: the implicit operator is factored as
+// (D + L)·D⁻¹·(D + U) with the spectral-radius diagonal
+// D = Σλ·(1/CFL + ½) + a0·V/Δt, and the off-diagonal products
+// ½(ΔF − λ·ΔU) of the neighbours evaluated as flux differences.
+//
+// The sweeps run over a fixed partition of k into slabs, each swept
+// forward and backward on its own (the neighbours across a slab boundary
+// enter with ΔU = 0), so that threads can take slabs and the result is the
+// same for any number of threads.
+class LuSgsSolver {
+ public:
+  explicit LuSgsSolver(flow::ResidualEvaluator& residual);
+
+  // One pseudo-time iteration: U += ΔU. `physical` null: steady.
+  // FAILED_PRECONDITION naming the cell (i, j, k) and the value when the
+  // update produces a non-finite or non-positive density or pressure.
+  absl::StatusOr<IterationReport> Iterate(
+      std::vector<double>& u, double cfl,
+      const PhysicalTimeTerms* physical = nullptr);
+
+  // R* of the last Iterate (interior cells, FlowBlock::Cell indexing).
+  const std::vector<double>& residual() const { return r_; }
+
+ private:
+  void Sweep(int slab_begin, int slab_end, const std::vector<double>& u,
+             bool forward);
+
+  flow::ResidualEvaluator& residual_;
+  const flow::FlowBlock& block_;
+  std::vector<double> r_, du_, diagonal_;
+  std::vector<int> slab_edges_;
+};
+
+}  // namespace dynderiv::time
+
+#endif  // DYNDERIV_SOLVER_TIME_LU_SGS_H_
