@@ -45,9 +45,11 @@ add_library(dynderiv_solver
   ident/phase_method.cc
   ident/regression_method.cc
   ident/time_history.cc
+  loads/force_integrator.cc
   numerics/arc_length.cc
   run/case_file.cc
   time/lu_sgs.cc
+  time/pseudo_time.cc
   numerics/cubic_spline.cc)
 target_include_directories(dynderiv_solver PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dynderiv_solver

@@ -116,13 +116,15 @@ inline void RoeFlux(const IdealGas& gas, const Primitive& wl,
   for (int m = 0; m < 5; ++m) flux[m] = 0.5 * (fl[m] + fr[m] - d[m]);
 }
 
-// Limiters of the slope ratio, as functions of the two one-sided
-// differences: minmod (the NND scheme's) and van Albada's (smooth).
+// Limiters as functions of the two one-sided differences: minmod (the NND
+// scheme's) and van Albada's (smooth).
 inline double Minmod(double a, double b) {
   if (a * b <= 0.0) return 0.0;
   return std::abs(a) < std::abs(b) ? a : b;
 }
 
+// Van Albada, van Leer & Roberts (Astron. Astrophys. 108, 1982), clipped to
+// zero at extrema so that it stays TVD.
 inline double VanAlbada(double a, double b) {
   const double ab = a * b;
   if (ab <= 0.0) return 0.0;

@@ -30,4 +30,29 @@ std::vector<grid::BoundaryPatch> OpenBoxPatches() {
           {0, BlockFace::kKMax, "far_field"}};
 }
 
+grid::StructuredGrid Ramp(int ci, int ck, double ramp_deg) {
+  grid::StructuredGrid g;
+  g.blocks.emplace_back(ci + 1, 2, ck + 1);
+  grid::StructuredBlock& b = g.blocks.back();
+  const double slope = std::tan(ramp_deg * M_PI / 180.0);
+  for (int k = 0; k <= ck; ++k) {
+    for (int j = 0; j <= 1; ++j) {
+      for (int i = 0; i <= ci; ++i) {
+        const double x = -0.5 + 2.0 * i / ci;
+        const double wall = x > 0.0 ? x * slope : 0.0;
+        // j runs towards −z so that (i, j, k) = (x, −z, y) is right-handed.
+        b.SetPoint(i, j, k, {x, wall + (1.6 - wall) * k / ck, -0.1 * j});
+      }
+    }
+  }
+  using grid::BlockFace;
+  g.patches = {{0, BlockFace::kIMin, "supersonic_inflow"},
+               {0, BlockFace::kIMax, "supersonic_outflow"},
+               {0, BlockFace::kJMin, "symmetry"},
+               {0, BlockFace::kJMax, "symmetry"},
+               {0, BlockFace::kKMin, "wall"},
+               {0, BlockFace::kKMax, "far_field"}};
+  return g;
+}
+
 }  // namespace dynderiv::flow::testing

@@ -15,6 +15,12 @@ grid::StructuredBlock DistortedBox(int ci, int cj, int ck);
 // in i, periodic in j, far field in k.
 std::vector<grid::BoundaryPatch> OpenBoxPatches();
 
+// A 2-D compression ramp of angle `ramp_deg` starting at x = 0, in a
+// channel x ∈ [−0.5, 1.5], y from the wall to 1.6; one cell in z (j) with
+// symmetry planes. Patches: supersonic inflow / outflow in i, symmetry in
+// j, wall at k_min, far field at k_max.
+grid::StructuredGrid Ramp(int ci, int ck, double ramp_deg);
+
 }  // namespace dynderiv::flow::testing
 
 #endif  // DYNDERIV_TESTS_SOLVER_FLOW_FLOW_TEST_GRIDS_H_

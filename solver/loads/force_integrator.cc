@@ -1,0 +1,50 @@
+#include "solver/loads/force_integrator.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace dynderiv::loads {
+
+Coefficients IntegrateLoads(const flow::ResidualEvaluator& residual,
+                            const ReferenceValues& reference, double alpha,
+                            double beta) {
+  const flow::FlowBlock& block = residual.block();
+  const double p_inf = residual.freestream()[4];
+  const Eigen::Vector3d pivot = block.pose().pivot;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  for (const auto& wall : residual.wall_faces()) {
+    const flow::FaceSet& faces = block.Faces(wall.d);
+    // Normal out of the body (into the fluid).
+    const Eigen::Vector3d n_body = -wall.outward * faces.normal[wall.face];
+    const Eigen::Vector3d f =
+        -(wall.pressure - p_inf) * faces.area[wall.face] * n_body;
+    force += f;
+    moment += (block.Position(faces.centre0[wall.face]) - pivot).cross(f);
+  }
+  const Eigen::Matrix3d& r = block.pose().rotation;
+  Eigen::Vector3d fb = r.transpose() * force;
+  Eigen::Vector3d mb = r.transpose() * moment;
+  if (reference.half_body) {
+    fb = Eigen::Vector3d(2.0 * fb.x(), 0.0, 2.0 * fb.z());
+    mb = Eigen::Vector3d(0.0, 2.0 * mb.y(), 0.0);
+  }
+  const double q = 0.5;  // ½ρ∞V∞² in freestream units
+  const double qs = q * reference.area, qsl = qs * reference.length;
+  Coefficients c;
+  c.CA = fb.x() / qs;
+  c.CY = fb.y() / qs;
+  c.CN = fb.z() / qs;
+  c.Cl = mb.x() / qsl;
+  c.Cm = mb.y() / qsl;
+  c.Cn = mb.z() / qsl;
+  const Eigen::Vector3d fi = r * fb;
+  const Eigen::Vector3d drag(std::cos(alpha) * std::cos(beta), std::sin(beta),
+                             std::sin(alpha) * std::cos(beta));
+  const Eigen::Vector3d lift(-std::sin(alpha), 0.0, std::cos(alpha));
+  c.CD = fi.dot(drag) / qs;
+  c.CL = fi.dot(lift) / qs;
+  return c;
+}
+
+}  // namespace dynderiv::loads

@@ -1,0 +1,40 @@
+#ifndef DYNDERIV_SOLVER_LOADS_FORCE_INTEGRATOR_H_
+#define DYNDERIV_SOLVER_LOADS_FORCE_INTEGRATOR_H_
+
+#include <Eigen/Core>
+
+#include "solver/flow/residual.h"
+
+namespace dynderiv::loads {
+
+// Nondimensional reference values (lengths / Lref).
+struct ReferenceValues {
+  double area = 1.0;    // Sref / Lref²
+  double length = 1.0;  // 1 when the grid is scaled by Lref
+  // The grid is the y ≥ 0 half of a body symmetric about the x–z plane:
+  // forces in x and z and the moment about y are doubled, the others are
+  // zero by symmetry.
+  bool half_body = false;
+};
+
+// Body axes: x from nose to base, z the normal-force direction (positive
+// at α > 0), y to make it right-handed; Cm positive nose-up, about the
+// moment centre. Wind axes: CD along the freestream, CL normal to it in
+// the x–z plane.
+struct Coefficients {
+  double CN = 0, CA = 0, CY = 0;
+  double Cl = 0, Cm = 0, Cn = 0;
+  double CL = 0, CD = 0;
+};
+
+// Pressure integration over the wall faces of the last residual
+// evaluation: F = −Σ (p_w − p∞) n_body A about the current position of the
+// moment centre, expressed in body axes (the rotated grid's) and then in
+// wind axes (α, β of the freestream, radians).
+Coefficients IntegrateLoads(const flow::ResidualEvaluator& residual,
+                            const ReferenceValues& reference, double alpha,
+                            double beta);
+
+}  // namespace dynderiv::loads
+
+#endif  // DYNDERIV_SOLVER_LOADS_FORCE_INTEGRATOR_H_

@@ -1,0 +1,47 @@
+#include "solver/time/pseudo_time.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "absl/strings/str_cat.h"
+
+namespace dynderiv::time {
+
+double RampedCfl(const PseudoTimeControls& c, int iteration) {
+  if (c.cfl_ramp_iterations <= 0 || iteration >= c.cfl_ramp_iterations) {
+    return c.cfl;
+  }
+  const double f = static_cast<double>(iteration) / c.cfl_ramp_iterations;
+  return c.cfl_start + f * (c.cfl - c.cfl_start);
+}
+
+absl::StatusOr<ConvergenceReport> IterateToConvergence(
+    LuSgsSolver& solver, std::vector<double>& u,
+    const PseudoTimeControls& controls, const PhysicalTimeTerms* physical,
+    const IterationObserver& observer) {
+  ConvergenceReport report;
+  for (int it = 1; it <= controls.max_iterations; ++it) {
+    auto step = solver.Iterate(u, RampedCfl(controls, it - 1), physical);
+    if (!step.ok()) {
+      return absl::Status(step.status().code(),
+                          absl::StrCat("iteration ", it, ": ",
+                                       step.status().message()));
+    }
+    report.iterations = it;
+    if (it == 1) report.initial_residual = step->residual;
+    report.final_residual = step->residual;
+    report.orders_dropped =
+        report.final_residual > 0.0 && report.initial_residual > 0.0
+            ? std::log10(report.initial_residual / report.final_residual)
+            : (report.final_residual == 0.0 ? 16.0 : 0.0);
+    if (observer && !observer(it, step->residual)) break;
+    if (report.orders_dropped >= controls.residual_drop ||
+        report.final_residual == 0.0) {
+      report.converged = true;
+      break;
+    }
+  }
+  return report;
+}
+
+}  // namespace dynderiv::time

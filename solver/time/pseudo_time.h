@@ -1,0 +1,50 @@
+#ifndef DYNDERIV_SOLVER_TIME_PSEUDO_TIME_H_
+#define DYNDERIV_SOLVER_TIME_PSEUDO_TIME_H_
+
+#include <functional>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "solver/time/lu_sgs.h"
+
+namespace dynderiv::time {
+
+// Pseudo-time iteration controls (numerics.cfl, cfl_start,
+// cfl_ramp_iterations, and the iteration cap and residual drop).
+struct PseudoTimeControls {
+  double cfl = 5.0;
+  double cfl_start = 1.0;
+  int cfl_ramp_iterations = 50;
+  int max_iterations = 2000;
+  // Stop when the residual has fallen this many orders below the first
+  // iteration's.
+  double residual_drop = 6.0;
+};
+
+struct ConvergenceReport {
+  int iterations = 0;
+  double initial_residual = 0.0;
+  double final_residual = 0.0;
+  // log10(initial / final).
+  double orders_dropped = 0.0;
+  bool converged = false;
+};
+
+// Called after every iteration with its number (from 1) and residual; an
+// observer may stop the iteration by returning false (a cancel request).
+using IterationObserver = std::function<bool(int iteration, double residual)>;
+
+// CFL ramped linearly from cfl_start to cfl over the ramp iterations.
+double RampedCfl(const PseudoTimeControls& controls, int iteration);
+
+// Iterates LU-SGS until the residual drop or the cap (steady problems with
+// `physical` null, or the inner iterations of one dual-time step). A
+// positivity failure comes back with the iteration number added.
+absl::StatusOr<ConvergenceReport> IterateToConvergence(
+    LuSgsSolver& solver, std::vector<double>& u,
+    const PseudoTimeControls& controls, const PhysicalTimeTerms* physical,
+    const IterationObserver& observer = nullptr);
+
+}  // namespace dynderiv::time
+
+#endif  // DYNDERIV_SOLVER_TIME_PSEUDO_TIME_H_
