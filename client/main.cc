@@ -5,6 +5,7 @@
 
 #include "client/grid_command.h"
 #include "client/identify_command.h"
+#include "client/run_command.h"
 
 namespace {
 
@@ -16,12 +17,17 @@ int Run(int argc, char** argv) {
   CLI::App* identify_cmd = dynderiv::client::AddIdentifyCommand(app, identify);
   dynderiv::client::GridFlags grid;
   CLI::App* grid_cmd = dynderiv::client::AddGridCommand(app, grid);
+  dynderiv::client::RunFlags run;
+  CLI::App* run_cmd = dynderiv::client::AddRunCommand(app, run);
   CLI11_PARSE(app, argc, argv);
   if (identify_cmd->parsed()) {
     return dynderiv::client::RunIdentify(identify, std::cout, std::cerr);
   }
   if (grid_cmd->parsed()) {
     return dynderiv::client::RunGrid(grid, std::cout, std::cerr);
+  }
+  if (run_cmd->parsed()) {
+    return dynderiv::client::RunRun(run, std::cout, std::cerr);
   }
   return 0;
 }

@@ -48,6 +48,8 @@ add_library(dynderiv_solver
   loads/force_integrator.cc
   numerics/arc_length.cc
   run/case_file.cc
+  run/flow_setup.cc
+  run/steady_run.cc
   time/lu_sgs.cc
   time/pseudo_time.cc
   numerics/cubic_spline.cc)

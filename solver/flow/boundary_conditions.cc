@@ -16,8 +16,7 @@ void Store(const IdealGas& gas, const Primitive& w, double* u) {
 // Velocity mirrored about the face plane in the frame of the moving face.
 Primitive Mirror(const Primitive& w, const Eigen::Vector3d& n,
                  const Eigen::Vector3d& face_velocity) {
-  const Eigen::Vector3d rel =
-      Eigen::Vector3d(w[1], w[2], w[3]) - face_velocity;
+  const Eigen::Vector3d rel = Eigen::Vector3d(w[1], w[2], w[3]) - face_velocity;
   const Eigen::Vector3d mirrored = rel - 2.0 * rel.dot(n) * n + face_velocity;
   return {w[0], mirrored.x(), mirrored.y(), mirrored.z(), w[4]};
 }
@@ -96,9 +95,9 @@ std::vector<BoundaryRow> BoundaryRows(const FlowBlock& block,
         row.ghost[l] = cell(max_side ? n + l : -1 - l);
         row.opposite[l] = cell(max_side ? l : n - 1 - l);
         const auto c = at(std::min(inside, n - 1));
-        row.depth[l] = std::abs((faces.centre0[row.face] -
-                                 block.CentreReference(c[0], c[1], c[2]))
-                                    .dot(faces.normal0[row.face]));
+        row.depth[l] = std::abs(
+            (faces.centre0[row.face] - block.CentreReference(c[0], c[1], c[2]))
+                .dot(faces.normal0[row.face]));
       }
       rows.push_back(row);
     }
@@ -159,8 +158,7 @@ void ApplyBoundaryConditions(const FlowBlock& block, const IdealGas& gas,
           Primitive w1 = Mirror(gas.ToPrimitive(i1), n, v);
           if (kind == BoundaryKind::kWall) {
             // p_ghost = p_inside + ∂p/∂n_out · 2·depth, ∂p/∂n_out = −ρ a·n_out.
-            const double an =
-                row.outward * block.GridAcceleration(x0).dot(n);
+            const double an = row.outward * block.GridAcceleration(x0).dot(n);
             w0[4] -= 2.0 * row.depth[0] * w0[0] * an;
             w1[4] -= 2.0 * row.depth[1] * w1[0] * an;
           }

@@ -65,18 +65,16 @@ inline void StegerWarmingFlux(const IdealGas& gas, const Primitive& w,
 // moving face, with Harten's entropy fix (Harten, J. Comput. Phys. 49,
 // 1983): |λ| below δ = entropy_fix·(|Θ̃| + ã) is replaced by (λ² + δ²)/2δ.
 inline void RoeFlux(const IdealGas& gas, const Primitive& wl,
-                    const Primitive& wr, const FaceFrame& f,
-                    double entropy_fix, double* flux) {
+                    const Primitive& wr, const FaceFrame& f, double entropy_fix,
+                    double* flux) {
   const double g = gas.gamma;
   double fl[5], fr[5];
   PhysicalFlux(gas, wl, f, fl);
   PhysicalFlux(gas, wr, f, fr);
-  const double hl =
-      g / (g - 1.0) * wl[4] / wl[0] +
-      0.5 * (wl[1] * wl[1] + wl[2] * wl[2] + wl[3] * wl[3]);
-  const double hr =
-      g / (g - 1.0) * wr[4] / wr[0] +
-      0.5 * (wr[1] * wr[1] + wr[2] * wr[2] + wr[3] * wr[3]);
+  const double hl = g / (g - 1.0) * wl[4] / wl[0] +
+                    0.5 * (wl[1] * wl[1] + wl[2] * wl[2] + wl[3] * wl[3]);
+  const double hr = g / (g - 1.0) * wr[4] / wr[0] +
+                    0.5 * (wr[1] * wr[1] + wr[2] * wr[2] + wr[3] * wr[3]);
   const double sl = std::sqrt(wl[0]), sr = std::sqrt(wr[0]);
   const double inv = 1.0 / (sl + sr);
   const double rho = sl * sr;

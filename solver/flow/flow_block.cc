@@ -17,8 +17,8 @@ Eigen::Vector3d FaceMoment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   for (double u : nodes) {
     for (double v : nodes) {
-      const Eigen::Vector3d x = (1 - u) * (1 - v) * a + u * (1 - v) * b +
-                                u * v * c + (1 - u) * v * d;
+      const Eigen::Vector3d x =
+          (1 - u) * (1 - v) * a + u * (1 - v) * b + u * v * c + (1 - u) * v * d;
       const Eigen::Vector3d xu = (1 - v) * (b - a) + v * (c - d);
       const Eigen::Vector3d xv = (1 - u) * (d - a) + u * (c - b);
       sum += 0.25 * (x - pivot).cross(xu.cross(xv));
@@ -46,9 +46,8 @@ FlowBlock::FlowBlock(const grid::StructuredBlock& block,
       &m.i_face_area, &m.j_face_area, &m.k_face_area};
   const std::vector<Eigen::Vector3d>* centres[3] = {
       &m.i_face_centre, &m.j_face_centre, &m.k_face_centre};
-  const int dims[3][3] = {{ci_ + 1, cj_, ck_},
-                          {ci_, cj_ + 1, ck_},
-                          {ci_, cj_, ck_ + 1}};
+  const int dims[3][3] = {
+      {ci_ + 1, cj_, ck_}, {ci_, cj_ + 1, ck_}, {ci_, cj_, ck_ + 1}};
   const auto p = [&](int i, int j, int k) { return block.Point(i, j, k); };
   for (int d = 0; d < 3; ++d) {
     FaceSet& f = faces_[d];
@@ -70,17 +69,17 @@ FlowBlock::FlowBlock(const grid::StructuredBlock& block,
                                          : Eigen::Vector3d::Zero();
           // The same cyclic node order as the metrics' area vectors.
           if (d == 0) {
-            f.moment0[e] = FaceMoment(p(i, j, k), p(i, j + 1, k),
-                                      p(i, j + 1, k + 1), p(i, j, k + 1),
-                                      pivot);
+            f.moment0[e] =
+                FaceMoment(p(i, j, k), p(i, j + 1, k), p(i, j + 1, k + 1),
+                           p(i, j, k + 1), pivot);
           } else if (d == 1) {
-            f.moment0[e] = FaceMoment(p(i, j, k), p(i, j, k + 1),
-                                      p(i + 1, j, k + 1), p(i + 1, j, k),
-                                      pivot);
+            f.moment0[e] =
+                FaceMoment(p(i, j, k), p(i, j, k + 1), p(i + 1, j, k + 1),
+                           p(i + 1, j, k), pivot);
           } else {
-            f.moment0[e] = FaceMoment(p(i, j, k), p(i + 1, j, k),
-                                      p(i + 1, j + 1, k), p(i, j + 1, k),
-                                      pivot);
+            f.moment0[e] =
+                FaceMoment(p(i, j, k), p(i + 1, j, k), p(i + 1, j + 1, k),
+                           p(i, j + 1, k), pivot);
           }
         }
       }
@@ -101,10 +100,9 @@ void FlowBlock::SetPose(const RigidPose& pose) {
     f.grid_speed.resize(n);
     for (size_t e = 0; e < n; ++e) {
       f.normal[e] = r * f.normal0[e];
-      f.grid_speed[e] =
-          f.area[e] > 0.0
-              ? v.dot(f.normal0[e]) + w.dot(f.moment0[e]) / f.area[e]
-              : 0.0;
+      f.grid_speed[e] = f.area[e] > 0.0 ? v.dot(f.normal0[e]) +
+                                              w.dot(f.moment0[e]) / f.area[e]
+                                        : 0.0;
     }
   }
 }

@@ -33,8 +33,7 @@ absl::StatusOr<SchemeOptions> MakeSchemeOptions(const std::string& scheme,
         limiter));
   }
   if (entropy_fix != 0.0) {
-    if (!std::isfinite(entropy_fix) || entropy_fix < 0.0 ||
-        entropy_fix > 0.5) {
+    if (!std::isfinite(entropy_fix) || entropy_fix < 0.0 || entropy_fix > 0.5) {
       return absl::InvalidArgumentError(absl::StrFormat(
           "numerics.entropy_fix = %g is outside [0, 0.5]", entropy_fix));
     }

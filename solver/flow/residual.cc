@@ -103,12 +103,12 @@ void ResidualEvaluator::ComputeFaceFluxes(int d) {
         }
         // Spectral radius from the mean of the two cell states.
         const double rho = 0.5 * (w0[0] + w1[0]), p = 0.5 * (w0[4] + w1[4]);
-        const double un = 0.5 * ((w0[1] + w1[1]) * n.x() +
-                                 (w0[2] + w1[2]) * n.y() +
-                                 (w0[3] + w1[3]) * n.z());
-        lambda[e] = (std::abs(un - frame.grid_speed) +
-                     std::sqrt(gas.gamma * p / rho)) *
-                    area;
+        const double un =
+            0.5 * ((w0[1] + w1[1]) * n.x() + (w0[2] + w1[2]) * n.y() +
+                   (w0[3] + w1[3]) * n.z());
+        lambda[e] =
+            (std::abs(un - frame.grid_speed) + std::sqrt(gas.gamma * p / rho)) *
+            area;
       }
     }
   }

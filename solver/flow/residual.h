@@ -33,9 +33,7 @@ class ResidualEvaluator {
   void Evaluate(std::vector<double>& u, std::vector<double>& r);
 
   // (|Θ| + a)·A of every face of direction d, from the last Evaluate.
-  const std::vector<double>& SpectralRadius(int d) const {
-    return lambda_[d];
-  }
+  const std::vector<double>& SpectralRadius(int d) const { return lambda_[d]; }
   // Pressure on each wall face (patch order, then row order), from the last
   // Evaluate.
   struct WallFace {
@@ -61,7 +59,7 @@ class ResidualEvaluator {
   IdealGas gas_;
   SchemeOptions scheme_;
   Primitive freestream_;
-  std::vector<double> w_;  // primitive, stored cells
+  std::vector<double> w_;                      // primitive, stored cells
   std::array<std::vector<double>, 3> flux_;    // 5 per face, × area
   std::array<std::vector<double>, 3> lambda_;  // per face
   std::vector<WallFace> wall_faces_;

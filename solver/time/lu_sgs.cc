@@ -11,9 +11,6 @@ namespace {
 
 using flow::kVars;
 
-// Slabs of the sweep partition; fixed, so results do not depend on threads.
-constexpr int kSlabs = 16;
-
 }  // namespace
 
 LuSgsSolver::LuSgsSolver(flow::ResidualEvaluator& residual)
@@ -22,36 +19,40 @@ LuSgsSolver::LuSgsSolver(flow::ResidualEvaluator& residual)
   r_.assign(n, 0.0);
   du_.assign(n, 0.0);
   diagonal_.assign(size_t(block_.StoredCells()), 0.0);
-  // Split the direction with more cells of j and k.
-  const int cells = std::max(block_.cj(), block_.ck());
-  const int slabs = std::min(kSlabs, cells);
-  for (int s = 0; s <= slabs; ++s) {
-    slab_edges_.push_back(static_cast<int>(int64_t{cells} * s / slabs));
+  const int ci = block_.ci(), cj = block_.cj(), ck = block_.ck();
+  const int planes = ci + cj + ck - 2;
+  std::vector<int64_t> count(planes, 0);
+  for (int k = 0; k < ck; ++k) {
+    for (int j = 0; j < cj; ++j) {
+      for (int i = 0; i < ci; ++i) ++count[i + j + k];
+    }
+  }
+  plane_start_.assign(planes + 1, 0);
+  for (int h = 0; h < planes; ++h) {
+    plane_start_[h + 1] = plane_start_[h] + count[h];
+  }
+  plane_cells_.resize(size_t(block_.CellCount()));
+  std::vector<int64_t> fill(plane_start_.begin(), plane_start_.end() - 1);
+  for (int k = 0; k < ck; ++k) {
+    for (int j = 0; j < cj; ++j) {
+      for (int i = 0; i < ci; ++i) plane_cells_[fill[i + j + k]++] = {i, j, k};
+    }
   }
 }
 
-void LuSgsSolver::Sweep(int slab_begin, int slab_end,
-                        const std::vector<double>& u, bool forward) {
+void LuSgsSolver::UpdateCell(int i, int j, int k, const std::vector<double>& u,
+                             bool forward) {
   const flow::IdealGas& gas = residual_.gas();
   const std::vector<double>& w = residual_.primitive();
-  const bool split_j = block_.cj() >= block_.ck();
-  const int ci = block_.ci(), cj = block_.cj(), ck = block_.ck();
-  const int j0 = split_j ? slab_begin : 0, j1 = split_j ? slab_end : cj;
-  const int k0 = split_j ? 0 : slab_begin, k1 = split_j ? ck : slab_end;
-  const int lo[3] = {0, j0, k0}, hi[3] = {ci, j1, k1};
-  const int count = (k1 - k0) * (j1 - j0) * ci;
-  for (int n = 0; n < count; ++n) {
-    const int m = forward ? n : count - 1 - n;
-    const int i = m % ci;
-    const int j = j0 + (m / ci) % (j1 - j0);
-    const int k = k0 + m / (ci * (j1 - j0));
+  const int hi[3] = {block_.ci(), block_.cj(), block_.ck()};
+  {
     const int ijk[3] = {i, j, k};
     const int64_t c = block_.Cell(i, j, k);
     double sum[kVars] = {0, 0, 0, 0, 0};
     for (int d = 0; d < 3; ++d) {
       const int step = forward ? -1 : 1;
       const int along = ijk[d] + step;
-      if (along < lo[d] || along >= hi[d]) continue;  // boundary or slab edge
+      if (along < 0 || along >= hi[d]) continue;  // a boundary: explicit
       const flow::FaceSet& faces = block_.Faces(d);
       int f[3] = {i, j, k};
       if (!forward) f[d] += 1;
@@ -82,7 +83,8 @@ void LuSgsSolver::Sweep(int slab_begin, int slab_end,
     double* du = du_.data() + kVars * c;
     const double inv = 1.0 / diagonal_[c];
     if (forward) {
-      for (int v = 0; v < kVars; ++v) du[v] = (-r_[kVars * c + v] - sum[v]) * inv;
+      for (int v = 0; v < kVars; ++v)
+        du[v] = (-r_[kVars * c + v] - sum[v]) * inv;
     } else {
       for (int v = 0; v < kVars; ++v) du[v] -= sum[v] * inv;
     }
@@ -95,11 +97,12 @@ absl::StatusOr<IterationReport> LuSgsSolver::Iterate(
   const int ci = block_.ci(), cj = block_.cj(), ck = block_.ck();
   const flow::FaceSet &fi = block_.Faces(0), &fj = block_.Faces(1),
                       &fk = block_.Faces(2);
-  const std::vector<double> &li = residual_.SpectralRadius(0),
-                            &lj = residual_.SpectralRadius(1),
-                            &lk = residual_.SpectralRadius(2);
-  double sum_squares = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : sum_squares)
+  const std::vector<double>&li = residual_.SpectralRadius(0),
+        &lj = residual_.SpectralRadius(1), &lk = residual_.SpectralRadius(2);
+  // Per-plane partial sums added in order: the norm, and so the iteration
+  // that meets the tolerance, do not depend on the number of threads.
+  std::vector<double> plane_squares(ck, 0.0);
+#pragma omp parallel for schedule(static)
   for (int k = 0; k < ck; ++k) {
     for (int j = 0; j < cj; ++j) {
       for (int i = 0; i < ci; ++i) {
@@ -112,9 +115,8 @@ absl::StatusOr<IterationReport> LuSgsSolver::Iterate(
         double d = lambda * (1.0 / cfl + 0.5);
         if (physical != nullptr) {
           const double* un = physical->u_n->data() + kVars * c;
-          const double* unm1 = physical->a2 != 0.0
-                                   ? physical->u_nm1->data() + kVars * c
-                                   : un;
+          const double* unm1 =
+              physical->a2 != 0.0 ? physical->u_nm1->data() + kVars * c : un;
           const double* uc = u.data() + kVars * c;
           for (int v = 0; v < kVars; ++v) {
             r_[kVars * c + v] += volume *
@@ -126,18 +128,32 @@ absl::StatusOr<IterationReport> LuSgsSolver::Iterate(
         }
         diagonal_[c] = d;
         const double rho = r_[kVars * c] / volume;
-        sum_squares += rho * rho;
+        plane_squares[k] += rho * rho;
       }
     }
   }
+  double sum_squares = 0.0;
+  for (double s : plane_squares) sum_squares += s;
   IterationReport report;
   report.residual = std::sqrt(sum_squares / double(block_.CellCount()));
 
-  const int slabs = static_cast<int>(slab_edges_.size()) - 1;
-#pragma omp parallel for schedule(static, 1)
-  for (int s = 0; s < slabs; ++s) {
-    Sweep(slab_edges_[s], slab_edges_[s + 1], u, /*forward=*/true);
-    Sweep(slab_edges_[s], slab_edges_[s + 1], u, /*forward=*/false);
+  const int planes = static_cast<int>(plane_start_.size()) - 1;
+#pragma omp parallel
+  {
+    for (int h = 0; h < planes; ++h) {
+#pragma omp for schedule(static)
+      for (int64_t n = plane_start_[h]; n < plane_start_[h + 1]; ++n) {
+        const auto& c = plane_cells_[n];
+        UpdateCell(c[0], c[1], c[2], u, /*forward=*/true);
+      }
+    }
+    for (int h = planes - 1; h >= 0; --h) {
+#pragma omp for schedule(static)
+      for (int64_t n = plane_start_[h]; n < plane_start_[h + 1]; ++n) {
+        const auto& c = plane_cells_[n];
+        UpdateCell(c[0], c[1], c[2], u, /*forward=*/false);
+      }
+    }
   }
 
   const flow::IdealGas& gas = residual_.gas();

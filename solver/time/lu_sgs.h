@@ -1,6 +1,7 @@
 #ifndef DYNDERIV_SOLVER_TIME_LU_SGS_H_
 #define DYNDERIV_SOLVER_TIME_LU_SGS_H_
 
+#include <array>
 #include <vector>
 
 #include "absl/status/statusor.h"
@@ -29,10 +30,10 @@ struct IterationReport {
 // D = Σλ·(1/CFL + ½) + a0·V/Δt, and the off-diagonal products
 // ½(ΔF − λ·ΔU) of the neighbours evaluated as flux differences.
 //
-// The sweeps run over a fixed partition of k into slabs, each swept
-// forward and backward on its own (the neighbours across a slab boundary
-// enter with ΔU = 0), so that threads can take slabs and the result is the
-// same for any number of threads.
+// The sweeps run hyperplane by hyperplane (i + j + k = const; Jameson &
+// Yoon's own ordering): the cells of one plane depend only on earlier
+// planes, so threads share a plane and the result is bit-identical to the
+// serial lexicographic sweep for any number of threads.
 class LuSgsSolver {
  public:
   explicit LuSgsSolver(flow::ResidualEvaluator& residual);
@@ -48,13 +49,15 @@ class LuSgsSolver {
   const std::vector<double>& residual() const { return r_; }
 
  private:
-  void Sweep(int slab_begin, int slab_end, const std::vector<double>& u,
-             bool forward);
+  void UpdateCell(int i, int j, int k, const std::vector<double>& u,
+                  bool forward);
 
   flow::ResidualEvaluator& residual_;
   const flow::FlowBlock& block_;
   std::vector<double> r_, du_, diagonal_;
-  std::vector<int> slab_edges_;
+  // Cells (i, j, k packed) of each hyperplane, and where each plane starts.
+  std::vector<std::array<int, 3>> plane_cells_;
+  std::vector<int64_t> plane_start_;
 };
 
 }  // namespace dynderiv::time

@@ -23,9 +23,9 @@ absl::StatusOr<ConvergenceReport> IterateToConvergence(
   for (int it = 1; it <= controls.max_iterations; ++it) {
     auto step = solver.Iterate(u, RampedCfl(controls, it - 1), physical);
     if (!step.ok()) {
-      return absl::Status(step.status().code(),
-                          absl::StrCat("iteration ", it, ": ",
-                                       step.status().message()));
+      return absl::Status(
+          step.status().code(),
+          absl::StrCat("iteration ", it, ": ", step.status().message()));
     }
     report.iterations = it;
     if (it == 1) report.initial_residual = step->residual;

@@ -10,8 +10,8 @@ grid::StructuredBlock DistortedBox(int ci, int cj, int ck) {
     for (int j = 0; j <= cj; ++j) {
       for (int i = 0; i <= ci; ++i) {
         const double x = 1.2 * i / ci, y = 1.0 * j / cj, z = 0.8 * k / ck;
-        const double s = std::sin(M_PI * x) * std::sin(M_PI * y) *
-                         std::sin(1.25 * M_PI * z);
+        const double s =
+            std::sin(M_PI * x) * std::sin(M_PI * y) * std::sin(1.25 * M_PI * z);
         b.SetPoint(i, j, k,
                    {x + 0.03 * s, y + 0.04 * s * std::cos(z), z + 0.02 * s});
       }

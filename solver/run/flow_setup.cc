@@ -1,0 +1,155 @@
+#include "solver/run/flow_setup.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "absl/status/status.h"
+#include "absl/strings/str_format.h"
+
+namespace dynderiv::run {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+absl::Status Invalid(const std::string& message) {
+  return absl::InvalidArgumentError(message);
+}
+
+// A double field: 0 takes the default; otherwise finite and in (lo, hi].
+absl::StatusOr<double> Positive(const char* field, double value,
+                                double fallback, double hi) {
+  if (value == 0.0) return fallback;
+  if (!std::isfinite(value) || value <= 0.0 || value > hi) {
+    return Invalid(
+        absl::StrFormat("%s = %g must be > 0 and <= %g (0 for "
+                        "the default %g)",
+                        field, value, hi, fallback));
+  }
+  return value;
+}
+
+absl::Status CheckFlow(const v1::FlowSpec& flow, FlowSetup* s) {
+  if (!std::isfinite(flow.mach()) || flow.mach() <= 0.0 || flow.mach() > 20.0) {
+    return Invalid(
+        absl::StrFormat("flow.mach = %g is outside (0, 20]%s", flow.mach(),
+                        flow.mach() == 0.0 ? " (it is required)" : ""));
+  }
+  s->mach = flow.mach();
+  const double gamma = flow.gamma() == 0.0 ? 1.4 : flow.gamma();
+  if (!std::isfinite(gamma) || gamma <= 1.0 || gamma > 2.0) {
+    return Invalid(
+        absl::StrFormat("flow.gamma = %g is outside (1, 2]", flow.gamma()));
+  }
+  s->gas.gamma = gamma;
+  for (auto [name, value] : {std::pair{"flow.alpha_deg", flow.alpha_deg()},
+                             std::pair{"flow.beta_deg", flow.beta_deg()}}) {
+    if (!std::isfinite(value) || std::abs(value) > 30.0) {
+      return Invalid(
+          absl::StrFormat("%s = %g is outside [-30, 30]", name, value));
+    }
+  }
+  s->alpha = flow.alpha_deg() * kDegToRad;
+  s->beta = flow.beta_deg() * kDegToRad;
+  if (flow.model() != v1::FlowSpec::MODEL_UNSPECIFIED &&
+      flow.model() != v1::FlowSpec::EULER) {
+    return Invalid(
+        absl::StrFormat("flow.model = %s is not available yet; use EULER",
+                        v1::FlowSpec::Model_Name(flow.model())));
+  }
+  return absl::OkStatus();
+}
+
+absl::Status CheckNumerics(const v1::NumericsSpec& n, FlowSetup* s) {
+  auto scheme =
+      flow::MakeSchemeOptions(n.scheme(), n.limiter(), n.entropy_fix());
+  if (!scheme.ok()) return scheme.status();
+  s->scheme = *scheme;
+  auto cfl = Positive("numerics.cfl", n.cfl(), 5.0, 1e4);
+  if (!cfl.ok()) return cfl.status();
+  auto cfl_start = Positive("numerics.cfl_start", n.cfl_start(), 1.0, 1e4);
+  if (!cfl_start.ok()) return cfl_start.status();
+  auto drop = Positive("numerics.steady_residual_drop",
+                       n.steady_residual_drop(), 6.0, 15.0);
+  if (!drop.ok()) return drop.status();
+  auto inner_drop = Positive("numerics.inner_residual_drop",
+                             n.inner_residual_drop(), 3.0, 15.0);
+  if (!inner_drop.ok()) return inner_drop.status();
+  s->steady.cfl = *cfl;
+  s->steady.cfl_start = std::min(*cfl_start, *cfl);
+  s->steady.cfl_ramp_iterations =
+      n.cfl_ramp_iterations() == 0 ? 50 : int(n.cfl_ramp_iterations());
+  s->steady.residual_drop = *drop;
+  s->steady.max_iterations =
+      n.steady_max_iterations() == 0 ? 2000 : int(n.steady_max_iterations());
+  if (n.steady_max_iterations() > 1'000'000) {
+    return Invalid(absl::StrFormat(
+        "numerics.steady_max_iterations = %d is outside [1, 1000000]",
+        n.steady_max_iterations()));
+  }
+  s->max_inner_iterations =
+      n.max_inner_iterations() == 0 ? 30 : int(n.max_inner_iterations());
+  if (n.max_inner_iterations() > 10000) {
+    return Invalid(absl::StrFormat(
+        "numerics.max_inner_iterations = %d is outside [1, 10000]",
+        n.max_inner_iterations()));
+  }
+  s->inner_residual_drop = *inner_drop;
+  if (n.threads() > 256) {
+    return Invalid(absl::StrFormat("numerics.threads = %d is outside [0, 256]",
+                                   n.threads()));
+  }
+  s->threads = int(n.threads());
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::StatusOr<FlowSetup> MakeFlowSetup(const v1::CaseSpec& spec,
+                                        const grid::GridLimits& limits,
+                                        const std::string& case_dir) {
+  FlowSetup s;
+  if (auto st = CheckFlow(spec.flow(), &s); !st.ok()) return st;
+  if (auto st = CheckNumerics(spec.numerics(), &s); !st.ok()) return st;
+  auto lref = grid::ReferenceLength(spec);
+  if (!lref.ok()) return lref.status();
+  s.reference_length = *lref;
+  const double area = spec.reference().area();
+  if (area != 0.0 && (!std::isfinite(area) || area < 0.0)) {
+    return Invalid(absl::StrFormat(
+        "reference.area = %g must be > 0 (0 for the default)", area));
+  }
+  const bool section = spec.geometry().has_section();
+  // Default Sref: π d²/4 for bodies, chord × unit span for sections.
+  const double sref = area != 0.0 ? area
+                      : section   ? *lref * 1.0
+                                  : std::numbers::pi * *lref * *lref / 4.0;
+  s.reference.area = sref / (*lref * *lref);
+  s.reference.length = 1.0;
+  const auto& mc = spec.reference().moment_center();
+  s.moment_centre = Eigen::Vector3d(mc.x(), mc.y(), mc.z()) / *lref;
+  if (!s.moment_centre.allFinite()) {
+    return Invalid("reference.moment_center has a non-finite coordinate");
+  }
+
+  auto grid = grid::BuildCaseGrid(spec, limits, case_dir);
+  if (!grid.ok()) return grid.status();
+  if (grid->grid.blocks.size() != 1) {
+    return Invalid(absl::StrFormat(
+        "grid.plot3d_file has %d blocks; the flow solver runs single-block "
+        "grids (block-to-block interfaces are not supported yet)",
+        grid->grid.blocks.size()));
+  }
+  s.geometry_units_grid = grid->grid;
+  s.grid = std::move(*grid);
+  for (grid::StructuredBlock& b : s.grid.grid.blocks) {
+    for (std::vector<double>* c : {&b.x(), &b.y(), &b.z()}) {
+      for (double& v : *c) v /= *lref;
+    }
+  }
+  // Only a generated half body is known to be the y >= 0 half.
+  s.reference.half_body =
+      spec.grid().plot3d_file().empty() && !section && spec.grid().half_body();
+  return s;
+}
+
+}  // namespace dynderiv::run

@@ -1,0 +1,44 @@
+#ifndef DYNDERIV_SOLVER_RUN_STEADY_RUN_H_
+#define DYNDERIV_SOLVER_RUN_STEADY_RUN_H_
+
+#include <functional>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "solver/flow/flow_block.h"
+#include "solver/loads/force_integrator.h"
+#include "solver/run/flow_setup.h"
+#include "solver/time/pseudo_time.h"
+
+namespace dynderiv::run {
+
+struct SteadyResult {
+  loads::Coefficients coefficients;
+  time::ConvergenceReport convergence;
+  std::vector<double> residual_history;
+  // Cell fields for output: density, velocity (3 per cell), pressure, Mach,
+  // Cp, in the block's i-fastest cell order.
+  std::vector<double> density, velocity, pressure, mach, cp;
+  // Surface pressure coefficient at each wall face centre (x, y, z in
+  // reference lengths, body axes).
+  struct WallSample {
+    Eigen::Vector3d centre;
+    double cp;
+  };
+  std::vector<WallSample> wall;
+};
+
+// Called after each iteration with the iteration, the residual and the
+// coefficients of that state; return false to stop (cancel).
+using SteadyObserver = std::function<bool(
+    int iteration, double residual, const loads::Coefficients& coefficients)>;
+
+// The steady (local-time-step LU-SGS) solution of a case from a uniform
+// freestream start. A loss of positivity is FAILED_PRECONDITION naming
+// the iteration and the cell.
+absl::StatusOr<SteadyResult> RunSteady(
+    const FlowSetup& setup, const SteadyObserver& observer = nullptr);
+
+}  // namespace dynderiv::run
+
+#endif  // DYNDERIV_SOLVER_RUN_STEADY_RUN_H_
