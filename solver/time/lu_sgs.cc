@@ -19,24 +19,17 @@ LuSgsSolver::LuSgsSolver(flow::ResidualEvaluator& residual)
   r_.assign(n, 0.0);
   du_.assign(n, 0.0);
   diagonal_.assign(size_t(block_.StoredCells()), 0.0);
-  const int ci = block_.ci(), cj = block_.cj(), ck = block_.ck();
-  const int planes = ci + cj + ck - 2;
-  std::vector<int64_t> count(planes, 0);
-  for (int k = 0; k < ck; ++k) {
-    for (int j = 0; j < cj; ++j) {
-      for (int i = 0; i < ci; ++i) ++count[i + j + k];
-    }
-  }
+  const int cj = block_.cj(), ck = block_.ck();
+  // i-lines (j, k) grouped by j + k: a line needs only the lines (j − 1, k)
+  // and (j, k − 1) of the plane before.
+  const int planes = cj + ck - 1;
   plane_start_.assign(planes + 1, 0);
   for (int h = 0; h < planes; ++h) {
-    plane_start_[h + 1] = plane_start_[h] + count[h];
-  }
-  plane_cells_.resize(size_t(block_.CellCount()));
-  std::vector<int64_t> fill(plane_start_.begin(), plane_start_.end() - 1);
-  for (int k = 0; k < ck; ++k) {
-    for (int j = 0; j < cj; ++j) {
-      for (int i = 0; i < ci; ++i) plane_cells_[fill[i + j + k]++] = {i, j, k};
+    for (int k = 0; k < ck; ++k) {
+      const int j = h - k;
+      if (j >= 0 && j < cj) plane_lines_.push_back({j, k});
     }
+    plane_start_[h + 1] = static_cast<int64_t>(plane_lines_.size());
   }
 }
 
@@ -137,29 +130,33 @@ absl::StatusOr<IterationReport> LuSgsSolver::Iterate(
   IterationReport report;
   report.residual = std::sqrt(sum_squares / double(block_.CellCount()));
 
+  // The i-lines plane by plane, each line in order: the same dependencies
+  // and the same arithmetic per cell as the lexicographic sweep, so the
+  // same bits for any number of threads, and each line streams in memory.
   const int planes = static_cast<int>(plane_start_.size()) - 1;
 #pragma omp parallel
   {
     for (int h = 0; h < planes; ++h) {
 #pragma omp for schedule(static)
       for (int64_t n = plane_start_[h]; n < plane_start_[h + 1]; ++n) {
-        const auto& c = plane_cells_[n];
-        UpdateCell(c[0], c[1], c[2], u, /*forward=*/true);
+        const auto [j, k] = plane_lines_[n];
+        for (int i = 0; i < ci; ++i) UpdateCell(i, j, k, u, /*forward=*/true);
       }
     }
     for (int h = planes - 1; h >= 0; --h) {
 #pragma omp for schedule(static)
       for (int64_t n = plane_start_[h]; n < plane_start_[h + 1]; ++n) {
-        const auto& c = plane_cells_[n];
-        UpdateCell(c[0], c[1], c[2], u, /*forward=*/false);
+        const auto [j, k] = plane_lines_[n];
+        for (int i = ci - 1; i >= 0; --i) {
+          UpdateCell(i, j, k, u, /*forward=*/false);
+        }
       }
     }
   }
 
   const flow::IdealGas& gas = residual_.gas();
-  int64_t bad = -1;
-  for (int k = 0; k < ck && bad < 0; ++k) {
-    for (int j = 0; j < cj && bad < 0; ++j) {
+  for (int k = 0; k < ck; ++k) {
+    for (int j = 0; j < cj; ++j) {
       for (int i = 0; i < ci; ++i) {
         const int64_t c = block_.Cell(i, j, k);
         double* q = u.data() + kVars * c;

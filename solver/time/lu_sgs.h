@@ -30,10 +30,11 @@ struct IterationReport {
 // D = Σλ·(1/CFL + ½) + a0·V/Δt, and the off-diagonal products
 // ½(ΔF − λ·ΔU) of the neighbours evaluated as flux differences.
 //
-// The sweeps run hyperplane by hyperplane (i + j + k = const; Jameson &
-// Yoon's own ordering): the cells of one plane depend only on earlier
-// planes, so threads share a plane and the result is bit-identical to the
-// serial lexicographic sweep for any number of threads.
+// The sweeps run over i-lines grouped in planes j + k = const (the
+// hyperplane ordering of Yoon & Jameson, by lines): a line depends only on
+// lines of the plane before, so threads share a plane, every line streams
+// through memory, and the result is bit-identical to the serial
+// lexicographic sweep for any number of threads.
 class LuSgsSolver {
  public:
   explicit LuSgsSolver(flow::ResidualEvaluator& residual);
@@ -55,8 +56,8 @@ class LuSgsSolver {
   flow::ResidualEvaluator& residual_;
   const flow::FlowBlock& block_;
   std::vector<double> r_, du_, diagonal_;
-  // Cells (i, j, k packed) of each hyperplane, and where each plane starts.
-  std::vector<std::array<int, 3>> plane_cells_;
+  // The (j, k) i-lines of each plane j + k = h, and where each plane starts.
+  std::vector<std::array<int, 2>> plane_lines_;
   std::vector<int64_t> plane_start_;
 };
 

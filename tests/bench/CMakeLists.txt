@@ -1,6 +1,6 @@
 # Google Benchmark targets. CI builds them and smoke-runs each once (label
 # bench); timings are read by people, never asserted.
-foreach(name ident_bench grid_bench)
+foreach(name ident_bench grid_bench flow_bench)
   add_executable(${name} ${name}.cc)
   target_link_libraries(${name} PRIVATE dynderiv_test_support
     benchmark::benchmark dynderiv_options)

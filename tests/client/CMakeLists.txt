@@ -1,5 +1,5 @@
 # End-to-end tests of the `dynderiv` executable.
-foreach(name identify_cli_test grid_cli_test)
+foreach(name identify_cli_test grid_cli_test run_cli_test)
   add_executable(${name} ${name}.cc)
   target_link_libraries(${name} PRIVATE dynderiv_test_support
     GTest::gmock_main nlohmann_json::nlohmann_json dynderiv_options)

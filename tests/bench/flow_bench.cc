@@ -1,0 +1,99 @@
+// Flow-solver throughput: one inner iteration (residual with boundary
+// conditions, second-order fluxes, LU-SGS forward and backward sweeps and
+// the update) on the 131 072-cell (64 × 32 × 64) half-body grid of the
+// ANSR 9-caliber case at Mach 2.5, after 20 warm-up iterations. Arguments:
+// scheme (0 = nnd, 1 = roe) and threads. Read the numbers; tests never
+// assert them.
+#include <benchmark/benchmark.h>
+#include <omp.h>
+
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include "solver/flow/flow_block.h"
+#include "solver/flow/residual.h"
+#include "solver/run/flow_setup.h"
+#include "solver/time/lu_sgs.h"
+
+namespace dynderiv {
+namespace {
+
+struct Solver {
+  run::FlowSetup setup;
+  std::unique_ptr<flow::FlowBlock> block;
+  std::unique_ptr<flow::ResidualEvaluator> residual;
+  std::unique_ptr<time::LuSgsSolver> lusgs;
+  std::vector<double> u;
+};
+
+std::unique_ptr<Solver> MakeSolver(const std::string& scheme) {
+  v1::CaseSpec spec;
+  auto* body = spec.mutable_geometry()->mutable_ogive_cylinder();
+  body->set_diameter(1.0);
+  body->set_nose_length_calibers(3.0);
+  body->set_total_length_calibers(9.0);
+  auto* g = spec.mutable_grid();
+  g->set_axial(64);
+  g->set_circumferential(32);
+  g->set_normal(64);
+  g->set_half_body(true);
+  g->set_wall_spacing(2e-3);
+  spec.mutable_flow()->set_mach(2.5);
+  spec.mutable_numerics()->set_scheme(scheme);
+  auto s = std::make_unique<Solver>();
+  s->setup = *run::MakeFlowSetup(spec, {}, ".");
+  const auto& grid = s->setup.grid.grid;
+  s->block = std::make_unique<flow::FlowBlock>(grid.blocks[0], grid.patches,
+                                               s->setup.moment_centre);
+  const flow::Primitive inf =
+      flow::FreestreamState(2.5, s->setup.gas.gamma, 0.0, 0.0);
+  s->residual = std::make_unique<flow::ResidualEvaluator>(
+      *s->block, s->setup.gas, s->setup.scheme, inf);
+  s->lusgs = std::make_unique<time::LuSgsSolver>(*s->residual);
+  s->u.resize(size_t(flow::kVars * s->block->StoredCells()));
+  const flow::Conservative q = s->setup.gas.ToConservative(inf);
+  for (int64_t c = 0; c < s->block->StoredCells(); ++c) {
+    for (int m = 0; m < flow::kVars; ++m) s->u[flow::kVars * c + m] = q[m];
+  }
+  for (int it = 0; it < 20; ++it) (void)s->lusgs->Iterate(s->u, 2.0);
+  return s;
+}
+
+// Resident memory of the process in bytes (Linux /proc).
+double ResidentBytes() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);) {
+    if (line.rfind("VmRSS:", 0) == 0) return std::stod(line.substr(6)) * 1024;
+  }
+  return 0.0;
+}
+
+void BM_InnerIteration(benchmark::State& state) {
+  const double before = ResidentBytes();
+  auto solver = MakeSolver(state.range(0) == 0 ? "nnd" : "roe");
+  const double after = ResidentBytes();
+  omp_set_num_threads(int(state.range(1)));
+  const int64_t cells = solver->block->CellCount();
+  for (auto _ : state) {
+    auto report = solver->lusgs->Iterate(solver->u, 5.0);
+    benchmark::DoNotOptimize(report);
+  }
+  state.counters["cells"] = double(cells);
+  state.counters["us_per_cell"] = benchmark::Counter(
+      double(cells) * 1e-6, benchmark::Counter::kIsIterationInvariantRate |
+                                benchmark::Counter::kInvert);
+  state.counters["bytes_per_cell"] = (after - before) / double(cells);
+}
+BENCHMARK(BM_InnerIteration)
+    ->Args({0, 1})
+    ->Args({0, 2})
+    ->Args({1, 1})
+    ->Args({1, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+}  // namespace dynderiv
+
+BENCHMARK_MAIN();

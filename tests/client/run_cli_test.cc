@@ -1,0 +1,103 @@
+// End to end: `dynderiv run` on a steady case, as a user runs it.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tests/support/cli_run.h"
+
+namespace dynderiv {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::CliRun;
+using ::testing::HasSubstr;
+using testing::Scratch;
+
+CliRun RunCli(const std::string& args) {
+  return testing::RunCli(DYNDERIV_CLI, args);
+}
+
+nlohmann::json Cone() {
+  return nlohmann::json::parse(R"({
+    "name": "cone",
+    "geometry": {"sharp_cone": {"half_angle_deg": 10, "length": 1}},
+    "grid": {"axial": 12, "circumferential": 8, "normal": 16,
+             "half_body": true, "wall_spacing": 0.02, "growth_limit": 1.2},
+    "flow": {"mach": 2.5, "alpha_deg": 2.0},
+    "motion": {"steady": {}},
+    "numerics": {"cfl": 10, "steady_residual_drop": 4,
+                 "steady_max_iterations": 400}
+  })");
+}
+
+std::string WriteCase(const std::string& name, const nlohmann::json& spec) {
+  const fs::path path = Scratch(name);
+  std::ofstream(path) << spec.dump(2);
+  return path.string();
+}
+
+TEST(RunCliTest, SteadyConeJsonProgressAndFiles) {
+  const fs::path out = Scratch("out");
+  const CliRun r = RunCli("run " + WriteCase("cone.json", Cone()) + " --out " +
+                          out.string() + " --progress-every 20");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  for (const char* name : {"CN", "CA", "CY", "Cm", "Cn", "Cl", "CL", "CD"}) {
+    EXPECT_TRUE(doc["coefficients"].contains(name)) << name;
+  }
+  EXPECT_TRUE(doc["converged"].get<bool>());
+  EXPECT_GE(doc["residual_drop"].get<double>(), 4.0);
+  // α > 0: positive normal force, and a cone pitching about its nose is
+  // statically stable (nose-down moment).
+  EXPECT_GT(doc["coefficients"]["CN"].get<double>(), 0.0);
+  EXPECT_LT(doc["coefficients"]["Cm"].get<double>(), 0.0);
+  EXPECT_EQ(doc["coefficients"]["CY"].get<double>(), 0.0);
+  EXPECT_THAT(r.err, HasSubstr("iteration   residual"));
+  EXPECT_THAT(r.err, HasSubstr("       20  "));
+  EXPECT_TRUE(fs::exists(out / "flow.vts"));
+  std::ifstream csv(out / "residuals.csv");
+  std::string header;
+  std::getline(csv, header);
+  EXPECT_EQ(header, "iteration,residual");
+  int rows = 0;
+  for (std::string line; std::getline(csv, line);) ++rows;
+  EXPECT_EQ(rows, doc["iterations"].get<int>());
+}
+
+TEST(RunCliTest, BadNumericsNameTheField) {
+  struct Expectation {
+    const char* pointer;
+    nlohmann::json value;
+    const char* message;
+  };
+  const std::vector<Expectation> cases = {
+      {"/numerics/cfl", -1, "numerics.cfl = -1 must be > 0"},
+      {"/numerics/scheme", "ausm", "numerics.scheme = \"ausm\" is not known"},
+      {"/numerics/limiter", "superbee", "numerics.limiter = \"superbee\""},
+      {"/numerics/entropy_fix", 0.9, "numerics.entropy_fix = 0.9"},
+      {"/numerics/max_inner_iterations", 20000,
+       "numerics.max_inner_iterations = 20000"},
+      {"/flow/mach", -2, "flow.mach = -2 is outside (0, 20]"},
+      {"/flow/gamma", 0.9, "flow.gamma = 0.9 is outside (1, 2]"},
+      {"/flow/alpha_deg", 45, "flow.alpha_deg = 45 is outside [-30, 30]"},
+      {"/flow/model", "RANS_SA", "flow.model = RANS_SA is not available"},
+      {"/motion", nlohmann::json::parse(R"({"pitch": {"amplitude_deg": 1,
+          "reduced_frequency": 0.1}})"),
+       "only steady cases run locally so far"},
+  };
+  for (const auto& c : cases) {
+    nlohmann::json spec = Cone();
+    spec[nlohmann::json::json_pointer(c.pointer)] = c.value;
+    const CliRun r = RunCli("run " + WriteCase("bad.json", spec) + " --quiet");
+    EXPECT_EQ(r.exit_code, 2) << c.pointer;
+    EXPECT_THAT(r.err, HasSubstr(c.message)) << c.pointer;
+    EXPECT_TRUE(r.out.empty()) << c.pointer;
+  }
+}
+
+}  // namespace
+}  // namespace dynderiv
