@@ -50,6 +50,7 @@ add_library(dynderiv_solver
   run/case_file.cc
   run/flow_setup.cc
   run/steady_run.cc
+  time/dual_time_stepper.cc
   time/lu_sgs.cc
   time/pseudo_time.cc
   numerics/cubic_spline.cc)

@@ -26,10 +26,12 @@ absl::StatusOr<SchemeOptions> MakeSchemeOptions(const std::string& scheme,
     o.limiter = SchemeOptions::Limiter::kMinmod;
   } else if (limiter == "van_albada") {
     o.limiter = SchemeOptions::Limiter::kVanAlbada;
+  } else if (limiter == "none") {
+    o.limiter = SchemeOptions::Limiter::kNone;
   } else if (!limiter.empty()) {
     return absl::InvalidArgumentError(absl::StrFormat(
-        "numerics.limiter = \"%s\" is not known; use \"minmod\" or "
-        "\"van_albada\"",
+        "numerics.limiter = \"%s\" is not known; use \"minmod\", "
+        "\"van_albada\" or \"none\" (smooth flows only)",
         limiter));
   }
   if (entropy_fix != 0.0) {

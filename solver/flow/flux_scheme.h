@@ -21,7 +21,9 @@ namespace dynderiv::flow {
 // van Albada's limiter by default, and Harten's entropy fix.
 struct SchemeOptions {
   enum class Flux { kStegerWarming, kRoe };
-  enum class Limiter { kMinmod, kVanAlbada };
+  // kNone: unlimited (κ = −1) reconstruction, for smooth flows and for
+  // verifying the order of accuracy.
+  enum class Limiter { kMinmod, kVanAlbada, kNone };
   Flux flux = Flux::kStegerWarming;
   Limiter limiter = Limiter::kMinmod;
   double entropy_fix = 0.1;

@@ -8,6 +8,9 @@
 namespace dynderiv::flow {
 namespace {
 
+// The unlimited fully upwind (κ = −1) slope.
+inline double Upwind(double a, double /*b*/) { return a; }
+
 template <typename Limiter>
 void Reconstruct(const double* wm, const double* w0, const double* w1,
                  const double* w2, Limiter limiter, Primitive& left,
@@ -73,8 +76,10 @@ void ResidualEvaluator::ComputeFaceFluxes(int d) {
         if (scheme.second_order) {
           if (scheme.limiter == SchemeOptions::Limiter::kMinmod) {
             Reconstruct(wm, w0, w1, w2, Minmod, left, right);
-          } else {
+          } else if (scheme.limiter == SchemeOptions::Limiter::kVanAlbada) {
             Reconstruct(wm, w0, w1, w2, VanAlbada, left, right);
+          } else {
+            Reconstruct(wm, w0, w1, w2, Upwind, left, right);
           }
           // Positivity: fall back to first order on this face.
           if (!(left[0] > 0.0 && left[4] > 0.0 && right[0] > 0.0 &&

@@ -55,4 +55,24 @@ grid::StructuredGrid Ramp(int ci, int ck, double ramp_deg) {
   return g;
 }
 
+grid::StructuredGrid PeriodicSquare(int n) {
+  grid::StructuredGrid g;
+  g.blocks.emplace_back(n + 1, 2, n + 1);
+  grid::StructuredBlock& b = g.blocks.back();
+  const double h = 10.0 / n;
+  for (int k = 0; k <= n; ++k) {
+    for (int j = 0; j <= 1; ++j) {
+      for (int i = 0; i <= n; ++i) {
+        b.SetPoint(i, j, k, {-5.0 + h * i, -5.0 + h * k, -h * j});
+      }
+    }
+  }
+  using grid::BlockFace;
+  g.patches = {
+      {0, BlockFace::kIMin, "periodic"}, {0, BlockFace::kIMax, "periodic"},
+      {0, BlockFace::kJMin, "symmetry"}, {0, BlockFace::kJMax, "symmetry"},
+      {0, BlockFace::kKMin, "periodic"}, {0, BlockFace::kKMax, "periodic"}};
+  return g;
+}
+
 }  // namespace dynderiv::flow::testing

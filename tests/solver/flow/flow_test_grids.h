@@ -21,6 +21,10 @@ std::vector<grid::BoundaryPatch> OpenBoxPatches();
 // j, wall at k_min, far field at k_max.
 grid::StructuredGrid Ramp(int ci, int ck, double ramp_deg);
 
+// The square [−5, 5]² in x (i) and y (k), n × n cells, periodic in both,
+// one cell in z (j, towards −z) between symmetry planes.
+grid::StructuredGrid PeriodicSquare(int n);
+
 }  // namespace dynderiv::flow::testing
 
 #endif  // DYNDERIV_TESTS_SOLVER_FLOW_FLOW_TEST_GRIDS_H_

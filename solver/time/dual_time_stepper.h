@@ -1,0 +1,57 @@
+#ifndef DYNDERIV_SOLVER_TIME_DUAL_TIME_STEPPER_H_
+#define DYNDERIV_SOLVER_TIME_DUAL_TIME_STEPPER_H_
+
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "solver/time/lu_sgs.h"
+#include "solver/time/pseudo_time.h"
+
+namespace dynderiv::time {
+
+// What one physical step did: the inner iterations and their residual drop,
+// reported per step so a run can show (and a user can judge) how well each
+// step converged.
+struct StepReport {
+  int step = 0;
+  int inner_iterations = 0;
+  double initial_residual = 0.0;
+  double final_residual = 0.0;
+  double orders_dropped = 0.0;
+  bool converged = false;
+  bool bdf2 = false;
+};
+
+// Implicit dual time stepping (Jameson, AIAA 91-1596, 1991): BDF2 in
+// physical time (BDF1 on the first step and after a change of Δt), the
+// nonlinear system of each step solved by LU-SGS in pseudo time until the
+// inner residual has dropped `inner.residual_drop` orders or
+// `inner.max_iterations` iterations. The CFL ramp applies to the first
+// step only.
+//
+// The caller moves the grid (FlowBlock::SetPose) to the new time level
+// before each Step; on rigidly moving grids the volumes are constant, so
+// the scheme keeps the geometric conservation law.
+class DualTimeStepper {
+ public:
+  DualTimeStepper(LuSgsSolver& solver, const PseudoTimeControls& inner);
+
+  // Advances `u` by dt. A positivity failure names the step too.
+  absl::StatusOr<StepReport> Step(std::vector<double>& u, double dt);
+
+  // The two time levels BDF2 needs (for checkpoints).
+  const std::vector<double>& previous() const { return u_n_; }
+  const std::vector<double>& before_previous() const { return u_nm1_; }
+  int steps_taken() const { return steps_; }
+
+ private:
+  LuSgsSolver& solver_;
+  PseudoTimeControls inner_;
+  std::vector<double> u_n_, u_nm1_;
+  double last_dt_ = 0.0;
+  int steps_ = 0;
+};
+
+}  // namespace dynderiv::time
+
+#endif  // DYNDERIV_SOLVER_TIME_DUAL_TIME_STEPPER_H_
