@@ -84,8 +84,30 @@ void LuSgsSolver::UpdateCell(int i, int j, int k, const std::vector<double>& u,
   }
 }
 
+absl::Status LuSgsSolver::CheckPositivity(const std::vector<double>& u) const {
+  const flow::IdealGas& gas = residual_.gas();
+  for (int k = 0; k < block_.ck(); ++k) {
+    for (int j = 0; j < block_.cj(); ++j) {
+      for (int i = 0; i < block_.ci(); ++i) {
+        const double* q = u.data() + kVars * block_.Cell(i, j, k);
+        const double p = gas.Pressure(q);
+        if (!(q[0] > 0.0) || !(p > 0.0) || !std::isfinite(q[4])) {
+          return absl::FailedPreconditionError(absl::StrFormat(
+              "the solution lost positivity at cell i=%d j=%d k=%d "
+              "(density %g, pressure %g)",
+              i, j, k, q[0], p));
+        }
+      }
+    }
+  }
+  return absl::OkStatus();
+}
+
 absl::StatusOr<IterationReport> LuSgsSolver::Iterate(
     std::vector<double>& u, double cfl, const PhysicalTimeTerms* physical) {
+  // A state handed in broken is reported where it is broken, before the
+  // fluxes spread it to the neighbours.
+  if (auto s = CheckPositivity(u); !s.ok()) return s;
   residual_.Evaluate(u, r_);
   const int ci = block_.ci(), cj = block_.cj(), ck = block_.ck();
   const flow::FaceSet &fi = block_.Faces(0), &fj = block_.Faces(1),
@@ -154,23 +176,16 @@ absl::StatusOr<IterationReport> LuSgsSolver::Iterate(
     }
   }
 
-  const flow::IdealGas& gas = residual_.gas();
   for (int k = 0; k < ck; ++k) {
     for (int j = 0; j < cj; ++j) {
       for (int i = 0; i < ci; ++i) {
         const int64_t c = block_.Cell(i, j, k);
         double* q = u.data() + kVars * c;
         for (int v = 0; v < kVars; ++v) q[v] += du_[kVars * c + v];
-        const double p = gas.Pressure(q);
-        if (!(q[0] > 0.0) || !(p > 0.0) || !std::isfinite(q[4])) {
-          return absl::FailedPreconditionError(absl::StrFormat(
-              "the solution lost positivity at cell i=%d j=%d k=%d "
-              "(density %g, pressure %g)",
-              i, j, k, q[0], p));
-        }
       }
     }
   }
+  if (auto s = CheckPositivity(u); !s.ok()) return s;
   return report;
 }
 

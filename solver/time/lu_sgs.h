@@ -50,6 +50,7 @@ class LuSgsSolver {
   const std::vector<double>& residual() const { return r_; }
 
  private:
+  absl::Status CheckPositivity(const std::vector<double>& u) const;
   void UpdateCell(int i, int j, int k, const std::vector<double>& u,
                   bool forward);
 

@@ -4,7 +4,8 @@ target_link_libraries(flow_test_grids PUBLIC dynderiv_solver
 
 # Verification rungs 2-4 and the steady-convergence requirement.
 add_executable(flow_verification_test freestream_preservation_test.cc
-  isentropic_vortex_test.cc oblique_shock_test.cc taylor_maccoll_test.cc)
+  isentropic_vortex_test.cc loads_and_robustness_test.cc
+  oblique_shock_test.cc taylor_maccoll_test.cc)
 target_link_libraries(flow_verification_test PRIVATE flow_test_grids
   GTest::gmock_main dynderiv_options)
 gtest_discover_tests(flow_verification_test PROPERTIES LABELS verification)

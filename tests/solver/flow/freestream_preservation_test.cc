@@ -9,9 +9,9 @@
 #include <functional>
 
 #include "solver/flow/flow_block.h"
+#include "solver/flow/residual.h"
 #include "solver/geometry/analytic_bodies.h"
 #include "solver/grid/body_of_revolution_grid.h"
-#include "solver/flow/residual.h"
 #include "solver/time/lu_sgs.h"
 #include "tests/solver/flow/flow_test_grids.h"
 
@@ -173,8 +173,7 @@ void ExpectPreserved(FlowBlock& block, const Primitive& inf,
 // in place of the wall — a wall moving through the fluid cannot keep it
 // uniform, whatever the discretization.
 TEST(FreestreamPreservationTest, AxisSymmetryOutflowFarFieldOnAPitchingCone) {
-  auto body =
-      geometry::MakeSharpCone({.half_angle_deg = 12.0, .length = 2.0});
+  auto body = geometry::MakeSharpCone({.half_angle_deg = 12.0, .length = 2.0});
   grid::BodyGridOptions o;
   o.axial = 12;
   o.circumferential = 8;
