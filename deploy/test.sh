@@ -11,4 +11,6 @@ preset="${DYNDERIV_PRESET:-ci}"
 jobs="$(nproc)"
 cmake --preset "$preset"
 cmake --build --preset "$preset" -j "$jobs"
-ctest --preset "$preset" -j "$jobs"
+# ctest already runs one test per core; OpenMP threads inside each would
+# only oversubscribe them. (The thread-independence test sets its own.)
+OMP_NUM_THREADS=1 ctest --preset "$preset" -j "$jobs"

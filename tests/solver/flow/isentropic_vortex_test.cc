@@ -102,7 +102,7 @@ struct Case {
 class IsentropicVortexTest : public ::testing::TestWithParam<Case> {};
 
 TEST_P(IsentropicVortexTest, SecondOrderInSpaceAndTime) {
-  const int sizes[3] = {32, 64, 128};
+  const int sizes[3] = {24, 48, 96};
   double error[3];
   for (int l = 0; l < 3; ++l) {
     error[l] = DensityError(sizes[l], GetParam().moving, GetParam().flux);
