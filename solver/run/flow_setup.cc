@@ -15,17 +15,29 @@ absl::Status Invalid(const std::string& message) {
   return absl::InvalidArgumentError(message);
 }
 
-// A double field: 0 takes the default; otherwise finite and in (lo, hi].
-absl::StatusOr<double> Positive(const char* field, double value,
+// An optional double field: absent takes the default; a given value must
+// be finite and in (0, hi].
+absl::StatusOr<double> Positive(const char* field, bool given, double value,
                                 double fallback, double hi) {
-  if (value == 0.0) return fallback;
+  if (!given) return fallback;
   if (!std::isfinite(value) || value <= 0.0 || value > hi) {
-    return Invalid(
-        absl::StrFormat("%s = %g must be > 0 and <= %g (0 for "
-                        "the default %g)",
-                        field, value, hi, fallback));
+    return Invalid(absl::StrFormat(
+        "%s = %g must be > 0 and <= %g (leave it out for the default %g)",
+        field, value, hi, fallback));
   }
   return value;
+}
+
+// An optional count: absent takes the default; a given one is in [1, hi].
+absl::StatusOr<int> Count(const char* field, bool given, uint32_t value,
+                          int fallback, uint32_t hi) {
+  if (!given) return fallback;
+  if (value < 1 || value > hi) {
+    return Invalid(absl::StrFormat(
+        "%s = %d is outside [1, %d] (leave it out for the default %d)", field,
+        value, hi, fallback));
+  }
+  return static_cast<int>(value);
 }
 
 absl::Status CheckFlow(const v1::FlowSpec& flow, FlowSetup* s) {
@@ -35,7 +47,7 @@ absl::Status CheckFlow(const v1::FlowSpec& flow, FlowSetup* s) {
                         flow.mach() == 0.0 ? " (it is required)" : ""));
   }
   s->mach = flow.mach();
-  const double gamma = flow.gamma() == 0.0 ? 1.4 : flow.gamma();
+  const double gamma = flow.has_gamma() ? flow.gamma() : 1.4;
   if (!std::isfinite(gamma) || gamma <= 1.0 || gamma > 2.0) {
     return Invalid(
         absl::StrFormat("flow.gamma = %g is outside (1, 2]", flow.gamma()));
@@ -64,35 +76,34 @@ absl::Status CheckNumerics(const v1::NumericsSpec& n, FlowSetup* s) {
       flow::MakeSchemeOptions(n.scheme(), n.limiter(), n.entropy_fix());
   if (!scheme.ok()) return scheme.status();
   s->scheme = *scheme;
-  auto cfl = Positive("numerics.cfl", n.cfl(), 5.0, 1e4);
+  auto cfl = Positive("numerics.cfl", n.has_cfl(), n.cfl(), 5.0, 1e4);
   if (!cfl.ok()) return cfl.status();
-  auto cfl_start = Positive("numerics.cfl_start", n.cfl_start(), 1.0, 1e4);
+  auto cfl_start = Positive("numerics.cfl_start", n.has_cfl_start(),
+                            n.cfl_start(), 1.0, 1e4);
   if (!cfl_start.ok()) return cfl_start.status();
   auto drop = Positive("numerics.steady_residual_drop",
-                       n.steady_residual_drop(), 6.0, 15.0);
+                       n.has_steady_residual_drop(), n.steady_residual_drop(),
+                       6.0, 15.0);
   if (!drop.ok()) return drop.status();
   auto inner_drop = Positive("numerics.inner_residual_drop",
+                             n.has_inner_residual_drop(),
                              n.inner_residual_drop(), 3.0, 15.0);
   if (!inner_drop.ok()) return inner_drop.status();
+  auto steady_max = Count("numerics.steady_max_iterations",
+                          n.has_steady_max_iterations(),
+                          n.steady_max_iterations(), 2000, 1'000'000);
+  if (!steady_max.ok()) return steady_max.status();
+  auto inner_max = Count("numerics.max_inner_iterations",
+                         n.has_max_inner_iterations(),
+                         n.max_inner_iterations(), 30, 10000);
+  if (!inner_max.ok()) return inner_max.status();
   s->steady.cfl = *cfl;
   s->steady.cfl_start = std::min(*cfl_start, *cfl);
   s->steady.cfl_ramp_iterations =
       n.cfl_ramp_iterations() == 0 ? 50 : int(n.cfl_ramp_iterations());
   s->steady.residual_drop = *drop;
-  s->steady.max_iterations =
-      n.steady_max_iterations() == 0 ? 2000 : int(n.steady_max_iterations());
-  if (n.steady_max_iterations() > 1'000'000) {
-    return Invalid(absl::StrFormat(
-        "numerics.steady_max_iterations = %d is outside [1, 1000000]",
-        n.steady_max_iterations()));
-  }
-  s->max_inner_iterations =
-      n.max_inner_iterations() == 0 ? 30 : int(n.max_inner_iterations());
-  if (n.max_inner_iterations() > 10000) {
-    return Invalid(absl::StrFormat(
-        "numerics.max_inner_iterations = %d is outside [1, 10000]",
-        n.max_inner_iterations()));
-  }
+  s->steady.max_iterations = *steady_max;
+  s->max_inner_iterations = *inner_max;
   s->inner_residual_drop = *inner_drop;
   if (n.threads() > 256) {
     return Invalid(absl::StrFormat("numerics.threads = %d is outside [0, 256]",

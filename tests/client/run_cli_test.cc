@@ -76,6 +76,13 @@ TEST(RunCliTest, BadNumericsNameTheField) {
   };
   const std::vector<Expectation> cases = {
       {"/numerics/cfl", -1, "numerics.cfl = -1 must be > 0"},
+      {"/numerics/cfl", 0, "numerics.cfl = 0 must be > 0"},
+      {"/numerics/max_inner_iterations", 0,
+       "numerics.max_inner_iterations = 0 is outside [1, 10000]"},
+      {"/numerics/steady_max_iterations", 0,
+       "numerics.steady_max_iterations = 0 is outside"},
+      {"/flow/gamma", 1.0, "flow.gamma = 1 is outside (1, 2]"},
+      {"/flow/mach", 0, "flow.mach = 0 is outside (0, 20] (it is required)"},
       {"/numerics/scheme", "ausm", "numerics.scheme = \"ausm\" is not known"},
       {"/numerics/limiter", "superbee", "numerics.limiter = \"superbee\""},
       {"/numerics/entropy_fix", 0.9, "numerics.entropy_fix = 0.9"},
