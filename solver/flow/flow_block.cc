@@ -29,6 +29,25 @@ Eigen::Vector3d FaceMoment(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
 
 }  // namespace
 
+Eigen::Matrix3d EulerRotation(double pitch, double yaw, double roll) {
+  return (Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+Eigen::Vector3d EulerAngularVelocity(double pitch, double yaw, double /*roll*/,
+                                     double pitch_rate, double yaw_rate,
+                                     double roll_rate) {
+  const Eigen::Matrix3d ry =
+      Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Matrix3d rz =
+      Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  return pitch_rate * Eigen::Vector3d::UnitY() +
+         yaw_rate * (ry * Eigen::Vector3d::UnitZ()) +
+         roll_rate * (ry * rz * Eigen::Vector3d::UnitX());
+}
+
 FlowBlock::FlowBlock(const grid::StructuredBlock& block,
                      const std::vector<grid::BoundaryPatch>& patches,
                      const Eigen::Vector3d& pivot)

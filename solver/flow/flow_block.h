@@ -28,6 +28,18 @@ struct RigidPose {
   Eigen::Vector3d angular_acceleration = Eigen::Vector3d::Zero();
 };
 
+// The attitude of the body from its Euler angles, in the order of the
+// method: pitch θ about y, then yaw ψ about the new z, then roll φ about
+// the new x (intrinsic y–z′–x″): R = R_y(θ)·R_z(ψ)·R_x(φ). Positive pitch
+// is nose-up (the nose, at smaller x, rises towards +z).
+Eigen::Matrix3d EulerRotation(double pitch, double yaw, double roll);
+
+// Angular velocity (inertial axes) for Euler angles and their rates:
+// ω = θ̇·ŷ + ψ̇·R_y ẑ + φ̇·R_y R_z x̂.
+Eigen::Vector3d EulerAngularVelocity(double pitch, double yaw, double roll,
+                                     double pitch_rate, double yaw_rate,
+                                     double roll_rate);
+
 // The faces of one index direction of a block, i fastest, with what the
 // fluxes need. Reference quantities are those of the grid as generated:
 // the area, the unit normal, and the first moment M0 = ∫(x0 − pivot0) × n dA
