@@ -1,0 +1,52 @@
+// The slip wall's ghost state: velocity mirrored in the wall's frame, and
+// the pressure carrying the normal momentum balance of an accelerating
+// wall, ∂p/∂n = −ρ·a·n (n out of the fluid).
+#include <gtest/gtest.h>
+
+#include "solver/flow/boundary_conditions.h"
+#include "solver/flow/flow_block.h"
+#include "tests/solver/flow/flow_test_grids.h"
+
+namespace dynderiv::flow {
+namespace {
+
+TEST(WallBoundaryTest, MirrorInTheWallFrameAndAccelerationPressure) {
+  std::vector<grid::BoundaryPatch> patches = testing::OpenBoxPatches();
+  patches[4].kind = "wall";  // k_min, the plane z = 0; fluid above
+  FlowBlock block(testing::DistortedBox(6, 5, 4), patches,
+                  Eigen::Vector3d::Zero());
+  RigidPose pose;
+  pose.velocity = Eigen::Vector3d(0.1, 0.0, 0.3);       // into the fluid
+  pose.acceleration = Eigen::Vector3d(0.0, 0.2, -2.0);  // away from it
+  block.SetPose(pose);
+  const IdealGas gas{1.4};
+  const Primitive inside = {1.3, 0.8, 0.1, -0.2, 0.5};
+  std::vector<double> u(size_t(kVars * block.StoredCells()));
+  for (int64_t c = 0; c < block.StoredCells(); ++c) {
+    const Conservative q = gas.ToConservative(inside);
+    for (int m = 0; m < kVars; ++m) u[kVars * c + m] = q[m];
+  }
+  std::vector<BoundaryKind> kinds;
+  std::vector<std::vector<BoundaryRow>> rows;
+  for (const auto& patch : block.patches()) {
+    kinds.push_back(*ParseBoundaryKind(patch.kind));
+    rows.push_back(BoundaryRows(block, patch));
+  }
+  ApplyBoundaryConditions(block, gas, FreestreamState(2, 1.4, 0, 0), kinds,
+                          rows, u);
+  for (const BoundaryRow& row : rows[4]) {
+    const Primitive g = gas.ToPrimitive(u.data() + kVars * row.ghost[0]);
+    // Normal relative velocity reversed: w − 0.3 → −(w − 0.3); tangential
+    // components kept.
+    EXPECT_NEAR(g[3] - 0.3, -(inside[3] - 0.3), 1e-14);
+    EXPECT_NEAR(g[1], inside[1], 1e-14);
+    EXPECT_NEAR(g[2], inside[2], 1e-14);
+    EXPECT_EQ(g[0], inside[0]);
+    // n out of the fluid is −z, a·n = +2: p_ghost = p − 2·d·ρ·(a·n).
+    EXPECT_NEAR(g[4], inside[4] - 2.0 * row.depth[0] * inside[0] * 2.0, 1e-13);
+    EXPECT_GT(row.depth[0], 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace dynderiv::flow
