@@ -90,11 +90,14 @@ std::vector<BoundaryRow> BoundaryRows(const FlowBlock& block,
       row.face = faces.Index(f[0], f[1], f[2]);
       row.outward = max_side ? 1.0 : -1.0;
       for (int l = 0; l < 2; ++l) {
-        const int inside = max_side ? n - 1 - l : l;
+        // A direction one cell thick (2-D grids) has a single interior
+        // layer: it stands in for the second one too.
+        const int depth = std::min(l, n - 1);
+        const int inside = max_side ? n - 1 - depth : depth;
         row.inside[l] = cell(inside);
         row.ghost[l] = cell(max_side ? n + l : -1 - l);
-        row.opposite[l] = cell(max_side ? l : n - 1 - l);
-        const auto c = at(std::min(inside, n - 1));
+        row.opposite[l] = cell(max_side ? depth : n - 1 - depth);
+        const auto c = at(inside);
         row.depth[l] = std::abs(
             (faces.centre0[row.face] - block.CentreReference(c[0], c[1], c[2]))
                 .dot(faces.normal0[row.face]));

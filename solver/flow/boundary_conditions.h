@@ -24,7 +24,8 @@ enum class BoundaryKind {
 absl::StatusOr<BoundaryKind> ParseBoundaryKind(const std::string& key);
 
 // One cell row normal to a boundary face: the face, and the cells at depth
-// 0 and 1 inside and outside (ghosts), as FlowBlock::Cell indices.
+// 0 and 1 inside and outside (ghosts), as FlowBlock::Cell indices. In a
+// direction one cell thick, depth 1 inside is the same cell as depth 0.
 struct BoundaryRow {
   int d = 0;
   int64_t face = 0;
