@@ -86,19 +86,28 @@ void LuSgsSolver::UpdateCell(int i, int j, int k, const std::vector<double>& u,
 
 absl::Status LuSgsSolver::CheckPositivity(const std::vector<double>& u) const {
   const flow::IdealGas& gas = residual_.gas();
-  for (int k = 0; k < block_.ck(); ++k) {
-    for (int j = 0; j < block_.cj(); ++j) {
-      for (int i = 0; i < block_.ci(); ++i) {
-        const double* q = u.data() + kVars * block_.Cell(i, j, k);
-        const double p = gas.Pressure(q);
-        if (!(q[0] > 0.0) || !(p > 0.0) || !std::isfinite(q[4])) {
-          return absl::FailedPreconditionError(absl::StrFormat(
-              "the solution lost positivity at cell i=%d j=%d k=%d "
-              "(density %g, pressure %g)",
-              i, j, k, q[0], p));
-        }
+  const int ci = block_.ci(), cj = block_.cj(), ck = block_.ck();
+  // The first bad cell of each k-plane, then the first plane with one: the
+  // same cell is named whatever the number of threads.
+  std::vector<int64_t> first_bad(ck, -1);
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < ck; ++k) {
+    for (int n = 0; n < cj * ci && first_bad[k] < 0; ++n) {
+      const double* q = u.data() + kVars * block_.Cell(n % ci, n / ci, k);
+      const double p = gas.Pressure(q);
+      if (!(q[0] > 0.0) || !(p > 0.0) || !std::isfinite(q[4])) {
+        first_bad[k] = n;
       }
     }
+  }
+  for (int k = 0; k < ck; ++k) {
+    if (first_bad[k] < 0) continue;
+    const int i = int(first_bad[k] % ci), j = int(first_bad[k] / ci);
+    const double* q = u.data() + kVars * block_.Cell(i, j, k);
+    return absl::FailedPreconditionError(absl::StrFormat(
+        "the solution lost positivity at cell i=%d j=%d k=%d (density %g, "
+        "pressure %g)",
+        i, j, k, q[0], gas.Pressure(q)));
   }
   return absl::OkStatus();
 }
@@ -176,6 +185,7 @@ absl::StatusOr<IterationReport> LuSgsSolver::Iterate(
     }
   }
 
+#pragma omp parallel for schedule(static)
   for (int k = 0; k < ck; ++k) {
     for (int j = 0; j < cj; ++j) {
       for (int i = 0; i < ci; ++i) {
