@@ -46,6 +46,7 @@ add_library(dynderiv_solver
   ident/regression_method.cc
   ident/time_history.cc
   loads/force_integrator.cc
+  motion/prescribed_motion.cc
   numerics/arc_length.cc
   run/case_file.cc
   run/flow_setup.cc

@@ -8,6 +8,7 @@ add_subdirectory(ident)
 add_subdirectory(geometry)
 add_subdirectory(grid)
 add_subdirectory(flow)
+add_subdirectory(motion)
 
 add_executable(make_demo_histories ../support/make_demo_histories.cc)
 target_link_libraries(make_demo_histories PRIVATE dynderiv_test_support

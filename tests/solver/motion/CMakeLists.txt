@@ -1,0 +1,4 @@
+add_executable(motion_unit_test prescribed_motion_test.cc)
+target_link_libraries(motion_unit_test PRIVATE dynderiv_solver
+  GTest::gmock_main dynderiv_options)
+gtest_discover_tests(motion_unit_test PROPERTIES LABELS unit)
