@@ -138,7 +138,7 @@ absl::Status CheckVolumes(const StructuredGrid& grid,
   for (const StructuredBlock& block : grid.blocks) {
     metrics.push_back(ComputeMetrics(block));
   }
-  const absl::Status s = CheckPositiveVolumes(AssessQuality(grid, metrics));
+  absl::Status s = CheckPositiveVolumes(AssessQuality(grid, metrics));
   if (s.ok()) return s;
   return Invalid(absl::StrCat(where, ": ", s.message()));
 }

@@ -300,9 +300,9 @@ absl::Status WritePlot3d(const std::vector<StructuredBlock>& blocks,
                          const std::string& path, Plot3dFormat format) {
   auto file = OpenForWriting(path, format == Plot3dFormat::kBinary);
   if (!file.ok()) return file.status();
-  const absl::Status s = format == Plot3dFormat::kAscii
-                             ? WriteAscii(blocks, file->get())
-                             : WriteBinary(blocks, file->get());
+  absl::Status s = format == Plot3dFormat::kAscii
+                       ? WriteAscii(blocks, file->get())
+                       : WriteBinary(blocks, file->get());
   if (!s.ok()) return s;
   return CloseChecked(std::move(*file), path);
 }
