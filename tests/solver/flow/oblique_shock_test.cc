@@ -74,7 +74,8 @@ TEST_P(ObliqueShockTest, ShockAngleAndPressureRatio) {
   if (GetParam().must_converge) {
     EXPECT_TRUE(report->converged) << report->orders_dropped;
   }
-  residual.Evaluate(u, const_cast<std::vector<double>&>(lusgs.residual()));
+  std::vector<double> r(u.size());
+  residual.Evaluate(u, r);  // wall pressures and primitives of the final state
 
   const double beta = ShockAngle(mach, delta);
   const double ms = mach * std::sin(beta);
