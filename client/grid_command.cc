@@ -11,6 +11,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "client/exit_code.h"
+#include "client/output_directory.h"
 #include "solver/grid/block_metrics.h"
 #include "solver/grid/grid_from_spec.h"
 #include "solver/grid/grid_quality.h"
@@ -46,13 +47,7 @@ nlohmann::json PatchesJson(const grid::StructuredGrid& g) {
 absl::Status WriteGridFiles(const GridFlags& flags,
                             const std::vector<grid::BlockMetrics>& metrics,
                             GridReport* report) {
-  std::error_code ec;
-  fs::create_directories(flags.out_dir, ec);
-  if (ec) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("--out ", flags.out_dir,
-                     ": cannot create the directory: ", ec.message()));
-  }
+  if (auto s = MakeOutputDirectory(flags.out_dir); !s.ok()) return s;
   const fs::path dir(flags.out_dir);
   const auto& blocks = report->grid.grid.blocks;
   if (flags.format == "vtk") {

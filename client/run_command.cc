@@ -9,6 +9,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "client/exit_code.h"
+#include "client/output_directory.h"
 #include "solver/grid/vtk_writer.h"
 #include "solver/run/case_file.h"
 #include "solver/run/flow_setup.h"
@@ -26,13 +27,7 @@ nlohmann::json CoefficientsJson(const loads::Coefficients& c) {
 
 absl::Status WriteOutputs(const RunFlags& flags, const run::FlowSetup& setup,
                           const run::SteadyResult& result) {
-  std::error_code ec;
-  fs::create_directories(flags.out_dir, ec);
-  if (ec) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("--out ", flags.out_dir,
-                     ": cannot create the directory: ", ec.message()));
-  }
+  if (auto s = MakeOutputDirectory(flags.out_dir); !s.ok()) return s;
   const fs::path dir(flags.out_dir);
   std::ofstream csv(dir / "residuals.csv");
   csv << "iteration,residual\n";

@@ -3,6 +3,7 @@ add_library(dynderiv_solver
   flow/boundary_conditions.cc
   flow/flow_block.cc
   flow/flux_scheme.cc
+  flow/freestream_spec.cc
   flow/residual.cc
   geometry/analytic_bodies.cc
   geometry/geometry_from_spec.cc

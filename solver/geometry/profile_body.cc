@@ -86,17 +86,12 @@ double ProfileBody::Speed(double u) const {
 }
 
 MeridianPoint ProfileBody::AtArc(double s) const {
-  MeridianPoint p;
-  if (s <= 0.0) {
-    p = {points_.front().x, 0.0, 0.0, 0.0};
-  } else if (s >= arc_.Total()) {
-    p = {points_.back().x, points_.back().r, 0.0, 0.0};
-  }
+  // ParameterAt clamps s to the ends, where the spline returns the end
+  // points exactly (r = 0 at the nose).
   const double u = arc_.ParameterAt(s);
-  if (s > 0.0 && s < arc_.Total()) {
-    p.x = x_of_u_(u);
-    p.r = r_of_u_(u);
-  }
+  MeridianPoint p;
+  p.x = x_of_u_(u);
+  p.r = r_of_u_(u);
   const double tx = x_of_u_.Derivative(u), tr = r_of_u_.Derivative(u);
   const double speed = std::hypot(tx, tr);
   p.normal_x = -tr / speed;

@@ -6,6 +6,7 @@
 #include "absl/status/status.h"
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_format.h"
+#include "solver/numerics/gauss_legendre.h"
 
 namespace dynderiv::geometry {
 namespace {
@@ -173,19 +174,11 @@ double SectionShape::Area() const {
   // ∫ 2·yt dξ with the substitution ξ = (1 − cos β)/2, which removes the √ξ
   // singularity of a round nose; the camber offsets leave the area unchanged
   // to second order in thickness × camber slope.
-  constexpr int kPanels = 256;
-  double sum = 0.0;
-  for (int m = 0; m < kPanels; ++m) {
-    const double b0 = kPi * m / kPanels, b1 = kPi * (m + 1) / kPanels;
-    const double mid = 0.5 * (b0 + b1), half = 0.5 * (b1 - b0);
-    for (double node : {-0.7745966692414834, 0.0, 0.7745966692414834}) {
-      const double weight = node == 0.0 ? 8.0 / 9.0 : 5.0 / 9.0;
-      const double beta = mid + half * node;
-      const double xi = 0.5 * (1.0 - std::cos(beta));
-      sum += weight * half * 2.0 * HalfThickness(xi) * 0.5 * std::sin(beta);
-    }
-  }
-  return sum * Chord() * Chord();
+  const double integral =
+      numerics::CompositeGaussLegendre5(0.0, kPi, 256, [this](double beta) {
+        return HalfThickness(0.5 * (1.0 - std::cos(beta))) * std::sin(beta);
+      });
+  return integral * Chord() * Chord();
 }
 
 absl::StatusOr<std::unique_ptr<SectionShape>> MakeSection(

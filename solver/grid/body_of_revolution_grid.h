@@ -39,9 +39,9 @@ absl::StatusOr<Mesh2d> BuildMeridianMesh(const geometry::BodyOfRevolution& body,
 
 // The whole grid: the meridian mesh revolved about the x axis,
 // y = r·sin φ, z = r·cos φ with φ from +z (the normal-force axis; the
-// leeward side at α > 0) through +y, so (i, j, k) is right-handed. One block; boundary patches:
-// i_min axis, i_max supersonic_outflow, j_min/j_max symmetry (half body) or
-// periodic (the seam, whose nodes coincide exactly), k_min wall,
+// leeward side at α > 0) through +y, so (i, j, k) is right-handed. One block;
+// boundary patches: i_min axis, i_max supersonic_outflow, j_min/j_max symmetry
+// (half body) or periodic (the seam, whose nodes coincide exactly), k_min wall,
 // k_max far_field. The circumferential angles are mirror-exact, so the grid
 // is exactly symmetric about the pitch plane.
 //

@@ -8,6 +8,7 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "solver/flow/freestream_spec.h"
 #include "solver/geometry/geometry_from_spec.h"
 #include "solver/grid/block_metrics.h"
 #include "solver/grid/body_of_revolution_grid.h"
@@ -21,7 +22,6 @@ namespace {
 constexpr int kMinAxial = 8, kMinCircumferential = 4, kMinNormal = 8;
 constexpr int kMaxSmoothing = 10000;
 constexpr uint32_t kMaxCount = 100000;
-constexpr double kMaxMach = 20.0;
 
 const std::set<std::string>& BoundaryKinds() {
   static const auto* kinds = new std::set<std::string>{
@@ -113,22 +113,6 @@ absl::StatusOr<Resolved> ResolveGridSpec(const v1::GridSpec& g, bool section,
         cells, limits.max_cells));
   }
   return r;
-}
-
-absl::StatusOr<std::pair<double, double>> MachAndGamma(
-    const v1::FlowSpec& flow) {
-  const double mach = flow.mach();
-  if (!std::isfinite(mach) || mach <= 0.0 || mach > kMaxMach) {
-    return Invalid(absl::StrFormat("flow.mach = %g is outside (0, %g]%s", mach,
-                                   kMaxMach,
-                                   mach == 0.0 ? " (it is required)" : ""));
-  }
-  const double gamma = flow.gamma() == 0.0 ? 1.4 : flow.gamma();
-  if (!std::isfinite(gamma) || gamma <= 1.0 || gamma > 2.0) {
-    return Invalid(
-        absl::StrFormat("flow.gamma = %g is outside (1, 2]", flow.gamma()));
-  }
-  return std::pair{mach, gamma};
 }
 
 // FAILED_PRECONDITION from the volume check becomes a spec error.
@@ -280,7 +264,7 @@ absl::StatusOr<CaseGrid> BuildCaseGrid(const v1::CaseSpec& spec,
         "section O-grid, %d x %d cells (around x normal), one cell in z",
         r->axial, r->normal);
   } else {
-    auto flow = MachAndGamma(spec.flow());
+    auto flow = flow::FreestreamFromSpec(spec.flow());
     if (!flow.ok()) return flow.status();
     BodyGridOptions o;
     o.axial = r->axial;
@@ -291,8 +275,8 @@ absl::StatusOr<CaseGrid> BuildCaseGrid(const v1::CaseSpec& spec,
     o.growth_limit = r->growth_limit;
     o.outer_gap = r->outer_distance * *lref;
     o.smoothing_iterations = r->smoothing;
-    o.mach = flow->first;
-    o.gamma = flow->second;
+    o.mach = flow->mach;
+    o.gamma = flow->gamma;
     o.reference_length = *lref;
     grid = GenerateBodyOfRevolutionGrid(*geometry->body, o);
     result.description = absl::StrFormat(

@@ -80,11 +80,13 @@ absl::StatusOr<std::unique_ptr<geometry::BodyOfRevolution>> MakeOuterBoundary(
                            shoulder + 0.5 * req.reference_length);
   absl::StatusOr<std::unique_ptr<geometry::BodyOfRevolution>> outer =
       absl::InternalError("no outer boundary tried");
-  for (int attempt = 0; attempt < 200; ++attempt, r_base *= 1.05) {
+  bool encloses = false;
+  for (int attempt = 0; attempt < 200 && !encloses; ++attempt) {
+    if (attempt > 0) r_base *= 1.05;
     outer = make(r_base);
-    if (outer.ok() && EnclosesShock(**outer, shock)) break;
+    encloses = outer.ok() && EnclosesShock(**outer, shock);
   }
-  if (!outer.ok() || !EnclosesShock(**outer, shock)) {
+  if (!encloses) {
     return absl::InternalError(absl::StrFormat(
         "no sphere-cone outer boundary encloses the estimated shock (angle "
         "%g deg)",

@@ -5,11 +5,10 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_format.h"
+#include "solver/flow/freestream_spec.h"
 
 namespace dynderiv::run {
 namespace {
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 absl::Status Invalid(const std::string& message) {
   return absl::InvalidArgumentError(message);
@@ -41,27 +40,12 @@ absl::StatusOr<int> Count(const char* field, bool given, uint32_t value,
 }
 
 absl::Status CheckFlow(const v1::FlowSpec& flow, FlowSetup* s) {
-  if (!std::isfinite(flow.mach()) || flow.mach() <= 0.0 || flow.mach() > 20.0) {
-    return Invalid(
-        absl::StrFormat("flow.mach = %g is outside (0, 20]%s", flow.mach(),
-                        flow.mach() == 0.0 ? " (it is required)" : ""));
-  }
-  s->mach = flow.mach();
-  const double gamma = flow.has_gamma() ? flow.gamma() : 1.4;
-  if (!std::isfinite(gamma) || gamma <= 1.0 || gamma > 2.0) {
-    return Invalid(
-        absl::StrFormat("flow.gamma = %g is outside (1, 2]", flow.gamma()));
-  }
-  s->gas.gamma = gamma;
-  for (auto [name, value] : {std::pair{"flow.alpha_deg", flow.alpha_deg()},
-                             std::pair{"flow.beta_deg", flow.beta_deg()}}) {
-    if (!std::isfinite(value) || std::abs(value) > 30.0) {
-      return Invalid(
-          absl::StrFormat("%s = %g is outside [-30, 30]", name, value));
-    }
-  }
-  s->alpha = flow.alpha_deg() * kDegToRad;
-  s->beta = flow.beta_deg() * kDegToRad;
+  auto freestream = flow::FreestreamFromSpec(flow);
+  if (!freestream.ok()) return freestream.status();
+  s->mach = freestream->mach;
+  s->gas.gamma = freestream->gamma;
+  s->alpha = freestream->alpha;
+  s->beta = freestream->beta;
   if (flow.model() != v1::FlowSpec::MODEL_UNSPECIFIED &&
       flow.model() != v1::FlowSpec::EULER) {
     return Invalid(
@@ -81,21 +65,21 @@ absl::Status CheckNumerics(const v1::NumericsSpec& n, FlowSetup* s) {
   auto cfl_start = Positive("numerics.cfl_start", n.has_cfl_start(),
                             n.cfl_start(), 1.0, 1e4);
   if (!cfl_start.ok()) return cfl_start.status();
-  auto drop = Positive("numerics.steady_residual_drop",
-                       n.has_steady_residual_drop(), n.steady_residual_drop(),
-                       6.0, 15.0);
+  auto drop =
+      Positive("numerics.steady_residual_drop", n.has_steady_residual_drop(),
+               n.steady_residual_drop(), 6.0, 15.0);
   if (!drop.ok()) return drop.status();
-  auto inner_drop = Positive("numerics.inner_residual_drop",
-                             n.has_inner_residual_drop(),
-                             n.inner_residual_drop(), 3.0, 15.0);
+  auto inner_drop =
+      Positive("numerics.inner_residual_drop", n.has_inner_residual_drop(),
+               n.inner_residual_drop(), 3.0, 15.0);
   if (!inner_drop.ok()) return inner_drop.status();
-  auto steady_max = Count("numerics.steady_max_iterations",
-                          n.has_steady_max_iterations(),
-                          n.steady_max_iterations(), 2000, 1'000'000);
+  auto steady_max =
+      Count("numerics.steady_max_iterations", n.has_steady_max_iterations(),
+            n.steady_max_iterations(), 2000, 1'000'000);
   if (!steady_max.ok()) return steady_max.status();
-  auto inner_max = Count("numerics.max_inner_iterations",
-                         n.has_max_inner_iterations(),
-                         n.max_inner_iterations(), 30, 10000);
+  auto inner_max =
+      Count("numerics.max_inner_iterations", n.has_max_inner_iterations(),
+            n.max_inner_iterations(), 30, 10000);
   if (!inner_max.ok()) return inner_max.status();
   s->steady.cfl = *cfl;
   s->steady.cfl_start = std::min(*cfl_start, *cfl);

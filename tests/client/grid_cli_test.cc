@@ -134,6 +134,9 @@ TEST(GridCliTest, BadSpecsNameTheField) {
        "lengths puts the outer boundary inside"},
       {"/flow/mach", 0.8, "a subsonic freestream needs a wake grid"},
       {"/flow/mach", 0, "flow.mach = 0 is outside (0, 20] (it is required)"},
+      // The same freestream check as `dynderiv run`: an explicit 0 is not
+      // the default.
+      {"/flow/gamma", 0, "flow.gamma = 0 is outside (1, 2]"},
       {"/grid/plot3d_file", "/nonexistent/grid.xyz",
        "grid.plot3d_file: /nonexistent/grid.xyz: cannot open"},
       {"/grid/axail", 10, "axail"},
