@@ -1,5 +1,5 @@
-add_library(dynderiv_client grid_command.cc identify_command.cc
-  run_command.cc)
+add_library(dynderiv_client estimate_command.cc grid_command.cc
+  identify_command.cc result_json.cc run_command.cc)
 target_link_libraries(dynderiv_client
   PUBLIC dynderiv_solver CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE dynderiv_options)

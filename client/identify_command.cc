@@ -8,6 +8,7 @@
 #include "absl/strings/str_split.h"
 #include "absl/strings/string_view.h"
 #include "client/exit_code.h"
+#include "client/result_json.h"
 #include "solver/ident/forced_identification.h"
 #include "solver/ident/free_identification.h"
 #include "solver/ident/history_csv.h"
@@ -117,15 +118,8 @@ void PrintTable(const ident::IdentificationResult& r, const IdentifyFlags& f,
         r.window_start, r.window_end, r.cycles_used, 100 * r.harmonic_ratio,
         100 * r.cycle_spread);
   }
-  out << "\n"
-      << absl::StrFormat("%-22s %-11s %14s %12s  %s\n", "derivative", "method",
-                         "value", "std_error", "per");
-  for (const auto& d : r.derivatives) {
-    out << absl::StrFormat(
-        "%-22s %-11s %14.6f %12.3e  %s\n", d.name, d.method, d.value,
-        d.std_error,
-        d.is_rate ? ident::NormalizationName(d.normalization) : "rad");
-  }
+  out << "\n";
+  PrintDerivativeTable(r.derivatives, true, out);
   if (!r.warnings.empty()) {
     out << "\nwarnings\n";
     for (const auto& w : r.warnings) out << "  - " << w << "\n";
@@ -167,17 +161,8 @@ CLI::App* AddIdentifyCommand(CLI::App& app, IdentifyFlags& flags) {
 
 nlohmann::json IdentificationToJson(const ident::IdentificationResult& r,
                                     const std::string& motion) {
-  nlohmann::json derivatives = nlohmann::json::array();
-  for (const auto& d : r.derivatives) {
-    derivatives.push_back(
-        {{"name", d.name},
-         {"method", d.method},
-         {"value", d.value},
-         {"std_error", d.std_error},
-         {"normalization", ident::NormalizationName(d.normalization)}});
-  }
   nlohmann::json j = {{"motion", motion},
-                      {"derivatives", derivatives},
+                      {"derivatives", DerivativesJson(r.derivatives)},
                       {"frequency", r.frequency},
                       {"cycles_used", r.cycles_used},
                       {"window", {r.window_start, r.window_end}},

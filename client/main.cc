@@ -3,6 +3,7 @@
 #include <exception>
 #include <iostream>
 
+#include "client/estimate_command.h"
 #include "client/grid_command.h"
 #include "client/identify_command.h"
 #include "client/run_command.h"
@@ -19,7 +20,12 @@ int Run(int argc, char** argv) {
   CLI::App* grid_cmd = dynderiv::client::AddGridCommand(app, grid);
   dynderiv::client::RunFlags run;
   CLI::App* run_cmd = dynderiv::client::AddRunCommand(app, run);
+  dynderiv::client::EstimateFlags estimate;
+  CLI::App* estimate_cmd = dynderiv::client::AddEstimateCommand(app, estimate);
   CLI11_PARSE(app, argc, argv);
+  if (estimate_cmd->parsed()) {
+    return dynderiv::client::RunEstimate(estimate, std::cout, std::cerr);
+  }
   if (identify_cmd->parsed()) {
     return dynderiv::client::RunIdentify(identify, std::cout, std::cerr);
   }

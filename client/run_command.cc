@@ -1,5 +1,6 @@
 #include "client/run_command.h"
 
+#include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -10,36 +11,116 @@
 #include "absl/strings/str_format.h"
 #include "client/exit_code.h"
 #include "client/output_directory.h"
+#include "client/result_json.h"
 #include "solver/grid/vtk_writer.h"
+#include "solver/ident/history_csv.h"
 #include "solver/run/case_file.h"
+#include "solver/run/case_run.h"
+#include "solver/run/checkpoint.h"
 #include "solver/run/flow_setup.h"
-#include "solver/run/steady_run.h"
+#include "solver/run/run_plan.h"
+#include "solver/theory/case_estimates.h"
 
 namespace dynderiv::client {
 namespace {
 
 namespace fs = std::filesystem;
 
-nlohmann::json CoefficientsJson(const loads::Coefficients& c) {
-  return {{"CN", c.CN}, {"CA", c.CA}, {"CY", c.CY}, {"Cl", c.Cl},
-          {"Cm", c.Cm}, {"Cn", c.Cn}, {"CL", c.CL}, {"CD", c.CD}};
+constexpr int kCancelledExit = 3;
+
+run::CancelToken* g_cancel = nullptr;
+
+extern "C" void RequestCancel(int) {
+  if (g_cancel != nullptr) g_cancel->Cancel();
 }
 
-absl::Status WriteOutputs(const RunFlags& flags, const run::FlowSetup& setup,
-                          const run::SteadyResult& result) {
-  if (auto s = MakeOutputDirectory(flags.out_dir); !s.ok()) return s;
-  const fs::path dir(flags.out_dir);
-  std::ofstream csv(dir / "residuals.csv");
-  csv << "iteration,residual\n";
-  csv.precision(10);
+// Installs SIGINT/SIGTERM handlers that cancel the run for its lifetime.
+class CancelOnSignal {
+ public:
+  explicit CancelOnSignal(run::CancelToken& token) {
+    g_cancel = &token;
+    struct sigaction action {};
+    action.sa_handler = RequestCancel;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, &old_int_);
+    sigaction(SIGTERM, &action, &old_term_);
+  }
+  ~CancelOnSignal() {
+    sigaction(SIGINT, &old_int_, nullptr);
+    sigaction(SIGTERM, &old_term_, nullptr);
+    g_cancel = nullptr;
+  }
+
+ private:
+  struct sigaction old_int_ {
+  }, old_term_{};
+};
+
+std::string Duration(double seconds) {
+  const int s = static_cast<int>(seconds + 0.5);
+  if (s >= 3600) return absl::StrFormat("%dh%02dm", s / 3600, s / 60 % 60);
+  if (s >= 60) return absl::StrFormat("%dm%02ds", s / 60, s % 60);
+  return absl::StrFormat("%ds", s);
+}
+
+// Progress lines on stderr: every N steps, and each identified cycle.
+class ProgressPrinter : public run::RunObserver {
+ public:
+  ProgressPrinter(std::ostream& err, int every) : err_(err), every_(every) {}
+  void OnIteration(int it, double residual,
+                   const loads::Coefficients& c) override {
+    if (it == 1)
+      err_ << "iteration   residual     CN           CA           Cm\n";
+    if (it % every_ == 0) {
+      err_ << absl::StrFormat("%9d  %.4e  %+.5e  %+.5e  %+.5e\n", it, residual,
+                              c.CN, c.CA, c.Cm);
+    }
+  }
+  void OnStep(const run::StepSample& s) override {
+    last_cm_ = s.channels.at("Cm");
+    last_alpha_ = s.channels.at("alpha_deg");
+  }
+  void OnProgress(const run::RunProgress& p) override {
+    if (p.step % every_ != 0 && p.step != p.max_steps) return;
+    err_ << absl::StrFormat(
+        "step %6d/%d %5.1f%%  cycle %2d  alpha %+8.4f  Cm %+.5e  residual "
+        "%.2e  elapsed %s  ETA <= %s\n",
+        p.step, p.max_steps, p.percent, p.cycle, last_alpha_, last_cm_,
+        p.residual, Duration(p.elapsed_s), Duration(p.eta_s));
+  }
+  void OnCycle(int cycle, const ident::IdentificationResult& r) override {
+    err_ << "cycle " << cycle << ":";
+    for (const auto& d : r.derivatives) {
+      if (d.method == r.derivatives.front().method) {
+        err_ << absl::StrFormat("  %s = %.6g", d.name, d.value);
+      }
+    }
+    err_ << "  (" << r.derivatives.front().method << ")\n";
+  }
+
+ private:
+  std::ostream& err_;
+  int every_;
+  double last_cm_ = 0.0, last_alpha_ = 0.0;
+};
+
+absl::Status WriteText(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  out.close();
+  if (!out)
+    return absl::InternalError(absl::StrCat(path.string(), ": write failed"));
+  return absl::OkStatus();
+}
+
+absl::Status WriteSteadyOutputs(const fs::path& dir,
+                                const run::FlowSetup& setup,
+                                const run::SteadyResult& result) {
+  std::string csv = "iteration,residual\n";
   for (size_t n = 0; n < result.residual_history.size(); ++n) {
-    csv << n + 1 << "," << result.residual_history[n] << "\n";
+    csv += absl::StrFormat("%d,%.10g\n", n + 1, result.residual_history[n]);
   }
-  csv.close();
-  if (!csv) {
-    return absl::InternalError(
-        absl::StrCat((dir / "residuals.csv").string(), ": write failed"));
-  }
+  if (auto s = WriteText(dir / "residuals.csv", csv); !s.ok()) return s;
   return grid::WriteVtkStructuredGrid(setup.geometry_units_grid.blocks[0],
                                       {{"density", 1, result.density},
                                        {"velocity", 3, result.velocity},
@@ -49,19 +130,85 @@ absl::Status WriteOutputs(const RunFlags& flags, const run::FlowSetup& setup,
                                       (dir / "flow.vts").string());
 }
 
+absl::Status WriteHistory(const fs::path& dir, const v1::CaseSpec& spec,
+                          const run::RunPlan& plan,
+                          const run::CaseResult& result) {
+  std::vector<std::string> comments = {
+      absl::StrCat("dynderiv time history: ", spec.name()),
+      absl::StrCat("motion ", run::MotionKindName(plan.kind))};
+  if (plan.kind == run::MotionKind::kFree) {
+    comments.push_back(absl::StrFormat("inertia %.17g damping %.17g",
+                                       plan.inertia, plan.damping));
+  } else {
+    comments.push_back(absl::StrFormat(
+        "k %.17g amplitude_deg %.17g mean_deg %.17g", plan.reduced_frequency,
+        plan.amplitude_deg, plan.mean_deg));
+  }
+  std::ofstream out(dir / "history.csv");
+  if (auto s = ident::WriteHistoryCsv(result.history, comments, out); !s.ok()) {
+    return s;
+  }
+  out.close();
+  if (!out) {
+    return absl::InternalError(
+        absl::StrCat((dir / "history.csv").string(), ": write failed"));
+  }
+  return absl::OkStatus();
+}
+
+nlohmann::json ResultJson(const v1::CaseSpec& spec, const run::RunPlan& plan,
+                          const run::FlowSetup& setup, const run::CaseResult& r,
+                          const std::vector<theory::TheoryEstimate>& e) {
+  nlohmann::json doc = {
+      {"case", spec.name()},
+      {"motion", run::MotionKindName(plan.kind)},
+      {"coefficients", CoefficientsJson(r.coefficients)},
+      {"derivatives", DerivativesJson(r.identification.derivatives)},
+      {"estimates", EstimatesJson(e, plan.normalization)},
+      {"cycles", r.cycles},
+      {"steps", r.steps},
+      {"converged", r.converged},
+      {"cancelled", r.cancelled},
+      {"warnings", r.warnings},
+      {"cells", setup.grid.grid.CellCount()}};
+  if (plan.kind == run::MotionKind::kSteady ||
+      plan.kind == run::MotionKind::kRotary) {
+    doc["iterations"] = r.steady.convergence.iterations;
+    doc["residual_drop"] = r.steady.convergence.orders_dropped;
+  } else {
+    const ident::IdentificationResult& id = r.identification;
+    doc["identification"] = {{"frequency", id.frequency},
+                             {"cycles_used", id.cycles_used},
+                             {"window", {id.window_start, id.window_end}}};
+    if (plan.kind == run::MotionKind::kFree) {
+      doc["identification"]["regime"] = id.regime;
+    } else {
+      doc["identification"]["harmonic_ratio"] = id.harmonic_ratio;
+      doc["identification"]["cycle_spread"] = id.cycle_spread;
+    }
+    doc["time_step"] = plan.time_step;
+  }
+  return doc;
+}
+
 }  // namespace
 
 CLI::App* AddRunCommand(CLI::App& app, RunFlags& flags) {
-  CLI::App* cmd =
-      app.add_subcommand("run", "Run a case locally (steady cases for now)");
+  CLI::App* cmd = app.add_subcommand(
+      "run", "Run a case locally: steady, rotary, pitch, plunge, flap or free");
   cmd->add_option("case", flags.case_file, "Case file (JSON CaseSpec)")
       ->required();
   cmd->add_option("--out", flags.out_dir,
-                  "Write residuals.csv and flow.vts here");
+                  "Write history.csv, checkpoint.bin, result.json (and "
+                  "residuals.csv, flow.vts for steady cases) here");
+  cmd->add_flag("--resume", flags.resume,
+                "Continue an unsteady run from --out DIR/checkpoint.bin");
+  cmd->add_option("--threads", flags.threads,
+                  "OpenMP threads (default: numerics.threads, else all)");
   cmd->add_option("--max-cells", flags.max_cells,
                   "Refuse grids with more cells (default 10000000)");
   cmd->add_option("--progress-every", flags.progress_every,
-                  "Iterations between progress lines (default 10)");
+                  "Iterations or steps between progress lines (default 10)");
   cmd->add_flag("--quiet", flags.quiet, "No progress on stderr");
   return cmd;
 }
@@ -71,53 +218,84 @@ int RunRun(const RunFlags& flags, std::ostream& out, std::ostream& err) {
     err << "dynderiv run: error: " << s.message() << "\n";
     return ExitCodeFor(s);
   };
+  auto in_case = [&](const absl::Status& s) {
+    return absl::Status(s.code(),
+                        absl::StrCat(flags.case_file, ": ", s.message()));
+  };
   if (flags.progress_every < 1) {
     return fail(absl::InvalidArgumentError(absl::StrCat(
         "--progress-every ", flags.progress_every, " must be >= 1")));
   }
+  if (flags.threads < 0 || flags.threads > 256) {
+    return fail(absl::InvalidArgumentError(absl::StrCat(
+        "--threads ", flags.threads, " is outside [0, 256] (0: default)")));
+  }
+  if (flags.resume && flags.out_dir.empty()) {
+    return fail(absl::InvalidArgumentError(
+        "--resume needs --out DIR (the directory holding checkpoint.bin)"));
+  }
   auto spec = run::ReadCaseFile(flags.case_file);
   if (!spec.ok()) return fail(spec.status());
-  if (spec->motion().kind_case() != v1::MotionSpec::kSteady &&
-      spec->motion().kind_case() != v1::MotionSpec::KIND_NOT_SET) {
-    return fail(absl::InvalidArgumentError(absl::StrCat(
-        flags.case_file,
-        ": motion: only steady cases run locally so far; unsteady motions "
-        "arrive with the runner")));
-  }
+  auto plan = run::MakeRunPlan(*spec);
+  if (!plan.ok()) return fail(in_case(plan.status()));
+  auto estimates = theory::EstimatesForCase(*spec);
+  if (!estimates.ok()) return fail(in_case(estimates.status()));
   grid::GridLimits limits;
   limits.max_cells = flags.max_cells;
   auto setup = run::MakeFlowSetup(
       *spec, limits, fs::path(flags.case_file).parent_path().string());
-  if (!setup.ok()) {
-    return fail(absl::Status(
-        setup.status().code(),
-        absl::StrCat(flags.case_file, ": ", setup.status().message())));
+  if (!setup.ok()) return fail(in_case(setup.status()));
+  if (flags.threads > 0) setup->threads = flags.threads;
+  const bool unsteady = plan->kind != run::MotionKind::kSteady &&
+                        plan->kind != run::MotionKind::kRotary;
+  if (flags.resume && !unsteady) {
+    return fail(absl::InvalidArgumentError(
+        absl::StrCat("--resume applies to unsteady motions; this case is ",
+                     run::MotionKindName(plan->kind))));
   }
+  if (!flags.out_dir.empty()) {
+    if (auto s = MakeOutputDirectory(flags.out_dir); !s.ok()) return fail(s);
+  }
+  const fs::path dir(flags.out_dir);
+
+  run::CancelToken cancel;
+  CancelOnSignal signals(cancel);
+  ProgressPrinter progress(err, flags.progress_every);
+  run::RunControls controls;
+  controls.cancel = &cancel;
+  if (!flags.quiet) controls.observers.push_back(&progress);
+  if (unsteady && !flags.out_dir.empty()) {
+    controls.checkpoint_path = (dir / "checkpoint.bin").string();
+  }
+  controls.resume = flags.resume;
+  controls.spec_fingerprint = run::SpecFingerprint(*spec);
   if (!flags.quiet) {
     err << setup->grid.description << "\n"
-        << "iteration   residual     CN           CA           Cm\n";
-  }
-  auto result = run::RunSteady(
-      *setup, [&](int it, double res, const loads::Coefficients& c) {
-        if (!flags.quiet && it % flags.progress_every == 0) {
-          err << absl::StrFormat("%9d  %.4e  %+.5e  %+.5e  %+.5e\n", it, res,
-                                 c.CN, c.CA, c.Cm);
-        }
-        return true;
-      });
-  if (!result.ok()) return fail(result.status());
-  if (!flags.out_dir.empty()) {
-    if (auto s = WriteOutputs(flags, *setup, *result); !s.ok()) {
-      return fail(s);
+        << absl::StrFormat("motion %s", run::MotionKindName(plan->kind));
+    if (unsteady) {
+      err << absl::StrFormat(", time step %.6g, at most %d steps",
+                             plan->time_step, plan->max_steps);
     }
+    err << "\n";
   }
-  nlohmann::json doc = {
-      {"coefficients", CoefficientsJson(result->coefficients)},
-      {"iterations", result->convergence.iterations},
-      {"residual_drop", result->convergence.orders_dropped},
-      {"converged", result->convergence.converged},
-      {"cells", setup->grid.grid.CellCount()}};
+  auto result = run::RunCase(*setup, *plan, controls);
+  if (!result.ok()) return fail(result.status());
+  const nlohmann::json doc =
+      ResultJson(*spec, *plan, *setup, *result, *estimates);
+  if (!flags.out_dir.empty()) {
+    absl::Status s = unsteady ? WriteHistory(dir, *spec, *plan, *result)
+                              : WriteSteadyOutputs(dir, *setup, result->steady);
+    if (s.ok()) s = WriteText(dir / "result.json", doc.dump(2) + "\n");
+    if (!s.ok()) return fail(s);
+  }
   out << doc.dump(2) << "\n";
+  if (result->cancelled) {
+    err << "dynderiv run: cancelled"
+        << (controls.checkpoint_path.empty()
+                ? "\n"
+                : "; the checkpoint is written: --resume continues\n");
+    return kCancelledExit;
+  }
   return 0;
 }
 

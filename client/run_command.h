@@ -8,23 +8,29 @@
 
 namespace dynderiv::client {
 
-// Flags of `dynderiv run CASE.json [--out DIR] [--max-cells N] [--quiet]`.
+// Flags of `dynderiv run CASE.json [--out DIR] [--resume] [--threads N]
+// [--max-cells N] [--progress-every N] [--quiet]`.
 struct RunFlags {
   std::string case_file;
   std::string out_dir;
   int64_t max_cells = 10'000'000;
   bool quiet = false;
   int progress_every = 10;
+  int threads = 0;
+  bool resume = false;
 };
 
 CLI::App* AddRunCommand(CLI::App& app, RunFlags& flags);
 
-// Runs a steady case locally: progress (iteration, residual, coefficients)
-// on `err` every --progress-every iterations, the result as JSON on `out`:
-// {"coefficients": {...}, "iterations": N, "residual_drop": orders,
-// "converged": bool}. With --out, writes residuals.csv and flow.vts (the
-// flow field as VTK cell data). Exit 0, 2 for bad input, 1 for a failed
-// run (e.g. lost positivity, with the iteration and the cell).
+// Runs a case locally, every motion: progress on `err`, the result as JSON
+// on `out`: {"case", "motion", "coefficients", "derivatives", "estimates",
+// "cycles", "steps", "converged", "cancelled", "warnings", "cells", ...}.
+// With --out: history.csv (unsteady; `dynderiv identify` reads it back),
+// checkpoint.bin (unsteady, every numerics.checkpoint_interval steps),
+// residuals.csv and flow.vts (steady and rotary), result.json. --resume
+// continues an unsteady run from DIR/checkpoint.bin. SIGINT/SIGTERM stop
+// the run at the next step with a checkpoint.
+// Exit 0; 2 bad input; 3 cancelled (resumable); 1 a failed run.
 int RunRun(const RunFlags& flags, std::ostream& out, std::ostream& err);
 
 }  // namespace dynderiv::client

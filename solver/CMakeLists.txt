@@ -47,11 +47,21 @@ add_library(dynderiv_solver
   ident/regression_method.cc
   ident/time_history.cc
   loads/force_integrator.cc
+  motion/free_pitch_oscillator.cc
   motion/prescribed_motion.cc
   numerics/arc_length.cc
   run/case_file.cc
+  run/case_run.cc
+  run/checkpoint.cc
   run/flow_setup.cc
+  run/run_plan.cc
   run/steady_run.cc
+  run/unsteady_run.cc
+  theory/case_estimates.cc
+  theory/estimate.cc
+  theory/newtonian_theory.cc
+  theory/slender_body_theory.cc
+  theory/thin_section_theory.cc
   time/dual_time_stepper.cc
   time/lu_sgs.cc
   time/pseudo_time.cc

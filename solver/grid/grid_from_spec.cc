@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 #include <set>
 #include <utility>
 
@@ -229,6 +230,19 @@ absl::StatusOr<double> ReferenceLength(const v1::CaseSpec& spec) {
   return Invalid(
       "reference.length is required when the grid comes from a Plot3D file "
       "without a geometry");
+}
+
+absl::StatusOr<double> ReferenceArea(const v1::CaseSpec& spec, double lref) {
+  const double area = spec.reference().area();
+  if (area != 0.0) {
+    if (!std::isfinite(area) || area < 0.0) {
+      return Invalid(absl::StrFormat(
+          "reference.area = %g must be > 0 (0 for the default)", area));
+    }
+    return area;
+  }
+  return spec.geometry().has_section() ? lref * 1.0
+                                       : std::numbers::pi * lref * lref / 4.0;
 }
 
 absl::StatusOr<CaseGrid> BuildCaseGrid(const v1::CaseSpec& spec,

@@ -41,6 +41,10 @@ absl::StatusOr<CaseGrid> BuildCaseGrid(const v1::CaseSpec& spec,
 // profile) or the chord (sections).
 absl::StatusOr<double> ReferenceLength(const v1::CaseSpec& spec);
 
+// reference.area, or its default: π·Lref²/4 for bodies, Lref × unit span
+// for sections.
+absl::StatusOr<double> ReferenceArea(const v1::CaseSpec& spec, double lref);
+
 }  // namespace dynderiv::grid
 
 #endif  // DYNDERIV_SOLVER_GRID_GRID_FROM_SPEC_H_

@@ -93,7 +93,10 @@ absl::StatusOr<StructuredGrid> GenerateSectionGrid(
     for (int j = 0; j < 2; ++j) {
       for (int i = 0; i < mesh->ni; ++i) {
         const Eigen::Vector2d& p = mesh->at(i, k);
-        block.SetPoint(i, j, k, {p.x(), p.y(), j * kSpan});
+        // The section's (x, y) plane is the pitch plane x–z of the body axes
+        // (z up, so positive α lifts); the span runs along −y, which keeps
+        // the block right-handed.
+        block.SetPoint(i, j, k, {p.x(), -j * kSpan, p.y()});
       }
     }
   }

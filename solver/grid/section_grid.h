@@ -18,11 +18,12 @@ struct SectionGridOptions {
   int smoothing_iterations = 0;
 };
 
-// A 2-D O-grid run by the 3-D solver: one cell thick in z (z = 0 to 1, the
+// A 2-D O-grid run by the 3-D solver in the pitch plane: the section's
+// (x, y) becomes the body's (x, z), one cell thick in y (y = 0 to −1, the
 // unit span of Sref = c × 1) between two symmetry planes.
 //
 // i runs counterclockwise around the section from the trailing edge (cosine
-// clustered at both edges), j is z, k leaves the wall along its normal (the
+// clustered at both edges), j is −y, k leaves the wall along its normal (the
 // bisector at a sharp edge) to the far-field circle, whose points are spaced
 // by the contour's arc-length fraction so that the lines do not cross.
 // Patches: i_min/i_max periodic (the seam behind the trailing edge; its nodes

@@ -108,23 +108,19 @@ absl::StatusOr<FlowSetup> MakeFlowSetup(const v1::CaseSpec& spec,
   auto lref = grid::ReferenceLength(spec);
   if (!lref.ok()) return lref.status();
   s.reference_length = *lref;
-  const double area = spec.reference().area();
-  if (area != 0.0 && (!std::isfinite(area) || area < 0.0)) {
-    return Invalid(absl::StrFormat(
-        "reference.area = %g must be > 0 (0 for the default)", area));
-  }
   const bool section = spec.geometry().has_section();
-  // Default Sref: π d²/4 for bodies, chord × unit span for sections.
-  const double sref = area != 0.0 ? area
-                      : section   ? *lref * 1.0
-                                  : std::numbers::pi * *lref * *lref / 4.0;
-  s.reference.area = sref / (*lref * *lref);
+  auto sref = grid::ReferenceArea(spec, *lref);
+  if (!sref.ok()) return sref.status();
+  s.reference.area = *sref / (*lref * *lref);
   s.reference.length = 1.0;
   const auto& mc = spec.reference().moment_center();
   s.moment_centre = Eigen::Vector3d(mc.x(), mc.y(), mc.z()) / *lref;
   if (!s.moment_centre.allFinite()) {
     return Invalid("reference.moment_center has a non-finite coordinate");
   }
+  // A section's grid spans y = 0 to −1: the moments are taken in its
+  // mid-span plane, so the axial force makes no yawing moment.
+  if (section) s.moment_centre.y() = -0.5 / *lref;
 
   auto grid = grid::BuildCaseGrid(spec, limits, case_dir);
   if (!grid.ok()) return grid.status();

@@ -41,11 +41,18 @@ void FillOutputFields(const flow::FlowBlock& block,
 
 absl::StatusOr<SteadyResult> RunSteady(const FlowSetup& setup,
                                        const SteadyObserver& observer) {
+  return RunSteady(setup, flow::RigidPose(), observer);
+}
+
+absl::StatusOr<SteadyResult> RunSteady(const FlowSetup& setup,
+                                       const flow::RigidPose& pose,
+                                       const SteadyObserver& observer) {
 #ifdef _OPENMP
   if (setup.threads > 0) omp_set_num_threads(setup.threads);
 #endif
   const grid::StructuredGrid& g = setup.grid.grid;
   flow::FlowBlock block(g.blocks[0], g.patches, setup.moment_centre);
+  block.SetPose(pose);
   const flow::Primitive inf = flow::FreestreamState(setup.mach, setup.gas.gamma,
                                                     setup.alpha, setup.beta);
   flow::ResidualEvaluator residual(block, setup.gas, setup.scheme, inf);

@@ -39,6 +39,12 @@ using SteadyObserver = std::function<bool(
 absl::StatusOr<SteadyResult> RunSteady(
     const FlowSetup& setup, const SteadyObserver& observer = nullptr);
 
+// The same with the grid in `pose`: its velocities are imposed on the
+// frozen geometry (the quasi-steady rotary motion).
+absl::StatusOr<SteadyResult> RunSteady(const FlowSetup& setup,
+                                       const flow::RigidPose& pose,
+                                       const SteadyObserver& observer);
+
 }  // namespace dynderiv::run
 
 #endif  // DYNDERIV_SOLVER_RUN_STEADY_RUN_H_

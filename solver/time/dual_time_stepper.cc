@@ -9,7 +9,8 @@ DualTimeStepper::DualTimeStepper(LuSgsSolver& solver,
     : solver_(solver), inner_(inner) {}
 
 absl::StatusOr<StepReport> DualTimeStepper::Step(std::vector<double>& u,
-                                                 double dt) {
+                                                 double dt,
+                                                 const CoupledUpdate& coupled) {
   const bool bdf2 = steps_ > 0 && dt == last_dt_;
   u_nm1_.swap(u_n_);
   u_n_ = u;
@@ -28,7 +29,8 @@ absl::StatusOr<StepReport> DualTimeStepper::Step(std::vector<double>& u,
   }
   PseudoTimeControls controls = inner_;
   if (steps_ > 0) controls.cfl_ramp_iterations = 0;
-  auto inner = IterateToConvergence(solver_, u, controls, &terms);
+  auto inner =
+      IterateToConvergence(solver_, u, controls, &terms, nullptr, coupled);
   ++steps_;
   last_dt_ = dt;
   if (!inner.ok()) {

@@ -37,12 +37,24 @@ class DualTimeStepper {
   DualTimeStepper(LuSgsSolver& solver, const PseudoTimeControls& inner);
 
   // Advances `u` by dt. A positivity failure names the step too.
-  absl::StatusOr<StepReport> Step(std::vector<double>& u, double dt);
+  // `coupled` (optional) runs after every inner iteration (strong coupling
+  // with the structure, see CoupledUpdate).
+  absl::StatusOr<StepReport> Step(std::vector<double>& u, double dt,
+                                  const CoupledUpdate& coupled = nullptr);
 
   // The two time levels BDF2 needs (for checkpoints).
   const std::vector<double>& previous() const { return u_n_; }
   const std::vector<double>& before_previous() const { return u_nm1_; }
   int steps_taken() const { return steps_; }
+  double last_dt() const { return last_dt_; }
+  // Continues from a checkpoint of the accessors above.
+  void Restore(std::vector<double> previous, std::vector<double> before,
+               double last_dt, int steps) {
+    u_n_ = std::move(previous);
+    u_nm1_ = std::move(before);
+    last_dt_ = last_dt;
+    steps_ = steps;
+  }
 
  private:
   LuSgsSolver& solver_;

@@ -18,7 +18,7 @@ double RampedCfl(const PseudoTimeControls& c, int iteration) {
 absl::StatusOr<ConvergenceReport> IterateToConvergence(
     LuSgsSolver& solver, std::vector<double>& u,
     const PseudoTimeControls& controls, const PhysicalTimeTerms* physical,
-    const IterationObserver& observer) {
+    const IterationObserver& observer, const CoupledUpdate& coupled) {
   ConvergenceReport report;
   for (int it = 1; it <= controls.max_iterations; ++it) {
     auto step = solver.Iterate(u, RampedCfl(controls, it - 1), physical);
@@ -35,8 +35,9 @@ absl::StatusOr<ConvergenceReport> IterateToConvergence(
             ? std::log10(report.initial_residual / report.final_residual)
             : (report.final_residual == 0.0 ? 16.0 : 0.0);
     if (observer && !observer(it, step->residual)) break;
-    if (report.orders_dropped >= controls.residual_drop ||
-        report.final_residual == 0.0) {
+    const bool settled = !coupled || coupled();
+    if (settled && (report.orders_dropped >= controls.residual_drop ||
+                    report.final_residual == 0.0)) {
       report.converged = true;
       break;
     }

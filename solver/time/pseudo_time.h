@@ -34,6 +34,12 @@ struct ConvergenceReport {
 // observer may stop the iteration by returning false (a cancel request).
 using IterationObserver = std::function<bool(int iteration, double residual)>;
 
+// Called after every iteration of a coupled problem (the structure of a
+// free motion): it updates the coupled unknowns from the latest flow and
+// returns true once they have stopped changing. The iteration converges
+// only when the flow residual has dropped and this returns true.
+using CoupledUpdate = std::function<bool()>;
+
 // CFL ramped linearly from cfl_start to cfl over the ramp iterations.
 double RampedCfl(const PseudoTimeControls& controls, int iteration);
 
@@ -43,7 +49,8 @@ double RampedCfl(const PseudoTimeControls& controls, int iteration);
 absl::StatusOr<ConvergenceReport> IterateToConvergence(
     LuSgsSolver& solver, std::vector<double>& u,
     const PseudoTimeControls& controls, const PhysicalTimeTerms* physical,
-    const IterationObserver& observer = nullptr);
+    const IterationObserver& observer = nullptr,
+    const CoupledUpdate& coupled = nullptr);
 
 }  // namespace dynderiv::time
 

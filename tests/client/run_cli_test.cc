@@ -92,9 +92,18 @@ TEST(RunCliTest, BadNumericsNameTheField) {
       {"/flow/gamma", 0.9, "flow.gamma = 0.9 is outside (1, 2]"},
       {"/flow/alpha_deg", 45, "flow.alpha_deg = 45 is outside [-30, 30]"},
       {"/flow/model", "RANS_SA", "flow.model = RANS_SA is not available"},
-      {"/motion", nlohmann::json::parse(R"({"pitch": {"amplitude_deg": 1,
+      {"/motion", nlohmann::json::parse(R"({"pitch": {"amplitude_deg": 25,
           "reduced_frequency": 0.1}})"),
-       "only steady cases run locally so far"},
+       "motion.pitch.amplitude_deg = 25 is outside (0, 20]"},
+      {"/motion", nlohmann::json::parse(R"({"plunge": {"amplitude_deg": 1,
+          "reduced_frequency": 0}})"),
+       "motion.plunge.reduced_frequency = 0 is outside (0, 5]"},
+      {"/motion", nlohmann::json::parse(R"({"free": {"initial_deg": 1,
+          "inertia": 0, "duration": 10}})"),
+       "motion.free.inertia = 0 must be > 0"},
+      {"/motion", nlohmann::json::parse(R"({"flap": {"amplitude_deg": 1,
+          "reduced_frequency": 0.1}})"),
+       "flow.alpha_deg = 2 applies to steady and rotary cases"},
   };
   for (const auto& c : cases) {
     nlohmann::json spec = Cone();

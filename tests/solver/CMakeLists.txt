@@ -9,6 +9,8 @@ add_subdirectory(geometry)
 add_subdirectory(grid)
 add_subdirectory(flow)
 add_subdirectory(motion)
+add_subdirectory(theory)
+add_subdirectory(run)
 
 add_executable(make_demo_histories ../support/make_demo_histories.cc)
 target_link_libraries(make_demo_histories PRIVATE dynderiv_test_support

@@ -52,7 +52,7 @@ TEST(SectionGridTest, ValidClosedPeriodicAndPlanar) {
       for (int j = 0; j < 2; ++j) {
         EXPECT_EQ(b.Point(0, j, k), b.Point(b.ni() - 1, j, k));  // seam
         for (int i = 0; i < b.ni(); ++i) {
-          ASSERT_EQ(b.z()[b.Index(i, j, k)], j * 1.0);
+          ASSERT_EQ(b.y()[b.Index(i, j, k)], -j * 1.0);
         }
       }
     }

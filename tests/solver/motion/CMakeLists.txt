@@ -2,3 +2,7 @@ add_executable(motion_unit_test prescribed_motion_test.cc)
 target_link_libraries(motion_unit_test PRIVATE dynderiv_solver
   GTest::gmock_main dynderiv_options)
 gtest_discover_tests(motion_unit_test PROPERTIES LABELS unit)
+add_executable(free_pitch_oscillator_test free_pitch_oscillator_test.cc)
+target_link_libraries(free_pitch_oscillator_test PRIVATE dynderiv_solver
+  GTest::gtest_main dynderiv_options)
+gtest_discover_tests(free_pitch_oscillator_test PROPERTIES LABELS unit)

@@ -1,0 +1,60 @@
+#ifndef DYNDERIV_SOLVER_RUN_CASE_RUN_H_
+#define DYNDERIV_SOLVER_RUN_CASE_RUN_H_
+
+#include <string>
+#include <vector>
+
+#include "absl/status/statusor.h"
+#include "solver/ident/derivative.h"
+#include "solver/ident/time_history.h"
+#include "solver/loads/force_integrator.h"
+#include "solver/run/cancel_token.h"
+#include "solver/run/flow_setup.h"
+#include "solver/run/run_observer.h"
+#include "solver/run/run_plan.h"
+#include "solver/run/steady_run.h"
+
+namespace dynderiv::run {
+
+struct RunControls {
+  const CancelToken* cancel = nullptr;
+  std::vector<RunObserver*> observers;
+  // Unsteady runs: where the checkpoint lives (empty: none), and whether
+  // to continue from it. A checkpoint of another spec or grid is refused.
+  std::string checkpoint_path;
+  bool resume = false;
+  uint64_t spec_fingerprint = 0;
+};
+
+// What a case produced.
+struct CaseResult {
+  MotionKind kind = MotionKind::kSteady;
+  // Steady: the solution's; rotary: the q = 0 mean of the ±q pair;
+  // unsteady: the mean over the analysed cycles (free: the whole record).
+  loads::Coefficients coefficients;
+  // The identification (or the rotary pair's differences), rate
+  // derivatives in the plan's normalization.
+  ident::IdentificationResult identification;
+  int steps = 0;   // physical steps (unsteady)
+  int cycles = 0;  // whole forcing cycles completed
+  bool converged = false;
+  bool cancelled = false;
+  std::vector<std::string> warnings;
+  ident::TimeHistory history;  // unsteady: every physical step
+  // Steady and rotary: the (last) steady solution, fields for output.
+  SteadyResult steady;
+};
+
+// Runs a validated case: steady and rotary cases by pseudo-time
+// convergence, forced motions with auto-termination on the per-cycle
+// identification, free vibration strongly coupled for its duration.
+// Errors: FAILED_PRECONDITION for a loss of positivity or a non-finite
+// load (naming the step), NOT_FOUND / DATA_LOSS / FAILED_PRECONDITION for a
+// checkpoint that cannot be resumed. A cancelled run returns what it has,
+// with `cancelled` set (and its checkpoint written when it has a path).
+absl::StatusOr<CaseResult> RunCase(const FlowSetup& setup, const RunPlan& plan,
+                                   const RunControls& controls);
+
+}  // namespace dynderiv::run
+
+#endif  // DYNDERIV_SOLVER_RUN_CASE_RUN_H_

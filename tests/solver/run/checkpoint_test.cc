@@ -1,0 +1,100 @@
+// Checkpoints: an exact round trip, and every damaged file refused as
+// DATA_LOSS naming the file (never a silently wrong restart).
+#include "solver/run/checkpoint.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "solver/run/case_file.h"
+#include "tests/support/cli_run.h"
+
+namespace dynderiv::run {
+namespace {
+
+using ::testing::HasSubstr;
+
+CheckpointState Sample() {
+  CheckpointState s;
+  s.spec_fingerprint = 0x1234abcd5678ef90u;
+  s.cells = 42;
+  s.step = 17;
+  s.u = {1.0, -2.5, 1e-300, 3.14159};
+  s.u_n = {0.5, 0.25};
+  s.u_nm1 = {-0.0, 7.0};
+  s.last_dt = 0.125;
+  s.stepper_steps = 17;
+  s.has_oscillator = true;
+  s.oscillator.theta_n = 0.01;
+  s.oscillator.moment_n = -0.002;
+  s.oscillator.steps = 17;
+  s.cycles_identified = 2;
+  s.last_values = {-0.5, -0.17};
+  s.time = {0.0, 0.1};
+  s.channel_names = {"Cm", "alpha_deg"};
+  s.channels = {{0.1, 0.2}, {1.0, 2.0}};
+  return s;
+}
+
+std::string Slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream b;
+  b << in.rdbuf();
+  return b.str();
+}
+
+TEST(CheckpointTest, RoundTripIsExact) {
+  const auto path = testing::Scratch("cp.bin");
+  const CheckpointState s = Sample();
+  ASSERT_TRUE(WriteCheckpoint(path.string(), s).ok());
+  EXPECT_FALSE(std::filesystem::exists(path.string() + ".tmp"));
+  auto r = ReadCheckpoint(path.string());
+  ASSERT_TRUE(r.ok()) << r.status();
+  EXPECT_EQ(r->spec_fingerprint, s.spec_fingerprint);
+  EXPECT_EQ(r->step, 17);
+  EXPECT_EQ(r->u, s.u);
+  EXPECT_TRUE(std::signbit(r->u_nm1[0]));
+  EXPECT_EQ(r->oscillator.moment_n, s.oscillator.moment_n);
+  EXPECT_EQ(r->last_values, s.last_values);
+  EXPECT_EQ(r->channel_names, s.channel_names);
+  EXPECT_EQ(r->channels, s.channels);
+}
+
+TEST(CheckpointTest, DamagedFilesAreRefused) {
+  const auto path = testing::Scratch("damaged.bin");
+  ASSERT_TRUE(WriteCheckpoint(path.string(), Sample()).ok());
+  const std::string good = Slurp(path);
+  auto expect_loss = [&](const std::string& bytes, const char* why) {
+    std::ofstream(path, std::ios::binary) << bytes;
+    auto r = ReadCheckpoint(path.string());
+    ASSERT_FALSE(r.ok());
+    EXPECT_TRUE(absl::IsDataLoss(r.status())) << r.status();
+    EXPECT_THAT(r.status().message(), HasSubstr(path.string()));
+    EXPECT_THAT(r.status().message(), HasSubstr(why));
+  };
+  expect_loss(good.substr(0, good.size() / 2), "checksum");
+  std::string flipped = good;
+  flipped[good.size() / 3] ^= 0x10;
+  expect_loss(flipped, "checksum");
+  expect_loss("not a checkpoint at all", "not a dynderiv checkpoint");
+  auto missing = ReadCheckpoint((path.string() + ".absent"));
+  EXPECT_TRUE(absl::IsNotFound(missing.status()));
+}
+
+TEST(CheckpointTest, FingerprintIgnoresThreadsOnly) {
+  auto a = ParseCaseJson(R"({"name": "a", "flow": {"mach": 2},
+      "numerics": {"threads": 1}})",
+                         "a");
+  ASSERT_TRUE(a.ok());
+  v1::CaseSpec b = *a;
+  b.mutable_numerics()->set_threads(8);
+  EXPECT_EQ(SpecFingerprint(*a), SpecFingerprint(b));
+  b.mutable_flow()->set_mach(2.0000001);
+  EXPECT_NE(SpecFingerprint(*a), SpecFingerprint(b));
+}
+
+}  // namespace
+}  // namespace dynderiv::run

@@ -1,0 +1,136 @@
+// Checkpoint and restart: a run stopped mid-way (by its cancel token, right
+// after a checkpoint, or between checkpoints) and resumed gives exactly the
+// history and derivatives of an uninterrupted run — for forced and free
+// motions, and with another thread count on resume.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "solver/run/case_file.h"
+#include "solver/run/case_run.h"
+#include "solver/run/checkpoint.h"
+#include "tests/support/cli_run.h"
+
+namespace dynderiv::run {
+namespace {
+
+class CancelAtStep : public RunObserver {
+ public:
+  CancelAtStep(CancelToken& token, int step) : token_(token), step_(step) {}
+  void OnProgress(const RunProgress& p) override {
+    if (p.step == step_) token_.Cancel();
+  }
+
+ private:
+  CancelToken& token_;
+  int step_;
+};
+
+v1::CaseSpec TinyCase(
+    const std::string& motion,
+    const std::string& methods = R"("integral", "regression")") {
+  auto spec = ParseCaseJson(
+      R"({"name": "restart", "geometry": {"section": {"shape": "DIAMOND",
+          "thickness_ratio": 0.03, "chord": 1}},
+          "grid": {"axial": 32, "normal": 16, "wall_spacing": 0.02,
+                   "growth_limit": 1.3,
+                   "outer_distance": 3},
+          "flow": {"mach": 2}, "reference": {"moment_center": {"x": 0.4}},
+          "motion": )" +
+          motion + R"(,
+          "numerics": {"steps_per_cycle": 16, "cfl": 10,
+                       "max_inner_iterations": 8, "steady_residual_drop": 2,
+                       "checkpoint_interval": 5, "time_step": 0.5},
+          "identification": {"min_cycles": 2, "max_cycles": 3,
+                             "methods": [)" +
+          methods + "]}}",
+      "restart");
+  EXPECT_TRUE(spec.ok()) << spec.status();
+  return *spec;
+}
+
+CaseResult RunTiny(const v1::CaseSpec& spec, const std::string& checkpoint,
+                   bool resume, int cancel_at, int threads) {
+  auto setup = MakeFlowSetup(spec, grid::GridLimits(), "");
+  EXPECT_TRUE(setup.ok()) << setup.status();
+  setup->threads = threads;
+  auto plan = MakeRunPlan(spec);
+  EXPECT_TRUE(plan.ok()) << plan.status();
+  CancelToken token;
+  CancelAtStep cancel(token, cancel_at);
+  RunControls controls;
+  controls.cancel = &token;
+  controls.observers = {&cancel};
+  controls.checkpoint_path = checkpoint;
+  controls.resume = resume;
+  controls.spec_fingerprint = SpecFingerprint(spec);
+  auto r = RunCase(*setup, *plan, controls);
+  EXPECT_TRUE(r.ok()) << r.status();
+  return *r;
+}
+
+void ExpectSameRun(const CaseResult& a, const CaseResult& b) {
+  ASSERT_EQ(a.history.size(), b.history.size());
+  for (const std::string& name : a.history.ChannelNames()) {
+    if (name == "residual" || name == "residual_drop" ||
+        name == "inner_iterations") {
+      continue;  // the step right after a restart is the same too, but
+                 // these are diagnostics; the state is what must match
+    }
+    EXPECT_EQ(a.history.Channel(name), b.history.Channel(name)) << name;
+  }
+  ASSERT_EQ(a.identification.derivatives.size(),
+            b.identification.derivatives.size());
+  for (size_t i = 0; i < a.identification.derivatives.size(); ++i) {
+    EXPECT_EQ(a.identification.derivatives[i].value,
+              b.identification.derivatives[i].value)
+        << a.identification.derivatives[i].name;
+  }
+}
+
+void CheckRestart(const v1::CaseSpec& spec, int cancel_at) {
+  const auto path = testing::Scratch("checkpoint.bin");
+  std::filesystem::remove(path);
+  const CaseResult whole = RunTiny(spec, "", false, -1, 1);
+  ASSERT_FALSE(whole.cancelled);
+  EXPECT_FALSE(whole.identification.derivatives.empty());
+  const CaseResult first = RunTiny(spec, path.string(), false, cancel_at, 1);
+  ASSERT_TRUE(first.cancelled);
+  EXPECT_LT(first.steps, whole.steps);
+  const CaseResult resumed = RunTiny(spec, path.string(), true, -1, 2);
+  EXPECT_FALSE(resumed.cancelled);
+  ExpectSameRun(whole, resumed);
+}
+
+TEST(RestartTest, ForcedPitchContinuesBitForBit) {
+  CheckRestart(
+      TinyCase(R"({"pitch": {"amplitude_deg": 1, "reduced_frequency": 0.3}})"),
+      22);
+}
+
+TEST(RestartTest, FreeVibrationContinuesBitForBit) {
+  CheckRestart(TinyCase(R"({"free": {"initial_deg": 2, "inertia": 2,
+                   "damping": 0.1, "duration": 20}})",
+                        R"("regression")"),
+               13);
+}
+
+TEST(RestartTest, CheckpointOfAnotherCaseIsRefused) {
+  const auto path = testing::Scratch("other.bin");
+  v1::CaseSpec spec =
+      TinyCase(R"({"pitch": {"amplitude_deg": 1, "reduced_frequency": 0.3}})");
+  RunTiny(spec, path.string(), false, 6, 1);
+  spec.mutable_flow()->set_mach(2.2);
+  auto setup = MakeFlowSetup(spec, grid::GridLimits(), "");
+  auto plan = MakeRunPlan(spec);
+  RunControls controls;
+  controls.checkpoint_path = path.string();
+  controls.resume = true;
+  controls.spec_fingerprint = SpecFingerprint(spec);
+  auto r = RunCase(*setup, *plan, controls);
+  ASSERT_FALSE(r.ok());
+  EXPECT_TRUE(absl::IsFailedPrecondition(r.status())) << r.status();
+}
+
+}  // namespace
+}  // namespace dynderiv::run

@@ -1,0 +1,148 @@
+// The engineering estimates against closed forms derived independently:
+// slender-body integrals of a cone by hand, the Newtonian cone (every
+// pressure force of a ring passes through one axis point), the limits of
+// linear supersonic theory, and the pitot pressure of a normal shock.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <numbers>
+
+#include "solver/geometry/analytic_bodies.h"
+#include "solver/run/case_file.h"
+#include "solver/theory/case_estimates.h"
+#include "solver/theory/newtonian_theory.h"
+#include "solver/theory/slender_body_theory.h"
+#include "solver/theory/thin_section_theory.h"
+
+namespace dynderiv::theory {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+std::map<std::string, double> ByName(const TheoryEstimate& e) {
+  std::map<std::string, double> m;
+  for (const auto& d : e.derivatives) m[d.name] = d.value;
+  return m;
+}
+
+TEST(SlenderBodyTest, ConeMatchesHandIntegrals) {
+  const double delta = 10.0 * kPi / 180.0, length = 2.0;
+  auto cone = geometry::MakeSharpCone({delta * 180.0 / kPi, length});
+  ASSERT_TRUE(cone.ok()) << cone.status();
+  const double radius = length * std::tan(delta);
+  const double d = 2.0 * radius;
+  ReferenceFrame f{d, kPi * d * d / 4.0, 0.6 * length};
+  const auto sbt = ByName(SlenderBodyEstimate(**cone, f));
+  // S(x) = π tan²δ x²: V = S_b L/3, Q = S_b L (L/4 − x_m/3).
+  const double sb = kPi * radius * radius, xm = f.moment_x;
+  const double volume = sb * length / 3.0;
+  const double q = sb * length * (length / 4.0 - xm / 3.0);
+  EXPECT_NEAR(sbt.at("CN_alpha"), 2.0, 1e-12);
+  EXPECT_NEAR(sbt.at("Cm_alpha"),
+              -2.0 * ((length - xm) * sb - volume) / (f.area * d), 1e-9);
+  EXPECT_NEAR(sbt.at("Cm_alphadot"), -2.0 * q / (f.area * d * d), 1e-9);
+  EXPECT_NEAR(sbt.at("Cm_q_plus_alphadot"),
+              sbt.at("Cm_q") + sbt.at("Cm_alphadot"), 1e-9);
+  // The centre of pressure of a slender cone is at 2L/3: Cmα vanishes
+  // there.
+  f.moment_x = 2.0 * length / 3.0;
+  EXPECT_NEAR(ByName(SlenderBodyEstimate(**cone, f)).at("Cm_alpha"), 0.0, 1e-9);
+}
+
+TEST(NewtonianTest, ConeLoadsAndCentreOfPressure) {
+  const double delta = 12.0 * kPi / 180.0, length = 1.0;
+  auto cone = geometry::MakeSharpCone({delta * 180.0 / kPi, length});
+  ASSERT_TRUE(cone.ok()) << cone.status();
+  const double radius = length * std::tan(delta);
+  ReferenceFrame f{2 * radius, kPi * radius * radius, 0.0};
+  const double mach = 6.0, gamma = 1.4;
+  const auto n = ByName(NewtonianEstimate(**cone, mach, gamma, f));
+  const double cp_max = StagnationPressureCoefficient(mach, gamma);
+  // Cp = Cp_max (sinδ cosα − cosδ sinα cosφ)² integrated: CNα = Cp_max cos²δ
+  // per base area.
+  const double c2 = std::cos(delta) * std::cos(delta);
+  EXPECT_NEAR(n.at("CN_alpha"), cp_max * c2, 2e-4 * cp_max);
+  // The normal at (x, x tanδ) meets the axis at x/cos²δ; the normal force
+  // grows like x, so about the apex Cmα = −CNα·(2L/3)/cos²δ / Lref.
+  EXPECT_NEAR(n.at("Cm_alpha"),
+              -n.at("CN_alpha") * (2.0 * length / 3.0) / c2 / f.length,
+              2e-4 * std::abs(n.at("Cm_alpha")));
+  // Newtonian flow has no memory: the damping is Cmq alone, and about
+  // the apex the whole body lies aft, so the rate damps (Cmq < 0).
+  EXPECT_EQ(n.at("Cm_q_plus_alphadot"), n.at("Cm_q"));
+  EXPECT_LT(n.at("Cm_q"), 0.0);
+}
+
+TEST(NewtonianTest, PitotPressureLimits) {
+  // M → ∞: Cp_max → ((γ+1)²/(4γ))^{γ/(γ−1)}·4/(γ+1) = 1.8394 for γ = 1.4.
+  EXPECT_NEAR(StagnationPressureCoefficient(1e4, 1.4), 1.8394, 1e-4);
+  // M = 1: the isentropic stagnation value (2/γ)((1+(γ−1)/2)^{γ/(γ−1)} − 1).
+  const double g = 1.4;
+  EXPECT_NEAR(
+      StagnationPressureCoefficient(1.0, g),
+      (2.0 / g) * (std::pow(1.0 + 0.5 * (g - 1.0), g / (g - 1.0)) - 1.0),
+      1e-12);
+}
+
+TEST(ThinSectionTest, LinearTheoryFormulasAndPistonLimit) {
+  ThinSection s;
+  s.pivot_fraction = 0.5;
+  ReferenceFrame f{1.0, 1.0, 0.5};
+  const double mach = 2.0, beta = std::sqrt(3.0);
+  const auto lin = ByName(LinearSupersonicEstimate(s, mach, 1.4, f));
+  // About mid-chord the lift acts at the pivot: no static moment.
+  EXPECT_NEAR(lin.at("Cm_alpha"), 0.0, 1e-15);
+  EXPECT_NEAR(lin.at("Cm_q"), -(4.0 / beta) / 12.0, 1e-14);
+  EXPECT_NEAR(lin.at("Cm_alphadot"), (4.0 / (beta * beta * beta)) / 12.0,
+              1e-14);
+  // Moving the pivot by Δh: Cmα changes by −CNα·Δh (the lever arm).
+  s.pivot_fraction = 0.25;
+  f.moment_x = 0.25;
+  const auto quarter = ByName(LinearSupersonicEstimate(s, mach, 1.4, f));
+  EXPECT_NEAR(quarter.at("Cm_alpha"), lin.at("Cm_alpha") - 0.25 * 4.0 / beta,
+              1e-14);
+  // Piston theory is the M → ∞ limit: M·Cm of linear theory tends to it.
+  const double big = 300.0;
+  const auto far = ByName(LinearSupersonicEstimate(s, big, 1.4, f));
+  const auto piston = ByName(PistonTheoryEstimate(s, big, f));
+  for (const char* name : {"Cm_alpha", "Cm_q", "CN_alpha", "CN_q"}) {
+    EXPECT_NEAR(far.at(name) / piston.at(name), 1.0, 1e-4) << name;
+  }
+  EXPECT_EQ(piston.at("Cm_alphadot"), 0.0);
+}
+
+TEST(ThinSectionTest, ScalesToAnotherReferenceLength) {
+  ThinSection s;
+  s.chord = 2.0;
+  s.pivot_fraction = 0.25;
+  const auto per_chord =
+      ByName(LinearSupersonicEstimate(s, 2.0, 1.4, {2.0, 2.0, 0.5}));
+  const auto per_unit =
+      ByName(LinearSupersonicEstimate(s, 2.0, 1.4, {1.0, 1.0, 0.5}));
+  // Cm = M/(q S L): S and L halve → ×4; the rate per q·L/V halves → ×2.
+  EXPECT_NEAR(per_unit.at("Cm_alpha"), 4.0 * per_chord.at("Cm_alpha"), 1e-12);
+  EXPECT_NEAR(per_unit.at("Cm_q"), 8.0 * per_chord.at("Cm_q"), 1e-12);
+}
+
+TEST(CaseEstimatesTest, PicksTheTheoriesOfTheGeometry) {
+  auto body = run::ParseCaseJson(R"({"name": "c",
+      "geometry": {"sharp_cone": {"half_angle_deg": 10, "length": 1}},
+      "flow": {"mach": 5}, "reference": {"moment_center": {"x": 0.6}}})",
+                                 "cone");
+  ASSERT_TRUE(body.ok()) << body.status();
+  auto e = EstimatesForCase(*body);
+  ASSERT_TRUE(e.ok()) << e.status();
+  ASSERT_EQ(e->size(), 2u);
+  EXPECT_EQ((*e)[0].theory, "slender_body");
+  EXPECT_EQ((*e)[1].theory, "newtonian");
+  auto subsonic = *body;
+  subsonic.mutable_flow()->set_mach(0.8);
+  EXPECT_TRUE(EstimatesForCase(subsonic)->empty());
+  auto bad = *body;
+  bad.mutable_geometry()->mutable_sharp_cone()->set_half_angle_deg(70);
+  EXPECT_FALSE(EstimatesForCase(bad).ok());
+}
+
+}  // namespace
+}  // namespace dynderiv::theory
