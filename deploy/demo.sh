@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# The main job end to end, until the daemon and the unsteady runner land:
-# installs the dependencies, builds the CLI, generates the grid of the
-# Army-Navy Spinner Rocket case (Plot3D and VTK, with its quality report),
-# solves a steady sharp cone at Mach 2.5 (Euler, NND, LU-SGS), and
-# identifies the derivatives of the two bundled histories
-# (cases/histories/) — a forced pitching flat plate at Mach 2 and a free
-# pitch vibration — printing them beside the values they were built from.
+# The main job end to end, locally (the daemon arrives in a later stage):
+# installs the dependencies, builds the CLI, prints the engineering
+# estimates of cases/demo.json (the Army-Navy Spinner Rocket, 5 calibers,
+# Mach 2.5, forced pitch about 3 calibers on a coarse grid), runs it —
+# steady start, BDF2 dual time stepping, identification after every cycle,
+# auto-termination — and identifies the written history again with
+# `dynderiv identify`, which must give the same derivatives.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -13,23 +13,37 @@ cd "$(dirname "$0")/.."
 cmake --preset release >/dev/null
 cmake --build --preset release --target dynderiv -j "$(nproc)"
 cli=build/release/client/dynderiv
+out=build/demo
 
 echo
-echo "== Grid: ANSR 9 calibers, M = 2.5 (build/demo/grid: grid.xyz, then grid.vts for ParaView)"
-"$cli" grid cases/ansr_9cal_pitch_m2.5.json --out build/demo/grid --quality
-"$cli" grid cases/ansr_9cal_pitch_m2.5.json --out build/demo/grid --format vtk >/dev/null
+echo "== Grid of the ANSR 9-caliber validation case (Plot3D and VTK in $out/grid)"
+"$cli" grid cases/ansr/ansr_9cal_cg5.32_pitch.json --out "$out/grid" --quality
+"$cli" grid cases/ansr/ansr_9cal_cg5.32_pitch.json --out "$out/grid" --format vtk >/dev/null
 
 echo
-echo "== Steady Euler: 10 deg sharp cone, M = 2.5, alpha = 2 deg (flow field in build/demo/cone)"
-"$cli" run cases/sharp_cone_10deg_m2.5_steady.json --out build/demo/cone --progress-every 50
+echo "== Engineering estimates for cases/demo.json"
+"$cli" estimate cases/demo.json
 
 echo
-echo "== Forced pitch: flat plate, M = 2, pivot at quarter chord, k = 0.1"
-grep '^# Theory' cases/histories/flat_plate_m2_pitch.csv
-"$cli" identify --history cases/histories/flat_plate_m2_pitch.csv --motion pitch
+echo "== dynderiv run cases/demo.json (history, checkpoint and result in $out/run)"
+"$cli" run cases/demo.json --out "$out/run" --progress-every 8 > "$out/result.json"
+python3 - "$out/result.json" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+print(f"\n{r['case']}: {r['cycles']} cycles, {r['steps']} steps, "
+      f"converged {r['converged']}, {r['cells']} cells")
+print(f"{'derivative':22} {'method':11} {'value':>12} {'std_error':>11}")
+for d in r["derivatives"]:
+    print(f"{d['name']:22} {d['method']:11} {d['value']:12.5f} {d['std_error']:11.2e}")
+for e in r["estimates"]:
+    for d in e["derivatives"]:
+        if d["name"] in ("Cm_alpha", "Cm_q_plus_alphadot"):
+            print(f"{d['name']:22} {e['theory']:11} {d['value']:12.5f}")
+for w in r["warnings"]:
+    print("warning:", w)
+PY
 
 echo
-echo "== Free vibration: I* = 40, c* = 0 (same, per L/2V, as JSON)"
-grep '^# Truth' cases/histories/blunt_cone_free.csv
-"$cli" identify --history cases/histories/blunt_cone_free.csv --motion free \
-  --inertia 40 --damping 0 --normalization L/2V --json
+echo "== The written history, identified again (dynderiv identify)"
+"$cli" identify --history "$out/run/history.csv" --motion pitch --k 0.1 \
+  --amplitude-deg 1 --mean-deg 0 --methods integral,regression

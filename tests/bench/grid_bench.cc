@@ -1,6 +1,6 @@
 // Grid generation, metrics and I/O throughput. Read the numbers; tests never
 // assert them. The 0.3-million-cell case is the ANSR 9-caliber grid of
-// cases/ansr_9cal_pitch_m2.5.json refined to 96 x 64 x 48.
+// cases/ansr/ansr_9cal_cg5.32_pitch.json refined to 96 x 64 x 48.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>

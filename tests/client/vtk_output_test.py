@@ -55,5 +55,5 @@ def check(case):
         print(f"{case.name}: {ni}x{nj}x{nk} points, {len(volumes)} cells ok")
 
 
-for case in ("blunt_cone_10deg_free.json", "flat_plate_m2_pitch.json"):
+for case in ("blunt_cone_10deg_free.json", "sections/biconvex2_m2_h0.25_pitch.json"):
     check(CASES / case)

@@ -1,0 +1,96 @@
+#!/usr/bin/env python3
+"""Writes the generated case files of cases/ (run from anywhere).
+
+The ANSR sweep: the Army-Navy Spinner Rocket, 3-caliber tangent-ogive nose,
+5 and 9 calibers long, Mach 2.5, forced pitch, plunge and flap at 1 degree
+amplitude and k = omega*d/V = 0.1 (Lref = d, the convention of DESIGN.md;
+the method's paper gives "reduced frequency 0.1" without its reference
+length, and d is the usual one for projectiles), the CG at three positions
+each. The paper's table of CG positions was lost in our text copy; its text
+names 2.5 and 3.5 calibers for the 5-caliber body, and 5.32 calibers
+(0.591 L) is the classic 9-caliber position. The others bracket them.
+
+The thin-section verification set: 2 % biconvex at Mach 2 pivoting about
+the quarter and half chord in every motion (DESIGN.md rung 5).
+"""
+import json
+import pathlib
+
+HERE = pathlib.Path(__file__).resolve().parent
+
+ANSR_NUMERICS = {"scheme": "nnd", "cfl": 20, "steps_per_cycle": 48,
+                 "max_inner_iterations": 60, "inner_residual_drop": 2.5,
+                 "steady_residual_drop": 5, "steady_max_iterations": 3000}
+ANSR_CG = {5: [2.5, 3.0, 3.5], 9: [5.0, 5.32, 6.0]}
+
+
+def write(path, case):
+    path.write_text(json.dumps(case, indent=2) + "\n")
+
+
+def ansr_cases():
+    for calibers, cgs in ANSR_CG.items():
+        for cg in cgs:
+            for motion in ("pitch", "plunge", "flap"):
+                case = {
+                    "name": f"ANSR {calibers} cal, M 2.5, {motion} about "
+                            f"{cg:g} cal",
+                    "tags": ["ansr", f"ansr-{calibers}cal", "cg-sweep",
+                             motion, "validation"],
+                    "geometry": {"ogive_cylinder": {
+                        "diameter": 1.0, "nose_length_calibers": 3.0,
+                        "total_length_calibers": float(calibers)}},
+                    "grid": {"axial": 96 if calibers == 9 else 64,
+                             "circumferential": 48, "normal": 56,
+                             "half_body": True, "wall_spacing": 0.001,
+                             "growth_limit": 1.15},
+                    "flow": {"mach": 2.5},
+                    "reference": {"moment_center": {"x": cg}},
+                    "motion": {motion: {"amplitude_deg": 1.0,
+                                        "reduced_frequency": 0.1}},
+                    "numerics": ANSR_NUMERICS,
+                    "identification": {"min_cycles": 2, "max_cycles": 8,
+                                       "convergence_tolerance": 0.005},
+                }
+                name = f"ansr_{calibers}cal_cg{cg:g}_{motion}.json"
+                write(HERE / "ansr" / name, case)
+
+
+def section_cases():
+    base = {
+        "geometry": {"section": {"shape": "BICONVEX",
+                                 "thickness_ratio": 0.02, "chord": 1.0}},
+        "grid": {"axial": 96, "normal": 48, "wall_spacing": 0.004},
+        "flow": {"mach": 2.0},
+        "numerics": {"steps_per_cycle": 32, "cfl": 20,
+                     "max_inner_iterations": 100, "inner_residual_drop": 3,
+                     "steady_residual_drop": 8, "steady_max_iterations": 4000},
+        "identification": {"min_cycles": 2, "max_cycles": 4},
+    }
+    harmonic = {"amplitude_deg": 1.0, "reduced_frequency": 0.1}
+    motions = {
+        "pitch": {"pitch": harmonic}, "plunge": {"plunge": harmonic},
+        "flap": {"flap": harmonic}, "rotary": {"rotary": {"pitch_rate": 0.005}},
+        "free": {"free": {"initial_deg": 1.0, "inertia": 55.0,
+                          "damping": 0.0, "duration": 160.0}},
+    }
+    for h in (0.25, 0.5):
+        for key, motion in motions.items():
+            if key == "free" and h == 0.5:
+                continue  # no static stability about mid-chord: no vibration
+            case = dict(base)
+            case["name"] = f"2% biconvex, M 2, {key} about {h:g} c"
+            case["tags"] = ["section", "verification", "linear-theory", key]
+            case["reference"] = {"moment_center": {"x": h}}
+            case["motion"] = motion
+            if key == "free":
+                case["numerics"] = dict(base["numerics"], time_step=0.5)
+                case["identification"] = {"methods": ["fit", "regression"]}
+            write(HERE / "sections" / f"biconvex2_m2_h{h:g}_{key}.json", case)
+
+
+if __name__ == "__main__":
+    (HERE / "ansr").mkdir(exist_ok=True)
+    (HERE / "sections").mkdir(exist_ok=True)
+    ansr_cases()
+    section_cases()
