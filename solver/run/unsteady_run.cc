@@ -229,7 +229,7 @@ absl::StatusOr<time::StepReport> UnsteadyRun::Advance(int step) {
   MoveTo(s);
   const double increment_scale =
       std::max(std::abs(s.theta - oscillator_->Current().theta), 1e-12);
-  return stepper_.Step(u_, dt, [&]() {
+  auto report = stepper_.Step(u_, dt, [&]() {
     const double cm =
         loads::IntegrateLoads(residual_, setup_.reference, s.alpha, 0.0).Cm;
     const motion::MotionState next = oscillator_->Trial(cm);
@@ -239,6 +239,15 @@ absl::StatusOr<time::StepReport> UnsteadyRun::Advance(int step) {
     MoveTo(s);
     return settled;
   });
+  if (!report.ok()) {
+    return absl::Status(
+        report.status().code(),
+        absl::StrCat(report.status().message(),
+                     " (free motion: with a small motion.free.inertia a "
+                     "large numerics.time_step can make the coupling "
+                     "unstable; try a smaller time step)"));
+  }
+  return report;
 }
 
 absl::Status UnsteadyRun::Record(int step, const motion::MotionState& s,
@@ -342,6 +351,25 @@ void UnsteadyRun::Finish(CaseResult& result) {
   }
   for (const std::string& w : result.identification.warnings) {
     result.warnings.push_back(w);
+  }
+  // Steps whose inner iterations stopped on the cap: the time accuracy
+  // is then that of a partly converged implicit step.
+  const std::vector<double>& drops = columns_["residual_drop"];
+  int capped = 0;
+  double worst = INFINITY;
+  for (size_t n = 1; n < drops.size(); ++n) {
+    if (drops[n] < setup_.inner_residual_drop) {
+      ++capped;
+      worst = std::min(worst, drops[n]);
+    }
+  }
+  if (capped > 0) {
+    result.warnings.push_back(absl::StrFormat(
+        "%d of %d physical steps stopped at numerics.max_inner_iterations = "
+        "%d before the inner residual dropped numerics.inner_residual_drop "
+        "= %g orders (worst %.2f orders)",
+        capped, int(drops.size()) - 1, setup_.max_inner_iterations,
+        setup_.inner_residual_drop, worst));
   }
   // Mean coefficients over the analysed window (free: the whole record).
   const double lo = free_ ? -INFINITY : result.identification.window_start;

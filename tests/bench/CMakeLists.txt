@@ -1,6 +1,6 @@
 # Google Benchmark targets. CI builds them and smoke-runs each once (label
 # bench); timings are read by people, never asserted.
-foreach(name ident_bench grid_bench flow_bench)
+foreach(name ident_bench grid_bench flow_bench run_bench)
   add_executable(${name} ${name}.cc)
   target_link_libraries(${name} PRIVATE dynderiv_test_support
     benchmark::benchmark dynderiv_options)
@@ -8,3 +8,5 @@ foreach(name ident_bench grid_bench flow_bench)
     COMMAND ${name} --benchmark_min_time=0.000001 --benchmark_filter=.)
   set_tests_properties(${name}_smoke PROPERTIES LABELS bench)
 endforeach()
+target_compile_definitions(run_bench PRIVATE
+  DYNDERIV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

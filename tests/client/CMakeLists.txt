@@ -16,3 +16,9 @@ add_test(NAME vtk_output_test
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vtk_output_test.py
           $<TARGET_FILE:dynderiv> ${PROJECT_SOURCE_DIR}/cases)
 set_tests_properties(vtk_output_test PROPERTIES LABELS e2e)
+
+# kill -9 mid-run, --resume, and the result equals an uninterrupted run's.
+add_test(NAME restart_cli_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart_cli_test.py
+          $<TARGET_FILE:dynderiv> ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(restart_cli_test PROPERTIES LABELS e2e TIMEOUT 600)

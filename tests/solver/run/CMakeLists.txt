@@ -13,3 +13,15 @@ target_link_libraries(thin_section_theory_test PRIVATE dynderiv_test_support
   GTest::gmock_main dynderiv_options)
 gtest_discover_tests(thin_section_theory_test PROPERTIES LABELS verification
   TIMEOUT 1200 DISCOVERY_TIMEOUT 60)
+
+add_executable(case_files_test case_files_test.cc)
+target_link_libraries(case_files_test PRIVATE dynderiv_solver
+  GTest::gtest_main dynderiv_options)
+target_compile_definitions(case_files_test PRIVATE
+  DYNDERIV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(case_files_test PROPERTIES LABELS integration)
+
+add_executable(free_run_test free_run_test.cc)
+target_link_libraries(free_run_test PRIVATE dynderiv_solver
+  GTest::gmock_main dynderiv_options)
+gtest_discover_tests(free_run_test PROPERTIES LABELS integration)
