@@ -1,8 +1,10 @@
 #include "client/run_command.h"
 
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
@@ -104,6 +106,71 @@ class ProgressPrinter : public run::RunObserver {
   double last_cm_ = 0.0, last_alpha_ = 0.0;
 };
 
+std::vector<grid::CellField> FieldList(const run::FlowFields& f) {
+  return {{"density", 1, f.density},
+          {"velocity", 3, f.velocity},
+          {"pressure", 1, f.pressure},
+          {"mach", 1, f.mach},
+          {"cp", 1, f.cp}};
+}
+
+// --vtk-every N: the flow on the moving grid as flow_NNNNNN.vts, indexed
+// by flow.pvd (a ParaView collection with t* as the time of each file).
+class VtkSnapshotWriter : public run::RunObserver {
+ public:
+  VtkSnapshotWriter(const fs::path& dir, const run::FlowSetup& setup, int every)
+      : dir_(dir), setup_(setup), every_(every) {}
+  int SnapshotInterval() const override { return every_; }
+  void OnSnapshot(int step, double t, const run::FlowFields& fields,
+                  const flow::RigidPose& pose) override {
+    if (!status_.ok()) return;
+    const std::string name = absl::StrFormat("flow_%06d.vts", step);
+    const grid::StructuredBlock moved =
+        run::MovedBlock(setup_.geometry_units_grid.blocks[0], pose,
+                        setup_.moment_centre, setup_.reference_length);
+    status_ = grid::WriteVtkStructuredGrid(moved, FieldList(fields),
+                                           (dir_ / name).string());
+    // A resumed run adds to the collection of the interrupted one.
+    entries_[step] = absl::StrFormat(
+        "    <DataSet timestep=\"%.17g\" file=\"%s\"/>\n", t, name);
+  }
+  absl::Status Finish() {
+    if (!status_.ok() || entries_.empty()) return status_;
+    std::string pvd =
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" "
+        "version=\"0.1\">\n  <Collection>\n";
+    for (const auto& [step, line] : ExistingEntries()) pvd += line;
+    pvd += "  </Collection>\n</VTKFile>\n";
+    std::ofstream out(dir_ / "flow.pvd");
+    out << pvd;
+    out.close();
+    if (!out) return absl::InternalError("flow.pvd: write failed");
+    return absl::OkStatus();
+  }
+
+ private:
+  // This run's entries plus the .vts files an interrupted run left.
+  std::map<int, std::string> ExistingEntries() const {
+    std::map<int, std::string> all = entries_;
+    std::ifstream in(dir_ / "flow.pvd");
+    std::string line;
+    while (std::getline(in, line)) {
+      int step = 0;
+      const size_t at = line.find("file=\"flow_");
+      if (at == std::string::npos) continue;
+      step = std::atoi(line.c_str() + at + 11);
+      all.emplace(step, line + "\n");
+    }
+    return all;
+  }
+
+  fs::path dir_;
+  const run::FlowSetup& setup_;
+  int every_;
+  std::map<int, std::string> entries_;
+  absl::Status status_;
+};
+
 absl::Status WriteText(const fs::path& path, const std::string& text) {
   std::ofstream out(path);
   out << text;
@@ -122,11 +189,7 @@ absl::Status WriteSteadyOutputs(const fs::path& dir,
   }
   if (auto s = WriteText(dir / "residuals.csv", csv); !s.ok()) return s;
   return grid::WriteVtkStructuredGrid(setup.geometry_units_grid.blocks[0],
-                                      {{"density", 1, result.density},
-                                       {"velocity", 3, result.velocity},
-                                       {"pressure", 1, result.pressure},
-                                       {"mach", 1, result.mach},
-                                       {"cp", 1, result.cp}},
+                                      FieldList(result.fields),
                                       (dir / "flow.vts").string());
 }
 
@@ -209,6 +272,9 @@ CLI::App* AddRunCommand(CLI::App& app, RunFlags& flags) {
                   "Refuse grids with more cells (default 10000000)");
   cmd->add_option("--progress-every", flags.progress_every,
                   "Iterations or steps between progress lines (default 10)");
+  cmd->add_option("--vtk-every", flags.vtk_every,
+                  "Unsteady runs: write the flow every N steps as --out "
+                  "DIR/flow_NNNNNN.vts with a flow.pvd index (0: never)");
   cmd->add_flag("--quiet", flags.quiet, "No progress on stderr");
   return cmd;
 }
@@ -229,6 +295,11 @@ int RunRun(const RunFlags& flags, std::ostream& out, std::ostream& err) {
   if (flags.threads < 0 || flags.threads > 256) {
     return fail(absl::InvalidArgumentError(absl::StrCat(
         "--threads ", flags.threads, " is outside [0, 256] (0: default)")));
+  }
+  if (flags.vtk_every < 0 || (flags.vtk_every > 0 && flags.out_dir.empty())) {
+    return fail(absl::InvalidArgumentError(
+        absl::StrCat("--vtk-every ", flags.vtk_every,
+                     " must be >= 0 and needs --out DIR for the files")));
   }
   if (flags.resume && flags.out_dir.empty()) {
     return fail(absl::InvalidArgumentError(
@@ -264,6 +335,8 @@ int RunRun(const RunFlags& flags, std::ostream& out, std::ostream& err) {
   run::RunControls controls;
   controls.cancel = &cancel;
   if (!flags.quiet) controls.observers.push_back(&progress);
+  VtkSnapshotWriter snapshots(dir, *setup, flags.vtk_every);
+  if (flags.vtk_every > 0) controls.observers.push_back(&snapshots);
   if (unsteady && !flags.out_dir.empty()) {
     controls.checkpoint_path = (dir / "checkpoint.bin").string();
   }
@@ -286,6 +359,7 @@ int RunRun(const RunFlags& flags, std::ostream& out, std::ostream& err) {
     absl::Status s = unsteady ? WriteHistory(dir, *spec, *plan, *result)
                               : WriteSteadyOutputs(dir, *setup, result->steady);
     if (s.ok()) s = WriteText(dir / "result.json", doc.dump(2) + "\n");
+    if (s.ok()) s = snapshots.Finish();
     if (!s.ok()) return fail(s);
   }
   out << doc.dump(2) << "\n";

@@ -18,6 +18,7 @@ struct RunFlags {
   int progress_every = 10;
   int threads = 0;
   bool resume = false;
+  int vtk_every = 0;
 };
 
 CLI::App* AddRunCommand(CLI::App& app, RunFlags& flags);
@@ -27,7 +28,8 @@ CLI::App* AddRunCommand(CLI::App& app, RunFlags& flags);
 // "cycles", "steps", "converged", "cancelled", "warnings", "cells", ...}.
 // With --out: history.csv (unsteady; `dynderiv identify` reads it back),
 // checkpoint.bin (unsteady, every numerics.checkpoint_interval steps),
-// residuals.csv and flow.vts (steady and rotary), result.json. --resume
+// residuals.csv and flow.vts (steady and rotary), result.json, and with
+// --vtk-every N flow_NNNNNN.vts snapshots on the moving grid. --resume
 // continues an unsteady run from DIR/checkpoint.bin. SIGINT/SIGTERM stop
 // the run at the next step with a checkpoint.
 // Exit 0; 2 bad input; 3 cancelled (resumable); 1 a failed run.

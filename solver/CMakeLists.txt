@@ -53,6 +53,7 @@ add_library(dynderiv_solver
   run/case_file.cc
   run/case_run.cc
   run/checkpoint.cc
+  run/flow_fields.cc
   run/flow_setup.cc
   run/run_plan.cc
   run/steady_run.cc

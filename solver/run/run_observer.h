@@ -4,8 +4,10 @@
 #include <map>
 #include <string>
 
+#include "solver/flow/flow_block.h"
 #include "solver/ident/derivative.h"
 #include "solver/loads/force_integrator.h"
+#include "solver/run/flow_fields.h"
 
 namespace dynderiv::run {
 
@@ -47,6 +49,12 @@ class RunObserver {
                        const ident::IdentificationResult& /*result*/) {}
   // A checkpoint now holds every step up to `step`.
   virtual void OnCheckpoint(int /*step*/) {}
+  // Unsteady runs: every SnapshotInterval() physical steps (0: never), and
+  // at step 0, the flow fields and the grid's pose at that step.
+  virtual int SnapshotInterval() const { return 0; }
+  virtual void OnSnapshot(int /*step*/, double /*t*/,
+                          const FlowFields& /*fields*/,
+                          const flow::RigidPose& /*pose*/) {}
 };
 
 }  // namespace dynderiv::run

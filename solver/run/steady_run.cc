@@ -12,25 +12,10 @@
 namespace dynderiv::run {
 namespace {
 
-void FillOutputFields(const flow::FlowBlock& block,
-                      const flow::ResidualEvaluator& residual,
-                      SteadyResult* result) {
-  const std::vector<double>& w = residual.primitive();
-  const double gamma = residual.gas().gamma;
+void FillWallSamples(const flow::FlowBlock& block,
+                     const flow::ResidualEvaluator& residual,
+                     SteadyResult* result) {
   const double p_inf = residual.freestream()[4];
-  for (int k = 0; k < block.ck(); ++k) {
-    for (int j = 0; j < block.cj(); ++j) {
-      for (int i = 0; i < block.ci(); ++i) {
-        const double* p = w.data() + flow::kVars * block.Cell(i, j, k);
-        result->density.push_back(p[0]);
-        result->velocity.insert(result->velocity.end(), {p[1], p[2], p[3]});
-        result->pressure.push_back(p[4]);
-        const double speed = std::sqrt(p[1] * p[1] + p[2] * p[2] + p[3] * p[3]);
-        result->mach.push_back(speed / std::sqrt(gamma * p[4] / p[0]));
-        result->cp.push_back(2.0 * (p[4] - p_inf));
-      }
-    }
-  }
   for (const auto& wall : residual.wall_faces()) {
     result->wall.push_back({block.Faces(wall.d).centre0[wall.face],
                             2.0 * (wall.pressure - p_inf)});
@@ -80,7 +65,8 @@ absl::StatusOr<SteadyResult> RunSteady(const FlowSetup& setup,
   residual.Evaluate(u, r);
   result.coefficients =
       loads::IntegrateLoads(residual, setup.reference, setup.alpha, setup.beta);
-  FillOutputFields(block, residual, &result);
+  result.fields = CellFields(block, residual);
+  FillWallSamples(block, residual, &result);
   return result;
 }
 

@@ -7,6 +7,7 @@
 #include "absl/status/statusor.h"
 #include "solver/flow/flow_block.h"
 #include "solver/loads/force_integrator.h"
+#include "solver/run/flow_fields.h"
 #include "solver/run/flow_setup.h"
 #include "solver/time/pseudo_time.h"
 
@@ -16,9 +17,7 @@ struct SteadyResult {
   loads::Coefficients coefficients;
   time::ConvergenceReport convergence;
   std::vector<double> residual_history;
-  // Cell fields for output: density, velocity (3 per cell), pressure, Mach,
-  // Cp, in the block's i-fastest cell order.
-  std::vector<double> density, velocity, pressure, mach, cp;
+  FlowFields fields;
   // Surface pressure coefficient at each wall face centre (x, y, z in
   // reference lengths, body axes).
   struct WallSample {

@@ -289,6 +289,13 @@ absl::Status UnsteadyRun::Record(int step, const motion::MotionState& s,
     columns_[name].push_back(value);
   }
   for (RunObserver* o : controls_.observers) o->OnStep(sample);
+  std::optional<FlowFields> fields;
+  for (RunObserver* o : controls_.observers) {
+    const int every = o->SnapshotInterval();
+    if (every <= 0 || step % every != 0) continue;
+    if (!fields) fields = CellFields(block_, residual_);
+    o->OnSnapshot(step, s.t, *fields, block_.pose());
+  }
   return absl::OkStatus();
 }
 

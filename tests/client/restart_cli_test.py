@@ -129,6 +129,19 @@ def main():
                  f"the run {value}")
     print("history.csv identified again: the same derivatives")
 
+    # VTK snapshots on request: one file per 40 steps on the moving grid,
+    # indexed by flow.pvd with t* as the time.
+    snaps = SCRATCH / "snapshots"
+    run(snaps, "--vtk-every", "40")
+    files = sorted(p.name for p in snaps.glob("flow_*.vts"))
+    want = [f"flow_{n:06d}.vts" for n in range(0, 161, 40)]
+    if files != want:
+        fail(f"snapshots {files}, expected {want}")
+    pvd = (snaps / "flow.pvd").read_text()
+    if pvd.count("<DataSet") != len(want):
+        fail(f"flow.pvd lists {pvd.count('<DataSet')} files")
+    print("snapshots:", ", ".join(files))
+
     # A resume without a checkpoint is a clear error, not a fresh start.
     missing = run(SCRATCH / "empty", "--resume", check=False)
     if missing.returncode != 2 or "no checkpoint" not in missing.stderr:

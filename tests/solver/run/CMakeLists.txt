@@ -25,3 +25,9 @@ add_executable(free_run_test free_run_test.cc)
 target_link_libraries(free_run_test PRIVATE dynderiv_solver
   GTest::gmock_main dynderiv_options)
 gtest_discover_tests(free_run_test PROPERTIES LABELS integration)
+
+add_executable(cone_bracket_test cone_bracket_test.cc)
+target_link_libraries(cone_bracket_test PRIVATE dynderiv_solver
+  GTest::gtest_main dynderiv_options)
+gtest_discover_tests(cone_bracket_test PROPERTIES LABELS verification
+  TIMEOUT 900)

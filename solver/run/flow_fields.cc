@@ -1,0 +1,48 @@
+#include "solver/run/flow_fields.h"
+
+#include <cmath>
+
+namespace dynderiv::run {
+
+FlowFields CellFields(const flow::FlowBlock& block,
+                      const flow::ResidualEvaluator& residual) {
+  FlowFields f;
+  const std::vector<double>& w = residual.primitive();
+  const double gamma = residual.gas().gamma;
+  const double p_inf = residual.freestream()[4];
+  for (int k = 0; k < block.ck(); ++k) {
+    for (int j = 0; j < block.cj(); ++j) {
+      for (int i = 0; i < block.ci(); ++i) {
+        const double* p = w.data() + flow::kVars * block.Cell(i, j, k);
+        f.density.push_back(p[0]);
+        f.velocity.insert(f.velocity.end(), {p[1], p[2], p[3]});
+        f.pressure.push_back(p[4]);
+        const double speed = std::sqrt(p[1] * p[1] + p[2] * p[2] + p[3] * p[3]);
+        f.mach.push_back(speed / std::sqrt(gamma * p[4] / p[0]));
+        f.cp.push_back(2.0 * (p[4] - p_inf));
+      }
+    }
+  }
+  return f;
+}
+
+grid::StructuredBlock MovedBlock(const grid::StructuredBlock& reference,
+                                 const flow::RigidPose& pose,
+                                 const Eigen::Vector3d& pivot_reference,
+                                 double length) {
+  grid::StructuredBlock moved = reference;
+  const Eigen::Vector3d pivot0 = pivot_reference * length;
+  const Eigen::Vector3d pivot = pose.pivot * length;
+  for (int k = 0; k < reference.nk(); ++k) {
+    for (int j = 0; j < reference.nj(); ++j) {
+      for (int i = 0; i < reference.ni(); ++i) {
+        moved.SetPoint(
+            i, j, k,
+            pivot + pose.rotation * (reference.Point(i, j, k) - pivot0));
+      }
+    }
+  }
+  return moved;
+}
+
+}  // namespace dynderiv::run

@@ -1,0 +1,32 @@
+#ifndef DYNDERIV_SOLVER_RUN_FLOW_FIELDS_H_
+#define DYNDERIV_SOLVER_RUN_FLOW_FIELDS_H_
+
+#include <vector>
+
+#include "solver/flow/flow_block.h"
+#include "solver/flow/residual.h"
+#include "solver/grid/structured_block.h"
+
+namespace dynderiv::run {
+
+// Cell fields for output, in the block's i-fastest cell order: density,
+// velocity (3 per cell, inertial axes), pressure, Mach number and Cp, all
+// nondimensional (ρ∞, V∞).
+struct FlowFields {
+  std::vector<double> density, velocity, pressure, mach, cp;
+};
+
+// The fields of the state of the last residual evaluation.
+FlowFields CellFields(const flow::FlowBlock& block,
+                      const flow::ResidualEvaluator& residual);
+
+// `reference` (geometry units) moved to `pose`, whose translation is in
+// reference lengths of `length`: the grid where the body is now.
+grid::StructuredBlock MovedBlock(const grid::StructuredBlock& reference,
+                                 const flow::RigidPose& pose,
+                                 const Eigen::Vector3d& pivot_reference,
+                                 double length);
+
+}  // namespace dynderiv::run
+
+#endif  // DYNDERIV_SOLVER_RUN_FLOW_FIELDS_H_
