@@ -38,6 +38,7 @@ class Writer {
   }
   void Put(const std::vector<double>& v) {
     Put<uint64_t>(v.size());
+    if (v.empty()) return;  // data() may be null
     out_.append(reinterpret_cast<const char*>(v.data()),
                 v.size() * sizeof(double));
   }
@@ -66,7 +67,7 @@ class Reader {
     uint64_t n = 0;
     if (!Get(n) || n > (in_.size() - pos_) / sizeof(double)) return false;
     v.resize(n);
-    std::memcpy(v.data(), in_.data() + pos_, n * sizeof(double));
+    if (n > 0) std::memcpy(v.data(), in_.data() + pos_, n * sizeof(double));
     pos_ += n * sizeof(double);
     return true;
   }
