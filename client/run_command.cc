@@ -254,6 +254,35 @@ nlohmann::json ResultJson(const v1::CaseSpec& spec, const run::RunPlan& plan,
   return doc;
 }
 
+// The CFD derivatives (first method of each) beside the estimates, for
+// the person watching stderr; the JSON on stdout has everything.
+void PrintSummary(const run::CaseResult& r,
+                  const std::vector<theory::TheoryEstimate>& estimates,
+                  ident::Normalization normalization, std::ostream& err) {
+  const auto& derivatives = r.identification.derivatives;
+  if (derivatives.empty()) return;
+  err << absl::StrFormat("\n%-20s %12s %10s", "derivative", "CFD", "std_error");
+  for (const auto& e : estimates) err << absl::StrFormat(" %17s", e.theory);
+  err << "\n";
+  const std::string& method = derivatives.front().method;
+  for (const auto& d : derivatives) {
+    if (d.method != method) continue;
+    err << absl::StrFormat("%-20s %12.5f %10.2e", d.name, d.value, d.std_error);
+    for (const auto& e : estimates) {
+      std::string cell = "-";
+      for (const auto& x : e.derivatives) {
+        if (x.name == d.name) {
+          cell = absl::StrFormat(
+              "%.5f", ident::ToNormalization(x, normalization).value);
+        }
+      }
+      err << absl::StrFormat(" %17s", cell);
+    }
+    err << "\n";
+  }
+  err << "(CFD by " << method << "; every method is in the JSON)\n";
+}
+
 }  // namespace
 
 CLI::App* AddRunCommand(CLI::App& app, RunFlags& flags) {
@@ -363,6 +392,9 @@ int RunRun(const RunFlags& flags, std::ostream& out, std::ostream& err) {
     if (!s.ok()) return fail(s);
   }
   out << doc.dump(2) << "\n";
+  if (!flags.quiet) {
+    PrintSummary(*result, *estimates, plan->normalization, err);
+  }
   if (result->cancelled) {
     err << "dynderiv run: cancelled"
         << (controls.checkpoint_path.empty()
