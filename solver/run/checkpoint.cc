@@ -146,6 +146,7 @@ absl::Status WriteCheckpoint(const std::string& path,
   w.Put(s.oscillator);
   w.Put(s.cycles_identified);
   w.Put(s.last_values);
+  w.Put(uint8_t{s.converged});
   w.Put(s.time);
   w.Put<uint64_t>(s.channel_names.size());
   for (size_t c = 0; c < s.channel_names.size(); ++c) {
@@ -196,7 +197,7 @@ absl::StatusOr<CheckpointState> ReadCheckpoint(const std::string& path) {
   Reader r(payload);
   CheckpointState s;
   uint32_t version = 0;
-  uint8_t has_oscillator = 0;
+  uint8_t has_oscillator = 0, converged = 0;
   uint64_t channels = 0;
   if (!r.Get(version)) return damaged("truncated");
   if (version != kVersion) {
@@ -207,9 +208,11 @@ absl::StatusOr<CheckpointState> ReadCheckpoint(const std::string& path) {
             r.Get(s.u) && r.Get(s.u_n) && r.Get(s.u_nm1) && r.Get(s.last_dt) &&
             r.Get(s.stepper_steps) && r.Get(has_oscillator) &&
             r.Get(s.oscillator) && r.Get(s.cycles_identified) &&
-            r.Get(s.last_values) && r.Get(s.time) && r.Get(channels);
+            r.Get(s.last_values) && r.Get(converged) && r.Get(s.time) &&
+            r.Get(channels);
   if (!ok || channels > 1000) return damaged("truncated");
   s.has_oscillator = has_oscillator != 0;
+  s.converged = converged != 0;
   s.channel_names.resize(channels);
   s.channels.resize(channels);
   for (uint64_t c = 0; c < channels; ++c) {

@@ -27,6 +27,8 @@ struct CheckpointState {
   // The derivatives of the last identified cycle (convergence test).
   int cycles_identified = 0;
   std::vector<double> last_values;
+  // The run had met its convergence tolerance: resuming it only finishes.
+  bool converged = false;
   // The history: time and each named channel.
   std::vector<double> time;
   std::vector<std::string> channel_names;

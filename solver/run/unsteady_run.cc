@@ -181,6 +181,7 @@ absl::Status UnsteadyRun::Resume() {
   if (free_) oscillator_->Restore(cp->oscillator);
   cycles_identified_ = cp->cycles_identified;
   last_values_ = std::move(cp->last_values);
+  converged_ = cp->converged;
   time_ = std::move(cp->time);
   for (size_t c = 0; c < cp->channel_names.size(); ++c) {
     columns_[cp->channel_names[c]] = std::move(cp->channels[c]);
@@ -204,6 +205,7 @@ absl::Status UnsteadyRun::Checkpoint(int step) {
   if (free_) cp.oscillator = oscillator_->levels();
   cp.cycles_identified = cycles_identified_;
   cp.last_values = last_values_;
+  cp.converged = converged_;
   cp.time = time_;
   for (const auto& [name, values] : columns_) {
     cp.channel_names.push_back(name);
@@ -348,6 +350,12 @@ void UnsteadyRun::Finish(CaseResult& result) {
           absl::StrCat("identification failed: ", r.status().message()));
     }
   } else {
+    if (result.identification.derivatives.empty()) {
+      // A resumed run that had already converged (or a cancel before the
+      // next cycle): identify what the history holds.
+      auto r = ident::IdentifyForced(result.history, ForcedOptionsOf(plan_));
+      if (r.ok()) result.identification = *r;
+    }
     result.converged = converged_;
     if (!converged_ && !result.cancelled) {
       result.warnings.push_back(absl::StrFormat(

@@ -33,6 +33,7 @@ CheckpointState Sample() {
   s.oscillator.steps = 17;
   s.cycles_identified = 2;
   s.last_values = {-0.5, -0.17};
+  s.converged = true;
   s.time = {0.0, 0.1};
   s.channel_names = {"Cm", "alpha_deg"};
   s.channels = {{0.1, 0.2}, {1.0, 2.0}};
@@ -59,6 +60,7 @@ TEST(CheckpointTest, RoundTripIsExact) {
   EXPECT_TRUE(std::signbit(r->u_nm1[0]));
   EXPECT_EQ(r->oscillator.moment_n, s.oscillator.moment_n);
   EXPECT_EQ(r->last_values, s.last_values);
+  EXPECT_TRUE(r->converged);
   EXPECT_EQ(r->channel_names, s.channel_names);
   EXPECT_EQ(r->channels, s.channels);
 }

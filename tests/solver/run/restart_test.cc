@@ -115,6 +115,25 @@ TEST(RestartTest, FreeVibrationContinuesBitForBit) {
                13);
 }
 
+TEST(RestartTest, ResumingAFinishedRunGivesItsResult) {
+  // Converges before max_cycles, with a checkpoint at the converged cycle:
+  // a resume must not run on past it.
+  v1::CaseSpec spec =
+      TinyCase(R"({"pitch": {"amplitude_deg": 1, "reduced_frequency": 0.3}})");
+  spec.mutable_identification()->set_convergence_tolerance(0.1);
+  spec.mutable_identification()->set_max_cycles(8);
+  spec.mutable_numerics()->set_checkpoint_interval(16);
+  const auto path = testing::Scratch("finished.bin");
+  std::filesystem::remove(path);
+  const CaseResult finished = RunTiny(spec, path.string(), false, -1, 1);
+  ASSERT_TRUE(finished.converged);
+  ASSERT_LT(finished.steps, 8 * 16);
+  const CaseResult again = RunTiny(spec, path.string(), true, -1, 1);
+  EXPECT_EQ(again.steps, finished.steps);
+  EXPECT_EQ(again.converged, finished.converged);
+  ExpectSameRun(finished, again);
+}
+
 TEST(RestartTest, CheckpointOfAnotherCaseIsRefused) {
   const auto path = testing::Scratch("other.bin");
   v1::CaseSpec spec =
