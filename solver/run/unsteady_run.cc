@@ -226,14 +226,30 @@ absl::StatusOr<time::StepReport> UnsteadyRun::Advance(int step) {
   }
   // Strong coupling: after every inner iteration the moment of the latest
   // flow moves the structure, and the grid follows, until the flow has
-  // converged and the structure has stopped changing.
+  // converged and the structure has stopped changing. The moment handed
+  // to the structure is relaxed by Aitken's Δ² factor (Irons & Tuck 1969;
+  // Küttler & Wall 2008), reset every step: a light structure fed the
+  // moments of a flow still far from convergence would otherwise swing
+  // the grid until the flow breaks down.
   motion::MotionState s = oscillator_->BeginStep(dt);
   MoveTo(s);
   const double increment_scale =
       std::max(std::abs(s.theta - oscillator_->Current().theta), 1e-12);
+  double used = oscillator_->levels().moment_n;  // the predictor's moment
+  double previous_residual = 0.0, omega = 0.5;
+  bool first = true;
   auto report = stepper_.Step(u_, dt, [&]() {
-    const double cm =
+    const double measured =
         loads::IntegrateLoads(residual_, setup_.reference, s.alpha, 0.0).Cm;
+    const double r = measured - used;
+    if (!first && r != previous_residual) {
+      omega = std::clamp(-omega * previous_residual / (r - previous_residual),
+                         0.05, 1.0);
+    }
+    first = false;
+    previous_residual = r;
+    used += omega * r;
+    const double cm = used;
     const motion::MotionState next = oscillator_->Trial(cm);
     const bool settled =
         std::abs(next.theta - s.theta) <= 1e-4 * increment_scale;

@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "absl/strings/str_format.h"
 #include "solver/run/case_file.h"
 #include "solver/run/case_run.h"
@@ -49,6 +51,17 @@ TEST(FreeRunTest, NeverOscillatingIsTheLargeDampingModal) {
   const auto& theta = r->history.Channel("theta_deg");
   for (size_t n = 2; n < theta.size(); ++n) {
     ASSERT_LE(theta[n], theta[n - 1] + 1e-12) << n;
+  }
+}
+
+TEST(FreeRunTest, LightStructureStaysStable) {
+  // I* = 0.3 is comparable to the fluid's own inertia: fed the moments of
+  // the unconverged inner iterates unrelaxed, the structure swung to −75°
+  // and the flow lost positivity. Relaxed, the release decays.
+  auto r = RunFree(0.3, 0.0, 15.0, 0.5);
+  ASSERT_TRUE(r.ok()) << r.status();
+  for (double theta : r->history.Channel("theta_deg")) {
+    ASSERT_LE(std::abs(theta), 2.0 + 1e-9);
   }
 }
 
