@@ -127,6 +127,7 @@ class UnsteadyRun {
   std::vector<double> last_values_;
   bool converged_ = false;
   int start_step_ = 0;
+  std::string last_identification_error_;
 };
 
 absl::Status UnsteadyRun::Start() {
@@ -322,10 +323,10 @@ void UnsteadyRun::IdentifyCycle(int cycle, CaseResult& result) {
   ident::TimeHistory history(time_, columns_);
   auto r = ident::IdentifyForced(history, ForcedOptionsOf(plan_));
   if (!r.ok()) {
-    result.warnings.push_back(absl::StrCat("cycle ", cycle,
-                                           ": identification not yet "
-                                           "possible: ",
-                                           r.status().message()));
+    // Usually a transient not yet decayed; it matters only if no later
+    // cycle succeeds (Finish reports it then).
+    last_identification_error_ =
+        absl::StrCat("cycle ", cycle, ": ", r.status().message());
     return;
   }
   std::vector<double> values;
@@ -370,7 +371,16 @@ void UnsteadyRun::Finish(CaseResult& result) {
       // A resumed run that had already converged (or a cancel before the
       // next cycle): identify what the history holds.
       auto r = ident::IdentifyForced(result.history, ForcedOptionsOf(plan_));
-      if (r.ok()) result.identification = *r;
+      if (r.ok()) {
+        result.identification = *r;
+      } else if (last_identification_error_.empty()) {
+        last_identification_error_ = std::string(r.status().message());
+      }
+    }
+    if (result.identification.derivatives.empty() &&
+        !last_identification_error_.empty()) {
+      result.warnings.push_back(
+          absl::StrCat("identification failed: ", last_identification_error_));
     }
     result.converged = converged_;
     if (!converged_ && !result.cancelled) {

@@ -134,6 +134,23 @@ TEST(RestartTest, ResumingAFinishedRunGivesItsResult) {
   ExpectSameRun(finished, again);
 }
 
+TEST(RestartTest, UnidentifiableRunSaysWhy) {
+  // Two of three cycles discarded as transient leave one, fewer than the
+  // three min_cycles asks for: no derivatives, and a warning that says so.
+  v1::CaseSpec spec =
+      TinyCase(R"({"pitch": {"amplitude_deg": 1, "reduced_frequency": 0.3}})");
+  spec.mutable_identification()->set_min_cycles(3);
+  spec.mutable_identification()->set_transient_cycles(2);
+  const CaseResult r = RunTiny(spec, "", false, -1, 1);
+  EXPECT_TRUE(r.identification.derivatives.empty());
+  EXPECT_FALSE(r.converged);
+  bool said = false;
+  for (const std::string& w : r.warnings) {
+    said = said || w.rfind("identification failed: ", 0) == 0;
+  }
+  EXPECT_TRUE(said);
+}
+
 TEST(RestartTest, CheckpointOfAnotherCaseIsRefused) {
   const auto path = testing::Scratch("other.bin");
   v1::CaseSpec spec =
