@@ -5,6 +5,7 @@
 #include "client/exit_code.h"
 #include "client/result_json.h"
 #include "solver/run/case_file.h"
+#include "solver/run/run_plan.h"
 #include "solver/theory/case_estimates.h"
 
 namespace dynderiv::client {
@@ -33,9 +34,7 @@ int RunEstimate(const EstimateFlags& flags, std::ostream& out,
   auto estimates = theory::EstimatesForCase(*spec);
   if (!estimates.ok()) return fail(estimates.status());
   const ident::Normalization normalization =
-      spec->identification().normalization() == v1::L_OVER_2V
-          ? ident::Normalization::kLOver2V
-          : ident::Normalization::kLOverV;
+      run::NormalizationOf(spec->identification());
   if (flags.json) {
     out << nlohmann::json{{"case", spec->name()},
                           {"estimates",

@@ -143,7 +143,12 @@ absl::Status WriteCheckpoint(const std::string& path,
   w.Put(s.last_dt);
   w.Put(s.stepper_steps);
   w.Put(uint8_t{s.has_oscillator});
-  w.Put(s.oscillator);
+  const auto& o = s.oscillator;
+  for (double v : {o.t, o.theta_n, o.rate_n, o.acceleration_n, o.theta_nm1,
+                   o.rate_nm1, o.moment_n, o.last_dt}) {
+    w.Put(v);
+  }
+  w.Put(o.steps);
   w.Put(s.cycles_identified);
   w.Put(s.last_values);
   w.Put(uint8_t{s.converged});
@@ -207,7 +212,11 @@ absl::StatusOr<CheckpointState> ReadCheckpoint(const std::string& path) {
   bool ok = r.Get(s.spec_fingerprint) && r.Get(s.cells) && r.Get(s.step) &&
             r.Get(s.u) && r.Get(s.u_n) && r.Get(s.u_nm1) && r.Get(s.last_dt) &&
             r.Get(s.stepper_steps) && r.Get(has_oscillator) &&
-            r.Get(s.oscillator) && r.Get(s.cycles_identified) &&
+            r.Get(s.oscillator.t) && r.Get(s.oscillator.theta_n) &&
+            r.Get(s.oscillator.rate_n) && r.Get(s.oscillator.acceleration_n) &&
+            r.Get(s.oscillator.theta_nm1) && r.Get(s.oscillator.rate_nm1) &&
+            r.Get(s.oscillator.moment_n) && r.Get(s.oscillator.last_dt) &&
+            r.Get(s.oscillator.steps) && r.Get(s.cycles_identified) &&
             r.Get(s.last_values) && r.Get(converged) && r.Get(s.time) &&
             r.Get(channels);
   if (!ok || channels > 1000) return damaged("truncated");

@@ -68,9 +68,7 @@ absl::Status PlanIdentification(const v1::IdentificationSpec& id,
   plan.transient_cycles =
       id.transient_cycles() == 0 ? -1 : int(id.transient_cycles());
   plan.methods.assign(id.methods().begin(), id.methods().end());
-  plan.normalization = id.normalization() == v1::L_OVER_2V
-                           ? ident::Normalization::kLOver2V
-                           : ident::Normalization::kLOverV;
+  plan.normalization = NormalizationOf(id);
   return absl::OkStatus();
 }
 
@@ -267,6 +265,11 @@ absl::StatusOr<RunPlan> MakeRunPlan(const v1::CaseSpec& spec) {
   plan.checkpoint_interval =
       every != 0 ? int(every) : (harmonic ? plan.steps_per_cycle : 100);
   return plan;
+}
+
+ident::Normalization NormalizationOf(const v1::IdentificationSpec& spec) {
+  return spec.normalization() == v1::L_OVER_2V ? ident::Normalization::kLOver2V
+                                               : ident::Normalization::kLOverV;
 }
 
 ident::ForcedOptions ForcedOptionsOf(const RunPlan& plan) {

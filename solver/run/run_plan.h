@@ -62,6 +62,9 @@ struct RunPlan {
 // .inertia = 0 must be > 0, identification.methods: unknown method …).
 absl::StatusOr<RunPlan> MakeRunPlan(const v1::CaseSpec& spec);
 
+// identification.normalization as the identification's enum.
+ident::Normalization NormalizationOf(const v1::IdentificationSpec& spec);
+
 // The forced-motion identification options of a plan (pitch, plunge, flap).
 ident::ForcedOptions ForcedOptionsOf(const RunPlan& plan);
 

@@ -25,26 +25,6 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
-// The history channels, in CSV column order after t.
-const std::vector<std::string>& ChannelNames() {
-  static const std::vector<std::string> names = {"alpha_deg",
-                                                 "theta_deg",
-                                                 "q",
-                                                 "z",
-                                                 "CN",
-                                                 "CA",
-                                                 "CY",
-                                                 "Cl",
-                                                 "Cm",
-                                                 "Cn",
-                                                 "CL",
-                                                 "CD",
-                                                 "inner_iterations",
-                                                 "residual",
-                                                 "residual_drop"};
-  return names;
-}
-
 // Relative change between two cycles' derivative lists; infinite when
 // they are not comparable. A value near zero is judged against the
 // largest of the list, so a vanishing derivative does not block
@@ -81,7 +61,6 @@ class UnsteadyRun {
       oscillator_.emplace(plan.inertia, plan.damping, plan.initial_theta,
                           plan.initial_rate);
     }
-    for (const std::string& name : ChannelNames()) columns_[name];
   }
 
   absl::StatusOr<CaseResult> Run();

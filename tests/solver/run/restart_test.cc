@@ -71,12 +71,8 @@ CaseResult RunTiny(const v1::CaseSpec& spec, const std::string& checkpoint,
 
 void ExpectSameRun(const CaseResult& a, const CaseResult& b) {
   ASSERT_EQ(a.history.size(), b.history.size());
+  ASSERT_EQ(a.history.ChannelNames(), b.history.ChannelNames());
   for (const std::string& name : a.history.ChannelNames()) {
-    if (name == "residual" || name == "residual_drop" ||
-        name == "inner_iterations") {
-      continue;  // the step right after a restart is the same too, but
-                 // these are diagnostics; the state is what must match
-    }
     EXPECT_EQ(a.history.Channel(name), b.history.Channel(name)) << name;
   }
   ASSERT_EQ(a.identification.derivatives.size(),

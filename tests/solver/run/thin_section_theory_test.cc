@@ -38,8 +38,8 @@ double TheoryCmAlphaDot(double h) {
 // own method).
 using Derivatives = std::map<std::string, double>;
 
-Derivatives RunSection(const std::string& motion, double thickness, double pivot,
-                double* frequency = nullptr) {
+Derivatives RunSection(const std::string& motion, double thickness,
+                       double pivot, double* frequency = nullptr) {
   const std::string json = absl::StrFormat(
       R"({"name": "thin section",
           "geometry": {"section": {"shape": "BICONVEX",
@@ -87,9 +87,9 @@ void ExpectWithin(double value, double reference, double tolerance,
       << what << ": " << value << " against " << reference;
   std::printf("%s: %.6f against %.6f (%+.2f%%)\n", what.c_str(), value,
               reference, 100 * (value / reference - 1));
-  ::testing::Test::RecordProperty(what, absl::StrFormat("%.6f (theory %.6f, %.2f%%)", value,
-                                       reference,
-                                       100 * (value / reference - 1)));
+  ::testing::Test::RecordProperty(
+      what, absl::StrFormat("%.6f (theory %.6f, %.2f%%)", value, reference,
+                            100 * (value / reference - 1)));
 }
 
 TEST(ThinSectionTheoryTest, PitchAboutQuarterChord) {
@@ -123,9 +123,9 @@ TEST(ThinSectionTheoryTest, PlungeFlapRotaryAndSuperposition) {
   const Derivatives plunge = RunSection(kPlunge, 0.02, 0.25);
   const Derivatives flap_thin = RunSection(kFlap, 0.01, 0.25);
   const Derivatives flap = RunSection(kFlap, 0.02, 0.25);
-  ExpectWithin(ToZeroThickness(plunge_thin.at("Cm_alphadot"),
-                               plunge.at("Cm_alphadot")),
-               TheoryCmAlphaDot(0.25), 0.10, "Cm_alphadot (plunge)");
+  ExpectWithin(
+      ToZeroThickness(plunge_thin.at("Cm_alphadot"), plunge.at("Cm_alphadot")),
+      TheoryCmAlphaDot(0.25), 0.10, "Cm_alphadot (plunge)");
   ExpectWithin(ToZeroThickness(flap_thin.at("Cm_q"), flap.at("Cm_q")),
                TheoryCmQ(0.25), 0.10, "Cm_q (flap)");
   // The paper's check: Cmq from flapping plus Cmα̇ from plunging is the
