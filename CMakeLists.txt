@@ -23,6 +23,7 @@ find_package(CLI11 CONFIG REQUIRED)
 
 add_subdirectory(proto)
 add_subdirectory(solver)
+add_subdirectory(server)
 add_subdirectory(client)
 
 if(DYNDERIV_BUILD_TESTS)

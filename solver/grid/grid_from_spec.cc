@@ -104,7 +104,9 @@ absl::StatusOr<Resolved> ResolveGridSpec(const v1::GridSpec& g, bool section,
   r.smoothing = static_cast<int>(g.smoothing_iterations());
   const int64_t cells = int64_t{r.axial} * r.circumferential * r.normal;
   if (cells > limits.max_cells) {
-    return Invalid(absl::StrFormat(
+    // Too large, not malformed: RESOURCE_EXHAUSTED, as the service reports
+    // a case past its limits.
+    return absl::ResourceExhaustedError(absl::StrFormat(
         "grid: %s = %d cells exceeds the configured maximum of %d cells per "
         "case",
         section

@@ -1,0 +1,41 @@
+# dynderiv_server: the daemon's store, queue, workers and gRPC service.
+find_package(SQLite3 REQUIRED)
+find_package(OpenSSL REQUIRED)
+
+add_library(dynderiv_server
+  case_id.cc
+  case_index.cc
+  case_queue.cc
+  case_scheduler.cc
+  case_store.cc
+  case_validation.cc
+  connection_pool.cc
+  daemon.cc
+  daemon_config.cc
+  derivative_proto.cc
+  derivative_service.cc
+  derivative_store.cc
+  event_hub.cc
+  grpc_status.cc
+  history_store.cc
+  request_checks.cc
+  schema.cc
+  server_log.cc
+  spec_hash.cc
+  sqlite_db.cc
+  store_recorder.cc
+  stream_reactors.cc
+  token_auth.cc
+  worker_pool.cc)
+target_include_directories(dynderiv_server PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dynderiv_server
+  PUBLIC dynderiv_solver dynderiv_proto_grpc gRPC::grpc++
+         gRPC::grpc++_reflection SQLite::SQLite3 OpenSSL::Crypto
+         nlohmann_json::nlohmann_json
+  PRIVATE dynderiv_options)
+target_compile_definitions(dynderiv_server PUBLIC
+  DYNDERIV_VERSION="${PROJECT_VERSION}")
+
+add_executable(dynderivd main.cc)
+target_link_libraries(dynderivd PRIVATE dynderiv_server CLI11::CLI11
+  dynderiv_options)

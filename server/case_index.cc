@@ -1,0 +1,95 @@
+#include "server/case_index.h"
+
+#include <google/protobuf/descriptor.h>
+#include <google/protobuf/reflection.h>
+
+#include "absl/strings/str_cat.h"
+#include "solver/geometry/geometry_from_spec.h"
+
+namespace dynderiv::server {
+namespace {
+
+v1::GeometryFamily FamilyOf(const std::string& key) {
+  if (key == "sharp_cone") return v1::SHARP_CONE;
+  if (key == "blunt_cone") return v1::BLUNT_CONE;
+  if (key == "ogive_cylinder") return v1::OGIVE_CYLINDER;
+  if (key == "profile") return v1::PROFILE;
+  if (key == "section") return v1::SECTION;
+  return v1::GEOMETRY_FAMILY_UNSPECIFIED;
+}
+
+// The set numeric scalars of the geometry's oneof message, by path.
+void CollectParameters(const google::protobuf::Message& message,
+                       const std::string& prefix,
+                       std::map<std::string, double>& out) {
+  using google::protobuf::FieldDescriptor;
+  const auto* reflection = message.GetReflection();
+  std::vector<const FieldDescriptor*> fields;
+  reflection->ListFields(message, &fields);
+  for (const FieldDescriptor* f : fields) {
+    if (f->is_repeated()) continue;
+    const std::string path = absl::StrCat(prefix, f->name());
+    switch (f->cpp_type()) {
+      case FieldDescriptor::CPPTYPE_DOUBLE:
+        out[path] = reflection->GetDouble(message, f);
+        break;
+      case FieldDescriptor::CPPTYPE_FLOAT:
+        out[path] = reflection->GetFloat(message, f);
+        break;
+      case FieldDescriptor::CPPTYPE_INT32:
+        out[path] = reflection->GetInt32(message, f);
+        break;
+      case FieldDescriptor::CPPTYPE_UINT32:
+        out[path] = reflection->GetUInt32(message, f);
+        break;
+      case FieldDescriptor::CPPTYPE_BOOL:
+        out[path] = reflection->GetBool(message, f) ? 1.0 : 0.0;
+        break;
+      case FieldDescriptor::CPPTYPE_MESSAGE:
+        CollectParameters(reflection->GetMessage(message, f),
+                          absl::StrCat(path, "."), out);
+        break;
+      default:
+        break;
+    }
+  }
+}
+
+}  // namespace
+
+absl::StatusOr<CaseIndex> IndexCase(const v1::CaseSpec& spec,
+                                    const run::RunPlan& plan,
+                                    int64_t grid_cells) {
+  auto geometry = geometry::GeometryFromSpec(spec.geometry());
+  if (!geometry.ok()) return geometry.status();
+  CaseIndex index;
+  index.family = FamilyOf(geometry->family);
+  index.motion = run::MotionKindName(plan.kind);
+  index.mach = spec.flow().mach();
+  index.alpha_deg = spec.flow().alpha_deg() + plan.mean_deg;
+  index.reduced_frequency = plan.reduced_frequency;
+  index.amplitude_deg = plan.kind == run::MotionKind::kFree
+                            ? spec.motion().free().initial_deg()
+                            : plan.amplitude_deg;
+  const double x = spec.reference().moment_center().x();
+  if (geometry->body) {
+    index.cg_x_fraction =
+        (x - geometry->body->NoseX()) / geometry->body->Length();
+  } else if (geometry->natural_length > 0.0) {
+    index.cg_x_fraction = x / geometry->natural_length;
+  }
+  index.grid_cells = grid_cells;
+  const auto* reflection = spec.geometry().GetReflection();
+  const auto* oneof = spec.geometry().GetDescriptor()->FindOneofByName("shape");
+  const auto* shape =
+      oneof ? reflection->GetOneofFieldDescriptor(spec.geometry(), oneof)
+            : nullptr;
+  if (shape != nullptr) {
+    CollectParameters(reflection->GetMessage(spec.geometry(), shape),
+                      absl::StrCat(shape->name(), "."),
+                      index.geometry_parameters);
+  }
+  return index;
+}
+
+}  // namespace dynderiv::server

@@ -1,0 +1,104 @@
+#include "server/case_scheduler.h"
+
+#include "absl/strings/str_cat.h"
+#include "server/case_id.h"
+#include "server/server_log.h"
+#include "server/spec_hash.h"
+
+namespace dynderiv::server {
+
+absl::Status CaseScheduler::Recover() {
+  auto stale = cases_.IdsInState(v1::RUNNING);
+  if (!stale.ok()) return stale.status();
+  for (int64_t id : *stale) {
+    auto e = cases_.Transition(id, v1::QUEUED);
+    if (!e.ok()) return e.status();
+    LogInfo(FormatCaseId(id),
+            ": was running when the daemon stopped; queued to resume");
+  }
+  auto queued = cases_.IdsInState(v1::QUEUED);
+  if (!queued.ok()) return queued.status();
+  for (int64_t id : *queued) {
+    auto c = cases_.Get(id);
+    if (!c.ok()) return c.status();
+    queue_.Push(id, c->priority());
+  }
+  if (!queued->empty()) LogInfo(queued->size(), " queued cases recovered");
+  return absl::OkStatus();
+}
+
+absl::StatusOr<SubmitOutcome> CaseScheduler::Submit(const SubmitRequest& r) {
+  if (draining_) {
+    return absl::UnavailableError(
+        "the daemon is draining for a stop and accepts no new cases; retry "
+        "after it restarts");
+  }
+  if (r.priority < -100 || r.priority > 100) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("priority = ", r.priority, " is outside [-100, 100]"));
+  }
+  if (r.request_id.size() > 128) {
+    return absl::InvalidArgumentError(
+        absl::StrCat("request_id has ", r.request_id.size(),
+                     " characters; at most 128 are allowed"));
+  }
+  auto index = ValidateCase(r.spec, limits_);
+  if (!index.ok()) return index.status();
+  NewCase c;
+  c.spec = r.spec;
+  c.spec_hash = CanonicalSpecHash(r.spec);
+  c.request_id = r.request_id;
+  c.priority = r.priority;
+  c.owner = r.owner;
+  c.force = r.force;
+  c.index = *std::move(index);
+  std::lock_guard<std::mutex> lock(admit_mu_);
+  // A repeat of an accepted request is answered even when the queue is
+  // full; only a new case needs room.
+  c.may_insert = queue_.HasRoom();
+  auto outcome = cases_.Insert(c);
+  if (!outcome.ok()) return outcome.status();
+  if (!outcome->existing) {
+    if (!c.may_insert) {
+      return absl::ResourceExhaustedError(absl::StrCat(
+          "the queue is full (", queue_.capacity(),
+          " cases waiting); retry later, or raise limits.max_queue"));
+    }
+    auto id = ParseCaseId(outcome->c.id(), "id");
+    if (!id.ok()) return id.status();
+    queue_.Push(*id, r.priority);
+    hub_.Notify(*id);
+    LogInfo(outcome->c.id(), ": queued \"", r.spec.name(), "\" for ", r.owner,
+            " (priority ", r.priority, ")");
+  }
+  return outcome;
+}
+
+absl::StatusOr<v1::Case> CaseScheduler::Cancel(int64_t id,
+                                               const Requester& who) {
+  auto c = cases_.Get(id);
+  if (!c.ok()) return c.status();
+  if (!who.admin && c->owner() != who.name) {
+    return absl::PermissionDeniedError(
+        absl::StrCat("case ", c->id(), " belongs to ", c->owner(),
+                     "; cancelling another's case needs the admin role"));
+  }
+  auto event = cases_.CancelIfQueued(id);
+  if (!event.ok()) return event.status();
+  if (*event) {
+    queue_.Remove(id);
+    hub_.Notify(id);
+  } else if (!workers_.Cancel(id, absl::StrCat("cancelled by ", who.name))) {
+    // It finished between the two looks.
+    auto now = cases_.Get(id);
+    if (now.ok() && IsFinished(now->state())) {
+      return absl::FailedPreconditionError(absl::StrCat(
+          "case ", now->id(), " has already finished (",
+          v1::CaseState_Name(now->state()), "); nothing to cancel"));
+    }
+  }
+  LogInfo(c->id(), ": cancel requested by ", who.name);
+  return cases_.Get(id);
+}
+
+}  // namespace dynderiv::server

@@ -1,0 +1,30 @@
+#ifndef DYNDERIV_SERVER_CASE_VALIDATION_H_
+#define DYNDERIV_SERVER_CASE_VALIDATION_H_
+
+#include <cstdint>
+
+#include "absl/status/statusor.h"
+#include "dynderiv/v1/case.pb.h"
+#include "server/case_index.h"
+
+namespace dynderiv::server {
+
+// What one case may ask of the daemon.
+struct CaseLimits {
+  int64_t max_cells = 2'000'000;
+  int max_steps = 20'000;
+  int max_tags = 32;
+};
+
+// The whole case checked before it is queued, as the runner will see it:
+// the name and tags, the motion, numerics and identification (MakeRunPlan),
+// the geometry and the generated grid (MakeFlowSetup). INVALID_ARGUMENT
+// naming the field, the value and what is allowed; RESOURCE_EXHAUSTED for
+// a grid or a run past `limits`. Grids from files (grid.plot3d_file) are
+// refused: a remote client must not name files on the daemon's machine.
+absl::StatusOr<CaseIndex> ValidateCase(const v1::CaseSpec& spec,
+                                       const CaseLimits& limits);
+
+}  // namespace dynderiv::server
+
+#endif  // DYNDERIV_SERVER_CASE_VALIDATION_H_

@@ -1,0 +1,62 @@
+#include "server/connection_pool.h"
+
+#include "server/schema.h"
+
+namespace dynderiv::server {
+
+absl::StatusOr<std::unique_ptr<ConnectionPool>> ConnectionPool::Open(
+    const std::string& path) {
+  std::unique_ptr<ConnectionPool> pool(new ConnectionPool(path));
+  auto db = Database::Open(path);
+  if (!db.ok()) return db.status();
+  if (auto s = MigrateSchema(**db); !s.ok()) return s;
+  pool->Return(std::move(*db));
+  return pool;
+}
+
+absl::StatusOr<std::unique_ptr<Database>> ConnectionPool::Borrow() {
+  {
+    std::lock_guard<std::mutex> lock(idle_mu_);
+    if (!idle_.empty()) {
+      std::unique_ptr<Database> db = std::move(idle_.back());
+      idle_.pop_back();
+      return db;
+    }
+  }
+  return Database::Open(path_);
+}
+
+void ConnectionPool::Return(std::unique_ptr<Database> db) {
+  std::lock_guard<std::mutex> lock(idle_mu_);
+  idle_.push_back(std::move(db));
+}
+
+absl::Status ConnectionPool::Read(
+    const std::function<absl::Status(Database&)>& body) {
+  auto db = Borrow();
+  if (!db.ok()) return db.status();
+  absl::Status s = (*db)->Exec("BEGIN");
+  if (s.ok()) {
+    s = body(**db);
+    // A read-only transaction has nothing to keep; COMMIT only ends it.
+    absl::Status end = (*db)->Exec(s.ok() ? "COMMIT" : "ROLLBACK");
+    if (s.ok()) s = end;
+  }
+  Return(std::move(*db));
+  return s;
+}
+
+absl::Status ConnectionPool::Write(
+    const std::function<absl::Status(Database&)>& body) {
+  auto db = Borrow();
+  if (!db.ok()) return db.status();
+  absl::Status s;
+  {
+    std::lock_guard<std::mutex> lock(write_mu_);
+    s = (*db)->WriteTransaction([&] { return body(**db); });
+  }
+  Return(std::move(*db));
+  return s;
+}
+
+}  // namespace dynderiv::server

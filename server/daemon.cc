@@ -1,0 +1,132 @@
+#include "server/daemon.h"
+
+#include <grpcpp/ext/proto_server_reflection_plugin.h>
+#include <grpcpp/health_check_service_interface.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "absl/strings/str_cat.h"
+#include "server/server_log.h"
+
+#ifndef DYNDERIV_VERSION
+#define DYNDERIV_VERSION "0.0.0"
+#endif
+
+namespace dynderiv::server {
+namespace {
+
+constexpr const char* kServiceName = "dynderiv.v1.DerivativeService";
+
+absl::StatusOr<std::string> ReadPem(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return absl::NotFoundError(absl::StrCat("tls: cannot read ", path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> Credentials(
+    const DaemonConfig& c) {
+  if (c.tls_cert.empty()) return grpc::InsecureServerCredentials();
+  auto cert = ReadPem(c.tls_cert);
+  if (!cert.ok()) return cert.status();
+  auto key = ReadPem(c.tls_key);
+  if (!key.ok()) return key.status();
+  grpc::SslServerCredentialsOptions options;
+  options.pem_key_cert_pairs.push_back({*key, *cert});
+  return grpc::SslServerCredentials(options);
+}
+
+}  // namespace
+
+absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(
+    const DaemonConfig& config) {
+  if (auto s = ValidateDaemonConfig(config); !s.ok()) return s;
+  std::unique_ptr<Daemon> d(new Daemon());
+  d->config_ = config;
+  std::error_code ec;
+  std::filesystem::create_directories(config.data_dir, ec);
+  if (ec) {
+    return absl::InternalError(absl::StrCat("data_dir ", config.data_dir,
+                                            ": cannot create: ", ec.message()));
+  }
+  auto pool = ConnectionPool::Open(config.db);
+  if (!pool.ok()) return pool.status();
+  d->pool_ = *std::move(pool);
+  d->cases_ = std::make_unique<CaseStore>(*d->pool_);
+  d->history_ = std::make_unique<HistoryStore>(*d->pool_);
+  d->derivatives_ = std::make_unique<DerivativeStore>(*d->pool_);
+  d->hub_ = std::make_unique<EventHub>();
+  d->queue_ = std::make_unique<CaseQueue>(config.max_queue);
+  WorkerOptions workers;
+  workers.workers = config.workers;
+  workers.threads_per_case = config.threads_per_case;
+  workers.data_dir = config.data_dir;
+  workers.limits = config.limits;
+  workers.solver_version = DYNDERIV_VERSION;
+  d->workers_ = std::make_unique<WorkerPool>(*d->queue_, *d->cases_,
+                                             *d->history_, *d->hub_, workers);
+  d->scheduler_ = std::make_unique<CaseScheduler>(
+      *d->cases_, *d->queue_, *d->workers_, *d->hub_, config.limits);
+  if (auto s = d->scheduler_->Recover(); !s.ok()) return s;
+  d->auth_ = std::make_unique<TokenAuthenticator>(config.tokens);
+  d->service_ = std::make_unique<DerivativeServiceImpl>(
+      *d->scheduler_, *d->cases_, *d->history_, *d->derivatives_, *d->hub_,
+      *d->auth_);
+
+  auto credentials = Credentials(config);
+  if (!credentials.ok()) return credentials.status();
+  grpc::EnableDefaultHealthCheckService(true);
+  grpc::reflection::InitProtoReflectionServerBuilderPlugin();
+  grpc::ServerBuilder builder;
+  int port = 0;
+  builder.AddListeningPort(config.listen, *credentials, &port);
+  builder.RegisterService(d->service_.get());
+  builder.SetMaxReceiveMessageSize(static_cast<int>(config.max_request_bytes));
+  d->server_ = builder.BuildAndStart();
+  if (d->server_ == nullptr || port == 0) {
+    return absl::UnavailableError(
+        absl::StrCat("cannot listen on ", config.listen,
+                     " (in use, or not an address of this machine)"));
+  }
+  const auto colon = config.listen.rfind(':');
+  d->address_ = absl::StrCat(config.listen.substr(0, colon), ":", port);
+  auto* health = d->server_->GetHealthCheckService();
+  health->SetServingStatus(true);
+  health->SetServingStatus(kServiceName, true);
+  d->workers_->Start();
+  LogInfo("dynderivd ", DYNDERIV_VERSION, " serving dynderiv.v1 on ",
+          d->address_, config.tls_cert.empty() ? " (plaintext)" : " (TLS)",
+          ", ", config.workers, " workers x ", config.threads_per_case,
+          " threads, store ", config.db,
+          d->auth_->enabled()
+              ? absl::StrCat(", ", config.tokens.size(), " tokens")
+              : std::string(", no tokens (anyone on this machine is admin)"));
+  return d;
+}
+
+void Daemon::Drain() {
+  if (drained_) return;
+  drained_ = true;
+  LogInfo("draining: refusing new cases, checkpointing running ones");
+  auto* health = server_->GetHealthCheckService();
+  health->SetServingStatus(false);
+  health->SetServingStatus(kServiceName, false);
+  scheduler_->StartDrain();
+  workers_->Drain();
+  workers_->Join();
+  // Streams still open (watchers) are cut after a grace period.
+  server_->Shutdown(std::chrono::system_clock::now() +
+                    std::chrono::milliseconds(500));
+  server_->Wait();
+  LogInfo("drained; every unfinished case is queued for the next start");
+}
+
+Daemon::~Daemon() {
+  if (server_ != nullptr) Drain();
+}
+
+}  // namespace dynderiv::server

@@ -1,0 +1,165 @@
+#include "server/derivative_service.h"
+
+#include "server/case_id.h"
+#include "server/grpc_status.h"
+#include "server/request_checks.h"
+#include "server/stream_reactors.h"
+
+namespace dynderiv::server {
+namespace {
+
+grpc::ServerUnaryReactor* Reply(grpc::CallbackServerContext* context,
+                                const absl::Status& status,
+                                const std::string& field_prefix = "") {
+  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+  reactor->Finish(ToGrpcStatus(status, field_prefix));
+  return reactor;
+}
+
+}  // namespace
+
+absl::StatusOr<Principal> DerivativeServiceImpl::Authorize(
+    grpc::CallbackServerContext* context, Role needed,
+    absl::string_view action) {
+  const auto& metadata = context->client_metadata();
+  auto it = metadata.find("authorization");
+  const absl::string_view header =
+      it == metadata.end()
+          ? absl::string_view()
+          : absl::string_view(it->second.data(), it->second.size());
+  return auth_.Authorize(header, needed, action);
+}
+
+grpc::ServerUnaryReactor* DerivativeServiceImpl::SubmitCase(
+    grpc::CallbackServerContext* context, const v1::SubmitCaseRequest* request,
+    v1::SubmitCaseResponse* response) {
+  auto who = Authorize(context, Role::kSubmit, "SubmitCase");
+  if (!who.ok()) return Reply(context, who.status());
+  SubmitRequest submit;
+  submit.spec = request->spec();
+  submit.request_id = request->request_id();
+  submit.priority = request->priority();
+  submit.force = request->force();
+  submit.owner = who->name;
+  auto outcome = scheduler_.Submit(submit);
+  if (!outcome.ok()) {
+    // Spec fields are reported under "spec."; the request's own are not.
+    const std::string field = LeadingFieldPath(outcome.status().message());
+    const bool own = field == "priority" || field == "request_id";
+    return Reply(context, outcome.status(), own ? "" : "spec.");
+  }
+  *response->mutable_case_() = std::move(outcome->c);
+  response->set_existing(outcome->existing);
+  return Reply(context, absl::OkStatus());
+}
+
+grpc::ServerUnaryReactor* DerivativeServiceImpl::GetCase(
+    grpc::CallbackServerContext* context, const v1::GetCaseRequest* request,
+    v1::Case* response) {
+  auto who = Authorize(context, Role::kRead, "GetCase");
+  if (!who.ok()) return Reply(context, who.status());
+  auto id = ParseCaseId(request->id(), "id");
+  if (!id.ok()) return Reply(context, id.status());
+  auto c = cases_.Get(*id);
+  if (!c.ok()) return Reply(context, c.status());
+  *response = *std::move(c);
+  return Reply(context, absl::OkStatus());
+}
+
+grpc::ServerUnaryReactor* DerivativeServiceImpl::ListCases(
+    grpc::CallbackServerContext* context, const v1::ListCasesRequest* request,
+    v1::ListCasesResponse* response) {
+  auto who = Authorize(context, Role::kRead, "ListCases");
+  if (!who.ok()) return Reply(context, who.status());
+  auto page_size = CheckListCases(*request);
+  if (!page_size.ok()) return Reply(context, page_size.status());
+  auto page = cases_.List(*request, *page_size);
+  if (!page.ok()) return Reply(context, page.status());
+  *response = *std::move(page);
+  return Reply(context, absl::OkStatus());
+}
+
+grpc::ServerUnaryReactor* DerivativeServiceImpl::CancelCase(
+    grpc::CallbackServerContext* context, const v1::CancelCaseRequest* request,
+    v1::Case* response) {
+  auto who = Authorize(context, Role::kSubmit, "CancelCase");
+  if (!who.ok()) return Reply(context, who.status());
+  auto id = ParseCaseId(request->id(), "id");
+  if (!id.ok()) return Reply(context, id.status());
+  auto c = scheduler_.Cancel(*id, {who->name, who->role == Role::kAdmin});
+  if (!c.ok()) return Reply(context, c.status());
+  *response = *std::move(c);
+  return Reply(context, absl::OkStatus());
+}
+
+grpc::ServerWriteReactor<v1::CaseEvent>* DerivativeServiceImpl::WatchCase(
+    grpc::CallbackServerContext* context, const v1::WatchCaseRequest* request) {
+  auto refuse = [](const absl::Status& s) {
+    return new RefusedStream<v1::CaseEvent>(ToGrpcStatus(s));
+  };
+  auto who = Authorize(context, Role::kRead, "WatchCase");
+  if (!who.ok()) return refuse(who.status());
+  auto id = ParseCaseId(request->id(), "id");
+  if (!id.ok()) return refuse(id.status());
+  auto c = cases_.Get(*id);
+  if (!c.ok()) return refuse(c.status());
+  return new WatchReactor(cases_, hub_, *id, request->after_sequence(),
+                          IsFinished(c->state()));
+}
+
+grpc::ServerWriteReactor<v1::TimeHistoryChunk>*
+DerivativeServiceImpl::GetTimeHistory(
+    grpc::CallbackServerContext* context,
+    const v1::GetTimeHistoryRequest* request) {
+  auto refuse = [](const absl::Status& s) {
+    return new RefusedStream<v1::TimeHistoryChunk>(ToGrpcStatus(s));
+  };
+  auto who = Authorize(context, Role::kRead, "GetTimeHistory");
+  if (!who.ok()) return refuse(who.status());
+  auto id = ParseCaseId(request->case_id(), "case_id");
+  if (!id.ok()) return refuse(id.status());
+  auto chunk_size = CheckTimeHistory(*request);
+  if (!chunk_size.ok()) return refuse(chunk_size.status());
+  // Unknown cases and channels are refused before any chunk.
+  const std::vector<std::string> channels(request->channels().begin(),
+                                          request->channels().end());
+  auto probe = history_.Read(*id, channels, 0, 1, 1);
+  if (!probe.ok()) return refuse(probe.status());
+  return new HistoryReactor(history_, *id, channels, request->from_step(),
+                            request->stride() == 0 ? 1 : request->stride(),
+                            *chunk_size);
+}
+
+grpc::ServerUnaryReactor* DerivativeServiceImpl::GetDerivatives(
+    grpc::CallbackServerContext* context,
+    const v1::GetDerivativesRequest* request,
+    v1::GetDerivativesResponse* response) {
+  auto who = Authorize(context, Role::kRead, "GetDerivatives");
+  if (!who.ok()) return Reply(context, who.status());
+  auto id = ParseCaseId(request->case_id(), "case_id");
+  if (!id.ok()) return Reply(context, id.status());
+  if (auto s = CheckNormalization(request->normalization(), "normalization");
+      !s.ok()) {
+    return Reply(context, s);
+  }
+  auto stored = derivatives_.Get(*id, request->normalization());
+  if (!stored.ok()) return Reply(context, stored.status());
+  *response = *std::move(stored);
+  return Reply(context, absl::OkStatus());
+}
+
+grpc::ServerUnaryReactor* DerivativeServiceImpl::QueryDerivatives(
+    grpc::CallbackServerContext* context,
+    const v1::QueryDerivativesRequest* request,
+    v1::QueryDerivativesResponse* response) {
+  auto who = Authorize(context, Role::kRead, "QueryDerivatives");
+  if (!who.ok()) return Reply(context, who.status());
+  auto page_size = CheckQuery(*request);
+  if (!page_size.ok()) return Reply(context, page_size.status());
+  auto rows = derivatives_.Query(*request, *page_size);
+  if (!rows.ok()) return Reply(context, rows.status());
+  *response = *std::move(rows);
+  return Reply(context, absl::OkStatus());
+}
+
+}  // namespace dynderiv::server

@@ -1,0 +1,126 @@
+#include "server/request_checks.h"
+
+#include <cmath>
+
+#include "absl/strings/str_cat.h"
+
+namespace dynderiv::server {
+namespace {
+
+absl::Status Invalid(auto... parts) {
+  return absl::InvalidArgumentError(absl::StrCat(parts...));
+}
+
+absl::StatusOr<uint32_t> PageSize(uint32_t value, uint32_t fallback,
+                                  uint32_t max, const char* field) {
+  if (value == 0) return fallback;
+  if (value > max) {
+    return Invalid(field, " = ", value, " is outside [1, ", max,
+                   "] (0: ", fallback, ")");
+  }
+  return value;
+}
+
+absl::Status CheckRange(const v1::Range& r, const std::string& field) {
+  for (const auto& [has, value, bound] :
+       {std::tuple{r.has_min(), r.min(), "min"},
+        std::tuple{r.has_max(), r.max(), "max"}}) {
+    if (has && !std::isfinite(value)) {
+      return Invalid(field, ".", bound, " = ", value, " must be finite");
+    }
+  }
+  if (r.has_min() && r.has_max() && r.min() > r.max()) {
+    return Invalid(field, ".min = ", r.min(), " is above ", field,
+                   ".max = ", r.max());
+  }
+  return absl::OkStatus();
+}
+
+absl::Status CheckStrings(
+    const google::protobuf::RepeatedPtrField<std::string>& list,
+    const char* field, int max_count, size_t max_length) {
+  if (list.size() > max_count) {
+    return Invalid(field, " has ", list.size(), " entries; at most ", max_count,
+                   " are allowed");
+  }
+  for (int i = 0; i < list.size(); ++i) {
+    if (list[i].empty() || list[i].size() > max_length) {
+      return Invalid(field, "[", i, "] has ", list[i].size(),
+                     " characters; 1..", max_length, " are allowed");
+    }
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::Status CheckNormalization(v1::Normalization n, const char* field) {
+  if (!v1::Normalization_IsValid(n)) {
+    return Invalid(field, " = ", int{n},
+                   " is not one of L_OVER_V, L_OVER_2V (or unspecified)");
+  }
+  return absl::OkStatus();
+}
+
+absl::StatusOr<uint32_t> CheckListCases(const v1::ListCasesRequest& r) {
+  for (int i = 0; i < r.states_size(); ++i) {
+    if (!v1::CaseState_IsValid(r.states(i)) ||
+        r.states(i) == v1::CASE_STATE_UNSPECIFIED) {
+      return Invalid("states[", i, "] = ", r.states(i),
+                     " is not one of QUEUED, RUNNING, SUCCEEDED, FAILED, "
+                     "CANCELLED");
+    }
+  }
+  if (auto s = CheckStrings(r.tags(), "tags", 32, 64); !s.ok()) return s;
+  if (r.name_contains().size() > 128) {
+    return Invalid("name_contains has ", r.name_contains().size(),
+                   " characters; at most 128 are allowed");
+  }
+  return PageSize(r.page_size(), 50, 1000, "page_size");
+}
+
+absl::StatusOr<uint32_t> CheckTimeHistory(const v1::GetTimeHistoryRequest& r) {
+  if (auto s = CheckStrings(r.channels(), "channels", 64, 64); !s.ok()) {
+    return s;
+  }
+  return PageSize(r.chunk_size(), 1000, 10000, "chunk_size");
+}
+
+absl::StatusOr<uint32_t> CheckQuery(const v1::QueryDerivativesRequest& r) {
+  if (!v1::GeometryFamily_IsValid(r.geometry_family())) {
+    return Invalid("geometry_family = ", r.geometry_family(),
+                   " is not one of SHARP_CONE, BLUNT_CONE, OGIVE_CYLINDER, "
+                   "PROFILE, SECTION (or unspecified)");
+  }
+  if (r.geometry_parameters_size() > 32) {
+    return Invalid("geometry_parameters has ", r.geometry_parameters_size(),
+                   " entries; at most 32 are allowed");
+  }
+  for (const auto& [name, range] : r.geometry_parameters()) {
+    if (name.empty() || name.size() > 128) {
+      return Invalid("geometry_parameters: a key has ", name.size(),
+                     " characters; 1..128 are allowed");
+    }
+    if (auto s = CheckRange(
+            range, absl::StrCat("geometry_parameters[\"", name, "\"]"));
+        !s.ok()) {
+      return s;
+    }
+  }
+  for (const auto& [range, field] :
+       {std::pair{&r.mach(), "mach"}, std::pair{&r.alpha_deg(), "alpha_deg"},
+        std::pair{&r.reduced_frequency(), "reduced_frequency"},
+        std::pair{&r.amplitude_deg(), "amplitude_deg"},
+        std::pair{&r.cg_x_fraction(), "cg_x_fraction"}}) {
+    if (auto s = CheckRange(*range, field); !s.ok()) return s;
+  }
+  if (auto s = CheckStrings(r.names(), "names", 64, 64); !s.ok()) return s;
+  if (auto s = CheckStrings(r.methods(), "methods", 32, 64); !s.ok()) return s;
+  if (auto s = CheckNormalization(r.normalization(), "normalization");
+      !s.ok()) {
+    return s;
+  }
+  return PageSize(r.page_size(), 1000, 10000, "page_size");
+}
+
+}  // namespace dynderiv::server

@@ -1,0 +1,132 @@
+#include "server/schema.h"
+
+#include "absl/strings/str_cat.h"
+
+namespace dynderiv::server {
+namespace {
+
+// Migration N takes user_version N-1 to N. Append only: a released
+// migration is never edited.
+constexpr const char* kMigrations[] = {
+    // 1: cases, tags, samples, residuals, derivatives, events.
+    R"sql(
+CREATE TABLE cases (
+  id INTEGER PRIMARY KEY,
+  name TEXT NOT NULL,
+  spec BLOB NOT NULL,               -- serialized dynderiv.v1.CaseSpec
+  spec_hash TEXT NOT NULL,
+  request_id TEXT UNIQUE,
+  state INTEGER NOT NULL,
+  priority INTEGER NOT NULL,
+  owner TEXT NOT NULL,
+  submit_time REAL NOT NULL,        -- Unix seconds
+  start_time REAL,
+  end_time REAL,
+  error TEXT NOT NULL DEFAULT '',
+  progress BLOB,                    -- serialized dynderiv.v1.Progress
+  channels TEXT NOT NULL DEFAULT '',-- sample channel names, comma-separated
+  result BLOB,                      -- GetDerivativesResponse without rows
+  geometry_family INTEGER NOT NULL,
+  motion TEXT NOT NULL,
+  mach REAL NOT NULL,
+  alpha_deg REAL NOT NULL,
+  reduced_frequency REAL NOT NULL,
+  amplitude_deg REAL NOT NULL,
+  cg_x_fraction REAL NOT NULL,
+  grid_cells INTEGER NOT NULL
+);
+CREATE INDEX cases_by_state ON cases (state, priority DESC, id);
+CREATE INDEX cases_by_hash ON cases (spec_hash);
+CREATE INDEX cases_by_condition ON cases (geometry_family, mach, cg_x_fraction);
+CREATE TABLE case_tags (
+  case_id INTEGER NOT NULL REFERENCES cases (id),
+  tag TEXT NOT NULL,
+  PRIMARY KEY (case_id, tag)
+) WITHOUT ROWID;
+CREATE INDEX case_tags_by_tag ON case_tags (tag, case_id);
+CREATE TABLE geometry_parameters (
+  case_id INTEGER NOT NULL REFERENCES cases (id),
+  name TEXT NOT NULL,
+  value REAL NOT NULL,
+  PRIMARY KEY (case_id, name)
+) WITHOUT ROWID;
+CREATE INDEX geometry_parameters_by_value ON geometry_parameters (name, value);
+CREATE TABLE samples (
+  case_id INTEGER NOT NULL REFERENCES cases (id),
+  step INTEGER NOT NULL,
+  t REAL NOT NULL,
+  data BLOB NOT NULL,               -- doubles in the order of cases.channels
+  PRIMARY KEY (case_id, step)
+) WITHOUT ROWID;
+CREATE TABLE residuals (
+  case_id INTEGER NOT NULL REFERENCES cases (id),
+  iteration INTEGER NOT NULL,
+  residual REAL NOT NULL,
+  PRIMARY KEY (case_id, iteration)
+) WITHOUT ROWID;
+CREATE TABLE derivatives (
+  id INTEGER PRIMARY KEY,
+  case_id INTEGER NOT NULL REFERENCES cases (id),
+  name TEXT NOT NULL,
+  method TEXT NOT NULL,
+  value REAL NOT NULL,
+  std_error REAL NOT NULL,
+  is_rate INTEGER NOT NULL,
+  reference_length REAL NOT NULL,
+  reference_area REAL NOT NULL,
+  moment_center_x REAL NOT NULL,
+  moment_center_y REAL NOT NULL,
+  moment_center_z REAL NOT NULL,
+  spec_hash TEXT NOT NULL,
+  solver_version TEXT NOT NULL,
+  grid_cells INTEGER NOT NULL,
+  cycles_used INTEGER NOT NULL,
+  time REAL NOT NULL
+);
+CREATE INDEX derivatives_by_case ON derivatives (case_id);
+CREATE INDEX derivatives_by_name ON derivatives (name, method, case_id);
+CREATE TABLE events (
+  case_id INTEGER NOT NULL REFERENCES cases (id),
+  sequence INTEGER NOT NULL,
+  event BLOB NOT NULL,              -- serialized dynderiv.v1.CaseEvent
+  PRIMARY KEY (case_id, sequence)
+) WITHOUT ROWID;
+)sql",
+};
+
+constexpr int kMigrationCount = sizeof(kMigrations) / sizeof(kMigrations[0]);
+static_assert(kMigrationCount == kSchemaVersion);
+
+}  // namespace
+
+absl::StatusOr<int> SchemaVersion(Database& db) {
+  auto stmt = db.Prepare("PRAGMA user_version");
+  if (!stmt.ok()) return stmt.status();
+  auto row = (*stmt)->Step();
+  if (!row.ok()) return row.status();
+  return static_cast<int>((*stmt)->Int(0));
+}
+
+absl::Status MigrateSchema(Database& db) {
+  auto version = SchemaVersion(db);
+  if (!version.ok()) return version.status();
+  if (*version > kSchemaVersion) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        "the database has schema version ", *version, "; this dynderivd ",
+        "understands up to ", kSchemaVersion, " (upgrade dynderivd)"));
+  }
+  for (int v = *version; v < kSchemaVersion; ++v) {
+    absl::Status s = db.WriteTransaction([&] {
+      if (auto st = db.Exec(kMigrations[v]); !st.ok()) return st;
+      // PRAGMA takes no bound parameters; the value is our own constant.
+      return db.Exec(absl::StrCat("PRAGMA user_version = ", v + 1).c_str());
+    });
+    if (!s.ok()) {
+      return absl::Status(s.code(), absl::StrCat("schema migration to version ",
+                                                 v + 1, ": ", s.message()));
+    }
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace dynderiv::server

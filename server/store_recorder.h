@@ -1,0 +1,64 @@
+#ifndef DYNDERIV_SERVER_STORE_RECORDER_H_
+#define DYNDERIV_SERVER_STORE_RECORDER_H_
+
+#include <chrono>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "absl/status/status.h"
+#include "dynderiv/v1/service.pb.h"
+#include "server/case_store.h"
+#include "server/event_hub.h"
+#include "server/history_store.h"
+#include "solver/run/cancel_token.h"
+#include "solver/run/run_observer.h"
+
+namespace dynderiv::server {
+
+// The daemon's observer of a run (PyFR's plugin idea): samples and
+// residuals into the store in batches, progress and per-cycle derivatives
+// into the case's event log, watchers woken. Everything up to a
+// checkpoint is in the store before the run goes on past it. A store
+// failure stops the run (through `stop`) and is reported by Finish().
+class StoreRecorder : public run::RunObserver {
+ public:
+  StoreRecorder(int64_t case_id, CaseStore& cases, HistoryStore& history,
+                EventHub& hub, run::CancelToken& stop);
+
+  void OnIteration(int iteration, double residual,
+                   const loads::Coefficients& coefficients) override;
+  void OnStep(const run::StepSample& sample) override;
+  void OnProgress(const run::RunProgress& progress) override;
+  void OnCycle(int cycle, const ident::IdentificationResult& result) override;
+  void OnCheckpoint(int step) override;
+
+  // A notice in the event log.
+  void Message(const std::string& text);
+  // Writes what is buffered and the last progress; the first store error.
+  absl::Status Finish();
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  void Flush();
+  void Publish(v1::CaseEvent event);
+  void Fail(const absl::Status& s);
+
+  const int64_t case_id_;
+  CaseStore& cases_;
+  HistoryStore& history_;
+  EventHub& hub_;
+  run::CancelToken& stop_;
+  absl::Status status_;
+  std::vector<run::StepSample> samples_;
+  std::vector<std::pair<int, double>> residuals_;
+  int residual_count_ = 0;
+  Clock::time_point last_flush_ = Clock::now();
+  Clock::time_point last_progress_{};
+  v1::Progress progress_;
+  bool progress_pending_ = false;
+};
+
+}  // namespace dynderiv::server
+
+#endif  // DYNDERIV_SERVER_STORE_RECORDER_H_

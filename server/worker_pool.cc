@@ -1,0 +1,241 @@
+#include "server/worker_pool.h"
+
+#include <google/protobuf/util/time_util.h>
+
+#include <filesystem>
+
+#include "absl/strings/str_cat.h"
+#include "server/case_id.h"
+#include "server/derivative_proto.h"
+#include "server/server_log.h"
+#include "server/store_recorder.h"
+#include "solver/grid/grid_from_spec.h"
+#include "solver/run/case_run.h"
+#include "solver/run/checkpoint.h"
+#include "solver/run/flow_setup.h"
+#include "solver/run/run_plan.h"
+#include "solver/theory/case_estimates.h"
+
+namespace dynderiv::server {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool IsUnsteady(run::MotionKind kind) {
+  return kind != run::MotionKind::kSteady && kind != run::MotionKind::kRotary;
+}
+
+// The stored history of a resumed run is the checkpoint's: every step up
+// to it, exactly as computed (a crash may have come between the checkpoint
+// and the store's copy of its last steps), and nothing after it.
+absl::Status RestoreHistory(int64_t id, const run::CheckpointState& cp,
+                            HistoryStore& history) {
+  if (auto s = history.Truncate(id, -1); !s.ok()) return s;
+  std::vector<run::StepSample> samples(cp.time.size());
+  for (size_t n = 0; n < cp.time.size(); ++n) {
+    samples[n].step = static_cast<int>(n);
+    samples[n].t = cp.time[n];
+    for (size_t c = 0; c < cp.channel_names.size(); ++c) {
+      samples[n].channels[cp.channel_names[c]] = cp.channels[c][n];
+    }
+  }
+  return history.Append(id, samples);
+}
+
+struct Outcome {
+  absl::StatusOr<run::CaseResult> result;
+  v1::GetDerivativesResponse derivatives;
+};
+
+}  // namespace
+
+WorkerPool::WorkerPool(CaseQueue& queue, CaseStore& cases,
+                       HistoryStore& history, EventHub& hub,
+                       WorkerOptions options)
+    : queue_(queue),
+      cases_(cases),
+      history_(history),
+      hub_(hub),
+      options_(std::move(options)) {}
+
+WorkerPool::~WorkerPool() {
+  Drain();
+  Join();
+}
+
+void WorkerPool::Start() {
+  for (int w = 0; w < options_.workers; ++w) {
+    threads_.emplace_back([this] { Work(); });
+  }
+}
+
+bool WorkerPool::Cancel(int64_t id, const std::string& reason) {
+  std::lock_guard<std::mutex> lock(mu_);
+  auto it = running_.find(id);
+  if (it == running_.end()) return false;
+  it->second->reason = reason;
+  it->second->token.Cancel();
+  return true;
+}
+
+void WorkerPool::Drain() {
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    draining_ = true;
+    for (auto& [id, r] : running_) {
+      r->drain = true;
+      r->token.Cancel();
+    }
+  }
+  queue_.Close();
+}
+
+void WorkerPool::Join() {
+  for (std::thread& t : threads_) {
+    if (t.joinable()) t.join();
+  }
+  threads_.clear();
+}
+
+size_t WorkerPool::running() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return running_.size();
+}
+
+void WorkerPool::Work() {
+  while (auto id = queue_.Pop()) RunOne(*id);
+}
+
+void WorkerPool::RunOne(int64_t id) {
+  const std::string name = FormatCaseId(id);
+  auto running = std::make_shared<Running>();
+  {
+    std::lock_guard<std::mutex> lock(mu_);
+    // Popped just before a drain closed the queue: it stays QUEUED.
+    if (draining_) return;
+    running_[id] = running;
+  }
+  auto forget = [&] {
+    std::lock_guard<std::mutex> lock(mu_);
+    running_.erase(id);
+  };
+  auto started = cases_.StartIfQueued(id);
+  if (!started.ok() || !*started) {
+    if (!started.ok()) LogError(name, ": cannot start: ", started.status());
+    forget();
+    return;
+  }
+  hub_.Notify(id);
+  auto c = cases_.Get(id);
+  if (!c.ok()) {
+    LogError(name, ": cannot read the case: ", c.status());
+    forget();
+    return;
+  }
+  const v1::CaseSpec& spec = c->spec();
+  StoreRecorder recorder(id, cases_, history_, hub_, running->token);
+  const fs::path dir = fs::path(options_.data_dir) / "cases" / name;
+  const fs::path checkpoint = dir / "checkpoint.bin";
+
+  auto execute = [&]() -> absl::StatusOr<v1::GetDerivativesResponse> {
+    auto plan = run::MakeRunPlan(spec);
+    if (!plan.ok()) return plan.status();
+    grid::GridLimits limits;
+    limits.max_cells = options_.limits.max_cells;
+    auto setup = run::MakeFlowSetup(spec, limits, "");
+    if (!setup.ok()) return setup.status();
+    if (setup->threads == 0) setup->threads = options_.threads_per_case;
+    run::RunControls controls;
+    controls.cancel = &running->token;
+    controls.observers.push_back(&recorder);
+    controls.spec_fingerprint = run::SpecFingerprint(spec);
+    if (IsUnsteady(plan->kind)) {
+      std::error_code ec;
+      fs::create_directories(dir, ec);
+      if (ec) {
+        return absl::InternalError(
+            absl::StrCat("cannot create ", dir.string(), ": ", ec.message()));
+      }
+      controls.checkpoint_path = checkpoint.string();
+      auto cp = run::ReadCheckpoint(controls.checkpoint_path);
+      if (cp.ok() && cp->spec_fingerprint == controls.spec_fingerprint) {
+        controls.resume = true;
+        if (auto s = RestoreHistory(id, *cp, history_); !s.ok()) return s;
+        recorder.Message(
+            absl::StrCat("resuming from the checkpoint at step ", cp->step));
+        LogInfo(name, ": resuming from the checkpoint at step ", cp->step);
+      } else if (!absl::IsNotFound(cp.status())) {
+        LogWarning(name, ": ignoring the checkpoint (",
+                   cp.ok() ? "another spec" : cp.status().ToString(),
+                   "); starting over");
+      }
+    }
+    if (!controls.resume) {
+      if (auto s = history_.Truncate(id, -1); !s.ok()) return s;
+      if (auto s = history_.ClearResiduals(id); !s.ok()) return s;
+    }
+    LogInfo(name, ": running \"", spec.name(), "\" (",
+            run::MotionKindName(plan->kind), ", ", setup->grid.grid.CellCount(),
+            " cells, ", setup->threads, " threads)");
+    auto result = run::RunCase(*setup, *plan, controls);
+    if (auto s = recorder.Finish(); !s.ok()) return s;
+    if (!result.ok()) return result.status();
+    if (result->cancelled) return absl::CancelledError("");
+    auto lref = grid::ReferenceLength(spec);
+    if (!lref.ok()) return lref.status();
+    auto area = grid::ReferenceArea(spec, *lref);
+    if (!area.ok()) return area.status();
+    DerivativeContext context;
+    context.reference_length = *lref;
+    context.reference_area = *area;
+    context.moment_center.set_x(spec.reference().moment_center().x());
+    context.moment_center.set_y(spec.reference().moment_center().y());
+    context.moment_center.set_z(spec.reference().moment_center().z());
+    context.provenance.set_case_id(name);
+    context.provenance.set_spec_hash(c->spec_hash());
+    context.provenance.set_solver_version(options_.solver_version);
+    context.provenance.set_grid_cells(setup->grid.grid.CellCount());
+    *context.provenance.mutable_time() =
+        google::protobuf::util::TimeUtil::GetCurrentTime();
+    auto estimates = theory::EstimatesForCase(spec);
+    std::vector<std::string> warnings = result->warnings;
+    if (!result->converged && IsUnsteady(plan->kind)) {
+      warnings.push_back(
+          "the identification did not meet "
+          "identification.convergence_tolerance within max_cycles");
+    }
+    return DerivativesResponse(
+        result->identification,
+        estimates.ok() ? *estimates : std::vector<theory::TheoryEstimate>{},
+        warnings, context);
+  };
+
+  auto response = execute();
+  absl::StatusOr<v1::CaseEvent> event = absl::UnknownError("");
+  bool finished = true;
+  if (response.ok()) {
+    event = cases_.Succeed(id, *response);
+    LogInfo(name, ": succeeded");
+  } else if (absl::IsCancelled(response.status()) && running->drain) {
+    event = cases_.Transition(id, v1::QUEUED);
+    finished = false;
+    LogInfo(name, ": checkpointed and requeued for the next start");
+  } else if (absl::IsCancelled(response.status())) {
+    event = cases_.Transition(id, v1::CANCELLED, running->reason);
+    LogInfo(name, ": cancelled (", running->reason, ")");
+  } else {
+    event = cases_.Transition(id, v1::FAILED,
+                              std::string(response.status().message()));
+    LogWarning(name, ": failed: ", response.status());
+  }
+  if (!event.ok())
+    LogError(name, ": cannot record the outcome: ", event.status());
+  if (finished) {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+  forget();
+  hub_.Notify(id);
+}
+
+}  // namespace dynderiv::server

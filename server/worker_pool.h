@@ -1,0 +1,73 @@
+#ifndef DYNDERIV_SERVER_WORKER_POOL_H_
+#define DYNDERIV_SERVER_WORKER_POOL_H_
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "server/case_queue.h"
+#include "server/case_store.h"
+#include "server/case_validation.h"
+#include "server/event_hub.h"
+#include "server/history_store.h"
+#include "solver/run/cancel_token.h"
+
+namespace dynderiv::server {
+
+struct WorkerOptions {
+  int workers = 1;
+  // OpenMP threads of one case unless its numerics.threads says otherwise.
+  int threads_per_case = 1;
+  // Checkpoints live in data_dir/cases/<id>/.
+  std::string data_dir;
+  CaseLimits limits;
+  std::string solver_version;
+};
+
+// N threads, each taking the next case from the queue and running it
+// through the runner with a StoreRecorder watching. A case that has a
+// checkpoint continues from it (after a crash or a drain); the samples the
+// store holds past the checkpoint are replaced by the recomputed ones.
+class WorkerPool {
+ public:
+  WorkerPool(CaseQueue& queue, CaseStore& cases, HistoryStore& history,
+             EventHub& hub, WorkerOptions options);
+  ~WorkerPool();
+
+  void Start();
+  // Stops a running case at its next step; it ends CANCELLED with
+  // `reason`. False when the case is not running here.
+  bool Cancel(int64_t id, const std::string& reason);
+  // Stops every running case at its next step with a checkpoint and
+  // returns it to QUEUED; closes the queue. Join() waits for the workers.
+  void Drain();
+  void Join();
+  size_t running() const;
+
+ private:
+  struct Running {
+    run::CancelToken token;
+    std::string reason;
+    bool drain = false;
+  };
+  void Work();
+  void RunOne(int64_t id);
+
+  CaseQueue& queue_;
+  CaseStore& cases_;
+  HistoryStore& history_;
+  EventHub& hub_;
+  const WorkerOptions options_;
+  mutable std::mutex mu_;
+  std::map<int64_t, std::shared_ptr<Running>> running_;
+  bool draining_ = false;
+  std::vector<std::thread> threads_;
+};
+
+}  // namespace dynderiv::server
+
+#endif  // DYNDERIV_SERVER_WORKER_POOL_H_
