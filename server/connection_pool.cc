@@ -38,6 +38,7 @@ absl::Status ConnectionPool::Read(
   absl::Status s = (*db)->Exec("BEGIN");
   if (s.ok()) {
     s = body(**db);
+    (*db)->ResetStatements();
     // A read-only transaction has nothing to keep; COMMIT only ends it.
     absl::Status end = (*db)->Exec(s.ok() ? "COMMIT" : "ROLLBACK");
     if (s.ok()) s = end;

@@ -1,7 +1,7 @@
 #include "server/grpc_status.h"
 
 #include "absl/strings/ascii.h"
-#include "dynderiv/v1/error_details.pb.h"
+#include "dynderiv/v1/wire_compat.pb.h"
 
 namespace dynderiv::server {
 

@@ -104,7 +104,9 @@ absl::StatusOr<int> SchemaVersion(Database& db) {
   if (!stmt.ok()) return stmt.status();
   auto row = (*stmt)->Step();
   if (!row.ok()) return row.status();
-  return static_cast<int>((*stmt)->Int(0));
+  const int version = static_cast<int>((*stmt)->Int(0));
+  db.ResetStatements();
+  return version;
 }
 
 absl::Status MigrateSchema(Database& db) {

@@ -141,13 +141,20 @@ absl::StatusOr<Statement*> Database::Prepare(const std::string& sql) {
     it = statements_.emplace(sql, std::make_unique<Statement>(db_, stmt)).first;
   }
   it->second->Reset();
+  in_use_.push_back(it->second.get());
   return it->second.get();
+}
+
+void Database::ResetStatements() {
+  for (Statement* s : in_use_) s->Reset();
+  in_use_.clear();
 }
 
 absl::Status Database::WriteTransaction(
     const std::function<absl::Status()>& body) {
   if (auto s = Exec("BEGIN IMMEDIATE"); !s.ok()) return s;
   absl::Status s = body();
+  ResetStatements();
   if (s.ok()) s = Exec("COMMIT");
   if (!s.ok()) Exec("ROLLBACK").IgnoreError();
   return s;

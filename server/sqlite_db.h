@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "absl/status/status.h"
 #include "absl/status/statusor.h"
@@ -74,6 +75,12 @@ class Database {
   // never deadlock on a lock upgrade.
   absl::Status WriteTransaction(const std::function<absl::Status()>& body);
 
+  // Resets every statement handed out since the last call. A statement
+  // left on a row keeps its read snapshot alive past COMMIT, so a later
+  // read on this connection would not see newer commits; the pool calls
+  // this before ending each transaction.
+  void ResetStatements();
+
   int64_t LastInsertId() const { return sqlite3_last_insert_rowid(db_); }
   int Changes() const { return sqlite3_changes(db_); }
 
@@ -81,6 +88,7 @@ class Database {
   explicit Database(sqlite3* db) : db_(db) {}
   sqlite3* db_;
   std::map<std::string, std::unique_ptr<Statement>> statements_;
+  std::vector<Statement*> in_use_;
 };
 
 }  // namespace dynderiv::server
