@@ -1,7 +1,9 @@
-add_library(dynderiv_client estimate_command.cc grid_command.cc
-  identify_command.cc result_json.cc run_command.cc)
+add_library(dynderiv_client case_tables.cc case_watch.cc estimate_command.cc
+  grid_command.cc identify_command.cc remote_commands.cc result_json.cc
+  run_command.cc server_connection.cc)
 target_link_libraries(dynderiv_client
-  PUBLIC dynderiv_solver CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC dynderiv_solver dynderiv_proto_grpc gRPC::grpc++ CLI11::CLI11
+         nlohmann_json::nlohmann_json
   PRIVATE dynderiv_options)
 
 add_executable(dynderiv main.cc)

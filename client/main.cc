@@ -6,6 +6,7 @@
 #include "client/estimate_command.h"
 #include "client/grid_command.h"
 #include "client/identify_command.h"
+#include "client/remote_commands.h"
 #include "client/run_command.h"
 
 namespace {
@@ -22,7 +23,11 @@ int Run(int argc, char** argv) {
   CLI::App* run_cmd = dynderiv::client::AddRunCommand(app, run);
   dynderiv::client::EstimateFlags estimate;
   CLI::App* estimate_cmd = dynderiv::client::AddEstimateCommand(app, estimate);
+  dynderiv::client::RemoteCommands remote(app);
   CLI11_PARSE(app, argc, argv);
+  if (const int code = remote.RunParsed(std::cout, std::cerr); code >= 0) {
+    return code;
+  }
   if (estimate_cmd->parsed()) {
     return dynderiv::client::RunEstimate(estimate, std::cout, std::cerr);
   }

@@ -1,5 +1,7 @@
 #include "server/derivative_proto.h"
 
+#include <algorithm>
+
 namespace dynderiv::server {
 namespace {
 
@@ -38,8 +40,15 @@ v1::GetDerivativesResponse DerivativesResponse(
       Add(d, context, response);
     }
   }
-  for (const auto& w : warnings) response.add_warnings(w);
-  for (const auto& w : identification.warnings) response.add_warnings(w);
+  // The runner repeats the identification's warnings among its own.
+  for (const auto* list : {&warnings, &identification.warnings}) {
+    for (const auto& w : *list) {
+      if (std::find(response.warnings().begin(), response.warnings().end(),
+                    w) == response.warnings().end()) {
+        response.add_warnings(w);
+      }
+    }
+  }
   return response;
 }
 

@@ -198,16 +198,10 @@ void WorkerPool::RunOne(int64_t id) {
     *context.provenance.mutable_time() =
         google::protobuf::util::TimeUtil::GetCurrentTime();
     auto estimates = theory::EstimatesForCase(spec);
-    std::vector<std::string> warnings = result->warnings;
-    if (!result->converged && IsUnsteady(plan->kind)) {
-      warnings.push_back(
-          "the identification did not meet "
-          "identification.convergence_tolerance within max_cycles");
-    }
     return DerivativesResponse(
         result->identification,
         estimates.ok() ? *estimates : std::vector<theory::TheoryEstimate>{},
-        warnings, context);
+        result->warnings, context);
   };
 
   auto response = execute();
