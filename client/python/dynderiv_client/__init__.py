@@ -87,7 +87,8 @@ def _raise(error):
 
 
 def _dict(message):
-    return json_format.MessageToDict(message, preserving_proto_field_name=True)
+    return json_format.MessageToDict(message, preserving_proto_field_name=True,
+                                     including_default_value_fields=True)
 
 
 def _range(value, field):
