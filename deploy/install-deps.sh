@@ -17,6 +17,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # Python script client
   python3 python3-grpcio python3-protobuf
+  # TLS certificates for the daemon tests
+  openssl
 )
 
 missing=()

@@ -12,8 +12,12 @@ std::string CanonicalSpecHash(const v1::CaseSpec& spec) {
   v1::CaseSpec canonical = spec;
   canonical.clear_name();
   canonical.clear_tags();
-  canonical.mutable_numerics()->clear_threads();
-  canonical.mutable_numerics()->clear_checkpoint_interval();
+  if (canonical.has_numerics()) {
+    canonical.mutable_numerics()->clear_threads();
+    canonical.mutable_numerics()->clear_checkpoint_interval();
+    // `"numerics": {}` and no numerics both mean the defaults.
+    if (canonical.numerics().ByteSizeLong() == 0) canonical.clear_numerics();
+  }
   std::string bytes;
   {
     google::protobuf::io::StringOutputStream stream(&bytes);

@@ -1,4 +1,6 @@
 add_subdirectory(proto)
 add_subdirectory(solver)
 add_subdirectory(client)
+add_subdirectory(server)
+add_subdirectory(e2e)
 add_subdirectory(bench)

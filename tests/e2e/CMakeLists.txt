@@ -1,0 +1,18 @@
+# End-to-end tests of a real dynderivd on loopback, driven by the Python
+# script client (client/python) and the dynderiv CLI.
+set(DYNDERIV_E2E_SCRATCH ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+foreach(name service_e2e_test bad_input_e2e_test)
+  add_test(NAME ${name}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/${name}.py
+            $<TARGET_FILE:dynderivd> $<TARGET_FILE:dynderiv>
+            ${DYNDERIV_E2E_SCRATCH})
+endforeach()
+add_test(NAME durability_e2e_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/durability_e2e_test.py
+          $<TARGET_FILE:dynderivd> ${DYNDERIV_E2E_SCRATCH})
+add_test(NAME concurrency_e2e_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/concurrency_e2e_test.py
+          $<TARGET_FILE:dynderivd> ${DYNDERIV_E2E_SCRATCH} 20)
+set_tests_properties(service_e2e_test bad_input_e2e_test durability_e2e_test
+  concurrency_e2e_test PROPERTIES LABELS e2e TIMEOUT 600
+  ENVIRONMENT "DYNDERIV_PYTHON_STUBS=${CMAKE_BINARY_DIR}/python")

@@ -1,0 +1,255 @@
+#include "server/case_store.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <thread>
+
+#include "server/connection_pool.h"
+#include "server/derivative_store.h"
+#include "server/history_store.h"
+#include "server/schema.h"
+
+namespace dynderiv::server {
+namespace {
+
+using ::testing::HasSubstr;
+
+class CaseStoreTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    path_ =
+        std::filesystem::temp_directory_path() /
+        ("dynderiv_store_" +
+         std::string(
+             ::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+         ".db");
+    for (const char* suffix : {"", "-wal", "-shm"}) {
+      std::filesystem::remove(path_.string() + suffix);
+    }
+    auto pool = ConnectionPool::Open(path_.string());
+    ASSERT_TRUE(pool.ok()) << pool.status();
+    pool_ = *std::move(pool);
+    cases_ = std::make_unique<CaseStore>(*pool_);
+    history_ = std::make_unique<HistoryStore>(*pool_);
+    derivatives_ = std::make_unique<DerivativeStore>(*pool_);
+  }
+
+  NewCase Case(const std::string& hash, double mach = 2.0) {
+    NewCase c;
+    c.spec.set_name("case " + hash);
+    c.spec.add_tags("sweep");
+    c.spec.mutable_flow()->set_mach(mach);
+    c.spec_hash = hash;
+    c.owner = "alice";
+    c.index.family = v1::OGIVE_CYLINDER;
+    c.index.motion = "pitch";
+    c.index.mach = mach;
+    c.index.cg_x_fraction = 0.6;
+    c.index.geometry_parameters["ogive_cylinder.total_length_calibers"] = 5;
+    return c;
+  }
+
+  int64_t Id(const SubmitOutcome& o) { return std::stoll(o.c.id().substr(2)); }
+
+  std::filesystem::path path_;
+  std::unique_ptr<ConnectionPool> pool_;
+  std::unique_ptr<CaseStore> cases_;
+  std::unique_ptr<HistoryStore> history_;
+  std::unique_ptr<DerivativeStore> derivatives_;
+};
+
+TEST_F(CaseStoreTest, MigratesOnceAndRefusesANewerSchema) {
+  auto db = Database::Open(path_.string());
+  ASSERT_TRUE(db.ok());
+  EXPECT_EQ(*SchemaVersion(**db), kSchemaVersion);
+  // Reopening keeps the data (no migration runs twice).
+  ASSERT_TRUE(cases_->Insert(Case("h1")).ok());
+  pool_.reset();
+  auto again = ConnectionPool::Open(path_.string());
+  ASSERT_TRUE(again.ok()) << again.status();
+  CaseStore reopened(**again);
+  EXPECT_TRUE(reopened.Get(1).ok());
+  ASSERT_TRUE((*db)->Exec("PRAGMA user_version = 99").ok());
+  auto newer = ConnectionPool::Open(path_.string());
+  EXPECT_EQ(newer.status().code(), absl::StatusCode::kFailedPrecondition);
+  EXPECT_THAT(newer.status().message(), HasSubstr("schema version 99"));
+}
+
+TEST_F(CaseStoreTest, RequestIdAndSpecHashReturnTheExistingCase) {
+  NewCase a = Case("same");
+  a.request_id = "r1";
+  auto first = cases_->Insert(a);
+  ASSERT_TRUE(first.ok()) << first.status();
+  EXPECT_FALSE(first->existing);
+  EXPECT_EQ(first->c.state(), v1::QUEUED);
+  EXPECT_THAT(first->c.tags(), ::testing::ElementsAre("sweep"));
+  // The same request id, even with another spec: the first response.
+  NewCase other = Case("different");
+  other.request_id = "r1";
+  auto repeat = cases_->Insert(other);
+  EXPECT_TRUE(repeat->existing);
+  EXPECT_EQ(repeat->c.id(), first->c.id());
+  // The same spec hash under another request id.
+  NewCase same = Case("same");
+  same.request_id = "r2";
+  EXPECT_EQ(cases_->Insert(same)->c.id(), first->c.id());
+  same.force = true;
+  auto forced = cases_->Insert(same);
+  EXPECT_FALSE(forced->existing);
+  EXPECT_NE(forced->c.id(), first->c.id());
+  // A failed case is not returned for its spec: it may be retried.
+  ASSERT_TRUE(cases_->Transition(Id(*first), v1::FAILED, "boom").ok());
+  ASSERT_TRUE(cases_->Transition(Id(*forced), v1::FAILED, "boom").ok());
+  EXPECT_FALSE(cases_->Insert(Case("same"))->existing);
+  // Without room only existing cases come back.
+  NewCase full = Case("new one");
+  full.may_insert = false;
+  auto refused = cases_->Insert(full);
+  EXPECT_FALSE(refused->existing);
+  EXPECT_TRUE(refused->c.id().empty());
+  EXPECT_EQ(cases_->List({}, 100)->cases_size(), 3);
+}
+
+TEST_F(CaseStoreTest, TransitionsAreLoggedWithIncreasingSequences) {
+  const int64_t id = Id(*cases_->Insert(Case("t")));
+  auto running = cases_->StartIfQueued(id);
+  ASSERT_TRUE(running.ok() && running->has_value());
+  EXPECT_EQ((*running)->sequence(), 2u);
+  EXPECT_FALSE(cases_->StartIfQueued(id)->has_value());
+  v1::CaseEvent progress;
+  progress.mutable_progress()->set_step(7);
+  EXPECT_EQ(cases_->Append(id, progress)->sequence(), 3u);
+  EXPECT_EQ(cases_->Get(id)->progress().step(), 7u);
+  // Queued again (a drain), then cancelled while queued.
+  ASSERT_TRUE(cases_->Transition(id, v1::QUEUED).ok());
+  EXPECT_FALSE(cases_->Get(id)->has_start_time());
+  auto cancelled = cases_->CancelIfQueued(id);
+  ASSERT_TRUE(cancelled.ok() && cancelled->has_value());
+  EXPECT_EQ(cases_->Get(id)->state(), v1::CANCELLED);
+  auto again = cases_->CancelIfQueued(id);
+  EXPECT_EQ(again.status().code(), absl::StatusCode::kFailedPrecondition);
+  auto events = cases_->EventsAfter(id, 0, 100);
+  ASSERT_EQ(events->size(), 5u);
+  for (size_t n = 0; n < events->size(); ++n) {
+    EXPECT_EQ((*events)[n].sequence(), n + 1);
+  }
+  EXPECT_EQ(cases_->EventsAfter(id, 3, 100)->size(), 2u);
+  EXPECT_EQ(*cases_->LastSequence(id), 5u);
+  EXPECT_EQ(cases_->Get(999).status().code(), absl::StatusCode::kNotFound);
+}
+
+TEST_F(CaseStoreTest, SamplesAreContiguousAndNeverDuplicated) {
+  const int64_t id = Id(*cases_->Insert(Case("s")));
+  std::vector<run::StepSample> samples;
+  for (int n = 0; n < 10; ++n) {
+    run::StepSample s;
+    s.step = n;
+    s.t = 0.5 * n;
+    s.channels = {{"Cm", -0.1 * n}, {"alpha_deg", 1.0 * n}};
+    samples.push_back(s);
+  }
+  ASSERT_TRUE(history_->Append(id, samples).ok());
+  // A step stored twice fails the whole batch, loudly.
+  auto dup = history_->Append(id, {samples[3]});
+  EXPECT_EQ(dup.code(), absl::StatusCode::kAlreadyExists);
+  EXPECT_THAT(dup.message(), HasSubstr("step 3"));
+  EXPECT_EQ(*history_->Extent(id), std::make_pair(int64_t{10}, int64_t{9}));
+  auto slice = history_->Read(id, {"t", "Cm"}, 1, 3, 100);
+  ASSERT_TRUE(slice.ok()) << slice.status();
+  EXPECT_THAT(slice->steps, ::testing::ElementsAre(1, 4, 7));
+  EXPECT_THAT(slice->columns[0], ::testing::ElementsAre(0.5, 2.0, 3.5));
+  EXPECT_DOUBLE_EQ(slice->columns[1][2], -0.7);
+  EXPECT_EQ(slice->next_step, -1);
+  auto paged = history_->Read(id, {}, 0, 1, 4);
+  EXPECT_EQ(paged->channels,
+            (std::vector<std::string>{"t", "Cm", "alpha_deg"}));
+  EXPECT_EQ(paged->next_step, 4);
+  auto unknown = history_->Read(id, {"CX"}, 0, 1, 4);
+  EXPECT_EQ(unknown.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(unknown.status().message(), HasSubstr("known: t, Cm, alpha_deg"));
+  ASSERT_TRUE(history_->Truncate(id, 5).ok());
+  EXPECT_EQ(*history_->Extent(id), std::make_pair(int64_t{6}, int64_t{5}));
+  EXPECT_TRUE(history_->Append(id, {samples[6]}).ok());
+}
+
+TEST_F(CaseStoreTest, DerivativesStorePerLOverVAndQueryByCondition) {
+  std::vector<int64_t> ids;
+  for (double mach : {1.5, 2.5, 3.5}) {
+    const int64_t id = Id(*cases_->Insert(Case(std::to_string(mach), mach)));
+    v1::GetDerivativesResponse r;
+    r.set_cycles_used(3);
+    r.add_warnings("w");
+    auto* damping = r.add_derivatives();
+    damping->set_name("Cm_q_plus_alphadot");
+    damping->set_method("integral");
+    damping->set_value(-2.0 * mach);  // per q·L/2V
+    damping->set_std_error(0.2);
+    damping->set_normalization(v1::L_OVER_2V);
+    auto* stiffness = r.add_derivatives();
+    stiffness->set_name("Cm_alpha");
+    stiffness->set_method("integral");
+    stiffness->set_value(-mach);
+    stiffness->set_normalization(v1::L_OVER_2V);
+    ASSERT_TRUE(cases_->Succeed(id, r).ok());
+    ids.push_back(id);
+  }
+  auto stored = derivatives_->Get(ids[1], v1::NORMALIZATION_UNSPECIFIED);
+  ASSERT_TRUE(stored.ok()) << stored.status();
+  EXPECT_EQ(cases_->Get(ids[1])->state(), v1::SUCCEEDED);
+  ASSERT_EQ(stored->derivatives_size(), 2);
+  EXPECT_DOUBLE_EQ(stored->derivatives(0).value(), -2.5);  // halved: L/V
+  EXPECT_DOUBLE_EQ(stored->derivatives(0).std_error(), 0.1);
+  EXPECT_DOUBLE_EQ(stored->derivatives(1).value(), -2.5);  // static: as is
+  EXPECT_EQ(stored->cycles_used(), 3u);
+  auto doubled = derivatives_->Get(ids[1], v1::L_OVER_2V);
+  EXPECT_DOUBLE_EQ(doubled->derivatives(0).value(), -5.0);
+  EXPECT_DOUBLE_EQ(doubled->derivatives(1).value(), -2.5);
+
+  v1::QueryDerivativesRequest q;
+  q.set_geometry_family(v1::OGIVE_CYLINDER);
+  q.mutable_mach()->set_min(2.0);
+  q.add_names("Cm_q_plus_alphadot");
+  auto rows = derivatives_->Query(q, 100);
+  ASSERT_TRUE(rows.ok()) << rows.status();
+  ASSERT_EQ(rows->rows_size(), 2);
+  EXPECT_DOUBLE_EQ(rows->rows(0).mach(), 2.5);
+  EXPECT_DOUBLE_EQ(rows->rows(1).derivative().value(), -3.5);
+  (*q.mutable_geometry_parameters())["ogive_cylinder.total_length_calibers"]
+      .set_min(6);
+  EXPECT_EQ(derivatives_->Query(q, 100)->rows_size(), 0);
+  // Pages of one row cover the same rows.
+  v1::QueryDerivativesRequest all;
+  auto page = derivatives_->Query(all, 4);
+  EXPECT_EQ(page->rows_size(), 4);
+  all.set_page_token(page->next_page_token());
+  auto rest = derivatives_->Query(all, 4);
+  EXPECT_EQ(rest->rows_size(), 2);
+  EXPECT_TRUE(rest->next_page_token().empty());
+}
+
+TEST_F(CaseStoreTest, ConcurrentWritersAndReadersNeverSeeBusy) {
+  std::vector<std::thread> threads;
+  std::atomic<int> failures{0};
+  for (int t = 0; t < 8; ++t) {
+    threads.emplace_back([&, t] {
+      for (int n = 0; n < 40; ++n) {
+        auto c = cases_->Insert(Case(std::to_string(t * 1000 + n)));
+        if (!c.ok()) ++failures;
+        if (!cases_->List({}, 10).ok()) ++failures;
+        if (c.ok()) {
+          v1::CaseEvent e;
+          e.set_message("x");
+          if (!cases_->Append(Id(*c), e).ok()) ++failures;
+        }
+      }
+    });
+  }
+  for (auto& t : threads) t.join();
+  EXPECT_EQ(failures, 0);
+  EXPECT_EQ(cases_->IdsInState(v1::QUEUED)->size(), 320u);
+}
+
+}  // namespace
+}  // namespace dynderiv::server
