@@ -1,49 +1,64 @@
 #!/usr/bin/env bash
-# The main job end to end, locally (the daemon arrives in a later stage):
-# installs the dependencies, builds the CLI, prints the engineering
-# estimates of cases/demo.json (the Army-Navy Spinner Rocket, 5 calibers,
-# Mach 2.5, forced pitch about 3 calibers on a coarse grid), runs it —
-# steady start, BDF2 dual time stepping, identification after every cycle,
-# auto-termination — and identifies the written history again with
-# `dynderiv identify`, which must give the same derivatives.
+# The main job end to end, as a user sees it: installs the dependencies,
+# builds dynderivd and the dynderiv CLI, prints the engineering estimates of
+# cases/demo.json (the Army-Navy Spinner Rocket, 5 calibers, Mach 2.5,
+# forced pitch about 3 calibers on a coarse grid), starts the daemon with
+# its SQLite store in a fresh state directory, submits the case, watches it
+# run (steady start, BDF2 dual time stepping, identification after every
+# cycle, auto-termination), prints the stored derivatives with their
+# provenance, finds them again in the derivative database, and stops the
+# daemon with SIGTERM (a drain).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 ./deploy/install-deps.sh
 cmake --preset release >/dev/null
-cmake --build --preset release --target dynderiv -j "$(nproc)"
+cmake --build --preset release --target dynderiv dynderivd -j "$(nproc)"
 cli=build/release/client/dynderiv
-out=build/demo
-
-echo
-echo "== Grid of the ANSR 9-caliber validation case (Plot3D and VTK in $out/grid)"
-"$cli" grid cases/ansr/ansr_9cal_cg5.32_pitch.json --out "$out/grid" --quality
-"$cli" grid cases/ansr/ansr_9cal_cg5.32_pitch.json --out "$out/grid" --format vtk >/dev/null
+daemon=build/release/server/dynderivd
+state=build/demo/daemon
+port="${DYNDERIV_DEMO_PORT:-50151}"
+http_port="${DYNDERIV_DEMO_HTTP_PORT:-8151}"
+export DYNDERIV_SERVER="127.0.0.1:$port"
 
 echo
 echo "== Engineering estimates for cases/demo.json"
 "$cli" estimate cases/demo.json
 
 echo
-echo "== dynderiv run cases/demo.json (history, checkpoint and result in $out/run)"
-"$cli" run cases/demo.json --out "$out/run" --progress-every 8 > "$out/result.json"
-python3 - "$out/result.json" <<'PY'
-import json, sys
-r = json.load(open(sys.argv[1]))
-print(f"\n{r['case']}: {r['cycles']} cycles, {r['steps']} steps, "
-      f"converged {r['converged']}, {r['cells']} cells")
-print(f"{'derivative':22} {'method':11} {'value':>12} {'std_error':>11}")
-for d in r["derivatives"]:
-    print(f"{d['name']:22} {d['method']:11} {d['value']:12.5f} {d['std_error']:11.2e}")
-for e in r["estimates"]:
-    for d in e["derivatives"]:
-        if d["name"] in ("Cm_alpha", "Cm_q_plus_alphadot"):
-            print(f"{d['name']:22} {e['theory']:11} {d['value']:12.5f}")
-for w in r["warnings"]:
-    print("warning:", w)
-PY
+echo "== Starting dynderivd (store and checkpoints in $state)"
+rm -rf "$state"
+mkdir -p "$state"
+"$daemon" --listen "$DYNDERIV_SERVER" --http "127.0.0.1:$http_port" \
+  --db "$state/dynderiv.db" --data-dir "$state" --workers 1 \
+  --threads-per-case "$(nproc)" 2> "$state/dynderivd.log" &
+daemon_pid=$!
+trap 'kill -TERM $daemon_pid 2>/dev/null || true; wait $daemon_pid 2>/dev/null || true' EXIT
+for _ in $(seq 50); do
+  "$cli" health >/dev/null 2>&1 && break
+  sleep 0.2
+done
+"$cli" health
 
 echo
-echo "== The written history, identified again (dynderiv identify)"
-"$cli" identify --history "$out/run/history.csv" --motion pitch --k 0.1 \
-  --amplitude-deg 1 --mean-deg 0 --methods integral,regression
+echo "== dynderiv submit cases/demo.json --wait (progress on stderr)"
+"$cli" submit cases/demo.json --tag demo --wait
+
+echo
+echo "== The derivative database: pitch damping of ANSR cases at Mach 2.4-2.6"
+"$cli" query --family OGIVE_CYLINDER --mach 2.4:2.6 \
+  --name Cm_q_plus_alphadot --name Cm_alpha
+
+echo
+echo "== Cases in the store"
+"$cli" list
+echo
+echo "Web report (served by dynderivd on its --http address): http://127.0.0.1:$http_port/"
+echo "Daemon log: $state/dynderivd.log"
+
+echo
+echo "== Stopping dynderivd (SIGTERM drains: checkpoint, requeue, exit 0)"
+kill -TERM "$daemon_pid"
+wait "$daemon_pid"
+trap - EXIT
+tail -n 3 "$state/dynderivd.log"

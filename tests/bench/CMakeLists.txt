@@ -10,3 +10,11 @@ foreach(name ident_bench grid_bench flow_bench run_bench)
 endforeach()
 target_compile_definitions(run_bench PRIVATE
   DYNDERIV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The daemon: submit latency, sample inserts, database queries.
+add_executable(service_bench service_bench.cc)
+target_link_libraries(service_bench PRIVATE dynderiv_server
+  benchmark::benchmark dynderiv_options)
+add_test(NAME service_bench_smoke
+  COMMAND service_bench --benchmark_min_time=0.000001 --benchmark_filter=.)
+set_tests_properties(service_bench_smoke PROPERTIES LABELS bench TIMEOUT 600)
