@@ -13,8 +13,8 @@ import shutil
 import subprocess
 import sys
 
-from daemon_harness import (Daemon, check, check_contiguous, derivative_map,
-                            fail, tiny_case)
+from daemon_harness import (ROOT, Daemon, check, check_contiguous,
+                            derivative_map, fail, tiny_case)
 
 DAEMON, CLI, SCRATCH = sys.argv[1], sys.argv[2], sys.argv[3] + "/service_e2e"
 
@@ -146,6 +146,24 @@ def main():
         r = cli(addr, "submit", str(spec_file), "--wait", "--tag", "cli")
         check("SUCCEEDED" in r.stderr and "Cm_alphadot" in r.stdout,
               f"CLI submit --wait:\n{r.stdout}\n{r.stderr}")
+        # The CI gate script: the same physics comes from the database.
+        gate = [sys.executable, str(ROOT / "client/python/examples/"
+                                    "check_derivative.py"),
+                str(d.scratch / "gate.json"), "--server", addr,
+                "--derivative", "Cm_q_plus_alphadot", "--method", "integral"]
+        (d.scratch / "gate.json").write_text(json.dumps(spec))
+        r = subprocess.run(gate + ["--expected", repr(damping)],
+                           capture_output=True, text=True, timeout=120)
+        check(r.returncode == 0 and "from the database" in r.stdout,
+              f"CI gate on the same value: {r.returncode} {r.stdout}")
+        r = subprocess.run(gate + ["--expected", repr(1.1 * damping),
+                                   "--tolerance", "0.05"],
+                           capture_output=True, text=True, timeout=120)
+        check(r.returncode == 1 and "MOVED" in r.stdout,
+              f"CI gate on a moved value: {r.returncode} {r.stdout}")
+        r = subprocess.run(gate + ["--baseline-case", cid],
+                           capture_output=True, text=True, timeout=120)
+        check(r.returncode == 0, f"CI gate against a baseline case: {r.stdout}")
         cli(addr, "cancel", cid, expect=2)
         cli(addr, "show", "c-999999", expect=2)
         r = cli(addr, "health")
