@@ -1,6 +1,9 @@
 # dynderiv_server: the daemon's store, queue, workers and gRPC service.
 find_package(SQLite3 REQUIRED)
 find_package(OpenSSL REQUIRED)
+# Debian ships cpp-httplib compiled, with a pkg-config file (no CMake one).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 add_library(dynderiv_server
   case_id.cc
@@ -26,15 +29,20 @@ add_library(dynderiv_server
   store_recorder.cc
   stream_reactors.cc
   token_auth.cc
+  web_api.cc
+  web_report_server.cc
   worker_pool.cc)
 target_include_directories(dynderiv_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dynderiv_server
   PUBLIC dynderiv_solver dynderiv_proto_grpc gRPC::grpc++
          gRPC::grpc++_reflection SQLite::SQLite3 OpenSSL::Crypto
+         PkgConfig::HTTPLIB
          nlohmann_json::nlohmann_json
   PRIVATE dynderiv_options)
 target_compile_definitions(dynderiv_server PUBLIC
-  DYNDERIV_VERSION="${PROJECT_VERSION}")
+  DYNDERIV_VERSION="${PROJECT_VERSION}"
+  DYNDERIV_WEB_ROOT="${PROJECT_SOURCE_DIR}/web-report"
+  DYNDERIV_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/cases/reference")
 
 add_executable(dynderivd main.cc)
 target_link_libraries(dynderivd PRIVATE dynderiv_server CLI11::CLI11

@@ -94,6 +94,22 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(
   }
   const auto colon = config.listen.rfind(':');
   d->address_ = absl::StrCat(config.listen.substr(0, colon), ":", port);
+  if (!config.http.empty()) {
+    d->web_api_ =
+        std::make_unique<WebApi>(*d->cases_, *d->history_, *d->derivatives_);
+    WebReportOptions web;
+    web.address = config.http;
+    web.web_root = config.web_root;
+    web.chart_js = config.chart_js;
+    web.reference_dir = config.reference_dir;
+    auto started = WebReportServer::Start(web, *d->web_api_, *d->auth_);
+    if (!started.ok()) {
+      d->server_->Shutdown();
+      return started.status();
+    }
+    d->web_ = *std::move(started);
+    LogInfo("web report on http://", d->web_->address(), "/");
+  }
   auto* health = d->server_->GetHealthCheckService();
   health->SetServingStatus(true);
   health->SetServingStatus(kServiceName, true);
@@ -122,6 +138,7 @@ void Daemon::Drain() {
   server_->Shutdown(std::chrono::system_clock::now() +
                     std::chrono::milliseconds(500));
   server_->Wait();
+  if (web_) web_->Stop();
   LogInfo("drained; every unfinished case is queued for the next start");
 }
 

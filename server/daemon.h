@@ -17,6 +17,8 @@
 #include "server/event_hub.h"
 #include "server/history_store.h"
 #include "server/token_auth.h"
+#include "server/web_api.h"
+#include "server/web_report_server.h"
 #include "server/worker_pool.h"
 
 namespace dynderiv::server {
@@ -34,6 +36,10 @@ class Daemon {
 
   // The address actually bound (port 0 in the config picks one).
   const std::string& address() const { return address_; }
+  // The web report's address; empty when no HTTP is served.
+  std::string http_address() const {
+    return web_ ? web_->address() : std::string();
+  }
   // Health NOT_SERVING, no new cases, running cases checkpointed and
   // requeued, then the server stops. Returns when all of it is done.
   void Drain();
@@ -58,6 +64,8 @@ class Daemon {
   std::unique_ptr<TokenAuthenticator> auth_;
   std::unique_ptr<DerivativeServiceImpl> service_;
   std::unique_ptr<grpc::Server> server_;
+  std::unique_ptr<WebApi> web_api_;
+  std::unique_ptr<WebReportServer> web_;
   bool drained_ = false;
 };
 

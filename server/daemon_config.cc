@@ -111,10 +111,14 @@ absl::StatusOr<DaemonConfig> LoadDaemonConfig(const std::string& path) {
   DaemonConfig c;
   Reader r(path);
   r.Keys(doc, "",
-         {"listen", "http", "db", "data_dir", "workers", "threads_per_case",
-          "allow_remote", "log_level", "tls", "tokens", "limits"});
+         {"listen", "http", "web_root", "chart_js", "reference_dir", "db",
+          "data_dir", "workers", "threads_per_case", "allow_remote",
+          "log_level", "tls", "tokens", "limits"});
   r.String(doc, "", "listen", c.listen);
   r.String(doc, "", "http", c.http);
+  r.String(doc, "", "web_root", c.web_root);
+  r.String(doc, "", "chart_js", c.chart_js);
+  r.String(doc, "", "reference_dir", c.reference_dir);
   r.String(doc, "", "db", c.db);
   r.String(doc, "", "data_dir", c.data_dir);
   r.Number(doc, "", "workers", c.workers);

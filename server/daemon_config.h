@@ -24,6 +24,10 @@ struct TokenEntry {
 struct DaemonConfig {
   std::string listen = "127.0.0.1:50051";
   std::string http = "127.0.0.1:8080";  // "" serves no HTTP
+  // The web report's static files, Chart.js and reference point files.
+  std::string web_root = DYNDERIV_WEB_ROOT;
+  std::string chart_js = "/usr/share/javascript/chart.js/chart.min.js";
+  std::string reference_dir = DYNDERIV_REFERENCE_DIR;
   std::string db = "dynderiv.db";
   std::string data_dir = ".";
   int workers = 1;
