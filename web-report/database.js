@@ -1,0 +1,116 @@
+// Derivatives vs a parameter across the cases of one geometry family: the
+// CFD values, the engineering estimates as a second series, and reference
+// points from a JSON file in cases/reference/ (the paper's derivative-vs-CG
+// figures); the table as CSV.
+"use strict";
+
+const THEORIES = ["slender_body", "newtonian", "linear_supersonic", "piston"];
+const COLORS = ["#b3261e", "#8a5a00", "#6a3fa0", "#00796b"];
+let rows = [];
+
+function value(id) { return document.getElementById(id).value.trim(); }
+
+async function reference() {
+  const file = value("reference");
+  if (!file) return null;
+  try {
+    const r = await fetch("/reference/" + encodeURIComponent(file));
+    if (!r.ok) return { error: "reference file " + file + ": HTTP " + r.status };
+    return await r.json();
+  } catch (e) {
+    return { error: "reference file " + file + " is not JSON: " + e.message };
+  }
+}
+
+async function refresh() {
+  const parameter = value("parameter");
+  const q = new URLSearchParams({ family: value("family"), name: value("name"),
+                                  normalization: value("normalization"),
+                                  page_size: "10000" });
+  for (const k of ["mach_min", "mach_max"]) if (value(k)) q.set(k, value(k));
+  let data;
+  try {
+    data = await api("/api/derivatives?" + q);
+  } catch (e) {
+    showMessage("status", "Cannot query the database: " + e.message, "error");
+    return;
+  }
+  const status = document.getElementById("status");
+  status.replaceChildren();
+  const method = value("method");
+  rows = data.rows.filter((r) => r.derivative.method === method ||
+                                 THEORIES.includes(r.derivative.method));
+  const point = (r) => ({ x: r[parameter], y: r.derivative.value,
+                          case: r.derivative.provenance.case_id });
+  const datasets = [{
+    label: "CFD (" + method + ")", borderColor: "#1f5fbf", backgroundColor: "#1f5fbf",
+    pointRadius: 5,
+    data: rows.filter((r) => r.derivative.method === method).map(point)
+              .sort((a, b) => a.x - b.x), showLine: true }];
+  THEORIES.forEach((t, i) => {
+    const pts = rows.filter((r) => r.derivative.method === t).map(point)
+                    .sort((a, b) => a.x - b.x);
+    if (pts.length) datasets.push({ label: t + " (estimate)", data: pts,
+      borderColor: COLORS[i], backgroundColor: COLORS[i], pointRadius: 4,
+      borderDash: [6, 4], showLine: true });
+  });
+  const ref = await reference();
+  if (ref && ref.error) {
+    status.append(el("div", { class: "message warning", text: ref.error }));
+  } else if (ref && ref.parameter === parameter && ref.derivative === value("name")) {
+    const scale = ref.normalization !== value("normalization") &&
+                  /_q|dot/.test(ref.derivative)
+      ? (value("normalization") === "L_OVER_2V" ? 2 : 0.5) : 1;
+    datasets.push({ label: ref.title || "reference", pointStyle: "rectRot",
+      pointRadius: 7, borderColor: "#000", backgroundColor: "#fff",
+      data: ref.points.map((p) => ({ x: p.x, y: p.y * scale })) });
+  }
+  if (!datasets[0].data.length) {
+    status.append(el("div", { class: "message",
+      text: "No " + method + " values of " + value("name") + " for this family yet." }));
+  }
+  document.getElementById("plot-title").textContent =
+    value("name") + " vs " + parameter + " (" + value("family") + ")";
+  makeChart("database", document.getElementById("plot"), { type: "scatter",
+    data: { datasets },
+    options: { scales: {
+      x: { type: "linear", title: { display: true, text: parameter } },
+      y: { title: { display: true, text: value("name") } } } } });
+  const body = document.querySelector("#rows tbody");
+  body.replaceChildren(...rows.map((r) => el("tr", {},
+    el("td", {}, el("a", { href: "case.html?id=" + r.derivative.provenance.case_id,
+                           text: r.derivative.provenance.case_id })),
+    el("td", { text: r.case_name }), el("td", { text: r.derivative.method }),
+    el("td", { class: "num", text: fmt(r.derivative.value) }),
+    el("td", { class: "num", text: fmt(r.derivative.std_error, 2) }),
+    el("td", { class: "num", text: fmt(r.mach, 3) }),
+    el("td", { class: "num", text: fmt(r.reduced_frequency, 3) }),
+    el("td", { class: "num", text: fmt(r.cg_x_fraction, 4) }))));
+}
+
+function csv() {
+  const header = ["case_id", "case_name", "derivative", "method", "value",
+                  "std_error", "normalization", "mach", "alpha_deg",
+                  "reduced_frequency", "amplitude_deg", "cg_x_fraction",
+                  "spec_hash", "solver_version", "grid_cells", "cycles_used"];
+  const quote = (s) => /[",\n]/.test(String(s)) ? '"' + String(s).replace(/"/g, '""') + '"' : String(s);
+  const lines = [header.join(",")].concat(rows.map((r) => {
+    const d = r.derivative, p = d.provenance;
+    return [p.case_id, r.case_name, d.name, d.method, d.value, d.std_error,
+            d.normalization, r.mach, r.alpha_deg, r.reduced_frequency,
+            r.amplitude_deg, r.cg_x_fraction, p.spec_hash, p.solver_version,
+            p.grid_cells, p.cycles_used].map(quote).join(",");
+  }));
+  const blob = new Blob([lines.join("\n") + "\n"], { type: "text/csv" });
+  const a = el("a", { href: URL.createObjectURL(blob), download: "derivatives.csv" });
+  document.body.append(a);
+  a.click();
+  a.remove();
+}
+
+for (const id of ["family", "name", "parameter", "method", "mach_min", "mach_max",
+                  "normalization", "reference"]) {
+  document.getElementById(id).addEventListener("change", refresh);
+}
+document.getElementById("csv").addEventListener("click", csv);
+refresh();
