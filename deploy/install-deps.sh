@@ -19,6 +19,8 @@ packages=(
   python3 python3-grpcio python3-protobuf
   # TLS certificates for the daemon tests
   openssl
+  # the web report: Chart.js, and Chromium for its browser tests
+  libjs-chart.js chromium
 )
 
 missing=()
@@ -28,8 +30,21 @@ for p in "${packages[@]}"; do
   fi
 done
 
+# playwright-core (npm) drives Chromium in tests/browser. Node comes from
+# Debian (nodejs, npm) unless the machine has one already.
+install_browser_driver() {
+  local dir
+  dir="$(cd "$(dirname "$0")/.." && pwd)/tests/browser"
+  if [ ! -d "$dir/node_modules/playwright-core" ]; then
+    echo "install-deps: npm ci in tests/browser"
+    (cd "$dir" && npm ci --no-audit --no-fund --loglevel=error)
+  fi
+}
+if ! command -v npm >/dev/null 2>&1; then missing+=(nodejs npm); fi
+
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"
+  install_browser_driver
   exit 0
 fi
 
@@ -45,3 +60,4 @@ echo "install-deps: installing ${missing[*]}"
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get update -q
 $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+install_browser_driver

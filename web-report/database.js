@@ -57,7 +57,8 @@ async function refresh() {
   const ref = await reference();
   if (ref && ref.error) {
     status.append(el("div", { class: "message warning", text: ref.error }));
-  } else if (ref && ref.parameter === parameter && ref.derivative === value("name")) {
+  } else if (ref && ref.parameter === parameter && ref.derivative === value("name") &&
+             (!ref.family || ref.family === value("family"))) {
     const scale = ref.normalization !== value("normalization") &&
                   /_q|dot/.test(ref.derivative)
       ? (value("normalization") === "L_OVER_2V" ? 2 : 0.5) : 1;
