@@ -6,8 +6,9 @@
 # its SQLite store in a fresh state directory, submits the case, watches it
 # run (steady start, BDF2 dual time stepping, identification after every
 # cycle, auto-termination), prints the stored derivatives with their
-# provenance, finds them again in the derivative database, and stops the
-# daemon with SIGTERM (a drain).
+# provenance, finds them again in the derivative database, prints the web
+# report's address and stops the daemon with SIGTERM (a drain);
+# DYNDERIV_DEMO_KEEP=1 leaves it running to browse the report.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -53,8 +54,13 @@ echo
 echo "== Cases in the store"
 "$cli" list
 echo
-echo "Web report (served by dynderivd on its --http address): http://127.0.0.1:$http_port/"
+echo "Web report: http://127.0.0.1:$http_port/  (case page: http://127.0.0.1:$http_port/case.html?id=c-000001)"
 echo "Daemon log: $state/dynderivd.log"
+if [ "${DYNDERIV_DEMO_KEEP:-0}" = 1 ]; then
+  trap - EXIT
+  echo "dynderivd keeps running (pid $daemon_pid) for the web report; stop it with: kill -TERM $daemon_pid"
+  exit 0
+fi
 
 echo
 echo "== Stopping dynderivd (SIGTERM drains: checkpoint, requeue, exit 0)"
