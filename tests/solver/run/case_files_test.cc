@@ -22,6 +22,8 @@ TEST(CaseFilesTest, EveryBundledCaseIsValid) {
   for (const auto& entry : fs::recursive_directory_iterator(
            fs::path(DYNDERIV_SOURCE_DIR) / "cases")) {
     if (entry.path().extension() != ".json") continue;
+    // cases/reference/ holds reference points for the web report, not cases.
+    if (entry.path().parent_path().filename() == "reference") continue;
     SCOPED_TRACE(entry.path().string());
     ++count;
     auto spec = ReadCaseFile(entry.path().string());
