@@ -397,9 +397,13 @@ int RunRun(const RunFlags& flags, std::ostream& out, std::ostream& err) {
   }
   if (result->cancelled) {
     err << "dynderiv run: cancelled"
-        << (controls.checkpoint_path.empty()
-                ? "\n"
-                : "; the checkpoint is written: --resume continues\n");
+        << (result->checkpoint_step >= 0
+                ? absl::StrCat("; the checkpoint at step ",
+                               result->checkpoint_step,
+                               " is written: --resume continues\n")
+                : std::string(unsteady ? " during the steady start (not "
+                                         "checkpointed): run it again\n"
+                                       : "\n"));
     return kCancelledExit;
   }
   return 0;

@@ -39,6 +39,10 @@ struct CaseResult {
   int cycles = 0;  // whole forcing cycles completed
   bool converged = false;
   bool cancelled = false;
+  // Unsteady runs: the step of the last checkpoint this run wrote (-1:
+  // none, e.g. cancelled during the steady start, which is never
+  // checkpointed half-converged: a resume would continue from it).
+  int checkpoint_step = -1;
   std::vector<std::string> warnings;
   ident::TimeHistory history;  // unsteady: every physical step
   // Steady and rotary: the (last) steady solution, fields for output.

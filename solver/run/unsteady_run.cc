@@ -106,6 +106,7 @@ class UnsteadyRun {
   std::vector<double> last_values_;
   bool converged_ = false;
   int start_step_ = 0;
+  int last_checkpoint_ = -1;
   std::string last_identification_error_;
 };
 
@@ -194,6 +195,7 @@ absl::Status UnsteadyRun::Checkpoint(int step) {
   if (auto s = WriteCheckpoint(controls_.checkpoint_path, cp); !s.ok()) {
     return s;
   }
+  last_checkpoint_ = step;
   for (RunObserver* o : controls_.observers) o->OnCheckpoint(step);
   return absl::OkStatus();
 }
@@ -425,6 +427,15 @@ absl::StatusOr<CaseResult> UnsteadyRun::Run() {
         absl::StrCat("resumed from the checkpoint at step ", start_step_));
   } else {
     if (auto s = Start(); !s.ok()) return s;
+    // Stopped inside the steady start: its state is not the converged
+    // initial flow, so it is not checkpointed; the next run starts over
+    // and computes exactly what an uninterrupted one would.
+    if (controls_.cancel != nullptr && controls_.cancel->cancelled()) {
+      result.cancelled = true;
+      result.steps = 0;
+      result.history = ident::TimeHistory(time_, columns_);
+      return result;
+    }
   }
   const auto started = std::chrono::steady_clock::now();
   const int spc = free_ ? 0 : plan_.steps_per_cycle;
@@ -465,6 +476,7 @@ absl::StatusOr<CaseResult> UnsteadyRun::Run() {
     for (RunObserver* o : controls_.observers) o->OnProgress(progress);
   }
   result.steps = step;
+  result.checkpoint_step = last_checkpoint_;
   Finish(result);
   return result;
 }

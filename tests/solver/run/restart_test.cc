@@ -111,6 +111,51 @@ TEST(RestartTest, FreeVibrationContinuesBitForBit) {
                13);
 }
 
+// Stops inside the steady start, at its `iteration`-th iteration.
+class CancelAtIteration : public RunObserver {
+ public:
+  CancelAtIteration(CancelToken& token, int iteration)
+      : token_(token), iteration_(iteration) {}
+  void OnIteration(int it, double, const loads::Coefficients&) override {
+    if (it == iteration_) token_.Cancel();
+  }
+
+ private:
+  CancelToken& token_;
+  int iteration_;
+};
+
+// A stop during the steady start leaves no checkpoint of the half-converged
+// flow (a resume from it would silently compute other numbers): the next
+// run starts over and equals an uninterrupted one.
+TEST(RestartTest, StopDuringTheSteadyStartIsNotCheckpointed) {
+  const v1::CaseSpec spec =
+      TinyCase(R"({"pitch": {"amplitude_deg": 1, "reduced_frequency": 0.2}})");
+  const auto path = testing::Scratch("steady_start_checkpoint.bin");
+  std::filesystem::remove(path);
+  auto setup = MakeFlowSetup(spec, grid::GridLimits(), "");
+  ASSERT_TRUE(setup.ok());
+  auto plan = MakeRunPlan(spec);
+  ASSERT_TRUE(plan.ok());
+  CancelToken token;
+  CancelAtIteration cancel(token, 3);
+  RunControls controls;
+  controls.cancel = &token;
+  controls.observers = {&cancel};
+  controls.checkpoint_path = path.string();
+  controls.spec_fingerprint = SpecFingerprint(spec);
+  auto stopped = RunCase(*setup, *plan, controls);
+  ASSERT_TRUE(stopped.ok()) << stopped.status();
+  EXPECT_TRUE(stopped->cancelled);
+  EXPECT_EQ(stopped->steps, 0);
+  EXPECT_EQ(stopped->checkpoint_step, -1);
+  EXPECT_FALSE(std::filesystem::exists(path));
+  const CaseResult whole = RunTiny(spec, "", false, -1, 1);
+  const CaseResult again = RunTiny(spec, path.string(), false, -1, 1);
+  EXPECT_GE(again.checkpoint_step, 0);
+  ExpectSameRun(whole, again);
+}
+
 TEST(RestartTest, ResumingAFinishedRunGivesItsResult) {
   // Converges before max_cycles, with a checkpoint at the converged cycle:
   // a resume must not run on past it.
