@@ -3,6 +3,7 @@
 #include <google/protobuf/util/json_util.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <thread>
 
 #include "absl/strings/str_format.h"
@@ -13,9 +14,9 @@ namespace {
 
 std::string Bar(double percent) {
   const int width = 24;
-  const int filled = static_cast<int>(percent / 100.0 * width + 0.5);
-  return std::string(std::max(0, std::min(width, filled)), '#') +
-         std::string(width - std::max(0, std::min(width, filled)), '-');
+  const int filled =
+      std::clamp(static_cast<int>(percent / 100.0 * width + 0.5), 0, width);
+  return std::string(filled, '#') + std::string(width - filled, '-');
 }
 
 std::string Eta(double seconds) {

@@ -296,7 +296,6 @@ absl::StatusOr<v1::ListCasesResponse> CaseStore::List(
     if (!r.name_contains().empty()) (*stmt)->Bind(n++, r.name_contains());
     // One more than a page tells whether another page follows.
     (*stmt)->Bind(n++, int64_t{page_size} + 1);
-    std::vector<int64_t> ids;
     for (;;) {
       auto row = (*stmt)->Step();
       if (!row.ok()) return row.status();

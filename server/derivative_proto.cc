@@ -15,6 +15,7 @@ void Add(const ident::IdentifiedDerivative& d, const DerivativeContext& context,
   out->set_method(stored.method);
   out->set_value(stored.value);
   out->set_std_error(stored.std_error);
+  out->set_is_rate(stored.is_rate);
   out->set_normalization(v1::L_OVER_V);
   out->set_reference_length(context.reference_length);
   out->set_reference_area(context.reference_area);

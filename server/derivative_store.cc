@@ -8,6 +8,7 @@
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "server/case_id.h"
+#include "solver/ident/derivative.h"
 
 namespace dynderiv::server {
 namespace {
@@ -21,24 +22,34 @@ constexpr const char* kDerivativeColumns =
     "d.grid_cells, d.cycles_used, d.time, d.case_id";
 constexpr int kDerivativeColumnCount = 17;
 
-bool IsRate(const std::string& name) {
-  return name.find("_q") != std::string::npos ||
-         name.find("dot") != std::string::npos;
+ident::Normalization ToIdent(v1::Normalization n) {
+  return n == v1::L_OVER_2V ? ident::Normalization::kLOver2V
+                            : ident::Normalization::kLOverV;
 }
 
-double Scale(bool is_rate, v1::Normalization to) {
-  return is_rate && to == v1::L_OVER_2V ? 2.0 : 1.0;
+// `d`'s value and error in `to`, through the solver's own conversion.
+ident::IdentifiedDerivative Converted(double value, double std_error,
+                                      bool is_rate, v1::Normalization from,
+                                      v1::Normalization to) {
+  ident::IdentifiedDerivative d;
+  d.value = value;
+  d.std_error = std_error;
+  d.is_rate = is_rate;
+  d.normalization = ToIdent(from);
+  return ident::ToNormalization(d, ToIdent(to));
 }
 
 // The derivative under `stmt` (columns kDerivativeColumns).
 v1::Derivative ReadDerivative(const Statement& stmt, v1::Normalization to) {
   v1::Derivative d;
   const bool is_rate = stmt.Int(5) != 0;
-  const double scale = Scale(is_rate, to);
+  const ident::IdentifiedDerivative value =
+      Converted(stmt.Double(3), stmt.Double(4), is_rate, v1::L_OVER_V, to);
   d.set_name(stmt.Text(1));
   d.set_method(stmt.Text(2));
-  d.set_value(stmt.Double(3) * scale);
-  d.set_std_error(stmt.Double(4) * scale);
+  d.set_value(value.value);
+  d.set_std_error(value.std_error);
+  d.set_is_rate(is_rate);
   d.set_normalization(to == v1::L_OVER_2V ? v1::L_OVER_2V : v1::L_OVER_V);
   d.set_reference_length(stmt.Double(6));
   d.set_reference_area(stmt.Double(7));
@@ -78,9 +89,8 @@ absl::Status WriteDerivatives(Database& db, int64_t case_id,
   (*clear)->Bind(1, case_id);
   if (auto s = (*clear)->Run(); !s.ok()) return s;
   for (const v1::Derivative& d : response.derivatives()) {
-    const bool is_rate = IsRate(d.name());
-    const double to_l_over_v =
-        is_rate && d.normalization() == v1::L_OVER_2V ? 0.5 : 1.0;
+    const ident::IdentifiedDerivative stored = Converted(
+        d.value(), d.std_error(), d.is_rate(), d.normalization(), v1::L_OVER_V);
     auto insert = db.Prepare(
         "INSERT INTO derivatives (case_id, name, method, value, std_error, "
         "is_rate, reference_length, reference_area, moment_center_x, "
@@ -93,9 +103,9 @@ absl::Status WriteDerivatives(Database& db, int64_t case_id,
         ->Bind(1, case_id)
         .Bind(2, d.name())
         .Bind(3, d.method())
-        .Bind(4, d.value() * to_l_over_v)
-        .Bind(5, d.std_error() * to_l_over_v)
-        .Bind(6, int64_t{is_rate})
+        .Bind(4, stored.value)
+        .Bind(5, stored.std_error)
+        .Bind(6, int64_t{d.is_rate()})
         .Bind(7, d.reference_length())
         .Bind(8, d.reference_area())
         .Bind(9, d.moment_center().x())

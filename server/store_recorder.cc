@@ -100,12 +100,12 @@ void StoreRecorder::OnProgress(const run::RunProgress& p) {
   if (Clock::now() - last_progress_ > kProgressInterval) Flush();
 }
 
-void StoreRecorder::OnCycle(int cycle, const ident::IdentificationResult& r) {
+void StoreRecorder::OnCycle(int /*cycle*/,
+                            const ident::IdentificationResult& r) {
   Flush();
   v1::CaseEvent event;
   *event.mutable_derivatives() = DerivativesResponse(r, {}, {}, {});
   Publish(std::move(event));
-  (void)cycle;
 }
 
 void StoreRecorder::OnCheckpoint(int /*step*/) { Flush(); }

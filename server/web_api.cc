@@ -182,7 +182,6 @@ WebReply WebApi::History(const std::string& text, const Params& q) {
   if (channels.size() > 64) {
     return ErrorReply(absl::InvalidArgumentError("channels: at most 64"));
   }
-  if (auto c = cases_.Get(*id); !c.ok()) return ErrorReply(c.status());
   // The whole history in one answer, bounded: a stride keeps a long run
   // readable in a browser.
   constexpr uint32_t kMaxRows = 200000;

@@ -42,11 +42,6 @@ absl::Status RestoreHistory(int64_t id, const run::CheckpointState& cp,
   return history.Append(id, samples);
 }
 
-struct Outcome {
-  absl::StatusOr<run::CaseResult> result;
-  v1::GetDerivativesResponse derivatives;
-};
-
 }  // namespace
 
 WorkerPool::WorkerPool(CaseQueue& queue, CaseStore& cases,

@@ -187,6 +187,7 @@ TEST_F(CaseStoreTest, DerivativesStorePerLOverVAndQueryByCondition) {
     damping->set_value(-2.0 * mach);  // per q·L/2V
     damping->set_std_error(0.2);
     damping->set_normalization(v1::L_OVER_2V);
+    damping->set_is_rate(true);
     auto* stiffness = r.add_derivatives();
     stiffness->set_name("Cm_alpha");
     stiffness->set_method("integral");
