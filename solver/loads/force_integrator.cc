@@ -38,12 +38,14 @@ Coefficients IntegrateLoads(const flow::ResidualEvaluator& residual,
   c.Cl = mb.x() / qsl;
   c.Cm = mb.y() / qsl;
   c.Cn = mb.z() / qsl;
-  const Eigen::Vector3d fi = r * fb;
+  // Wind axes from the body axes and the angle of attack the body sees:
+  // on a rotated grid α already holds the rotation, so the force must not
+  // be rotated into inertial axes first (that counted the angle twice).
   const Eigen::Vector3d drag(std::cos(alpha) * std::cos(beta), std::sin(beta),
                              std::sin(alpha) * std::cos(beta));
   const Eigen::Vector3d lift(-std::sin(alpha), 0.0, std::cos(alpha));
-  c.CD = fi.dot(drag) / qs;
-  c.CL = fi.dot(lift) / qs;
+  c.CD = fb.dot(drag) / qs;
+  c.CL = fb.dot(lift) / qs;
   return c;
 }
 

@@ -30,7 +30,8 @@ struct Coefficients {
 // Pressure integration over the wall faces of the last residual
 // evaluation: F = −Σ (p_w − p∞) n_body A about the current position of the
 // moment centre, expressed in body axes (the rotated grid's) and then in
-// wind axes (α, β of the freestream, radians).
+// wind axes by the angles the body sees, α and β in radians (on a moving
+// grid the instantaneous ones: CD = CA cos α + CN sin α at β = 0).
 Coefficients IntegrateLoads(const flow::ResidualEvaluator& residual,
                             const ReferenceValues& reference, double alpha,
                             double beta);

@@ -9,6 +9,7 @@ add_subdirectory(geometry)
 add_subdirectory(grid)
 add_subdirectory(flow)
 add_subdirectory(motion)
+add_subdirectory(loads)
 add_subdirectory(theory)
 add_subdirectory(run)
 
