@@ -2,11 +2,11 @@
 
 #include <ostream>
 
+#include "client/error_output.h"
 #include "client/exit_code.h"
 #include "client/result_json.h"
-#include "solver/run/case_file.h"
-#include "solver/run/run_plan.h"
-#include "solver/theory/case_estimates.h"
+#include "solver/spec/case_file.h"
+#include "solver/spec/resolved_case.h"
 
 namespace dynderiv::client {
 
@@ -25,16 +25,18 @@ CLI::App* AddEstimateCommand(CLI::App& app, EstimateFlags& flags) {
 int RunEstimate(const EstimateFlags& flags, std::ostream& out,
                 std::ostream& err) {
   auto fail = [&](const absl::Status& s) {
-    err << "dynderiv estimate: error: " << flags.case_file << ": "
-        << s.message() << "\n";
+    PrintError(err, "estimate", flags.case_file, s);
     return ExitCodeFor(s);
   };
-  auto spec = run::ReadCaseFile(flags.case_file);
-  if (!spec.ok()) return fail(spec.status());
-  auto estimates = theory::EstimatesForCase(*spec);
-  if (!estimates.ok()) return fail(estimates.status());
-  const ident::Normalization normalization =
-      run::NormalizationOf(spec->identification());
+  auto case_spec = spec::ReadCaseFile(flags.case_file);
+  if (!case_spec.ok()) return fail(case_spec.status());
+  spec::ResolveOptions options;
+  options.build_grid = false;  // the theories need none
+  auto resolved = spec::ResolveCase(*case_spec, options);
+  if (!resolved.ok()) return fail(resolved.status());
+  const v1::CaseSpec* spec = &resolved->spec;
+  const std::vector<theory::TheoryEstimate>* estimates = &resolved->estimates;
+  const ident::Normalization normalization = resolved->plan.normalization;
   if (flags.json) {
     out << nlohmann::json{{"case", spec->name()},
                           {"estimates",

@@ -10,14 +10,16 @@
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "client/error_output.h"
 #include "client/exit_code.h"
 #include "client/output_directory.h"
 #include "solver/grid/block_metrics.h"
-#include "solver/grid/grid_from_spec.h"
 #include "solver/grid/grid_quality.h"
 #include "solver/grid/plot3d.h"
 #include "solver/grid/vtk_writer.h"
-#include "solver/run/case_file.h"
+#include "solver/spec/case_file.h"
+#include "solver/spec/grid_from_spec.h"
+#include "solver/spec/resolved_case.h"
 
 namespace dynderiv::client {
 namespace {
@@ -25,7 +27,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct GridReport {
-  grid::CaseGrid grid;
+  spec::CaseGrid grid;
   grid::GridQuality quality;
   std::vector<std::string> files;
 };
@@ -38,8 +40,9 @@ std::string FaceKey(grid::BlockFace face) {
 nlohmann::json PatchesJson(const grid::StructuredGrid& g) {
   nlohmann::json patches = nlohmann::json::array();
   for (const grid::BoundaryPatch& p : g.patches) {
-    patches.push_back(
-        {{"block", p.block}, {"face", FaceKey(p.face)}, {"kind", p.kind}});
+    patches.push_back({{"block", p.block},
+                       {"face", FaceKey(p.face)},
+                       {"kind", grid::BoundaryKindName(p.kind)}});
   }
   return patches;
 }
@@ -105,17 +108,22 @@ absl::StatusOr<GridReport> MakeGrid(const GridFlags& flags) {
     return absl::InvalidArgumentError(
         absl::StrCat("--max-cells ", flags.max_cells, " must be >= 1"));
   }
-  auto spec = run::ReadCaseFile(flags.case_file);
-  if (!spec.ok()) return spec.status();
-  grid::GridLimits limits;
-  limits.max_cells = flags.max_cells;
-  auto grid = grid::BuildCaseGrid(
-      *spec, limits, fs::path(flags.case_file).parent_path().string());
-  if (!grid.ok()) {
-    return absl::Status(
-        grid.status().code(),
-        absl::StrCat(flags.case_file, ": ", grid.status().message()));
+  auto case_spec = spec::ReadCaseFile(flags.case_file);
+  if (!case_spec.ok()) return case_spec.status();
+  // The grid's part of the case, with the run's defaults; the grid may
+  // have several blocks (the flow solver's limit is not this command's).
+  spec::ResolveOptions options;
+  options.build_grid = false;
+  options.grid_only = true;
+  auto resolved = spec::ResolveCase(*case_spec, options);
+  if (!resolved.ok()) {
+    return WithMessagePrefix(resolved.status(), flags.case_file);
   }
+  spec::GridLimits limits;
+  limits.max_cells = flags.max_cells;
+  auto grid = spec::BuildCaseGrid(
+      resolved->spec, limits, fs::path(flags.case_file).parent_path().string());
+  if (!grid.ok()) return WithMessagePrefix(grid.status(), flags.case_file);
   GridReport report;
   report.grid = std::move(*grid);
   std::vector<grid::BlockMetrics> metrics;
@@ -150,7 +158,8 @@ void PrintText(const GridFlags& flags, const GridReport& r, std::ostream& out) {
   }
   for (const grid::BoundaryPatch& p : r.grid.grid.patches) {
     out << absl::StrFormat("  block %d %-6s %s\n", p.block,
-                           grid::BlockFaceName(p.face), p.kind);
+                           grid::BlockFaceName(p.face),
+                           grid::BoundaryKindName(p.kind));
   }
   for (const std::string& f : r.files) out << "  wrote " << f << "\n";
   if (!flags.quality) return;
@@ -192,7 +201,7 @@ CLI::App* AddGridCommand(CLI::App& app, GridFlags& flags) {
 int RunGrid(const GridFlags& flags, std::ostream& out, std::ostream& err) {
   absl::StatusOr<GridReport> report = MakeGrid(flags);
   if (!report.ok()) {
-    err << "dynderiv grid: error: " << report.status().message() << "\n";
+    PrintError(err, "grid", "", report.status());
     return ExitCodeFor(report.status());
   }
   if (flags.json) {

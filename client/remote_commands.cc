@@ -13,7 +13,7 @@
 #include "client/case_tables.h"
 #include "client/case_watch.h"
 #include "dynderiv/v1/wire_compat.pb.h"
-#include "solver/run/case_file.h"
+#include "solver/spec/case_file.h"
 
 namespace dynderiv::client {
 namespace {
@@ -163,7 +163,7 @@ int RemoteCommands::RunParsed(std::ostream& out, std::ostream& err) {
     int worst = kExitOk;
     std::vector<std::string> ids;
     for (const std::string& file : case_files_) {
-      auto spec = run::ReadCaseFile(file);
+      auto spec = spec::ReadCaseFile(file);
       if (!spec.ok()) {
         err << "dynderiv submit: " << spec.status().message() << "\n";
         return kExitBadRequest;

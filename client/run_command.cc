@@ -11,17 +11,16 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "client/error_output.h"
 #include "client/exit_code.h"
 #include "client/output_directory.h"
 #include "client/result_json.h"
 #include "solver/grid/vtk_writer.h"
 #include "solver/ident/history_csv.h"
-#include "solver/run/case_file.h"
 #include "solver/run/case_run.h"
 #include "solver/run/checkpoint.h"
-#include "solver/run/flow_setup.h"
-#include "solver/run/run_plan.h"
-#include "solver/theory/case_estimates.h"
+#include "solver/spec/case_file.h"
+#include "solver/spec/resolved_case.h"
 
 namespace dynderiv::client {
 namespace {
@@ -118,7 +117,8 @@ std::vector<grid::CellField> FieldList(const run::FlowFields& f) {
 // by flow.pvd (a ParaView collection with t* as the time of each file).
 class VtkSnapshotWriter : public run::RunObserver {
  public:
-  VtkSnapshotWriter(const fs::path& dir, const run::FlowSetup& setup, int every)
+  VtkSnapshotWriter(const fs::path& dir, const spec::FlowSetup& setup,
+                    int every)
       : dir_(dir), setup_(setup), every_(every) {}
   int SnapshotInterval() const override { return every_; }
   void OnSnapshot(int step, double t, const run::FlowFields& fields,
@@ -165,7 +165,7 @@ class VtkSnapshotWriter : public run::RunObserver {
   }
 
   fs::path dir_;
-  const run::FlowSetup& setup_;
+  const spec::FlowSetup& setup_;
   int every_;
   std::map<int, std::string> entries_;
   absl::Status status_;
@@ -181,7 +181,7 @@ absl::Status WriteText(const fs::path& path, const std::string& text) {
 }
 
 absl::Status WriteSteadyOutputs(const fs::path& dir,
-                                const run::FlowSetup& setup,
+                                const spec::FlowSetup& setup,
                                 const run::SteadyResult& result) {
   std::string csv = "iteration,residual\n";
   for (size_t n = 0; n < result.residual_history.size(); ++n) {
@@ -194,12 +194,12 @@ absl::Status WriteSteadyOutputs(const fs::path& dir,
 }
 
 absl::Status WriteHistory(const fs::path& dir, const v1::CaseSpec& spec,
-                          const run::RunPlan& plan,
+                          const spec::RunPlan& plan,
                           const run::CaseResult& result) {
   std::vector<std::string> comments = {
       absl::StrCat("dynderiv time history: ", spec.name()),
-      absl::StrCat("motion ", run::MotionKindName(plan.kind))};
-  if (plan.kind == run::MotionKind::kFree) {
+      absl::StrCat("motion ", spec::MotionKindName(plan.kind))};
+  if (plan.kind == spec::MotionKind::kFree) {
     comments.push_back(absl::StrFormat("inertia %.17g damping %.17g",
                                        plan.inertia, plan.damping));
   } else {
@@ -219,12 +219,13 @@ absl::Status WriteHistory(const fs::path& dir, const v1::CaseSpec& spec,
   return absl::OkStatus();
 }
 
-nlohmann::json ResultJson(const v1::CaseSpec& spec, const run::RunPlan& plan,
-                          const run::FlowSetup& setup, const run::CaseResult& r,
+nlohmann::json ResultJson(const v1::CaseSpec& spec, const spec::RunPlan& plan,
+                          const spec::FlowSetup& setup,
+                          const run::CaseResult& r,
                           const std::vector<theory::TheoryEstimate>& e) {
   nlohmann::json doc = {
       {"case", spec.name()},
-      {"motion", run::MotionKindName(plan.kind)},
+      {"motion", spec::MotionKindName(plan.kind)},
       {"coefficients", CoefficientsJson(r.coefficients)},
       {"derivatives", DerivativesJson(r.identification.derivatives)},
       {"estimates", EstimatesJson(e, plan.normalization)},
@@ -234,8 +235,8 @@ nlohmann::json ResultJson(const v1::CaseSpec& spec, const run::RunPlan& plan,
       {"cancelled", r.cancelled},
       {"warnings", r.warnings},
       {"cells", setup.grid.grid.CellCount()}};
-  if (plan.kind == run::MotionKind::kSteady ||
-      plan.kind == run::MotionKind::kRotary) {
+  if (plan.kind == spec::MotionKind::kSteady ||
+      plan.kind == spec::MotionKind::kRotary) {
     doc["iterations"] = r.steady.convergence.iterations;
     doc["residual_drop"] = r.steady.convergence.orders_dropped;
   } else {
@@ -243,7 +244,7 @@ nlohmann::json ResultJson(const v1::CaseSpec& spec, const run::RunPlan& plan,
     doc["identification"] = {{"frequency", id.frequency},
                              {"cycles_used", id.cycles_used},
                              {"window", {id.window_start, id.window_end}}};
-    if (plan.kind == run::MotionKind::kFree) {
+    if (plan.kind == spec::MotionKind::kFree) {
       doc["identification"]["regime"] = id.regime;
     } else {
       doc["identification"]["harmonic_ratio"] = id.harmonic_ratio;
@@ -310,12 +311,8 @@ CLI::App* AddRunCommand(CLI::App& app, RunFlags& flags) {
 
 int RunRun(const RunFlags& flags, std::ostream& out, std::ostream& err) {
   auto fail = [&](const absl::Status& s) {
-    err << "dynderiv run: error: " << s.message() << "\n";
+    PrintError(err, "run", "", s);
     return ExitCodeFor(s);
-  };
-  auto in_case = [&](const absl::Status& s) {
-    return absl::Status(s.code(),
-                        absl::StrCat(flags.case_file, ": ", s.message()));
   };
   if (flags.progress_every < 1) {
     return fail(absl::InvalidArgumentError(absl::StrCat(
@@ -334,24 +331,27 @@ int RunRun(const RunFlags& flags, std::ostream& out, std::ostream& err) {
     return fail(absl::InvalidArgumentError(
         "--resume needs --out DIR (the directory holding checkpoint.bin)"));
   }
-  auto spec = run::ReadCaseFile(flags.case_file);
-  if (!spec.ok()) return fail(spec.status());
-  auto plan = run::MakeRunPlan(*spec);
-  if (!plan.ok()) return fail(in_case(plan.status()));
-  auto estimates = theory::EstimatesForCase(*spec);
-  if (!estimates.ok()) return fail(in_case(estimates.status()));
-  grid::GridLimits limits;
-  limits.max_cells = flags.max_cells;
-  auto setup = run::MakeFlowSetup(
-      *spec, limits, fs::path(flags.case_file).parent_path().string());
-  if (!setup.ok()) return fail(in_case(setup.status()));
+  auto case_spec = spec::ReadCaseFile(flags.case_file);
+  if (!case_spec.ok()) return fail(case_spec.status());
+  spec::ResolveOptions options;
+  options.grid_limits.max_cells = flags.max_cells;
+  options.case_dir = fs::path(flags.case_file).parent_path().string();
+  auto resolved = spec::ResolveCase(*case_spec, options);
+  if (!resolved.ok()) {
+    PrintError(err, "run", flags.case_file, resolved.status());
+    return ExitCodeFor(resolved.status());
+  }
+  const v1::CaseSpec* spec = &resolved->spec;
+  const spec::RunPlan* plan = &resolved->plan;
+  spec::FlowSetup* setup = &resolved->flow;
+  const std::vector<theory::TheoryEstimate>* estimates = &resolved->estimates;
   if (flags.threads > 0) setup->threads = flags.threads;
-  const bool unsteady = plan->kind != run::MotionKind::kSteady &&
-                        plan->kind != run::MotionKind::kRotary;
+  const bool unsteady = plan->kind != spec::MotionKind::kSteady &&
+                        plan->kind != spec::MotionKind::kRotary;
   if (flags.resume && !unsteady) {
     return fail(absl::InvalidArgumentError(
         absl::StrCat("--resume applies to unsteady motions; this case is ",
-                     run::MotionKindName(plan->kind))));
+                     spec::MotionKindName(plan->kind))));
   }
   if (!flags.out_dir.empty()) {
     if (auto s = MakeOutputDirectory(flags.out_dir); !s.ok()) return fail(s);
@@ -370,10 +370,10 @@ int RunRun(const RunFlags& flags, std::ostream& out, std::ostream& err) {
     controls.checkpoint_path = (dir / "checkpoint.bin").string();
   }
   controls.resume = flags.resume;
-  controls.spec_fingerprint = run::SpecFingerprint(*spec);
+  controls.spec_fingerprint = resolved->fingerprint;
   if (!flags.quiet) {
     err << setup->grid.description << "\n"
-        << absl::StrFormat("motion %s", run::MotionKindName(plan->kind));
+        << absl::StrFormat("motion %s", spec::MotionKindName(plan->kind));
     if (unsteady) {
       err << absl::StrFormat(", time step %.6g, at most %d steps",
                              plan->time_step, plan->max_steps);

@@ -118,8 +118,10 @@ int ReportRpcError(const grpc::Status& status, const std::string& command,
     for (const auto& any : details.details()) {
       v1::BadRequest bad;
       if (!bad.ParseFromString(any.value())) continue;
+      // One line per bad field (the message lists them all on one).
+      if (bad.field_violations_size() < 2) continue;
       for (const auto& v : bad.field_violations()) {
-        if (!v.field().empty()) err << "  field: " << v.field() << "\n";
+        err << "  " << v.description() << "\n";
       }
     }
   }

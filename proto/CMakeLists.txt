@@ -2,6 +2,7 @@
 # gRPC). dynderiv_proto_grpc: the service stubs for the daemon and clients.
 set(DYNDERIV_PROTOS
   ${CMAKE_CURRENT_SOURCE_DIR}/dynderiv/v1/case.proto
+  ${CMAKE_CURRENT_SOURCE_DIR}/dynderiv/v1/field_violation.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/dynderiv/v1/wire_compat.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/dynderiv/v1/service.proto)
 set(DYNDERIV_PROTO_OUT ${CMAKE_CURRENT_BINARY_DIR}/gen)
@@ -31,6 +32,7 @@ find_program(DYNDERIV_GRPC_PYTHON_PLUGIN grpc_python_plugin REQUIRED)
 set(DYNDERIV_PY_OUT ${CMAKE_BINARY_DIR}/python)
 set(DYNDERIV_PY_STUBS
   ${DYNDERIV_PY_OUT}/dynderiv/v1/case_pb2.py
+  ${DYNDERIV_PY_OUT}/dynderiv/v1/field_violation_pb2.py
   ${DYNDERIV_PY_OUT}/dynderiv/v1/wire_compat_pb2.py
   ${DYNDERIV_PY_OUT}/dynderiv/v1/service_pb2.py
   ${DYNDERIV_PY_OUT}/dynderiv/v1/service_pb2_grpc.py)

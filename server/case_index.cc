@@ -4,7 +4,7 @@
 #include <google/protobuf/reflection.h>
 
 #include "absl/strings/str_cat.h"
-#include "solver/geometry/geometry_from_spec.h"
+#include "solver/spec/geometry_from_spec.h"
 
 namespace dynderiv::server {
 namespace {
@@ -58,17 +58,17 @@ void CollectParameters(const google::protobuf::Message& message,
 }  // namespace
 
 absl::StatusOr<CaseIndex> IndexCase(const v1::CaseSpec& spec,
-                                    const run::RunPlan& plan,
+                                    const spec::RunPlan& plan,
                                     int64_t grid_cells) {
-  auto geometry = geometry::GeometryFromSpec(spec.geometry());
+  auto geometry = spec::GeometryFromSpec(spec.geometry());
   if (!geometry.ok()) return geometry.status();
   CaseIndex index;
   index.family = FamilyOf(geometry->family);
-  index.motion = run::MotionKindName(plan.kind);
+  index.motion = spec::MotionKindName(plan.kind);
   index.mach = spec.flow().mach();
   index.alpha_deg = spec.flow().alpha_deg() + plan.mean_deg;
   index.reduced_frequency = plan.reduced_frequency;
-  index.amplitude_deg = plan.kind == run::MotionKind::kFree
+  index.amplitude_deg = plan.kind == spec::MotionKind::kFree
                             ? spec.motion().free().initial_deg()
                             : plan.amplitude_deg;
   const double x = spec.reference().moment_center().x();

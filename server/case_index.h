@@ -8,7 +8,7 @@
 #include "absl/status/statusor.h"
 #include "dynderiv/v1/case.pb.h"
 #include "dynderiv/v1/service.pb.h"
-#include "solver/run/run_plan.h"
+#include "solver/spec/run_plan.h"
 
 namespace dynderiv::server {
 
@@ -16,7 +16,7 @@ namespace dynderiv::server {
 // validated spec (QueryDerivativesRequest documents each).
 struct CaseIndex {
   v1::GeometryFamily family = v1::GEOMETRY_FAMILY_UNSPECIFIED;
-  std::string motion;  // run::MotionKindName
+  std::string motion;  // spec::MotionKindName
   double mach = 0.0;
   // Mean incidence: flow.alpha_deg plus the motion's mean_deg.
   double alpha_deg = 0.0;
@@ -35,7 +35,7 @@ struct CaseIndex {
 // REQUIRES: `spec` passed MakeRunPlan and MakeFlowSetup (`plan` is its
 // plan, `grid_cells` its grid's size).
 absl::StatusOr<CaseIndex> IndexCase(const v1::CaseSpec& spec,
-                                    const run::RunPlan& plan,
+                                    const spec::RunPlan& plan,
                                     int64_t grid_cells);
 
 }  // namespace dynderiv::server

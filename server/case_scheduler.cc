@@ -4,6 +4,7 @@
 #include "server/case_id.h"
 #include "server/server_log.h"
 #include "server/spec_hash.h"
+#include "solver/status/field_violation.h"
 
 namespace dynderiv::server {
 
@@ -34,24 +35,27 @@ absl::StatusOr<SubmitOutcome> CaseScheduler::Submit(const SubmitRequest& r) {
         "after it restarts");
   }
   if (r.priority < -100 || r.priority > 100) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("priority = ", r.priority, " is outside [-100, 100]"));
+    return InvalidField("priority", absl::StrCat(r.priority),
+                        "must be in [-100, 100]");
   }
   if (r.request_id.size() > 128) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("request_id has ", r.request_id.size(),
-                     " characters; at most 128 are allowed"));
+    return InvalidField("request_id",
+                        absl::StrCat(r.request_id.size(), " characters"),
+                        "at most 128 are allowed");
   }
-  auto index = ValidateCase(r.spec, limits_);
-  if (!index.ok()) return index.status();
+  auto validated = ValidateCase(r.spec, limits_);
+  // The request's spec fields are "spec.…" on the wire.
+  if (!validated.ok()) return PrefixFieldPaths(validated.status(), "spec");
   NewCase c;
-  c.spec = r.spec;
-  c.spec_hash = CanonicalSpecHash(r.spec);
+  // What runs: the spec with its defaults applied (the case page and
+  // GetCase show it; the worker resolves it again to the same case).
+  c.spec = validated->resolved.spec;
+  c.spec_hash = CanonicalSpecHash(validated->resolved.canonical_bytes);
   c.request_id = r.request_id;
   c.priority = r.priority;
   c.owner = r.owner;
   c.force = r.force;
-  c.index = *std::move(index);
+  c.index = std::move(validated->index);
   std::lock_guard<std::mutex> lock(admit_mu_);
   // A repeat of an accepted request is answered even when the queue is
   // full; only a new case needs room.

@@ -6,6 +6,7 @@
 #include "absl/status/statusor.h"
 #include "dynderiv/v1/case.pb.h"
 #include "server/case_index.h"
+#include "solver/spec/resolved_case.h"
 
 namespace dynderiv::server {
 
@@ -16,14 +17,20 @@ struct CaseLimits {
   int max_tags = 32;
 };
 
+struct ValidatedCase {
+  spec::ResolvedCase resolved;
+  CaseIndex index;
+};
+
 // The whole case checked before it is queued, as the runner will see it:
-// the name and tags, the motion, numerics and identification (MakeRunPlan),
-// the geometry and the generated grid (MakeFlowSetup). INVALID_ARGUMENT
-// naming the field, the value and what is allowed; RESOURCE_EXHAUSTED for
-// a grid or a run past `limits`. Grids from files (grid.plot3d_file) are
-// refused: a remote client must not name files on the daemon's machine.
-absl::StatusOr<CaseIndex> ValidateCase(const v1::CaseSpec& spec,
-                                       const CaseLimits& limits);
+// the name and tags, then spec::ResolveCase (motion, numerics,
+// identification, geometry, and the generated grid). INVALID_ARGUMENT with
+// a violation for every bad field (status/field_violation.h);
+// RESOURCE_EXHAUSTED for a grid or a run past `limits`. Grids from files
+// (grid.plot3d_file) are refused: a remote client must not name files on
+// the daemon's machine.
+absl::StatusOr<ValidatedCase> ValidateCase(const v1::CaseSpec& spec,
+                                           const CaseLimits& limits);
 
 }  // namespace dynderiv::server
 

@@ -9,10 +9,9 @@ namespace dynderiv::server {
 namespace {
 
 grpc::ServerUnaryReactor* Reply(grpc::CallbackServerContext* context,
-                                const absl::Status& status,
-                                const std::string& field_prefix = "") {
+                                const absl::Status& status) {
   grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
-  reactor->Finish(ToGrpcStatus(status, field_prefix));
+  reactor->Finish(ToGrpcStatus(status));
   return reactor;
 }
 
@@ -42,12 +41,7 @@ grpc::ServerUnaryReactor* DerivativeServiceImpl::SubmitCase(
   submit.force = request->force();
   submit.owner = who->name;
   auto outcome = scheduler_.Submit(submit);
-  if (!outcome.ok()) {
-    // Spec fields are reported under "spec."; the request's own are not.
-    const std::string field = LeadingFieldPath(outcome.status().message());
-    const bool own = field == "priority" || field == "request_id";
-    return Reply(context, outcome.status(), own ? "" : "spec.");
-  }
+  if (!outcome.ok()) return Reply(context, outcome.status());
   *response->mutable_case_() = std::move(outcome->c);
   response->set_existing(outcome->existing);
   return Reply(context, absl::OkStatus());

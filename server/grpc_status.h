@@ -9,14 +9,12 @@ namespace dynderiv::server {
 
 // The one place absl::Status becomes grpc::Status. The codes are the same
 // canonical codes; INVALID_ARGUMENT also carries a google.rpc.BadRequest
-// (see error_details.proto) naming the field the message starts with,
-// prefixed by `field_prefix` ("spec." for a case spec).
-grpc::Status ToGrpcStatus(const absl::Status& status,
-                          const std::string& field_prefix = "");
-
-// The field path an error message starts with ("motion.pitch.k = …" →
-// "motion.pitch.k"); empty when it names none.
-std::string LeadingFieldPath(absl::string_view message);
+// (see error_details.proto) with one field violation per violation the
+// status carries (status/field_violation.h): the field is its path as
+// given ("spec.flow.mach" for a case spec, "priority" for the request's
+// own), the description "path = value: allowed". A status without
+// violations gets one violation with no field and its message.
+grpc::Status ToGrpcStatus(const absl::Status& status);
 
 }  // namespace dynderiv::server
 

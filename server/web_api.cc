@@ -10,6 +10,7 @@
 #include "absl/strings/str_split.h"
 #include "server/case_id.h"
 #include "server/request_checks.h"
+#include "solver/status/field_violation.h"
 
 namespace dynderiv::server {
 namespace {
@@ -44,8 +45,8 @@ std::vector<std::string> All(const Params& q, const std::string& key) {
 
 absl::Status Invalid(const std::string& key, const std::string& value,
                      const std::string& allowed) {
-  return absl::InvalidArgumentError(
-      absl::StrCat(key, " = \"", value.substr(0, 64), "\" is not ", allowed));
+  return InvalidField(key, absl::StrCat("\"", value.substr(0, 64), "\""),
+                      absl::StrCat("must be ", allowed));
 }
 
 absl::StatusOr<uint32_t> Unsigned(const Params& q, const std::string& key) {
@@ -132,7 +133,19 @@ WebReply ErrorReply(const absl::Status& status) {
     default:
       break;
   }
-  return {code, {{"error", std::string(status.message())}}};
+  nlohmann::json body = {{"error", std::string(status.message())}};
+  // Every bad parameter as data, the same violations gRPC's BadRequest
+  // and the CLI show.
+  const std::vector<FieldViolation> violations = FieldViolationsOf(status);
+  if (!violations.empty()) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const FieldViolation& v : violations) {
+      list.push_back(
+          {{"field", v.path}, {"value", v.value}, {"allowed", v.allowed}});
+    }
+    body["violations"] = std::move(list);
+  }
+  return {code, std::move(body)};
 }
 
 WebReply WebApi::Cases(const Params& q) {

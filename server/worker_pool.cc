@@ -9,20 +9,17 @@
 #include "server/derivative_proto.h"
 #include "server/server_log.h"
 #include "server/store_recorder.h"
-#include "solver/grid/grid_from_spec.h"
 #include "solver/run/case_run.h"
 #include "solver/run/checkpoint.h"
-#include "solver/run/flow_setup.h"
-#include "solver/run/run_plan.h"
-#include "solver/theory/case_estimates.h"
+#include "solver/spec/resolved_case.h"
 
 namespace dynderiv::server {
 namespace {
 
 namespace fs = std::filesystem;
 
-bool IsUnsteady(run::MotionKind kind) {
-  return kind != run::MotionKind::kSteady && kind != run::MotionKind::kRotary;
+bool IsUnsteady(spec::MotionKind kind) {
+  return kind != spec::MotionKind::kSteady && kind != spec::MotionKind::kRotary;
 }
 
 // The stored history of a resumed run is the checkpoint's: every step up
@@ -133,17 +130,17 @@ void WorkerPool::RunOne(int64_t id) {
   const fs::path checkpoint = dir / "checkpoint.bin";
 
   auto execute = [&]() -> absl::StatusOr<v1::GetDerivativesResponse> {
-    auto plan = run::MakeRunPlan(spec);
-    if (!plan.ok()) return plan.status();
-    grid::GridLimits limits;
-    limits.max_cells = options_.limits.max_cells;
-    auto setup = run::MakeFlowSetup(spec, limits, "");
-    if (!setup.ok()) return setup.status();
+    spec::ResolveOptions resolve;
+    resolve.grid_limits.max_cells = options_.limits.max_cells;
+    auto resolved = spec::ResolveCase(spec, resolve);
+    if (!resolved.ok()) return resolved.status();
+    const spec::RunPlan* plan = &resolved->plan;
+    spec::FlowSetup* setup = &resolved->flow;
     if (setup->threads == 0) setup->threads = options_.threads_per_case;
     run::RunControls controls;
     controls.cancel = &running->token;
     controls.observers.push_back(&recorder);
-    controls.spec_fingerprint = run::SpecFingerprint(spec);
+    controls.spec_fingerprint = resolved->fingerprint;
     if (IsUnsteady(plan->kind)) {
       std::error_code ec;
       fs::create_directories(dir, ec);
@@ -170,19 +167,16 @@ void WorkerPool::RunOne(int64_t id) {
       if (auto s = history_.ClearResiduals(id); !s.ok()) return s;
     }
     LogInfo(name, ": running \"", spec.name(), "\" (",
-            run::MotionKindName(plan->kind), ", ", setup->grid.grid.CellCount(),
-            " cells, ", setup->threads, " threads)");
+            spec::MotionKindName(plan->kind), ", ",
+            setup->grid.grid.CellCount(), " cells, ", setup->threads,
+            " threads)");
     auto result = run::RunCase(*setup, *plan, controls);
     if (auto s = recorder.Finish(); !s.ok()) return s;
     if (!result.ok()) return result.status();
     if (result->cancelled) return absl::CancelledError("");
-    auto lref = grid::ReferenceLength(spec);
-    if (!lref.ok()) return lref.status();
-    auto area = grid::ReferenceArea(spec, *lref);
-    if (!area.ok()) return area.status();
     DerivativeContext context;
-    context.reference_length = *lref;
-    context.reference_area = *area;
+    context.reference_length = setup->reference_length;
+    context.reference_area = setup->reference_area;
     context.moment_center.set_x(spec.reference().moment_center().x());
     context.moment_center.set_y(spec.reference().moment_center().y());
     context.moment_center.set_z(spec.reference().moment_center().z());
@@ -192,11 +186,8 @@ void WorkerPool::RunOne(int64_t id) {
     context.provenance.set_grid_cells(setup->grid.grid.CellCount());
     *context.provenance.mutable_time() =
         google::protobuf::util::TimeUtil::GetCurrentTime();
-    auto estimates = theory::EstimatesForCase(spec);
-    return DerivativesResponse(
-        result->identification,
-        estimates.ok() ? *estimates : std::vector<theory::TheoryEstimate>{},
-        result->warnings, context);
+    return DerivativesResponse(result->identification, resolved->estimates,
+                               result->warnings, context);
   };
 
   auto response = execute();

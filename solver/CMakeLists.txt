@@ -1,74 +1,86 @@
-# dynderiv_solver: the numerical core. No gRPC, no SQLite, never prints.
-add_library(dynderiv_solver
-  flow/boundary_conditions.cc
-  flow/flow_block.cc
-  flow/flux_scheme.cc
-  flow/freestream_spec.cc
-  flow/residual.cc
-  geometry/analytic_bodies.cc
-  geometry/geometry_from_spec.cc
-  geometry/profile_body.cc
-  geometry/section_shape.cc
-  geometry/segmented_body.cc
-  grid/block_metrics.cc
-  grid/body_of_revolution_grid.cc
-  grid/elliptic_smoothing.cc
-  grid/grid_from_spec.cc
-  grid/grid_quality.cc
-  grid/normal_line_mesh.cc
-  grid/outer_boundary.cc
-  grid/output_file.cc
-  grid/plot3d.cc
-  grid/section_grid.cc
-  grid/structured_block.cc
-  grid/vtk_writer.cc
-  grid/wall_clustering.cc
-  ident/chirp_z.cc
-  ident/chirp_z_method.cc
-  ident/derivative.cc
-  ident/forced_identification.cc
-  ident/forced_method_registry.cc
-  ident/forced_problem.cc
-  ident/fourier_method.cc
-  ident/fourier_weights.cc
-  ident/free_identification.cc
-  ident/free_method_registry.cc
-  ident/free_problem.cc
-  ident/free_regression.cc
-  ident/frequency_estimate.cc
-  ident/harmonic_fit.cc
-  ident/history_csv.cc
-  ident/integral_method.cc
-  ident/least_squares.cc
-  ident/log_decrement_method.cc
-  ident/modal_fit_method.cc
-  ident/motion_projection.cc
-  ident/phase_method.cc
-  ident/regression_method.cc
-  ident/time_history.cc
-  loads/force_integrator.cc
-  motion/free_pitch_oscillator.cc
-  motion/prescribed_motion.cc
-  numerics/arc_length.cc
-  run/case_file.cc
-  run/case_run.cc
-  run/checkpoint.cc
-  run/flow_fields.cc
-  run/flow_setup.cc
-  run/run_plan.cc
-  run/steady_run.cc
-  run/unsteady_run.cc
-  theory/case_estimates.cc
-  theory/estimate.cc
-  theory/newtonian_theory.cc
-  theory/slender_body_theory.cc
-  theory/thin_section_theory.cc
-  time/dual_time_stepper.cc
-  time/lu_sgs.cc
-  time/pseudo_time.cc
-  numerics/cubic_spline.cc)
-target_include_directories(dynderiv_solver PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dynderiv_solver
-  PUBLIC dynderiv_proto absl::status absl::statusor absl::strings
-    absl::str_format Eigen3::Eigen OpenMP::OpenMP_CXX
-  PRIVATE dynderiv_options)
+# The numerical core: no gRPC, no SQLite, never prints. One library per
+# module, each linked only to the modules below it (DESIGN.md, "Each solver
+# module is its own build target"); tests/solver/layering_test.py checks
+# the include graph against the same order.
+#
+#   status, numerics                       the bottom
+#   geometry  → numerics
+#   grid      → geometry
+#   flow      → grid
+#   time, motion, loads → flow
+#   ident     → numerics
+#   theory    → geometry, ident
+#   spec      → all of the above: defaults, validation, the resolved case
+#   run       → spec: resolved case → simulation → observers → results
+function(dynderiv_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_library(dynderiv_${name} ${M_SOURCES})
+  target_include_directories(dynderiv_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(dynderiv_${name}
+    PUBLIC ${M_DEPENDS} absl::status absl::statusor absl::strings
+      absl::str_format Eigen3::Eigen
+    PRIVATE dynderiv_options)
+endfunction()
+
+dynderiv_module(status
+  SOURCES status/field_violation.cc
+  DEPENDS dynderiv_proto absl::cord)
+dynderiv_module(numerics
+  SOURCES numerics/arc_length.cc numerics/cubic_spline.cc)
+dynderiv_module(geometry
+  SOURCES geometry/analytic_bodies.cc geometry/profile_body.cc
+    geometry/section_shape.cc geometry/segmented_body.cc
+  DEPENDS dynderiv_numerics dynderiv_status)
+dynderiv_module(grid
+  SOURCES grid/block_metrics.cc grid/body_of_revolution_grid.cc
+    grid/boundary_kind.cc grid/elliptic_smoothing.cc grid/grid_quality.cc
+    grid/normal_line_mesh.cc grid/outer_boundary.cc grid/output_file.cc
+    grid/plot3d.cc grid/section_grid.cc grid/structured_block.cc
+    grid/vtk_writer.cc grid/wall_clustering.cc
+  DEPENDS dynderiv_geometry OpenMP::OpenMP_CXX)
+dynderiv_module(flow
+  SOURCES flow/boundary_conditions.cc flow/flow_block.cc
+    flow/looping_flight.cc flow/residual.cc
+  DEPENDS dynderiv_grid OpenMP::OpenMP_CXX)
+dynderiv_module(time
+  SOURCES time/dual_time_stepper.cc time/lu_sgs.cc time/pseudo_time.cc
+  DEPENDS dynderiv_flow)
+dynderiv_module(motion
+  SOURCES motion/free_pitch_oscillator.cc motion/prescribed_motion.cc
+  DEPENDS dynderiv_flow)
+dynderiv_module(loads
+  SOURCES loads/force_integrator.cc
+  DEPENDS dynderiv_flow)
+dynderiv_module(ident
+  SOURCES ident/chirp_z.cc ident/chirp_z_method.cc ident/derivative.cc
+    ident/forced_identification.cc ident/forced_method_registry.cc
+    ident/forced_problem.cc ident/fourier_method.cc ident/fourier_weights.cc
+    ident/free_identification.cc ident/free_method_registry.cc
+    ident/free_problem.cc ident/free_regression.cc
+    ident/frequency_estimate.cc ident/harmonic_fit.cc ident/history_csv.cc
+    ident/integral_method.cc ident/least_squares.cc
+    ident/log_decrement_method.cc ident/modal_fit_method.cc
+    ident/motion_projection.cc ident/phase_method.cc
+    ident/regression_method.cc ident/time_history.cc
+  DEPENDS dynderiv_numerics)
+dynderiv_module(theory
+  SOURCES theory/estimate.cc theory/newtonian_theory.cc
+    theory/slender_body_theory.cc theory/thin_section_theory.cc
+  DEPENDS dynderiv_geometry dynderiv_ident)
+dynderiv_module(spec
+  SOURCES spec/canonical_spec.cc spec/case_defaults.cc
+    spec/case_estimates.cc spec/case_file.cc spec/field_checks.cc
+    spec/flow_setup.cc spec/freestream.cc spec/geometry_from_spec.cc
+    spec/grid_from_spec.cc spec/motion_from_spec.cc spec/resolved_case.cc
+    spec/run_plan.cc
+  DEPENDS dynderiv_proto dynderiv_status dynderiv_grid dynderiv_flow
+    dynderiv_time dynderiv_motion dynderiv_loads dynderiv_ident
+    dynderiv_theory)
+dynderiv_module(run
+  SOURCES run/case_run.cc run/checkpoint.cc run/flow_fields.cc
+    run/steady_run.cc run/unsteady_run.cc
+  DEPENDS dynderiv_spec OpenMP::OpenMP_CXX)
+
+# The whole core, for the server, the clients and the tests.
+add_library(dynderiv_solver INTERFACE)
+target_link_libraries(dynderiv_solver INTERFACE dynderiv_run)

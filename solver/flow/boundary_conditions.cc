@@ -46,20 +46,6 @@ Primitive FarFieldState(const IdealGas& gas, const Primitive& inside,
 
 }  // namespace
 
-absl::StatusOr<BoundaryKind> ParseBoundaryKind(const std::string& key) {
-  if (key == "wall") return BoundaryKind::kWall;
-  if (key == "far_field") return BoundaryKind::kFarField;
-  if (key == "supersonic_inflow") return BoundaryKind::kSupersonicInflow;
-  if (key == "supersonic_outflow") return BoundaryKind::kSupersonicOutflow;
-  if (key == "symmetry") return BoundaryKind::kSymmetry;
-  if (key == "axis") return BoundaryKind::kAxis;
-  if (key == "periodic") return BoundaryKind::kPeriodic;
-  return absl::InvalidArgumentError(absl::StrFormat(
-      "boundary kind \"%s\" is not known; use wall, far_field, "
-      "supersonic_inflow, supersonic_outflow, symmetry, axis or periodic",
-      key));
-}
-
 std::vector<BoundaryRow> BoundaryRows(const FlowBlock& block,
                                       const grid::BoundaryPatch& patch) {
   const int face = static_cast<int>(patch.face);
@@ -110,12 +96,12 @@ std::vector<BoundaryRow> BoundaryRows(const FlowBlock& block,
 
 void ApplyBoundaryConditions(const FlowBlock& block, const IdealGas& gas,
                              const Primitive& freestream,
-                             const std::vector<BoundaryKind>& kinds,
+                             const std::vector<grid::BoundaryKind>& kinds,
                              const std::vector<std::vector<BoundaryRow>>& rows,
                              std::vector<double>& u) {
   double* q = u.data();
   for (size_t p = 0; p < kinds.size(); ++p) {
-    const BoundaryKind kind = kinds[p];
+    const grid::BoundaryKind kind = kinds[p];
     const std::vector<BoundaryRow>& patch_rows = rows[p];
 #pragma omp parallel for schedule(static)
     for (size_t r = 0; r < patch_rows.size(); ++r) {
@@ -126,7 +112,7 @@ void ApplyBoundaryConditions(const FlowBlock& block, const IdealGas& gas,
       const double* i0 = q + kVars * row.inside[0];
       const double* i1 = q + kVars * row.inside[1];
       switch (kind) {
-        case BoundaryKind::kPeriodic: {
+        case grid::BoundaryKind::kPeriodic: {
           const double* o0 = q + kVars * row.opposite[0];
           const double* o1 = q + kVars * row.opposite[1];
           for (int m = 0; m < kVars; ++m) {
@@ -135,15 +121,15 @@ void ApplyBoundaryConditions(const FlowBlock& block, const IdealGas& gas,
           }
           break;
         }
-        case BoundaryKind::kAxis:
-        case BoundaryKind::kSupersonicOutflow:
+        case grid::BoundaryKind::kAxis:
+        case grid::BoundaryKind::kSupersonicOutflow:
           for (int m = 0; m < kVars; ++m) g0[m] = g1[m] = i0[m];
           break;
-        case BoundaryKind::kSupersonicInflow:
+        case grid::BoundaryKind::kSupersonicInflow:
           Store(gas, freestream, g0);
           Store(gas, freestream, g1);
           break;
-        case BoundaryKind::kFarField: {
+        case grid::BoundaryKind::kFarField: {
           const Eigen::Vector3d n = row.outward * faces.normal[row.face];
           const Primitive b =
               FarFieldState(gas, gas.ToPrimitive(i0), freestream, n,
@@ -152,14 +138,14 @@ void ApplyBoundaryConditions(const FlowBlock& block, const IdealGas& gas,
           Store(gas, b, g1);
           break;
         }
-        case BoundaryKind::kWall:
-        case BoundaryKind::kSymmetry: {
+        case grid::BoundaryKind::kWall:
+        case grid::BoundaryKind::kSymmetry: {
           const Eigen::Vector3d n = faces.normal[row.face];
           const Eigen::Vector3d& x0 = faces.centre0[row.face];
           const Eigen::Vector3d v = block.GridVelocity(x0);
           Primitive w0 = Mirror(gas.ToPrimitive(i0), n, v);
           Primitive w1 = Mirror(gas.ToPrimitive(i1), n, v);
-          if (kind == BoundaryKind::kWall) {
+          if (kind == grid::BoundaryKind::kWall) {
             // p_ghost = p_inside + ∂p/∂n_out · 2·depth, ∂p/∂n_out = −ρ a·n_out.
             const double an = row.outward * block.GridAcceleration(x0).dot(n);
             w0[4] -= 2.0 * row.depth[0] * w0[0] * an;

@@ -10,19 +10,6 @@
 
 namespace dynderiv::flow {
 
-// The boundary registry: case-spec keys to conditions.
-enum class BoundaryKind {
-  kWall,               // slip wall, moving with the grid
-  kFarField,           // characteristic (Riemann invariants), moving grid
-  kSupersonicInflow,   // freestream imposed
-  kSupersonicOutflow,  // extrapolated
-  kSymmetry,           // mirror plane
-  kAxis,               // degenerate faces (zero area); ghosts extrapolated
-  kPeriodic,           // seam: ghosts from the opposite face
-};
-
-absl::StatusOr<BoundaryKind> ParseBoundaryKind(const std::string& key);
-
 // One cell row normal to a boundary face: the face, and the cells at depth
 // 0 and 1 inside and outside (ghosts), as FlowBlock::Cell indices. In a
 // direction one cell thick, depth 1 inside is the same cell as depth 0.
@@ -54,7 +41,7 @@ std::vector<BoundaryRow> BoundaryRows(const FlowBlock& block,
 // upstream.
 void ApplyBoundaryConditions(const FlowBlock& block, const IdealGas& gas,
                              const Primitive& freestream,
-                             const std::vector<BoundaryKind>& kinds,
+                             const std::vector<grid::BoundaryKind>& kinds,
                              const std::vector<std::vector<BoundaryRow>>& rows,
                              std::vector<double>& u);
 

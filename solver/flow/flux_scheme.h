@@ -1,10 +1,6 @@
 #ifndef DYNDERIV_SOLVER_FLOW_FLUX_SCHEME_H_
 #define DYNDERIV_SOLVER_FLOW_FLUX_SCHEME_H_
 
-#include <string>
-
-#include "absl/status/statusor.h"
-
 namespace dynderiv::flow {
 
 // The inviscid discretization, chosen by numerics.scheme / .limiter.
@@ -30,13 +26,6 @@ struct SchemeOptions {
   // False: first-order (piecewise-constant) reconstruction.
   bool second_order = true;
 };
-
-// Registry lookup: scheme key "nnd" or "roe" (empty = "nnd"), limiter key
-// "minmod" or "van_albada" (empty = the scheme's default). INVALID_ARGUMENT
-// naming numerics.scheme / numerics.limiter / numerics.entropy_fix.
-absl::StatusOr<SchemeOptions> MakeSchemeOptions(const std::string& scheme,
-                                                const std::string& limiter,
-                                                double entropy_fix);
 
 }  // namespace dynderiv::flow
 

@@ -35,10 +35,7 @@ ResidualEvaluator::ResidualEvaluator(const FlowBlock& block,
     lambda_[d].assign(block.Faces(d).area.size(), 0.0);
   }
   for (const grid::BoundaryPatch& patch : block.patches()) {
-    // Patch kinds were validated by the spec layer.
-    const auto kind = ParseBoundaryKind(patch.kind);
-    assert(kind.ok());
-    kinds_.push_back(kind.ok() ? *kind : BoundaryKind::kSupersonicOutflow);
+    kinds_.push_back(patch.kind);
     rows_.push_back(BoundaryRows(block, patch));
   }
 }
@@ -137,7 +134,7 @@ void ResidualEvaluator::Evaluate(std::vector<double>& u,
   // the scheme computed (the Riemann-solver compression included).
   wall_faces_.clear();
   for (size_t p = 0; p < kinds_.size(); ++p) {
-    if (kinds_[p] != BoundaryKind::kWall) continue;
+    if (kinds_[p] != grid::BoundaryKind::kWall) continue;
     for (const BoundaryRow& row : rows_[p]) {
       const FaceSet& faces = block_.Faces(row.d);
       double* f = flux_[row.d].data() + kVars * row.face;
@@ -177,6 +174,7 @@ void ResidualEvaluator::Evaluate(std::vector<double>& u,
       }
     }
   }
+  if (looping_) AddLoopingFlightSource(block_, w_, *looping_, r);
 }
 
 }  // namespace dynderiv::flow

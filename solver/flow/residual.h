@@ -2,12 +2,14 @@
 #define DYNDERIV_SOLVER_FLOW_RESIDUAL_H_
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include "solver/flow/boundary_conditions.h"
 #include "solver/flow/flow_block.h"
 #include "solver/flow/flux_scheme.h"
 #include "solver/flow/ideal_gas.h"
+#include "solver/flow/looping_flight.h"
 
 namespace dynderiv::flow {
 
@@ -45,6 +47,10 @@ class ResidualEvaluator {
   };
   const std::vector<WallFace>& wall_faces() const { return wall_faces_; }
 
+  // Solve in the body axes of a steady looping flight (the rotary
+  // motion): Evaluate adds its source terms from then on.
+  void SetLoopingFlight(const LoopingFlight& looping) { looping_ = looping; }
+
   const IdealGas& gas() const { return gas_; }
   const Primitive& freestream() const { return freestream_; }
   const FlowBlock& block() const { return block_; }
@@ -63,8 +69,9 @@ class ResidualEvaluator {
   std::array<std::vector<double>, 3> flux_;    // 5 per face, × area
   std::array<std::vector<double>, 3> lambda_;  // per face
   std::vector<WallFace> wall_faces_;
-  std::vector<BoundaryKind> kinds_;
+  std::vector<grid::BoundaryKind> kinds_;
   std::vector<std::vector<BoundaryRow>> rows_;
+  std::optional<LoopingFlight> looping_;
 };
 
 }  // namespace dynderiv::flow

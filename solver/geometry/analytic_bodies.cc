@@ -7,6 +7,7 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_format.h"
 #include "solver/geometry/segmented_body.h"
+#include "solver/status/field_violation.h"
 
 namespace dynderiv::geometry {
 namespace {
@@ -16,8 +17,7 @@ constexpr double kMaxHalfAngleDeg = 60.0;
 
 absl::Status RequirePositive(const char* field, double value) {
   if (std::isfinite(value) && value > 0.0) return absl::OkStatus();
-  return absl::InvalidArgumentError(
-      absl::StrFormat("%s = %g must be a finite number > 0", field, value));
+  return InvalidField(field, FieldValue(value), "must be a finite number > 0");
 }
 
 absl::Status RequireHalfAngle(double half_angle_deg) {
@@ -25,9 +25,9 @@ absl::Status RequireHalfAngle(double half_angle_deg) {
       half_angle_deg < kMaxHalfAngleDeg) {
     return absl::OkStatus();
   }
-  return absl::InvalidArgumentError(absl::StrFormat(
-      "half_angle_deg = %g is outside the allowed range (0, %g) degrees",
-      half_angle_deg, kMaxHalfAngleDeg));
+  return InvalidField(
+      "half_angle_deg", FieldValue(half_angle_deg),
+      absl::StrFormat("must be in (0, %g) degrees", kMaxHalfAngleDeg));
 }
 
 // Spherical cap centred on the axis from the front point (φ = π) to the
@@ -67,9 +67,9 @@ absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeBluntCone(
     return s;
   }
   if (params.nose_radius >= params.base_radius) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "nose_radius = %g must be smaller than base_radius = %g",
-        params.nose_radius, params.base_radius));
+    return InvalidField("nose_radius", FieldValue(params.nose_radius),
+                        absl::StrFormat("must be smaller than base_radius = %g",
+                                        params.base_radius));
   }
   const double theta = params.half_angle_deg * kPi / 180.0;
   // Tangency at r = Rn·cos θ < Rb, so the flank always has positive length.
@@ -93,10 +93,11 @@ absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeOgiveCylinder(
   }
   if (!std::isfinite(params.total_length_calibers) ||
       params.total_length_calibers < params.nose_length_calibers) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "total_length_calibers = %g must be >= nose_length_calibers = %g "
-        "(the nose cannot be longer than the body)",
-        params.total_length_calibers, params.nose_length_calibers));
+    return InvalidField(
+        "total_length_calibers", FieldValue(params.total_length_calibers),
+        absl::StrFormat("must be >= nose_length_calibers = %g (the nose "
+                        "cannot be longer than the body)",
+                        params.nose_length_calibers));
   }
   const double radius = params.diameter / 2.0;
   const double nose_length = params.nose_length_calibers * params.diameter;

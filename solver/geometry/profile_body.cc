@@ -7,6 +7,7 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_format.h"
 #include "solver/numerics/gauss_legendre.h"
+#include "solver/status/field_violation.h"
 
 namespace dynderiv::geometry {
 namespace {
@@ -35,29 +36,30 @@ std::vector<double> Column(const std::vector<ProfilePoint>& points,
 absl::StatusOr<std::unique_ptr<BodyOfRevolution>> ProfileBody::Create(
     const std::vector<ProfilePoint>& points) {
   if (points.size() < 3) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "points has %d entries; at least 3 are needed", points.size()));
+    return InvalidField("points", absl::StrFormat("%d entries", points.size()),
+                        "at least 3 are needed");
   }
   for (size_t i = 0; i < points.size(); ++i) {
     if (!std::isfinite(points[i].x) || !std::isfinite(points[i].r)) {
-      return absl::InvalidArgumentError(absl::StrFormat(
-          "points[%d] = (%g, %g) is not finite", i, points[i].x, points[i].r));
+      return InvalidField(absl::StrFormat("points[%d]", i),
+                          absl::StrFormat("(%g, %g)", points[i].x, points[i].r),
+                          "must be finite");
     }
     if (i > 0 && points[i].x <= points[i - 1].x) {
-      return absl::InvalidArgumentError(absl::StrFormat(
-          "points[%d].x = %g must be greater than points[%d].x = %g "
-          "(x strictly increasing from the nose)",
-          i, points[i].x, i - 1, points[i - 1].x));
+      return InvalidField(
+          absl::StrFormat("points[%d].x", i), FieldValue(points[i].x),
+          absl::StrFormat("must be greater than points[%d].x = %g (x "
+                          "strictly increasing from the nose)",
+                          i - 1, points[i - 1].x));
     }
     if (i == 0 && points[i].r != 0.0) {
-      return absl::InvalidArgumentError(absl::StrFormat(
-          "points[0].r = %g must be 0: the profile starts on the axis",
-          points[i].r));
+      return InvalidField("points[0].r", FieldValue(points[i].r),
+                          "must be 0: the profile starts on the axis");
     }
     if (i > 0 && !(points[i].r > 0.0)) {
-      return absl::InvalidArgumentError(absl::StrFormat(
-          "points[%d].r = %g must be > 0 (only the nose point is on the axis)",
-          i, points[i].r));
+      return InvalidField(absl::StrFormat("points[%d].r", i),
+                          FieldValue(points[i].r),
+                          "must be > 0 (only the nose point is on the axis)");
     }
   }
   return std::unique_ptr<BodyOfRevolution>(new ProfileBody(points));

@@ -5,8 +5,10 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/ascii.h"
+#include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "solver/numerics/gauss_legendre.h"
+#include "solver/status/field_violation.h"
 
 namespace dynderiv::geometry {
 namespace {
@@ -184,37 +186,37 @@ double SectionShape::Area() const {
 absl::StatusOr<std::unique_ptr<SectionShape>> MakeSection(
     const SectionParams& params) {
   if (!std::isfinite(params.chord) || params.chord <= 0.0) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "chord = %g must be a finite number > 0", params.chord));
+    return InvalidField("chord", FieldValue(params.chord),
+                        "must be a finite number > 0");
   }
   if (params.shape == SectionParams::Shape::kNaca4Digit) {
     const std::string& d = params.naca_digits;
     if (d.size() != 4 || !absl::ascii_isdigit(d[0]) ||
         !absl::ascii_isdigit(d[1]) || !absl::ascii_isdigit(d[2]) ||
         !absl::ascii_isdigit(d[3])) {
-      return absl::InvalidArgumentError(absl::StrFormat(
-          "naca_digits = \"%s\" must be four digits, e.g. \"0012\"", d));
+      return InvalidField("naca_digits", absl::StrCat("\"", d, "\""),
+                          "must be four digits, e.g. \"0012\"");
     }
     const double m = (d[0] - '0') / 100.0, p = (d[1] - '0') / 10.0;
     const double t = ((d[2] - '0') * 10 + (d[3] - '0')) / 100.0;
     if (t <= 0.0 || t > kMaxThicknessRatio) {
-      return absl::InvalidArgumentError(absl::StrFormat(
-          "naca_digits = \"%s\": thickness %g %% of chord is outside (0, 30]",
-          d, 100.0 * t));
+      return InvalidField(
+          "naca_digits", absl::StrCat("\"", d, "\""),
+          absl::StrFormat("thickness %g %% of chord is outside (0, 30]",
+                          100.0 * t));
     }
     if (m > 0.0 && (p <= 0.0 || p >= 1.0)) {
-      return absl::InvalidArgumentError(absl::StrFormat(
-          "naca_digits = \"%s\": a cambered section needs the camber position "
-          "digit in 1..9",
-          d));
+      return InvalidField("naca_digits", absl::StrCat("\"", d, "\""),
+                          "a cambered section needs the camber position "
+                          "digit in 1..9");
     }
     return std::make_unique<Naca4Section>(params.chord, m, p, t);
   }
   const double t = params.thickness_ratio;
   if (!std::isfinite(t) || t <= 0.0 || t > kMaxThicknessRatio) {
-    return absl::InvalidArgumentError(absl::StrFormat(
-        "thickness_ratio = %g is outside the allowed range (0, %g]", t,
-        kMaxThicknessRatio));
+    return InvalidField(
+        "thickness_ratio", FieldValue(t),
+        absl::StrFormat("must be in (0, %g]", kMaxThicknessRatio));
   }
   if (params.shape == SectionParams::Shape::kBiconvex) {
     return std::make_unique<BiconvexSection>(params.chord, t);

@@ -133,13 +133,14 @@ absl::StatusOr<StructuredGrid> GenerateBodyOfRevolutionGrid(
       }
     }
   }
-  const char* circumferential = options.half_body ? "symmetry" : "periodic";
-  grid.patches = {{0, BlockFace::kIMin, "axis"},
-                  {0, BlockFace::kIMax, "supersonic_outflow"},
+  const BoundaryKind circumferential =
+      options.half_body ? BoundaryKind::kSymmetry : BoundaryKind::kPeriodic;
+  grid.patches = {{0, BlockFace::kIMin, BoundaryKind::kAxis},
+                  {0, BlockFace::kIMax, BoundaryKind::kSupersonicOutflow},
                   {0, BlockFace::kJMin, circumferential},
                   {0, BlockFace::kJMax, circumferential},
-                  {0, BlockFace::kKMin, "wall"},
-                  {0, BlockFace::kKMax, "far_field"}};
+                  {0, BlockFace::kKMin, BoundaryKind::kWall},
+                  {0, BlockFace::kKMax, BoundaryKind::kFarField}};
   return grid;
 }
 

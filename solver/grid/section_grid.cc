@@ -100,10 +100,12 @@ absl::StatusOr<StructuredGrid> GenerateSectionGrid(
       }
     }
   }
-  grid.patches = {
-      {0, BlockFace::kIMin, "periodic"}, {0, BlockFace::kIMax, "periodic"},
-      {0, BlockFace::kJMin, "symmetry"}, {0, BlockFace::kJMax, "symmetry"},
-      {0, BlockFace::kKMin, "wall"},     {0, BlockFace::kKMax, "far_field"}};
+  grid.patches = {{0, BlockFace::kIMin, BoundaryKind::kPeriodic},
+                  {0, BlockFace::kIMax, BoundaryKind::kPeriodic},
+                  {0, BlockFace::kJMin, BoundaryKind::kSymmetry},
+                  {0, BlockFace::kJMax, BoundaryKind::kSymmetry},
+                  {0, BlockFace::kKMin, BoundaryKind::kWall},
+                  {0, BlockFace::kKMax, BoundaryKind::kFarField}};
   return grid;
 }
 

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "solver/grid/boundary_kind.h"
+
 namespace dynderiv::grid {
 
 // The nodes of one structured block: ni × nj × nk points, i varying fastest
@@ -60,13 +62,11 @@ enum class BlockFace { kIMin, kIMax, kJMin, kJMax, kKMin, kKMax };
 
 const char* BlockFaceName(BlockFace face);  // "i_min", …
 
-// A boundary condition on a whole block face. `kind` is a boundary registry
-// key: "wall", "far_field", "supersonic_inflow", "supersonic_outflow",
-// "symmetry", "axis", "periodic".
+// A boundary condition on a whole block face.
 struct BoundaryPatch {
   int block = 0;
   BlockFace face = BlockFace::kIMin;
-  std::string kind;
+  BoundaryKind kind = BoundaryKind::kWall;
 };
 
 // A multi-block structured grid with the boundary conditions of its faces.

@@ -3,15 +3,12 @@
 #include <cmath>
 #include <numbers>
 
-#include "absl/status/status.h"
-#include "absl/strings/str_format.h"
 #include "solver/numerics/gauss_legendre.h"
 
 namespace dynderiv::motion {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kDegToRad = kPi / 180.0;
 
 // Δ(t) = A·r(t)·sin(kt) and its first two derivatives.
 struct Harmonic {
@@ -135,46 +132,6 @@ class Fixed final : public PrescribedMotion {
   double theta0_, q_;
 };
 
-absl::Status Invalid(const std::string& message) {
-  return absl::InvalidArgumentError(message);
-}
-
-absl::StatusOr<HarmonicParams> Harmonics(const v1::HarmonicMotion& m,
-                                         const char* kind) {
-  const auto range = [&](const char* field, double value, double lo, double hi,
-                         bool lo_open, const char* text) -> absl::Status {
-    const bool ok = std::isfinite(value) && value <= hi &&
-                    (lo_open ? value > lo : value >= lo);
-    if (ok) return absl::OkStatus();
-    return Invalid(absl::StrFormat("motion.%s.%s = %g is outside %s", kind,
-                                   field, value, text));
-  };
-  if (auto s = range("mean_deg", m.mean_deg(), -30, 30, false, "[-30, 30]");
-      !s.ok()) {
-    return s;
-  }
-  if (auto s =
-          range("amplitude_deg", m.amplitude_deg(), 0, 20, true, "(0, 20]");
-      !s.ok()) {
-    return s;
-  }
-  if (auto s = range("reduced_frequency", m.reduced_frequency(), 0, 5, true,
-                     "(0, 5]");
-      !s.ok()) {
-    return s;
-  }
-  if (auto s = range("ramp_fraction", m.ramp_fraction(), 0, 1, false, "[0, 1]");
-      !s.ok()) {
-    return s;
-  }
-  HarmonicParams p;
-  p.mean = m.mean_deg() * kDegToRad;
-  p.amplitude = m.amplitude_deg() * kDegToRad;
-  p.reduced_frequency = m.reduced_frequency();
-  p.ramp_fraction = m.ramp_fraction();
-  return p;
-}
-
 }  // namespace
 
 flow::RigidPose PoseOf(const MotionState& s, const Eigen::Vector3d& pivot0) {
@@ -202,48 +159,6 @@ std::unique_ptr<PrescribedMotion> MakeRotary(double theta0, double q) {
 }
 std::unique_ptr<PrescribedMotion> MakeSteady(double theta0) {
   return std::make_unique<Fixed>(theta0, 0.0);
-}
-
-absl::StatusOr<std::unique_ptr<PrescribedMotion>> MotionFromSpec(
-    const v1::MotionSpec& spec, double alpha_deg) {
-  switch (spec.kind_case()) {
-    case v1::MotionSpec::kSteady:
-      return MakeSteady(alpha_deg * kDegToRad);
-    case v1::MotionSpec::kPitch:
-    case v1::MotionSpec::kPlunge:
-    case v1::MotionSpec::kFlap: {
-      const bool pitch = spec.kind_case() == v1::MotionSpec::kPitch;
-      const bool plunge = spec.kind_case() == v1::MotionSpec::kPlunge;
-      const char* kind = pitch ? "pitch" : plunge ? "plunge" : "flap";
-      auto p = Harmonics(pitch    ? spec.pitch()
-                         : plunge ? spec.plunge()
-                                  : spec.flap(),
-                         kind);
-      if (!p.ok()) return p.status();
-      if (pitch) return MakePitch(*p);
-      if (plunge) return MakePlunge(*p);
-      return MakeFlap(*p);
-    }
-    case v1::MotionSpec::kRotary: {
-      const double q =
-          spec.rotary().pitch_rate() == 0.0 ? 0.01 : spec.rotary().pitch_rate();
-      if (!std::isfinite(q) || q <= 0.0 || q > 0.1) {
-        return Invalid(
-            absl::StrFormat("motion.rotary.pitch_rate = %g is outside (0, 0.1]",
-                            spec.rotary().pitch_rate()));
-      }
-      return MakeRotary(alpha_deg * kDegToRad, q);
-    }
-    case v1::MotionSpec::kFree:
-      return Invalid(
-          "motion.free is a free vibration coupled to the flow, not a "
-          "prescribed motion");
-    case v1::MotionSpec::KIND_NOT_SET:
-      break;
-  }
-  return Invalid(
-      "motion: no kind is set; give one of steady, pitch, plunge, flap, "
-      "rotary or free");
 }
 
 }  // namespace dynderiv::motion

@@ -4,8 +4,6 @@
 #include <Eigen/Core>
 #include <memory>
 
-#include "absl/status/statusor.h"
-#include "dynderiv/v1/case.pb.h"
 #include "solver/flow/flow_block.h"
 
 namespace dynderiv::motion {
@@ -65,13 +63,6 @@ std::unique_ptr<PrescribedMotion> MakeFlap(const HarmonicParams& p);
 std::unique_ptr<PrescribedMotion> MakeRotary(double theta0, double q);
 // Fixed attitude θ0.
 std::unique_ptr<PrescribedMotion> MakeSteady(double theta0);
-
-// The case spec's motion, validated: INVALID_ARGUMENT naming the field
-// (motion.pitch.amplitude_deg = 25 is outside (0, 20], …). `free` motions
-// are not prescribed and are refused here. `alpha_deg` (flow.alpha_deg) is
-// the attitude of steady and rotary cases.
-absl::StatusOr<std::unique_ptr<PrescribedMotion>> MotionFromSpec(
-    const v1::MotionSpec& spec, double alpha_deg);
 
 }  // namespace dynderiv::motion
 

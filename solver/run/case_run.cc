@@ -1,6 +1,7 @@
 #include "solver/run/case_run.h"
 
 #include <cmath>
+#include <optional>
 
 #include "absl/strings/str_format.h"
 #include "solver/motion/prescribed_motion.h"
@@ -17,21 +18,25 @@ struct SteadySolve {
   bool cancelled = false;
 };
 
-absl::StatusOr<SteadySolve> Solve(const FlowSetup& setup,
-                                  const flow::RigidPose& pose,
+// `pitch_rate`: the looping flight of the rotary motion; none: steady.
+absl::StatusOr<SteadySolve> Solve(const spec::FlowSetup& setup,
+                                  std::optional<double> pitch_rate,
                                   const RunControls& controls) {
   SteadySolve solve;
-  auto result = RunSteady(
-      setup, pose, [&](int it, double res, const loads::Coefficients& c) {
-        solve.cm.push_back(c.Cm);
-        solve.cn.push_back(c.CN);
-        for (RunObserver* o : controls.observers) o->OnIteration(it, res, c);
-        if (controls.cancel != nullptr && controls.cancel->cancelled()) {
-          solve.cancelled = true;
-          return false;
-        }
-        return true;
-      });
+  const SteadyObserver observer = [&](int it, double res,
+                                      const loads::Coefficients& c) {
+    solve.cm.push_back(c.Cm);
+    solve.cn.push_back(c.CN);
+    for (RunObserver* o : controls.observers) o->OnIteration(it, res, c);
+    if (controls.cancel != nullptr && controls.cancel->cancelled()) {
+      solve.cancelled = true;
+      return false;
+    }
+    return true;
+  };
+  auto result = pitch_rate
+                    ? RunSteadyLoopingFlight(setup, *pitch_rate, observer)
+                    : RunSteady(setup, observer);
   if (!result.ok()) return result.status();
   solve.result = std::move(*result);
   return solve;
@@ -59,13 +64,13 @@ void AddSteadyWarnings(const SteadyResult& r, CaseResult& out) {
   }
 }
 
-absl::StatusOr<CaseResult> RunSteadyCase(const FlowSetup& setup,
-                                         const RunPlan& plan,
+absl::StatusOr<CaseResult> RunSteadyCase(const spec::FlowSetup& setup,
+                                         const spec::RunPlan& plan,
                                          const RunControls& controls) {
   CaseResult out;
   out.kind = plan.kind;
   out.warnings = plan.warnings;
-  auto solve = Solve(setup, flow::RigidPose(), controls);
+  auto solve = Solve(setup, std::nullopt, controls);
   if (!solve.ok()) return solve.status();
   out.cancelled = solve->cancelled;
   out.coefficients = solve->result.coefficients;
@@ -75,11 +80,11 @@ absl::StatusOr<CaseResult> RunSteadyCase(const FlowSetup& setup,
   return out;
 }
 
-// Quasi-steady rotary motion: the steady flows at +q and −q on the frozen
-// geometry; Cmq = ΔCm/(2q) and CNq = ΔCN/(2q). The standard error is the
-// convergence spread of the two solutions over their last iterations.
-absl::StatusOr<CaseResult> RunRotaryCase(const FlowSetup& setup,
-                                         const RunPlan& plan,
+// Quasi-steady rotary motion: the steady looping flights at +q and −q; Cmq =
+// ΔCm/(2q) and CNq = ΔCN/(2q). The standard error is the convergence spread of
+// the two solutions over their last iterations.
+absl::StatusOr<CaseResult> RunRotaryCase(const spec::FlowSetup& setup,
+                                         const spec::RunPlan& plan,
                                          const RunControls& controls) {
   CaseResult out;
   out.kind = plan.kind;
@@ -87,9 +92,7 @@ absl::StatusOr<CaseResult> RunRotaryCase(const FlowSetup& setup,
   const double q = plan.pitch_rate;
   std::vector<SteadySolve> pair;
   for (double sign : {1.0, -1.0}) {
-    flow::RigidPose pose;
-    pose.angular_velocity = Eigen::Vector3d(0.0, sign * q, 0.0);
-    auto solve = Solve(setup, pose, controls);
+    auto solve = Solve(setup, sign * q, controls);
     if (!solve.ok()) return solve.status();
     AddSteadyWarnings(solve->result, out);
     pair.push_back(std::move(*solve));
@@ -132,12 +135,13 @@ absl::StatusOr<CaseResult> RunRotaryCase(const FlowSetup& setup,
 
 }  // namespace
 
-absl::StatusOr<CaseResult> RunCase(const FlowSetup& setup, const RunPlan& plan,
+absl::StatusOr<CaseResult> RunCase(const spec::FlowSetup& setup,
+                                   const spec::RunPlan& plan,
                                    const RunControls& controls) {
   switch (plan.kind) {
-    case MotionKind::kSteady:
+    case spec::MotionKind::kSteady:
       return RunSteadyCase(setup, plan, controls);
-    case MotionKind::kRotary:
+    case spec::MotionKind::kRotary:
       return RunRotaryCase(setup, plan, controls);
     default:
       return RunUnsteady(setup, plan, controls);

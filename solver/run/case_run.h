@@ -9,10 +9,10 @@
 #include "solver/ident/time_history.h"
 #include "solver/loads/force_integrator.h"
 #include "solver/run/cancel_token.h"
-#include "solver/run/flow_setup.h"
 #include "solver/run/run_observer.h"
-#include "solver/run/run_plan.h"
 #include "solver/run/steady_run.h"
+#include "solver/spec/flow_setup.h"
+#include "solver/spec/run_plan.h"
 
 namespace dynderiv::run {
 
@@ -28,7 +28,7 @@ struct RunControls {
 
 // What a case produced.
 struct CaseResult {
-  MotionKind kind = MotionKind::kSteady;
+  spec::MotionKind kind = spec::MotionKind::kSteady;
   // Steady: the solution's; rotary: the q = 0 mean of the ±q pair;
   // unsteady: the mean over the analysed cycles (free: the whole record).
   loads::Coefficients coefficients;
@@ -56,7 +56,8 @@ struct CaseResult {
 // load (naming the step), NOT_FOUND / DATA_LOSS / FAILED_PRECONDITION for a
 // checkpoint that cannot be resumed. A cancelled run returns what it has,
 // with `cancelled` set (and its checkpoint written when it has a path).
-absl::StatusOr<CaseResult> RunCase(const FlowSetup& setup, const RunPlan& plan,
+absl::StatusOr<CaseResult> RunCase(const spec::FlowSetup& setup,
+                                   const spec::RunPlan& plan,
                                    const RunControls& controls);
 
 }  // namespace dynderiv::run

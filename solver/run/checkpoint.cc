@@ -1,8 +1,6 @@
 #include "solver/run/checkpoint.h"
 
 #include <fcntl.h>
-#include <google/protobuf/io/coded_stream.h>
-#include <google/protobuf/io/zero_copy_stream_impl_lite.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -13,6 +11,7 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "solver/numerics/fnv1a.h"
 
 namespace dynderiv::run {
 namespace {
@@ -20,14 +19,7 @@ namespace {
 constexpr char kMagic[8] = {'D', 'Y', 'N', 'D', 'C', 'K', 'P', '\n'};
 constexpr uint32_t kVersion = 1;
 
-// FNV-1a, 64 bit: a checksum against torn or damaged files, not security.
-uint64_t Fnv1a(const char* data, size_t n, uint64_t h = 14695981039346656037u) {
-  for (size_t i = 0; i < n; ++i) {
-    h ^= static_cast<unsigned char>(data[i]);
-    h *= 1099511628211u;
-  }
-  return h;
-}
+using numerics::Fnv1a;
 
 class Writer {
  public:
@@ -114,20 +106,6 @@ absl::Status WriteAndSync(const std::string& path, const std::string& bytes) {
 }
 
 }  // namespace
-
-uint64_t SpecFingerprint(const v1::CaseSpec& spec) {
-  v1::CaseSpec copy = spec;
-  copy.mutable_numerics()->clear_threads();
-  copy.mutable_numerics()->clear_checkpoint_interval();
-  std::string bytes;
-  {
-    google::protobuf::io::StringOutputStream stream(&bytes);
-    google::protobuf::io::CodedOutputStream coded(&stream);
-    coded.SetSerializationDeterministic(true);
-    copy.SerializeToCodedStream(&coded);
-  }
-  return Fnv1a(bytes.data(), bytes.size());
-}
 
 absl::Status WriteCheckpoint(const std::string& path,
                              const CheckpointState& s) {

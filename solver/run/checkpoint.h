@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "dynderiv/v1/case.pb.h"
 #include "solver/motion/free_pitch_oscillator.h"
 
 namespace dynderiv::run {
@@ -34,11 +33,6 @@ struct CheckpointState {
   std::vector<std::string> channel_names;
   std::vector<std::vector<double>> channels;
 };
-
-// A fingerprint of everything in the spec that changes the computed
-// numbers (numerics.threads and numerics.checkpoint_interval do not), so a
-// checkpoint is never continued under another case.
-uint64_t SpecFingerprint(const v1::CaseSpec& spec);
 
 // Writes atomically: a temporary file beside `path`, fsync, rename over
 // `path`, fsync of the directory. A reader sees the old checkpoint or the

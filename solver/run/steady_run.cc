@@ -1,6 +1,7 @@
 #include "solver/run/steady_run.h"
 
 #include <cmath>
+#include <optional>
 
 #include "solver/flow/residual.h"
 #include "solver/time/lu_sgs.h"
@@ -22,25 +23,33 @@ void FillWallSamples(const flow::FlowBlock& block,
   }
 }
 
-}  // namespace
-
-absl::StatusOr<SteadyResult> RunSteady(const FlowSetup& setup,
-                                       const SteadyObserver& observer) {
-  return RunSteady(setup, flow::RigidPose(), observer);
-}
-
-absl::StatusOr<SteadyResult> RunSteady(const FlowSetup& setup,
-                                       const flow::RigidPose& pose,
-                                       const SteadyObserver& observer) {
+// `pitch_rate`: the looping flight of the rotary motion; none: steady.
+absl::StatusOr<SteadyResult> Solve(const spec::FlowSetup& setup,
+                                   std::optional<double> pitch_rate,
+                                   const SteadyObserver& observer) {
 #ifdef _OPENMP
   if (setup.threads > 0) omp_set_num_threads(setup.threads);
 #endif
   const grid::StructuredGrid& g = setup.grid.grid;
   flow::FlowBlock block(g.blocks[0], g.patches, setup.moment_centre);
-  block.SetPose(pose);
   const flow::Primitive inf = flow::FreestreamState(setup.mach, setup.gas.gamma,
                                                     setup.alpha, setup.beta);
   flow::ResidualEvaluator residual(block, setup.gas, setup.scheme, inf);
+  // The pose keeps its pivot at the origin (round 1's), so that the moment
+  // arms, and the steady results, stay the same to the last bit.
+  block.SetPose(flow::RigidPose());
+  if (pitch_rate) {
+    flow::LoopingFlight looping;
+    looping.angular_velocity = Eigen::Vector3d(0.0, *pitch_rate, 0.0);
+    looping.freestream_velocity = Eigen::Vector3d(inf[1], inf[2], inf[3]);
+    flow::RigidPose pose;
+    pose.angular_velocity = looping.angular_velocity;
+    // The walls accelerate with the circling centre of mass as well as
+    // centripetally about it: their normal momentum balance needs both.
+    pose.acceleration = looping.CentreAcceleration();
+    block.SetPose(pose);
+    residual.SetLoopingFlight(looping);
+  }
   time::LuSgsSolver lusgs(residual);
   std::vector<double> u(size_t(flow::kVars * block.StoredCells()));
   const flow::Conservative q = setup.gas.ToConservative(inf);
@@ -68,6 +77,19 @@ absl::StatusOr<SteadyResult> RunSteady(const FlowSetup& setup,
   result.fields = CellFields(block, residual);
   FillWallSamples(block, residual, &result);
   return result;
+}
+
+}  // namespace
+
+absl::StatusOr<SteadyResult> RunSteady(const spec::FlowSetup& setup,
+                                       const SteadyObserver& observer) {
+  return Solve(setup, std::nullopt, observer);
+}
+
+absl::StatusOr<SteadyResult> RunSteadyLoopingFlight(
+    const spec::FlowSetup& setup, double pitch_rate,
+    const SteadyObserver& observer) {
+  return Solve(setup, pitch_rate, observer);
 }
 
 }  // namespace dynderiv::run

@@ -8,7 +8,7 @@
 #include "solver/flow/flow_block.h"
 #include "solver/loads/force_integrator.h"
 #include "solver/run/flow_fields.h"
-#include "solver/run/flow_setup.h"
+#include "solver/spec/flow_setup.h"
 #include "solver/time/pseudo_time.h"
 
 namespace dynderiv::run {
@@ -36,13 +36,15 @@ using SteadyObserver = std::function<bool(
 // freestream start. A loss of positivity is FAILED_PRECONDITION naming
 // the iteration and the cell.
 absl::StatusOr<SteadyResult> RunSteady(
-    const FlowSetup& setup, const SteadyObserver& observer = nullptr);
+    const spec::FlowSetup& setup, const SteadyObserver& observer = nullptr);
 
-// The same with the grid in `pose`: its velocities are imposed on the
-// frozen geometry (the quasi-steady rotary motion).
-absl::StatusOr<SteadyResult> RunSteady(const FlowSetup& setup,
-                                       const flow::RigidPose& pose,
-                                       const SteadyObserver& observer);
+// The steady looping flight at pitch rate q·Lref/V∞ = `pitch_rate` (the
+// quasi-steady rotary motion, flow/looping_flight.h): the frozen grid
+// turns about the moment centre, with the body-axis source terms of the
+// circling centre of mass and the wall accelerations of that flight.
+absl::StatusOr<SteadyResult> RunSteadyLoopingFlight(
+    const spec::FlowSetup& setup, double pitch_rate,
+    const SteadyObserver& observer);
 
 }  // namespace dynderiv::run
 

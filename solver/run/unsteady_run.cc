@@ -44,7 +44,7 @@ double RelativeChange(const std::vector<double>& a,
 
 class UnsteadyRun {
  public:
-  UnsteadyRun(const FlowSetup& setup, const RunPlan& plan,
+  UnsteadyRun(const spec::FlowSetup& setup, const spec::RunPlan& plan,
               const RunControls& controls)
       : setup_(setup),
         plan_(plan),
@@ -56,7 +56,7 @@ class UnsteadyRun {
                                         setup.beta)),
         lusgs_(residual_),
         stepper_(lusgs_, InnerControls(setup)),
-        free_(plan.kind == MotionKind::kFree) {
+        free_(plan.kind == spec::MotionKind::kFree) {
     if (free_) {
       oscillator_.emplace(plan.inertia, plan.damping, plan.initial_theta,
                           plan.initial_rate);
@@ -66,7 +66,7 @@ class UnsteadyRun {
   absl::StatusOr<CaseResult> Run();
 
  private:
-  static time::PseudoTimeControls InnerControls(const FlowSetup& s) {
+  static time::PseudoTimeControls InnerControls(const spec::FlowSetup& s) {
     time::PseudoTimeControls c = s.steady;
     c.max_iterations = s.max_inner_iterations;
     c.residual_drop = s.inner_residual_drop;
@@ -88,8 +88,8 @@ class UnsteadyRun {
   void Finish(CaseResult& result);
   absl::Status Checkpoint(int step);
 
-  const FlowSetup& setup_;
-  const RunPlan& plan_;
+  const spec::FlowSetup& setup_;
+  const spec::RunPlan& plan_;
   const RunControls& controls_;
   flow::FlowBlock block_;
   flow::ResidualEvaluator residual_;
@@ -302,7 +302,7 @@ absl::Status UnsteadyRun::Record(int step, const motion::MotionState& s,
 void UnsteadyRun::IdentifyCycle(int cycle, CaseResult& result) {
   if (cycle < plan_.min_cycles) return;
   ident::TimeHistory history(time_, columns_);
-  auto r = ident::IdentifyForced(history, ForcedOptionsOf(plan_));
+  auto r = ident::IdentifyForced(history, spec::ForcedOptionsOf(plan_));
   if (!r.ok()) {
     // Usually a transient not yet decayed; it matters only if no later
     // cycle succeeds (Finish reports it then).
@@ -351,7 +351,8 @@ void UnsteadyRun::Finish(CaseResult& result) {
     if (result.identification.derivatives.empty()) {
       // A resumed run that had already converged (or a cancel before the
       // next cycle): identify what the history holds.
-      auto r = ident::IdentifyForced(result.history, ForcedOptionsOf(plan_));
+      auto r =
+          ident::IdentifyForced(result.history, spec::ForcedOptionsOf(plan_));
       if (r.ok()) {
         result.identification = *r;
       } else if (last_identification_error_.empty()) {
@@ -483,8 +484,8 @@ absl::StatusOr<CaseResult> UnsteadyRun::Run() {
 
 }  // namespace
 
-absl::StatusOr<CaseResult> RunUnsteady(const FlowSetup& setup,
-                                       const RunPlan& plan,
+absl::StatusOr<CaseResult> RunUnsteady(const spec::FlowSetup& setup,
+                                       const spec::RunPlan& plan,
                                        const RunControls& controls) {
 #ifdef _OPENMP
   if (setup.threads > 0) omp_set_num_threads(setup.threads);

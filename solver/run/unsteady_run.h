@@ -9,8 +9,8 @@ namespace dynderiv::run {
 // The time loop of forced (pitch, plunge, flap) and free motions; RunCase
 // dispatches here.
 // REQUIRES: plan.kind is kPitch, kPlunge, kFlap or kFree.
-absl::StatusOr<CaseResult> RunUnsteady(const FlowSetup& setup,
-                                       const RunPlan& plan,
+absl::StatusOr<CaseResult> RunUnsteady(const spec::FlowSetup& setup,
+                                       const spec::RunPlan& plan,
                                        const RunControls& controls);
 
 }  // namespace dynderiv::run

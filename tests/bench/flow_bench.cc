@@ -13,14 +13,15 @@
 
 #include "solver/flow/flow_block.h"
 #include "solver/flow/residual.h"
-#include "solver/run/flow_setup.h"
+#include "solver/spec/flow_setup.h"
 #include "solver/time/lu_sgs.h"
+#include "tests/support/resolve_for_test.h"
 
 namespace dynderiv {
 namespace {
 
 struct Solver {
-  run::FlowSetup setup;
+  spec::FlowSetup setup;
   std::unique_ptr<flow::FlowBlock> block;
   std::unique_ptr<flow::ResidualEvaluator> residual;
   std::unique_ptr<time::LuSgsSolver> lusgs;
@@ -42,7 +43,7 @@ std::unique_ptr<Solver> MakeSolver(const std::string& scheme) {
   spec.mutable_flow()->set_mach(2.5);
   spec.mutable_numerics()->set_scheme(scheme);
   auto s = std::make_unique<Solver>();
-  s->setup = *run::MakeFlowSetup(spec, {}, ".");
+  s->setup = *test::ResolvedFlow(spec);
   const auto& grid = s->setup.grid.grid;
   s->block = std::make_unique<flow::FlowBlock>(grid.blocks[0], grid.patches,
                                                s->setup.moment_centre);

@@ -9,22 +9,23 @@
 
 #include <string>
 
-#include "solver/run/case_file.h"
 #include "solver/run/case_run.h"
+#include "solver/spec/case_file.h"
+#include "tests/support/resolve_for_test.h"
 
 namespace dynderiv {
 namespace {
 
 void BM_ForcedPitchSteps(benchmark::State& state) {
-  auto spec = run::ReadCaseFile(std::string(DYNDERIV_SOURCE_DIR) +
-                                "/cases/ansr/ansr_5cal_cg3_pitch.json");
+  auto spec = spec::ReadCaseFile(std::string(DYNDERIV_SOURCE_DIR) +
+                                 "/cases/ansr/ansr_5cal_cg3_pitch.json");
   if (!spec.ok()) {
     state.SkipWithError(std::string(spec.status().message()).c_str());
     return;
   }
   spec->mutable_numerics()->set_steady_max_iterations(1);
-  auto setup = run::MakeFlowSetup(*spec, {}, ".");
-  auto plan = run::MakeRunPlan(*spec);
+  auto setup = test::ResolvedFlow(*spec);
+  auto plan = test::ResolvedPlan(*spec);
   if (!setup.ok() || !plan.ok()) {
     state.SkipWithError("case setup failed");
     return;

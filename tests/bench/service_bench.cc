@@ -12,7 +12,7 @@
 #include "dynderiv/v1/service.grpc.pb.h"
 #include "server/daemon.h"
 #include "server/server_log.h"
-#include "solver/run/case_file.h"
+#include "solver/spec/case_file.h"
 
 namespace dynderiv::server {
 namespace {
@@ -21,7 +21,7 @@ namespace fs = std::filesystem;
 
 // A tiny steady section case: what a submit validates (grid included).
 v1::CaseSpec TinySpec(int n) {
-  auto spec = run::ParseCaseJson(R"({
+  auto spec = spec::ParseCaseJson(R"({
     "name": "bench",
     "geometry": {"section": {"shape": "DIAMOND", "thickness_ratio": 0.03,
                              "chord": 1}},
@@ -30,7 +30,7 @@ v1::CaseSpec TinySpec(int n) {
     "flow": {"mach": 2}, "reference": {"moment_center": {"x": 0.35}},
     "motion": {"steady": {}},
     "numerics": {"steady_residual_drop": 1, "steady_max_iterations": 20}})",
-                                 "bench");
+                                  "bench");
   spec->mutable_flow()->set_mach(2.0 + 1e-6 * n);
   return *spec;
 }

@@ -109,14 +109,13 @@ TEST(GridCliTest, BadSpecsNameTheField) {
   };
   const std::vector<Expectation> cases = {
       {"/geometry/blunt_cone/half_angle_deg", 75,
-       "geometry.blunt_cone.half_angle_deg = 75 is outside the allowed range "
-       "(0, 60)"},
+       "geometry.blunt_cone.half_angle_deg = 75: must be in (0, 60)"},
       {"/geometry/blunt_cone/half_angle_deg", 0, "half_angle_deg = 0"},
       {"/geometry/blunt_cone/nose_radius", 0.5,
-       "geometry.blunt_cone.nose_radius = 0.5 must be smaller than "
+       "geometry.blunt_cone.nose_radius = 0.5: must be smaller than "
        "base_radius = 0.5"},
       {"/geometry/blunt_cone/base_radius", -1,
-       "geometry.blunt_cone.base_radius = -1 must be"},
+       "geometry.blunt_cone.base_radius = -1: must be"},
       {"/geometry", nlohmann::json::parse(R"({"ogive_cylinder":
           {"diameter": 1, "nose_length_calibers": 4,
            "total_length_calibers": 3}})"),
@@ -124,19 +123,19 @@ TEST(GridCliTest, BadSpecsNameTheField) {
       {"/geometry", nlohmann::json::parse(R"({"sharp_cone":
           {"half_angle_deg": 10, "length": -2}})"),
        "geometry.sharp_cone.length = -2"},
-      {"/grid/axial", 4, "grid.axial = 4: too few cells; it must be >= 8"},
-      {"/grid/normal", 6, "grid.normal = 6: too few cells"},
-      {"/grid/circumferential", 2, "grid.circumferential = 2: too few cells"},
-      {"/grid/growth_limit", 2.0, "grid.growth_limit = 2 is outside (1, 1.5]"},
+      {"/grid/axial", 4, "grid.axial = 4: must be in [8, 100000]"},
+      {"/grid/normal", 6, "grid.normal = 6: must be in [8, "},
+      {"/grid/circumferential", 2, "grid.circumferential = 2: must be in [4, "},
+      {"/grid/growth_limit", 2.0, "grid.growth_limit = 2: must be in (1, 1.5]"},
       {"/grid/wall_spacing", -0.001, "grid.wall_spacing = -0.001"},
       {"/grid/outer_distance", 0.1,
        "grid.outer_distance = 0.1 reference "
        "lengths puts the outer boundary inside"},
       {"/flow/mach", 0.8, "a subsonic freestream needs a wake grid"},
-      {"/flow/mach", 0, "flow.mach = 0 is outside (0, 20] (it is required)"},
+      {"/flow/mach", 0, "flow.mach = (absent): is required, in (0, 20]"},
       // The same freestream check as `dynderiv run`: an explicit 0 is not
       // the default.
-      {"/flow/gamma", 0, "flow.gamma = 0 is outside (1, 2]"},
+      {"/flow/gamma", 0, "flow.gamma = 0: must be in (1, 2]"},
       {"/grid/plot3d_file", "/nonexistent/grid.xyz",
        "grid.plot3d_file: /nonexistent/grid.xyz: cannot open"},
       {"/grid/axail", 10, "axail"},
@@ -194,7 +193,9 @@ TEST(GridCliTest, BadPlot3dFilesAndBoundariesAreNamed) {
   missing_face.erase(3);
   r = loaded((out / "grid.xyz").string(), missing_face);
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.err, HasSubstr("block 0 face J_MAX has no boundary condition"));
+  EXPECT_THAT(
+      r.err, HasSubstr("grid.boundaries = block 0 face J_MAX: every block face "
+                       "needs a boundary condition"));
 
   nlohmann::json bad_kind = patches;
   bad_kind[1]["kind"] = "outflow";

@@ -75,35 +75,37 @@ TEST(RunCliTest, BadNumericsNameTheField) {
     const char* message;
   };
   const std::vector<Expectation> cases = {
-      {"/numerics/cfl", -1, "numerics.cfl = -1 must be > 0"},
-      {"/numerics/cfl", 0, "numerics.cfl = 0 must be > 0"},
+      {"/numerics/cfl", -1, "numerics.cfl = -1: must be in (0, 10000]"},
+      {"/numerics/cfl", 0, "numerics.cfl = 0: must be in (0, 10000]"},
       {"/numerics/max_inner_iterations", 0,
-       "numerics.max_inner_iterations = 0 is outside [1, 10000]"},
+       "numerics.max_inner_iterations = 0: must be in [1, 10000]"},
       {"/numerics/steady_max_iterations", 0,
-       "numerics.steady_max_iterations = 0 is outside"},
-      {"/flow/gamma", 1.0, "flow.gamma = 1 is outside (1, 2]"},
-      {"/flow/mach", 0, "flow.mach = 0 is outside (0, 20] (it is required)"},
-      {"/numerics/scheme", "ausm", "numerics.scheme = \"ausm\" is not known"},
+       "numerics.steady_max_iterations = 0: must be in [1, "},
+      {"/flow/gamma", 1.0, "flow.gamma = 1: must be in (1, 2]"},
+      {"/flow/mach", 0, "flow.mach = (absent): is required, in (0, 20]"},
+      {"/numerics/scheme", "ausm",
+       "numerics.scheme = \"ausm\": one of \"nnd\", \"roe\""},
       {"/numerics/limiter", "superbee", "numerics.limiter = \"superbee\""},
       {"/numerics/entropy_fix", 0.9, "numerics.entropy_fix = 0.9"},
       {"/numerics/max_inner_iterations", 20000,
        "numerics.max_inner_iterations = 20000"},
-      {"/flow/mach", -2, "flow.mach = -2 is outside (0, 20]"},
-      {"/flow/gamma", 0.9, "flow.gamma = 0.9 is outside (1, 2]"},
-      {"/flow/alpha_deg", 45, "flow.alpha_deg = 45 is outside [-30, 30]"},
-      {"/flow/model", "RANS_SA", "flow.model = RANS_SA is not available"},
+      {"/flow/mach", -2, "flow.mach = -2: must be in (0, 20]"},
+      {"/flow/gamma", 0.9, "flow.gamma = 0.9: must be in (1, 2]"},
+      {"/flow/alpha_deg", 45, "flow.alpha_deg = 45: must be in [-30, 30]"},
+      {"/flow/model", "RANS_SA",
+       "flow.model = RANS_SA: EULER (viscous models are not available yet)"},
       {"/motion", nlohmann::json::parse(R"({"pitch": {"amplitude_deg": 25,
           "reduced_frequency": 0.1}})"),
-       "motion.pitch.amplitude_deg = 25 is outside (0, 20]"},
+       "motion.pitch.amplitude_deg = 25: must be in (0, 20]"},
       {"/motion", nlohmann::json::parse(R"({"plunge": {"amplitude_deg": 1,
           "reduced_frequency": 0}})"),
-       "motion.plunge.reduced_frequency = 0 is outside (0, 5]"},
+       "motion.plunge.reduced_frequency = 0: must be in (0, 5]"},
       {"/motion", nlohmann::json::parse(R"({"free": {"initial_deg": 1,
           "inertia": 0, "duration": 10}})"),
-       "motion.free.inertia = 0 must be > 0"},
+       "motion.free.inertia = 0: must be in (0, "},
       {"/motion", nlohmann::json::parse(R"({"flap": {"amplitude_deg": 1,
           "reduced_frequency": 0.1}})"),
-       "flow.alpha_deg = 2 applies to steady and rotary cases"},
+       "flow.alpha_deg = 2: applies to steady and rotary cases"},
   };
   for (const auto& c : cases) {
     nlohmann::json spec = Cone();
@@ -113,6 +115,25 @@ TEST(RunCliTest, BadNumericsNameTheField) {
     EXPECT_THAT(r.err, HasSubstr(c.message)) << c.pointer;
     EXPECT_TRUE(r.out.empty()) << c.pointer;
   }
+}
+
+// Every bad field at once, one line each, not only the first.
+TEST(RunCliTest, ThreeBadFieldsAreAllNamed) {
+  nlohmann::json spec = Cone();
+  spec["flow"]["alpha_deg"] = 0;
+  spec["flow"]["mach"] = -2;
+  spec["motion"] = nlohmann::json::parse(
+      R"({"pitch": {"amplitude_deg": 50, "reduced_frequency": 0.1}})");
+  spec["numerics"]["cfl"] = -1;
+  const CliRun r = RunCli("run " + WriteCase("three.json", spec) + " --quiet");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("three.json: 3 fields are invalid\n"));
+  EXPECT_THAT(r.err, HasSubstr("\n  flow.mach = -2: must be in (0, 20]\n"));
+  EXPECT_THAT(r.err,
+              HasSubstr("\n  motion.pitch.amplitude_deg = 50: must be in "
+                        "(0, 20]\n"));
+  EXPECT_THAT(r.err, HasSubstr("\n  numerics.cfl = -1: must be in (0, 10000]"));
+  EXPECT_TRUE(r.out.empty());
 }
 
 }  // namespace

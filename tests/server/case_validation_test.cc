@@ -4,7 +4,8 @@
 #include <gtest/gtest.h>
 
 #include "server/spec_hash.h"
-#include "solver/run/case_file.h"
+#include "solver/spec/case_file.h"
+#include "solver/status/field_violation.h"
 
 namespace dynderiv::server {
 namespace {
@@ -12,14 +13,15 @@ namespace {
 using ::testing::HasSubstr;
 
 v1::CaseSpec Demo() {
-  auto spec = run::ReadCaseFile(DYNDERIV_SOURCE_DIR "/cases/demo.json");
+  auto spec = spec::ReadCaseFile(DYNDERIV_SOURCE_DIR "/cases/demo.json");
   EXPECT_TRUE(spec.ok()) << spec.status();
   return *spec;
 }
 
 TEST(CaseValidationTest, IndexesTheConditionOfAValidCase) {
-  auto index = ValidateCase(Demo(), CaseLimits{});
-  ASSERT_TRUE(index.ok()) << index.status();
+  auto validated = ValidateCase(Demo(), CaseLimits{});
+  ASSERT_TRUE(validated.ok()) << validated.status();
+  const CaseIndex* index = &validated->index;
   EXPECT_EQ(index->family, v1::OGIVE_CYLINDER);
   EXPECT_EQ(index->motion, "pitch");
   EXPECT_DOUBLE_EQ(index->mach, 2.5);
@@ -37,11 +39,11 @@ TEST(CaseValidationTest, RefusesBadLabelsFilesAndCasesPastTheLimits) {
   v1::CaseSpec spec = Demo();
   spec.set_name("");
   EXPECT_THAT(ValidateCase(spec, {}).status().message(),
-              HasSubstr("name has 0 characters; 1..128"));
+              HasSubstr("name = 0 characters: 1..128 are allowed"));
   spec = Demo();
   spec.add_tags(std::string(65, 'x'));
   EXPECT_THAT(ValidateCase(spec, {}).status().message(),
-              HasSubstr("tags[3] has 65 characters"));
+              HasSubstr("tags[3] = 65 characters"));
   spec = Demo();
   spec.mutable_grid()->set_plot3d_file("/etc/passwd");
   EXPECT_THAT(ValidateCase(spec, {}).status().message(),
@@ -62,24 +64,39 @@ TEST(CaseValidationTest, RefusesBadLabelsFilesAndCasesPastTheLimits) {
   EXPECT_EQ(bad.status().code(), absl::StatusCode::kInvalidArgument);
   EXPECT_THAT(bad.status().message(),
               HasSubstr("motion.pitch.amplitude_deg = 25"));
+  // Every bad field, the labels' and the spec's together, as data.
+  spec.set_name("");
+  spec.mutable_flow()->set_mach(-2);
+  spec.mutable_numerics()->set_cfl(-1);
+  const auto violations = FieldViolationsOf(ValidateCase(spec, {}).status());
+  ASSERT_EQ(violations.size(), 4u);
+  EXPECT_EQ(violations[0].path, "name");
 }
 
 TEST(SpecHashTest, SamePhysicsSameHash) {
+  auto hash = [](const v1::CaseSpec& spec) {
+    auto v = ValidateCase(spec, {});
+    EXPECT_TRUE(v.ok()) << v.status();
+    return v.ok() ? CanonicalSpecHash(v->resolved.canonical_bytes)
+                  : std::string();
+  };
   const v1::CaseSpec spec = Demo();
   v1::CaseSpec relabelled = spec;
   relabelled.set_name("another name");
   relabelled.clear_tags();
   relabelled.mutable_numerics()->set_threads(7);
   relabelled.mutable_numerics()->set_checkpoint_interval(3);
-  EXPECT_EQ(CanonicalSpecHash(spec), CanonicalSpecHash(relabelled));
+  // Defaults written out are the same case.
+  relabelled.mutable_numerics()->set_max_inner_iterations(40);
+  relabelled.mutable_flow()->set_gamma(1.4);
+  relabelled.mutable_reference()->set_length(1.0);
+  EXPECT_EQ(hash(spec), hash(relabelled));
+  EXPECT_EQ(hash(spec).size(), 64u);
   v1::CaseSpec other = spec;
   other.mutable_flow()->set_mach(2.6);
-  EXPECT_NE(CanonicalSpecHash(spec), CanonicalSpecHash(other));
-  // An empty spec (or one whose numerics only set threads) serializes to
-  // no bytes: SHA-256 of the empty string.
-  v1::CaseSpec threads_only;
-  threads_only.mutable_numerics()->set_threads(4);
-  EXPECT_EQ(CanonicalSpecHash(threads_only),
+  EXPECT_NE(hash(spec), hash(other));
+  // SHA-256 of the empty string, for the bytes of an empty form.
+  EXPECT_EQ(CanonicalSpecHash(""),
             "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
 }
 

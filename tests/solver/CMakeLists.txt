@@ -11,6 +11,7 @@ add_subdirectory(flow)
 add_subdirectory(motion)
 add_subdirectory(loads)
 add_subdirectory(theory)
+add_subdirectory(spec)
 add_subdirectory(run)
 
 add_executable(make_demo_histories ../support/make_demo_histories.cc)

@@ -22,12 +22,12 @@ grid::StructuredBlock DistortedBox(int ci, int cj, int ck) {
 
 std::vector<grid::BoundaryPatch> OpenBoxPatches() {
   using grid::BlockFace;
-  return {{0, BlockFace::kIMin, "supersonic_inflow"},
-          {0, BlockFace::kIMax, "supersonic_outflow"},
-          {0, BlockFace::kJMin, "periodic"},
-          {0, BlockFace::kJMax, "periodic"},
-          {0, BlockFace::kKMin, "far_field"},
-          {0, BlockFace::kKMax, "far_field"}};
+  return {{0, BlockFace::kIMin, grid::BoundaryKind::kSupersonicInflow},
+          {0, BlockFace::kIMax, grid::BoundaryKind::kSupersonicOutflow},
+          {0, BlockFace::kJMin, grid::BoundaryKind::kPeriodic},
+          {0, BlockFace::kJMax, grid::BoundaryKind::kPeriodic},
+          {0, BlockFace::kKMin, grid::BoundaryKind::kFarField},
+          {0, BlockFace::kKMax, grid::BoundaryKind::kFarField}};
 }
 
 grid::StructuredGrid Ramp(int ci, int ck, double ramp_deg) {
@@ -46,12 +46,12 @@ grid::StructuredGrid Ramp(int ci, int ck, double ramp_deg) {
     }
   }
   using grid::BlockFace;
-  g.patches = {{0, BlockFace::kIMin, "supersonic_inflow"},
-               {0, BlockFace::kIMax, "supersonic_outflow"},
-               {0, BlockFace::kJMin, "symmetry"},
-               {0, BlockFace::kJMax, "symmetry"},
-               {0, BlockFace::kKMin, "wall"},
-               {0, BlockFace::kKMax, "far_field"}};
+  g.patches = {{0, BlockFace::kIMin, grid::BoundaryKind::kSupersonicInflow},
+               {0, BlockFace::kIMax, grid::BoundaryKind::kSupersonicOutflow},
+               {0, BlockFace::kJMin, grid::BoundaryKind::kSymmetry},
+               {0, BlockFace::kJMax, grid::BoundaryKind::kSymmetry},
+               {0, BlockFace::kKMin, grid::BoundaryKind::kWall},
+               {0, BlockFace::kKMax, grid::BoundaryKind::kFarField}};
   return g;
 }
 
@@ -68,10 +68,12 @@ grid::StructuredGrid PeriodicSquare(int n) {
     }
   }
   using grid::BlockFace;
-  g.patches = {
-      {0, BlockFace::kIMin, "periodic"}, {0, BlockFace::kIMax, "periodic"},
-      {0, BlockFace::kJMin, "symmetry"}, {0, BlockFace::kJMax, "symmetry"},
-      {0, BlockFace::kKMin, "periodic"}, {0, BlockFace::kKMax, "periodic"}};
+  g.patches = {{0, BlockFace::kIMin, grid::BoundaryKind::kPeriodic},
+               {0, BlockFace::kIMax, grid::BoundaryKind::kPeriodic},
+               {0, BlockFace::kJMin, grid::BoundaryKind::kSymmetry},
+               {0, BlockFace::kJMax, grid::BoundaryKind::kSymmetry},
+               {0, BlockFace::kKMin, grid::BoundaryKind::kPeriodic},
+               {0, BlockFace::kKMax, grid::BoundaryKind::kPeriodic}};
   return g;
 }
 

@@ -184,7 +184,8 @@ TEST(FreestreamPreservationTest, AxisSymmetryOutflowFarFieldOnAPitchingCone) {
   auto grid = grid::GenerateBodyOfRevolutionGrid(**body, o);
   ASSERT_TRUE(grid.ok()) << grid.status();
   for (auto& patch : grid->patches) {
-    if (patch.kind == "wall") patch.kind = "far_field";
+    if (patch.kind == grid::BoundaryKind::kWall)
+      patch.kind = grid::BoundaryKind::kFarField;
   }
   FlowBlock block(grid->blocks[0], grid->patches,
                   Eigen::Vector3d(0.8, 0.0, 0.15));
@@ -206,7 +207,7 @@ TEST(FreestreamPreservationTest, AxisSymmetryOutflowFarFieldOnAPitchingCone) {
 // periodic and far-field faces.
 TEST(FreestreamPreservationTest, WallMovingInItsPlane) {
   std::vector<grid::BoundaryPatch> patches = testing::OpenBoxPatches();
-  patches[4].kind = "wall";  // k_min: the plane z = 0
+  patches[4].kind = grid::BoundaryKind::kWall;  // k_min: the plane z = 0
   FlowBlock block(testing::DistortedBox(10, 8, 6), patches,
                   Eigen::Vector3d(0.6, 0.5, 0.0));
   ExpectPreserved(block, FreestreamState(2.0, 1.4, 0.0, 0.1), [](double t) {

@@ -9,10 +9,11 @@
 
 #include "solver/flow/flow_block.h"
 #include "solver/flow/residual.h"
-#include "solver/run/flow_setup.h"
 #include "solver/run/steady_run.h"
+#include "solver/spec/flow_setup.h"
 #include "solver/time/dual_time_stepper.h"
 #include "tests/solver/flow/flow_test_grids.h"
+#include "tests/support/resolve_for_test.h"
 
 namespace dynderiv {
 namespace {
@@ -39,8 +40,8 @@ v1::CaseSpec Cone(bool half, int circumferential) {
 }
 
 TEST(LoadsTest, HalfBodyEqualsFullBodyAndWindAxesRotateByAlpha) {
-  auto half = run::MakeFlowSetup(Cone(true, 8), {}, ".");
-  auto full = run::MakeFlowSetup(Cone(false, 16), {}, ".");
+  auto half = test::ResolvedFlow(Cone(true, 8));
+  auto full = test::ResolvedFlow(Cone(false, 16));
   ASSERT_TRUE(half.ok() && full.ok());
   auto h = run::RunSteady(*half);
   auto f = run::RunSteady(*full);
@@ -63,7 +64,7 @@ TEST(LoadsTest, HalfBodyEqualsFullBodyAndWindAxesRotateByAlpha) {
   // base diameter here).
   v1::CaseSpec moved = Cone(true, 8);
   moved.mutable_reference()->mutable_moment_center()->set_x(0.2);
-  auto m = run::RunSteady(*run::MakeFlowSetup(moved, {}, "."));
+  auto m = run::RunSteady(*test::ResolvedFlow(moved));
   ASSERT_TRUE(m.ok());
   const double lref = half->reference_length;
   EXPECT_NEAR(m->coefficients.Cm - a.Cm, -a.CN * (0.6 - 0.2) / lref,

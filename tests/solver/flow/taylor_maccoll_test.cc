@@ -6,8 +6,9 @@
 
 #include <cmath>
 
-#include "solver/run/flow_setup.h"
 #include "solver/run/steady_run.h"
+#include "solver/spec/flow_setup.h"
+#include "tests/support/resolve_for_test.h"
 
 namespace dynderiv {
 namespace {
@@ -102,8 +103,8 @@ TEST(TaylorMaccollTest, ConeSurfacePressureAndAxialForce) {
   double error[2];
   const int sizes[2][3] = {{12, 8, 16}, {32, 24, 32}};
   for (int level = 0; level < 2; ++level) {
-    auto setup = run::MakeFlowSetup(
-        Cone(sizes[level][0], sizes[level][1], sizes[level][2]), {}, ".");
+    auto setup = test::ResolvedFlow(
+        Cone(sizes[level][0], sizes[level][1], sizes[level][2]));
     ASSERT_TRUE(setup.ok()) << setup.status();
     auto result = run::RunSteady(*setup);
     ASSERT_TRUE(result.ok()) << result.status();
@@ -140,7 +141,7 @@ TEST(TaylorMaccollTest, ConeSurfacePressureAndAxialForce) {
 // The convergence requirement: the Mach 2.5 sharp cone converges
 // eight orders within 600 LU-SGS iterations (NND, CFL 10).
 TEST(SteadyConvergenceTest, SharpConeAtMach2point5EightOrdersIn600) {
-  auto setup = run::MakeFlowSetup(Cone(32, 24, 32, 2.5, 8.0), {}, ".");
+  auto setup = test::ResolvedFlow(Cone(32, 24, 32, 2.5, 8.0));
   ASSERT_TRUE(setup.ok()) << setup.status();
   auto result = run::RunSteady(*setup);
   ASSERT_TRUE(result.ok()) << result.status();
@@ -160,7 +161,7 @@ TEST(SteadyConvergenceTest, ResultIsIndependentOfTheThreadCount) {
   int iterations[2];
   for (int threads = 1; threads <= 2; ++threads) {
     spec.mutable_numerics()->set_threads(threads);
-    auto setup = run::MakeFlowSetup(spec, {}, ".");
+    auto setup = test::ResolvedFlow(spec);
     ASSERT_TRUE(setup.ok()) << setup.status();
     auto result = run::RunSteady(*setup);
     ASSERT_TRUE(result.ok()) << result.status();

@@ -12,7 +12,8 @@ namespace {
 
 TEST(WallBoundaryTest, MirrorInTheWallFrameAndAccelerationPressure) {
   std::vector<grid::BoundaryPatch> patches = testing::OpenBoxPatches();
-  patches[4].kind = "wall";  // k_min, the plane z = 0; fluid above
+  patches[4].kind =
+      grid::BoundaryKind::kWall;  // k_min, the plane z = 0; fluid above
   FlowBlock block(testing::DistortedBox(6, 5, 4), patches,
                   Eigen::Vector3d::Zero());
   RigidPose pose;
@@ -26,10 +27,10 @@ TEST(WallBoundaryTest, MirrorInTheWallFrameAndAccelerationPressure) {
     const Conservative q = gas.ToConservative(inside);
     for (int m = 0; m < kVars; ++m) u[kVars * c + m] = q[m];
   }
-  std::vector<BoundaryKind> kinds;
+  std::vector<grid::BoundaryKind> kinds;
   std::vector<std::vector<BoundaryRow>> rows;
   for (const auto& patch : block.patches()) {
-    kinds.push_back(*ParseBoundaryKind(patch.kind));
+    kinds.push_back(patch.kind);
     rows.push_back(BoundaryRows(block, patch));
   }
   ApplyBoundaryConditions(block, gas, FreestreamState(2, 1.4, 0, 0), kinds,

@@ -157,12 +157,12 @@ TEST(ProfileBodyTest, BadPointsAreNamed) {
   EXPECT_THAT(ProfileBody::Create({{0, 0}, {1, 1}}).status().message(),
               HasSubstr("at least 3"));
   EXPECT_THAT(ProfileBody::Create({{0, 0}, {1, 1}, {1, 2}}).status().message(),
-              HasSubstr("points[2].x = 1 must be greater than points[1].x"));
+              HasSubstr("points[2].x = 1: must be greater than points[1].x"));
   EXPECT_THAT(
       ProfileBody::Create({{0, 0.1}, {1, 1}, {2, 2}}).status().message(),
-      HasSubstr("points[0].r = 0.1 must be 0"));
+      HasSubstr("points[0].r = 0.1: must be 0"));
   EXPECT_THAT(ProfileBody::Create({{0, 0}, {1, 0}, {2, 2}}).status().message(),
-              HasSubstr("points[1].r = 0 must be > 0"));
+              HasSubstr("points[1].r = 0: must be > 0"));
   EXPECT_THAT(
       ProfileBody::Create({{0, 0}, {1, NAN}, {2, 2}}).status().message(),
       HasSubstr("points[1]"));
@@ -177,13 +177,13 @@ TEST(AnalyticBodiesTest, BadParametersAreNamed) {
   }
   EXPECT_THAT(
       MakeSharpCone({.half_angle_deg = 10, .length = 0}).status().message(),
-      HasSubstr("length = 0 must be"));
+      HasSubstr("length = 0: must be"));
   EXPECT_THAT(
       MakeBluntCone(
           {.half_angle_deg = 10, .nose_radius = 0.5, .base_radius = 0.5})
           .status()
           .message(),
-      HasSubstr("nose_radius = 0.5 must be smaller than base_radius"));
+      HasSubstr("nose_radius = 0.5: must be smaller than base_radius"));
   EXPECT_THAT(MakeBluntCone(
                   {.half_angle_deg = 10, .nose_radius = -1, .base_radius = 0.5})
                   .status()

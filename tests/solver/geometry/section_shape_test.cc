@@ -98,7 +98,7 @@ TEST(SectionShapeTest, BadParametersAreNamed) {
                            .chord = 1.0})
                   .status()
                   .message(),
-              HasSubstr("thickness_ratio = 0.5 is outside"));
+              HasSubstr("thickness_ratio = 0.5: must be in (0, 0.3]"));
   EXPECT_THAT(MakeSection({.shape = SectionParams::Shape::kBiconvex,
                            .thickness_ratio = 0.05,
                            .chord = 0.0})

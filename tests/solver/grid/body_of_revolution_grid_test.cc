@@ -121,9 +121,10 @@ TEST_P(BodyGridTest, CellsAreClosedAndPositiveAndBoundariesExact) {
     }
   }
   EXPECT_EQ(grid->patches.size(), 6u);
-  EXPECT_EQ(grid->patches[0].kind, "axis");
-  EXPECT_EQ(grid->patches[2].kind, half ? "symmetry" : "periodic");
-  EXPECT_EQ(grid->patches[4].kind, "wall");
+  EXPECT_EQ(grid->patches[0].kind, grid::BoundaryKind::kAxis);
+  EXPECT_EQ(grid->patches[2].kind, half ? grid::BoundaryKind::kSymmetry
+                                        : grid::BoundaryKind::kPeriodic);
+  EXPECT_EQ(grid->patches[4].kind, grid::BoundaryKind::kWall);
 }
 
 TEST_P(BodyGridTest, WallSpacingAndGrowthAreAsRequested) {

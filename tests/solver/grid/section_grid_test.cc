@@ -62,8 +62,8 @@ TEST(SectionGridTest, ValidClosedPeriodicAndPlanar) {
           (b.Point(i, 0, b.nk() - 1) - Eigen::Vector3d(0.5, 0, 0)).norm(), 8.0,
           1e-12);
     }
-    EXPECT_EQ(grid->patches[0].kind, "periodic");
-    EXPECT_EQ(grid->patches[2].kind, "symmetry");
+    EXPECT_EQ(grid->patches[0].kind, grid::BoundaryKind::kPeriodic);
+    EXPECT_EQ(grid->patches[2].kind, grid::BoundaryKind::kSymmetry);
   }
 }
 

@@ -7,14 +7,15 @@
 #include <cmath>
 #include <numbers>
 
-#include "solver/run/case_file.h"
 #include "solver/run/case_run.h"
+#include "solver/spec/case_file.h"
+#include "tests/support/resolve_for_test.h"
 
 namespace dynderiv::run {
 namespace {
 
 TEST(WindAxesTest, PitchingHistoryLiftAndDragFollowTheInstantaneousAngle) {
-  auto spec = ParseCaseJson(
+  auto spec = spec::ParseCaseJson(
       R"({"name": "wind axes", "geometry": {"section": {"shape": "DIAMOND",
           "thickness_ratio": 0.05, "chord": 1}},
           "grid": {"axial": 32, "normal": 16, "wall_spacing": 0.02,
@@ -27,9 +28,9 @@ TEST(WindAxesTest, PitchingHistoryLiftAndDragFollowTheInstantaneousAngle) {
           "identification": {"min_cycles": 1, "max_cycles": 1}})",
       "wind axes");
   ASSERT_TRUE(spec.ok()) << spec.status();
-  auto setup = MakeFlowSetup(*spec, grid::GridLimits(), "");
+  auto setup = test::ResolvedFlow(*spec);
   ASSERT_TRUE(setup.ok()) << setup.status();
-  auto plan = MakeRunPlan(*spec);
+  auto plan = test::ResolvedPlan(*spec);
   ASSERT_TRUE(plan.ok()) << plan.status();
   auto result = RunCase(*setup, *plan, RunControls());
   ASSERT_TRUE(result.ok()) << result.status();

@@ -105,40 +105,5 @@ TEST(PrescribedMotionTest, RotaryIsAFrozenAttitudeWithARate) {
                               .toRotationMatrix()));
 }
 
-TEST(PrescribedMotionTest, BadSpecsNameTheField) {
-  auto error = [](const char* json_field, double value) {
-    v1::MotionSpec spec;
-    auto* m = spec.mutable_pitch();
-    m->set_amplitude_deg(1.0);
-    m->set_reduced_frequency(0.1);
-    const std::string f = json_field;
-    if (f == "amplitude_deg") m->set_amplitude_deg(value);
-    if (f == "reduced_frequency") m->set_reduced_frequency(value);
-    if (f == "mean_deg") m->set_mean_deg(value);
-    if (f == "ramp_fraction") m->set_ramp_fraction(value);
-    auto motion = MotionFromSpec(spec, 0.0);
-    EXPECT_FALSE(motion.ok()) << f << " " << value;
-    return std::string(motion.status().message());
-  };
-  EXPECT_THAT(error("amplitude_deg", 0),
-              HasSubstr("motion.pitch.amplitude_deg = 0 is outside (0, 20]"));
-  EXPECT_THAT(error("amplitude_deg", 25), HasSubstr("amplitude_deg = 25"));
-  EXPECT_THAT(error("reduced_frequency", 0),
-              HasSubstr("motion.pitch.reduced_frequency = 0"));
-  EXPECT_THAT(error("reduced_frequency", -1), HasSubstr("(0, 5]"));
-  EXPECT_THAT(error("mean_deg", 40), HasSubstr("motion.pitch.mean_deg = 40"));
-  EXPECT_THAT(error("ramp_fraction", 1.5), HasSubstr("ramp_fraction = 1.5"));
-  EXPECT_THAT(MotionFromSpec(v1::MotionSpec(), 0.0).status().message(),
-              HasSubstr("motion: no kind is set"));
-  v1::MotionSpec rotary;
-  rotary.mutable_rotary()->set_pitch_rate(0.5);
-  EXPECT_THAT(MotionFromSpec(rotary, 0.0).status().message(),
-              HasSubstr("motion.rotary.pitch_rate = 0.5"));
-  v1::MotionSpec ok;
-  ok.mutable_plunge()->set_amplitude_deg(1.0);
-  ok.mutable_plunge()->set_reduced_frequency(0.1);
-  EXPECT_TRUE(MotionFromSpec(ok, 0.0).ok());
-}
-
 }  // namespace
 }  // namespace dynderiv::motion

@@ -1,4 +1,4 @@
-add_executable(run_unit_test run_plan_test.cc checkpoint_test.cc)
+add_executable(run_unit_test checkpoint_test.cc)
 target_link_libraries(run_unit_test PRIVATE dynderiv_test_support
   GTest::gmock_main dynderiv_options)
 gtest_discover_tests(run_unit_test PROPERTIES LABELS unit)
@@ -30,4 +30,10 @@ add_executable(cone_bracket_test cone_bracket_test.cc)
 target_link_libraries(cone_bracket_test PRIVATE dynderiv_solver
   GTest::gtest_main dynderiv_options)
 gtest_discover_tests(cone_bracket_test PROPERTIES LABELS verification
+  TIMEOUT 900)
+
+add_executable(rotary_flap_test rotary_flap_test.cc)
+target_link_libraries(rotary_flap_test PRIVATE dynderiv_solver
+  GTest::gtest_main dynderiv_options)
+gtest_discover_tests(rotary_flap_test PROPERTIES LABELS verification
   TIMEOUT 900)

@@ -7,10 +7,10 @@
 
 #include "solver/grid/block_metrics.h"
 #include "solver/grid/grid_quality.h"
-#include "solver/run/case_file.h"
-#include "solver/run/flow_setup.h"
-#include "solver/run/run_plan.h"
-#include "solver/theory/case_estimates.h"
+#include "solver/spec/case_file.h"
+#include "solver/spec/flow_setup.h"
+#include "solver/spec/resolved_case.h"
+#include "solver/spec/run_plan.h"
 
 namespace dynderiv::run {
 namespace {
@@ -26,18 +26,16 @@ TEST(CaseFilesTest, EveryBundledCaseIsValid) {
     if (entry.path().parent_path().filename() == "reference") continue;
     SCOPED_TRACE(entry.path().string());
     ++count;
-    auto spec = ReadCaseFile(entry.path().string());
+    auto spec = spec::ReadCaseFile(entry.path().string());
     ASSERT_TRUE(spec.ok()) << spec.status();
     EXPECT_FALSE(spec->name().empty());
-    auto plan = MakeRunPlan(*spec);
-    ASSERT_TRUE(plan.ok()) << plan.status();
-    auto estimates = theory::EstimatesForCase(*spec);
-    ASSERT_TRUE(estimates.ok()) << estimates.status();
-    EXPECT_FALSE(estimates->empty());
-    auto setup = MakeFlowSetup(*spec, grid::GridLimits(),
-                               entry.path().parent_path().string());
-    ASSERT_TRUE(setup.ok()) << setup.status();
-    const grid::StructuredGrid& g = setup->grid.grid;
+    spec::ResolveOptions options;
+    options.case_dir = entry.path().parent_path().string();
+    auto resolved = spec::ResolveCase(*spec, options);
+    ASSERT_TRUE(resolved.ok()) << resolved.status();
+    EXPECT_FALSE(resolved->estimates.empty());
+    const grid::StructuredGrid& g = resolved->flow.grid.grid;
+    ASSERT_EQ(g.blocks.size(), 1u);
     const grid::GridQuality q =
         grid::AssessQuality(g, {grid::ComputeMetrics(g.blocks[0])});
     EXPECT_EQ(q.non_positive_volumes, 0);

@@ -9,8 +9,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "solver/run/case_file.h"
+#include "solver/spec/case_file.h"
 #include "tests/support/cli_run.h"
+#include "tests/support/resolve_for_test.h"
 
 namespace dynderiv::run {
 namespace {
@@ -87,15 +88,17 @@ TEST(CheckpointTest, DamagedFilesAreRefused) {
 }
 
 TEST(CheckpointTest, FingerprintIgnoresThreadsOnly) {
-  auto a = ParseCaseJson(R"({"name": "a", "flow": {"mach": 2},
+  auto a = spec::ParseCaseJson(R"({"name": "a", "flow": {"mach": 2},
+      "geometry": {"sharp_cone": {"half_angle_deg": 10, "length": 1}},
       "numerics": {"threads": 1}})",
-                         "a");
+                               "a");
   ASSERT_TRUE(a.ok());
   v1::CaseSpec b = *a;
   b.mutable_numerics()->set_threads(8);
-  EXPECT_EQ(SpecFingerprint(*a), SpecFingerprint(b));
+  ASSERT_NE(test::ResolvedFingerprint(*a), 0u);
+  EXPECT_EQ(test::ResolvedFingerprint(*a), test::ResolvedFingerprint(b));
   b.mutable_flow()->set_mach(2.0000001);
-  EXPECT_NE(SpecFingerprint(*a), SpecFingerprint(b));
+  EXPECT_NE(test::ResolvedFingerprint(*a), test::ResolvedFingerprint(b));
 }
 
 }  // namespace

@@ -15,9 +15,10 @@
 #include <map>
 
 #include "absl/strings/str_format.h"
-#include "solver/run/case_file.h"
 #include "solver/run/case_run.h"
-#include "solver/theory/case_estimates.h"
+#include "solver/spec/case_estimates.h"
+#include "solver/spec/case_file.h"
+#include "tests/support/resolve_for_test.h"
 
 namespace dynderiv::run {
 namespace {
@@ -25,7 +26,7 @@ namespace {
 using Values = std::map<std::string, double>;
 
 void CheckBracket(double mach) {
-  auto spec = ParseCaseJson(
+  auto spec = spec::ParseCaseJson(
       absl::StrFormat(
           R"({"name": "cone", "geometry": {"sharp_cone": {"half_angle_deg": 10,
               "length": 1}},
@@ -44,9 +45,9 @@ void CheckBracket(double mach) {
           mach),
       "cone");
   ASSERT_TRUE(spec.ok()) << spec.status();
-  auto setup = MakeFlowSetup(*spec, grid::GridLimits(), "");
+  auto setup = test::ResolvedFlow(*spec);
   ASSERT_TRUE(setup.ok()) << setup.status();
-  auto plan = MakeRunPlan(*spec);
+  auto plan = test::ResolvedPlan(*spec);
   ASSERT_TRUE(plan.ok()) << plan.status();
   auto result = RunCase(*setup, *plan, RunControls());
   ASSERT_TRUE(result.ok()) << result.status();
@@ -54,7 +55,7 @@ void CheckBracket(double mach) {
   for (const auto& d : result->identification.derivatives) {
     cfd[d.name] = d.value;
   }
-  auto estimates = theory::EstimatesForCase(*spec);
+  auto estimates = spec::EstimatesForCase(*spec);
   ASSERT_TRUE(estimates.ok());
   std::map<std::string, Values> theory;
   for (const auto& e : *estimates) {

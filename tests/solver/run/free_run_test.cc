@@ -8,8 +8,9 @@
 #include <cmath>
 
 #include "absl/strings/str_format.h"
-#include "solver/run/case_file.h"
 #include "solver/run/case_run.h"
+#include "solver/spec/case_file.h"
+#include "tests/support/resolve_for_test.h"
 
 namespace dynderiv::run {
 namespace {
@@ -19,7 +20,7 @@ using ::testing::HasSubstr;
 
 absl::StatusOr<CaseResult> RunFree(double inertia, double damping,
                                    double duration, double dt) {
-  auto spec = ParseCaseJson(
+  auto spec = spec::ParseCaseJson(
       absl::StrFormat(
           R"({"name": "free", "geometry": {"section": {"shape": "DIAMOND",
               "thickness_ratio": 0.03, "chord": 1}},
@@ -34,9 +35,9 @@ absl::StatusOr<CaseResult> RunFree(double inertia, double damping,
           inertia, damping, duration, dt),
       "free");
   EXPECT_TRUE(spec.ok()) << spec.status();
-  auto setup = MakeFlowSetup(*spec, grid::GridLimits(), "");
+  auto setup = test::ResolvedFlow(*spec);
   EXPECT_TRUE(setup.ok()) << setup.status();
-  auto plan = MakeRunPlan(*spec);
+  auto plan = test::ResolvedPlan(*spec);
   EXPECT_TRUE(plan.ok()) << plan.status();
   return RunCase(*setup, *plan, RunControls());
 }

@@ -6,10 +6,11 @@
 
 #include <filesystem>
 
-#include "solver/run/case_file.h"
 #include "solver/run/case_run.h"
 #include "solver/run/checkpoint.h"
+#include "solver/spec/case_file.h"
 #include "tests/support/cli_run.h"
+#include "tests/support/resolve_for_test.h"
 
 namespace dynderiv::run {
 namespace {
@@ -29,7 +30,7 @@ class CancelAtStep : public RunObserver {
 v1::CaseSpec TinyCase(
     const std::string& motion,
     const std::string& methods = R"("integral", "regression")") {
-  auto spec = ParseCaseJson(
+  auto spec = spec::ParseCaseJson(
       R"({"name": "restart", "geometry": {"section": {"shape": "DIAMOND",
           "thickness_ratio": 0.03, "chord": 1}},
           "grid": {"axial": 32, "normal": 16, "wall_spacing": 0.02,
@@ -51,10 +52,10 @@ v1::CaseSpec TinyCase(
 
 CaseResult RunTiny(const v1::CaseSpec& spec, const std::string& checkpoint,
                    bool resume, int cancel_at, int threads) {
-  auto setup = MakeFlowSetup(spec, grid::GridLimits(), "");
+  auto setup = test::ResolvedFlow(spec);
   EXPECT_TRUE(setup.ok()) << setup.status();
   setup->threads = threads;
-  auto plan = MakeRunPlan(spec);
+  auto plan = test::ResolvedPlan(spec);
   EXPECT_TRUE(plan.ok()) << plan.status();
   CancelToken token;
   CancelAtStep cancel(token, cancel_at);
@@ -63,7 +64,7 @@ CaseResult RunTiny(const v1::CaseSpec& spec, const std::string& checkpoint,
   controls.observers = {&cancel};
   controls.checkpoint_path = checkpoint;
   controls.resume = resume;
-  controls.spec_fingerprint = SpecFingerprint(spec);
+  controls.spec_fingerprint = test::ResolvedFingerprint(spec);
   auto r = RunCase(*setup, *plan, controls);
   EXPECT_TRUE(r.ok()) << r.status();
   return *r;
@@ -133,9 +134,9 @@ TEST(RestartTest, StopDuringTheSteadyStartIsNotCheckpointed) {
       TinyCase(R"({"pitch": {"amplitude_deg": 1, "reduced_frequency": 0.2}})");
   const auto path = testing::Scratch("steady_start_checkpoint.bin");
   std::filesystem::remove(path);
-  auto setup = MakeFlowSetup(spec, grid::GridLimits(), "");
+  auto setup = test::ResolvedFlow(spec);
   ASSERT_TRUE(setup.ok());
-  auto plan = MakeRunPlan(spec);
+  auto plan = test::ResolvedPlan(spec);
   ASSERT_TRUE(plan.ok());
   CancelToken token;
   CancelAtIteration cancel(token, 3);
@@ -143,7 +144,7 @@ TEST(RestartTest, StopDuringTheSteadyStartIsNotCheckpointed) {
   controls.cancel = &token;
   controls.observers = {&cancel};
   controls.checkpoint_path = path.string();
-  controls.spec_fingerprint = SpecFingerprint(spec);
+  controls.spec_fingerprint = test::ResolvedFingerprint(spec);
   auto stopped = RunCase(*setup, *plan, controls);
   ASSERT_TRUE(stopped.ok()) << stopped.status();
   EXPECT_TRUE(stopped->cancelled);
@@ -198,12 +199,12 @@ TEST(RestartTest, CheckpointOfAnotherCaseIsRefused) {
       TinyCase(R"({"pitch": {"amplitude_deg": 1, "reduced_frequency": 0.3}})");
   RunTiny(spec, path.string(), false, 6, 1);
   spec.mutable_flow()->set_mach(2.2);
-  auto setup = MakeFlowSetup(spec, grid::GridLimits(), "");
-  auto plan = MakeRunPlan(spec);
+  auto setup = test::ResolvedFlow(spec);
+  auto plan = test::ResolvedPlan(spec);
   RunControls controls;
   controls.checkpoint_path = path.string();
   controls.resume = true;
-  controls.spec_fingerprint = SpecFingerprint(spec);
+  controls.spec_fingerprint = test::ResolvedFingerprint(spec);
   auto r = RunCase(*setup, *plan, controls);
   ASSERT_FALSE(r.ok());
   EXPECT_TRUE(absl::IsFailedPrecondition(r.status())) << r.status();

@@ -20,8 +20,9 @@
 #include <string>
 
 #include "absl/strings/str_format.h"
-#include "solver/run/case_file.h"
 #include "solver/run/case_run.h"
+#include "solver/spec/case_file.h"
+#include "tests/support/resolve_for_test.h"
 
 namespace dynderiv::run {
 namespace {
@@ -56,11 +57,11 @@ Derivatives RunSection(const std::string& motion, double thickness,
                              "methods": ["%s"]}})",
       thickness, pivot, motion,
       motion.find("free") != std::string::npos ? "fit" : "integral");
-  auto spec = ParseCaseJson(json, "thin section");
+  auto spec = spec::ParseCaseJson(json, "thin section");
   EXPECT_TRUE(spec.ok()) << spec.status();
-  auto setup = MakeFlowSetup(*spec, grid::GridLimits(), "");
+  auto setup = test::ResolvedFlow(*spec);
   EXPECT_TRUE(setup.ok()) << setup.status();
-  auto plan = MakeRunPlan(*spec);
+  auto plan = test::ResolvedPlan(*spec);
   EXPECT_TRUE(plan.ok()) << plan.status();
   auto result = RunCase(*setup, *plan, RunControls());
   EXPECT_TRUE(result.ok()) << result.status();

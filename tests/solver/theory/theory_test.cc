@@ -9,8 +9,6 @@
 #include <numbers>
 
 #include "solver/geometry/analytic_bodies.h"
-#include "solver/run/case_file.h"
-#include "solver/theory/case_estimates.h"
 #include "solver/theory/newtonian_theory.h"
 #include "solver/theory/slender_body_theory.h"
 #include "solver/theory/thin_section_theory.h"
@@ -123,25 +121,6 @@ TEST(ThinSectionTest, ScalesToAnotherReferenceLength) {
   // Cm = M/(q S L): S and L halve → ×4; the rate per q·L/V halves → ×2.
   EXPECT_NEAR(per_unit.at("Cm_alpha"), 4.0 * per_chord.at("Cm_alpha"), 1e-12);
   EXPECT_NEAR(per_unit.at("Cm_q"), 8.0 * per_chord.at("Cm_q"), 1e-12);
-}
-
-TEST(CaseEstimatesTest, PicksTheTheoriesOfTheGeometry) {
-  auto body = run::ParseCaseJson(R"({"name": "c",
-      "geometry": {"sharp_cone": {"half_angle_deg": 10, "length": 1}},
-      "flow": {"mach": 5}, "reference": {"moment_center": {"x": 0.6}}})",
-                                 "cone");
-  ASSERT_TRUE(body.ok()) << body.status();
-  auto e = EstimatesForCase(*body);
-  ASSERT_TRUE(e.ok()) << e.status();
-  ASSERT_EQ(e->size(), 2u);
-  EXPECT_EQ((*e)[0].theory, "slender_body");
-  EXPECT_EQ((*e)[1].theory, "newtonian");
-  auto subsonic = *body;
-  subsonic.mutable_flow()->set_mach(0.8);
-  EXPECT_TRUE(EstimatesForCase(subsonic)->empty());
-  auto bad = *body;
-  bad.mutable_geometry()->mutable_sharp_cone()->set_half_angle_deg(70);
-  EXPECT_FALSE(EstimatesForCase(bad).ok());
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
-#ifndef DYNDERIV_SOLVER_THEORY_CASE_ESTIMATES_H_
-#define DYNDERIV_SOLVER_THEORY_CASE_ESTIMATES_H_
+#ifndef DYNDERIV_SOLVER_SPEC_CASE_ESTIMATES_H_
+#define DYNDERIV_SOLVER_SPEC_CASE_ESTIMATES_H_
 
 #include <vector>
 
@@ -7,17 +7,18 @@
 #include "dynderiv/v1/case.pb.h"
 #include "solver/theory/estimate.h"
 
-namespace dynderiv::theory {
+namespace dynderiv::spec {
 
+// REQUIRES: defaults applied.
 // The engineering estimates that apply to a case, instantly: slender-body
 // and modified Newtonian theory for bodies of revolution, linearized
 // supersonic and piston theory for thin sections (supersonic freestreams;
 // an empty list otherwise), about the case's moment centre with its Lref
 // and Sref. Geometry, freestream and reference errors are INVALID_ARGUMENT
 // naming the field, as for the run itself.
-absl::StatusOr<std::vector<TheoryEstimate>> EstimatesForCase(
+absl::StatusOr<std::vector<theory::TheoryEstimate>> EstimatesForCase(
     const v1::CaseSpec& spec);
 
-}  // namespace dynderiv::theory
+}  // namespace dynderiv::spec
 
-#endif  // DYNDERIV_SOLVER_THEORY_CASE_ESTIMATES_H_
+#endif  // DYNDERIV_SOLVER_SPEC_CASE_ESTIMATES_H_

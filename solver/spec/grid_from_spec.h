@@ -1,5 +1,5 @@
-#ifndef DYNDERIV_SOLVER_GRID_GRID_FROM_SPEC_H_
-#define DYNDERIV_SOLVER_GRID_GRID_FROM_SPEC_H_
+#ifndef DYNDERIV_SOLVER_SPEC_GRID_FROM_SPEC_H_
+#define DYNDERIV_SOLVER_SPEC_GRID_FROM_SPEC_H_
 
 #include <cstdint>
 #include <string>
@@ -8,7 +8,7 @@
 #include "dynderiv/v1/case.pb.h"
 #include "solver/grid/structured_block.h"
 
-namespace dynderiv::grid {
+namespace dynderiv::spec {
 
 // Limits set by whoever runs the case (the CLI's --max-cells, the daemon's
 // per-case limit), not by the case itself.
@@ -17,16 +17,17 @@ struct GridLimits {
 };
 
 struct CaseGrid {
-  StructuredGrid grid;
+  grid::StructuredGrid grid;
   // One line for people: "body of revolution, half body (180°), …".
   std::string description;
 };
 
-// The grid of a case: generated from `geometry` and `grid` (defaults applied
-// as case.proto documents them), or read from `grid.plot3d_file` (relative
-// to `case_dir`) with the boundary conditions of `grid.boundaries`.
+// REQUIRES: defaults applied (ApplyDefaults).
+// The grid of a case: generated from `geometry` and `grid`, or read from
+// `grid.plot3d_file` (relative to `case_dir`) with the boundary conditions of
+// `grid.boundaries`.
 //
-// Every bad field is an INVALID_ARGUMENT naming its path in the spec
+// Every bad field is an INVALID_ARGUMENT violation naming its path in the spec
 // ("grid.normal", "geometry.blunt_cone.nose_radius", …), the value and what
 // is allowed: counts below the minimum or cells beyond `limits`, bad
 // dimensions, a subsonic Mach number for a forebody grid, an unreadable or
@@ -45,6 +46,6 @@ absl::StatusOr<double> ReferenceLength(const v1::CaseSpec& spec);
 // for sections.
 absl::StatusOr<double> ReferenceArea(const v1::CaseSpec& spec, double lref);
 
-}  // namespace dynderiv::grid
+}  // namespace dynderiv::spec
 
-#endif  // DYNDERIV_SOLVER_GRID_GRID_FROM_SPEC_H_
+#endif  // DYNDERIV_SOLVER_SPEC_GRID_FROM_SPEC_H_

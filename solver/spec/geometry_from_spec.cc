@@ -1,4 +1,4 @@
-#include "solver/geometry/geometry_from_spec.h"
+#include "solver/spec/geometry_from_spec.h"
 
 #include <algorithm>
 
@@ -6,20 +6,20 @@
 #include "absl/strings/str_cat.h"
 #include "solver/geometry/analytic_bodies.h"
 #include "solver/geometry/profile_body.h"
+#include "solver/status/field_violation.h"
 
-namespace dynderiv::geometry {
+namespace dynderiv::spec {
 namespace {
 
 // The factories name the parameter; the spec path goes in front.
 template <typename T>
 absl::StatusOr<T> WithPath(absl::StatusOr<T> result, absl::string_view path) {
   if (result.ok()) return result;
-  return absl::Status(result.status().code(),
-                      absl::StrCat(path, ".", result.status().message()));
+  return PrefixFieldPaths(result.status(), path);
 }
 
 absl::StatusOr<CaseGeometry> FromBody(
-    absl::StatusOr<std::unique_ptr<BodyOfRevolution>> body,
+    absl::StatusOr<std::unique_ptr<geometry::BodyOfRevolution>> body,
     absl::string_view family, double natural_length) {
   auto named = WithPath(std::move(body), absl::StrCat("geometry.", family));
   if (!named.ok()) return named.status();
@@ -36,57 +36,60 @@ absl::StatusOr<CaseGeometry> GeometryFromSpec(const v1::Geometry& geometry) {
   switch (geometry.shape_case()) {
     case v1::Geometry::kSharpCone: {
       const auto& c = geometry.sharp_cone();
-      auto body = MakeSharpCone(
+      auto body = geometry::MakeSharpCone(
           {.half_angle_deg = c.half_angle_deg(), .length = c.length()});
       const double d = body.ok() ? 2.0 * (*body)->BaseRadius() : 0.0;
       return FromBody(std::move(body), "sharp_cone", d);
     }
     case v1::Geometry::kBluntCone: {
       const auto& c = geometry.blunt_cone();
-      return FromBody(MakeBluntCone({.half_angle_deg = c.half_angle_deg(),
-                                     .nose_radius = c.nose_radius(),
-                                     .base_radius = c.base_radius()}),
-                      "blunt_cone", 2.0 * c.base_radius());
+      return FromBody(
+          geometry::MakeBluntCone({.half_angle_deg = c.half_angle_deg(),
+                                   .nose_radius = c.nose_radius(),
+                                   .base_radius = c.base_radius()}),
+          "blunt_cone", 2.0 * c.base_radius());
     }
     case v1::Geometry::kOgiveCylinder: {
       const auto& c = geometry.ogive_cylinder();
-      return FromBody(MakeOgiveCylinder(
+      return FromBody(geometry::MakeOgiveCylinder(
                           {.diameter = c.diameter(),
                            .nose_length_calibers = c.nose_length_calibers(),
                            .total_length_calibers = c.total_length_calibers()}),
                       "ogive_cylinder", c.diameter());
     }
     case v1::Geometry::kProfile: {
-      std::vector<ProfilePoint> points;
+      std::vector<geometry::ProfilePoint> points;
       double r_max = 0.0;
       for (const auto& p : geometry.profile().points()) {
         points.push_back({p.x(), p.r()});
         r_max = std::max(r_max, p.r());
       }
-      return FromBody(ProfileBody::Create(points), "profile", 2.0 * r_max);
+      return FromBody(geometry::ProfileBody::Create(points), "profile",
+                      2.0 * r_max);
     }
     case v1::Geometry::kSection: {
       const auto& s = geometry.section();
-      SectionParams params;
+      geometry::SectionParams params;
       switch (s.shape()) {
         case v1::Section::DIAMOND:
-          params.shape = SectionParams::Shape::kDiamond;
+          params.shape = geometry::SectionParams::Shape::kDiamond;
           break;
         case v1::Section::BICONVEX:
-          params.shape = SectionParams::Shape::kBiconvex;
+          params.shape = geometry::SectionParams::Shape::kBiconvex;
           break;
         case v1::Section::NACA_4DIGIT:
-          params.shape = SectionParams::Shape::kNaca4Digit;
+          params.shape = geometry::SectionParams::Shape::kNaca4Digit;
           break;
         default:
-          return absl::InvalidArgumentError(absl::StrCat(
-              "geometry.section.shape = ", v1::Section::Shape_Name(s.shape()),
-              " is not a shape; use DIAMOND, BICONVEX or NACA_4DIGIT"));
+          return InvalidField("geometry.section.shape",
+                              v1::Section::Shape_Name(s.shape()),
+                              "must be DIAMOND, BICONVEX or NACA_4DIGIT");
       }
       params.thickness_ratio = s.thickness_ratio();
       params.naca_digits = s.naca_digits();
       params.chord = s.chord();
-      auto section = WithPath(MakeSection(params), "geometry.section");
+      auto section =
+          WithPath(geometry::MakeSection(params), "geometry.section");
       if (!section.ok()) return section.status();
       CaseGeometry g;
       g.section = std::move(*section);
@@ -97,9 +100,9 @@ absl::StatusOr<CaseGeometry> GeometryFromSpec(const v1::Geometry& geometry) {
     case v1::Geometry::SHAPE_NOT_SET:
       break;
   }
-  return absl::InvalidArgumentError(
-      "geometry: no shape is set; give one of sharp_cone, blunt_cone, "
-      "ogive_cylinder, profile or section (or grid.plot3d_file)");
+  return InvalidField("geometry", "(no shape)",
+                      "give one of sharp_cone, blunt_cone, ogive_cylinder, "
+                      "profile or section (or grid.plot3d_file)");
 }
 
-}  // namespace dynderiv::geometry
+}  // namespace dynderiv::spec

@@ -1,5 +1,5 @@
-#ifndef DYNDERIV_SOLVER_RUN_RUN_PLAN_H_
-#define DYNDERIV_SOLVER_RUN_RUN_PLAN_H_
+#ifndef DYNDERIV_SOLVER_SPEC_RUN_PLAN_H_
+#define DYNDERIV_SOLVER_SPEC_RUN_PLAN_H_
 
 #include <memory>
 #include <string>
@@ -11,16 +11,17 @@
 #include "solver/ident/forced_problem.h"
 #include "solver/motion/prescribed_motion.h"
 
-namespace dynderiv::run {
+namespace dynderiv::spec {
 
 enum class MotionKind { kSteady, kRotary, kPitch, kPlunge, kFlap, kFree };
 
 // "steady", "rotary", "pitch", "plunge", "flap", "free".
 const char* MotionKindName(MotionKind kind);
 
-// The time-stepping and identification side of a case, validated with
-// defaults applied (the flow side is FlowSetup). Everything a run needs to
-// decide how long to go on and when to stop.
+// The time-stepping and identification side of a case, validated, from a
+// spec with its defaults applied (the flow side is FlowSetup). Everything a
+// run needs to decide how long to go on and when to stop. The values come
+// from the spec only; no member has a default of its own.
 struct RunPlan {
   MotionKind kind = MotionKind::kSteady;
   // Prescribed motions (everything but free).
@@ -30,12 +31,12 @@ struct RunPlan {
   double amplitude_deg = 0.0;
   double mean_deg = 0.0;
   int steps_per_cycle = 0;
-  int min_cycles = 2;
-  int max_cycles = 8;
+  int min_cycles = 0;
+  int max_cycles = 0;
   int transient_cycles = -1;  // −1: detect
-  double convergence_tolerance = 0.005;
-  double periodicity_tolerance = 0.002;
-  double harmonic_warning_ratio = 0.05;
+  double convergence_tolerance = 0.0;
+  double periodicity_tolerance = 0.0;
+  double harmonic_warning_ratio = 0.0;
   // Rotary: the |q·Lref/V∞| of the ±q pair.
   double pitch_rate = 0.0;
   // Free vibration.
@@ -55,8 +56,9 @@ struct RunPlan {
   std::vector<std::string> warnings;
 };
 
+// REQUIRES: defaults applied (ApplyDefaults).
 // Validates the motion, the unsteady numerics and the identification
-// controls: INVALID_ARGUMENT naming the field and the allowed range
+// controls: INVALID_ARGUMENT with a violation for every bad field
 // (motion.pitch.amplitude_deg = 25 is outside (0, 20], numerics
 // .steps_per_cycle = 10 resolves fewer than 16 steps per cycle, motion.free
 // .inertia = 0 must be > 0, identification.methods: unknown method …).
@@ -68,6 +70,6 @@ ident::Normalization NormalizationOf(const v1::IdentificationSpec& spec);
 // The forced-motion identification options of a plan (pitch, plunge, flap).
 ident::ForcedOptions ForcedOptionsOf(const RunPlan& plan);
 
-}  // namespace dynderiv::run
+}  // namespace dynderiv::spec
 
-#endif  // DYNDERIV_SOLVER_RUN_RUN_PLAN_H_
+#endif  // DYNDERIV_SOLVER_SPEC_RUN_PLAN_H_

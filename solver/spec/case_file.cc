@@ -1,4 +1,4 @@
-#include "solver/run/case_file.h"
+#include "solver/spec/case_file.h"
 
 #include <google/protobuf/util/json_util.h>
 
@@ -10,7 +10,7 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 
-namespace dynderiv::run {
+namespace dynderiv::spec {
 
 absl::StatusOr<v1::CaseSpec> ParseCaseJson(const std::string& json,
                                            const std::string& source) {
@@ -37,4 +37,4 @@ absl::StatusOr<v1::CaseSpec> ReadCaseFile(const std::string& path) {
   return ParseCaseJson(json, path);
 }
 
-}  // namespace dynderiv::run
+}  // namespace dynderiv::spec

@@ -1,14 +1,15 @@
 // The unsteady side of case validation: every bad motion, numerics or
 // identification field is refused before any flow is computed, with a
 // message that names the field, the value and what is allowed.
-#include "solver/run/run_plan.h"
+#include "solver/spec/run_plan.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "solver/run/case_file.h"
+#include "solver/spec/case_file.h"
+#include "tests/support/resolve_for_test.h"
 
-namespace dynderiv::run {
+namespace dynderiv::spec {
 namespace {
 
 using ::testing::HasSubstr;
@@ -25,14 +26,14 @@ v1::CaseSpec Spec(const std::string& motion, const std::string& extra = "") {
 }
 
 std::string Error(const v1::CaseSpec& spec) {
-  auto plan = MakeRunPlan(spec);
+  auto plan = test::ResolvedPlan(spec);
   EXPECT_FALSE(plan.ok());
   EXPECT_TRUE(absl::IsInvalidArgument(plan.status())) << plan.status();
   return std::string(plan.status().message());
 }
 
 TEST(RunPlanTest, HarmonicDefaults) {
-  auto plan = MakeRunPlan(
+  auto plan = test::ResolvedPlan(
       Spec(R"({"pitch": {"amplitude_deg": 1, "reduced_frequency": 0.2}})"));
   ASSERT_TRUE(plan.ok()) << plan.status();
   EXPECT_EQ(plan->kind, MotionKind::kPitch);
@@ -53,21 +54,23 @@ TEST(RunPlanTest, UnknownMotionIsAParseError) {
 TEST(RunPlanTest, BadHarmonicFields) {
   EXPECT_THAT(Error(Spec(R"({"pitch": {"amplitude_deg": 0,
                    "reduced_frequency": 0.1}})")),
-              HasSubstr("motion.pitch.amplitude_deg = 0 is outside (0, 20]"));
-  EXPECT_THAT(Error(Spec(R"({"plunge": {"amplitude_deg": 25,
+              HasSubstr("motion.pitch.amplitude_deg = 0: must be in (0, 20]"));
+  EXPECT_THAT(
+      Error(Spec(R"({"plunge": {"amplitude_deg": 25,
                    "reduced_frequency": 0.1}})")),
-              HasSubstr("motion.plunge.amplitude_deg = 25 is outside (0, 20]"));
-  EXPECT_THAT(Error(Spec(R"({"flap": {"amplitude_deg": 1,
+      HasSubstr("motion.plunge.amplitude_deg = 25: must be in (0, 20]"));
+  EXPECT_THAT(
+      Error(Spec(R"({"flap": {"amplitude_deg": 1,
                    "reduced_frequency": 0}})")),
-              HasSubstr("motion.flap.reduced_frequency = 0 is outside (0, 5]"));
+      HasSubstr("motion.flap.reduced_frequency = 0: must be in (0, 5]"));
   EXPECT_THAT(Error(Spec(R"({"pitch": {"amplitude_deg": 1,
                    "reduced_frequency": -0.1}})")),
               HasSubstr("reduced_frequency = -0.1"));
   EXPECT_THAT(
       Error(Spec(R"({"pitch": {"amplitude_deg": 1, "reduced_frequency": 0.1}})",
                  R"(, "numerics": {"steps_per_cycle": 10})")),
-      HasSubstr("numerics.steps_per_cycle = 10 resolves fewer than 16 steps "
-                "per cycle"));
+      HasSubstr("numerics.steps_per_cycle = 10: resolves fewer than 16 "
+                "steps per cycle"));
   EXPECT_THAT(
       Error(Spec(R"({"pitch": {"amplitude_deg": 1, "reduced_frequency": 0.1}})",
                  R"(, "identification": {"methods": ["integral", "logdec"]})")),
@@ -75,11 +78,12 @@ TEST(RunPlanTest, BadHarmonicFields) {
   EXPECT_THAT(
       Error(Spec(R"({"pitch": {"amplitude_deg": 1, "reduced_frequency": 0.1}})",
                  R"(, "identification": {"min_cycles": 5, "max_cycles": 3})")),
-      HasSubstr("identification.max_cycles = 3 must be in [min_cycles = 5"));
+      HasSubstr("identification.max_cycles = 3: must be in [5, 1000]"));
   EXPECT_THAT(
       Error(Spec(R"({"pitch": {"amplitude_deg": 1, "reduced_frequency": 0.1}})",
                  R"(, "identification": {"convergence_tolerance": 0.5})")),
-      HasSubstr("identification.convergence_tolerance = 0.5 is outside"));
+      HasSubstr(
+          "identification.convergence_tolerance = 0.5: must be in (0, 0.1]"));
   auto alpha =
       Spec(R"({"pitch": {"amplitude_deg": 1, "reduced_frequency": 0.1}})");
   alpha.mutable_flow()->set_alpha_deg(3);
@@ -90,23 +94,24 @@ TEST(RunPlanTest, BadFreeFields) {
   const std::string ok_tail = R"(, "damping": 0, "duration": 50}})";
   EXPECT_THAT(
       Error(Spec(R"({"free": {"initial_deg": 2, "inertia": 0)" + ok_tail)),
-      HasSubstr("motion.free.inertia = 0 must be > 0"));
+      HasSubstr("motion.free.inertia = 0: must be in (0, 1e+09]"));
   EXPECT_THAT(
       Error(Spec(R"({"free": {"initial_deg": 2, "inertia": -3)" + ok_tail)),
-      HasSubstr("motion.free.inertia = -3 must be > 0"));
+      HasSubstr("motion.free.inertia = -3: must be in (0, 1e+09]"));
   EXPECT_THAT(Error(Spec(R"({"free": {"initial_deg": 2, "inertia": 5,
                    "damping": -1, "duration": 50}})")),
-              HasSubstr("motion.free.damping = -1 must be >= 0"));
+              HasSubstr("motion.free.damping = -1: must be in [0, 1e+09]"));
   EXPECT_THAT(
       Error(Spec(R"({"free": {"initial_deg": 0, "inertia": 5)" + ok_tail)),
       HasSubstr("never disturbed"));
   EXPECT_THAT(Error(Spec(R"({"free": {"initial_deg": 2, "inertia": 5,
                    "duration": 0}})")),
-              HasSubstr("motion.free.duration = 0 must be > 0"));
+              HasSubstr("motion.free.duration = 0: must be in (0, 1e+07]"));
   EXPECT_THAT(
       Error(Spec(R"({"free": {"initial_deg": 2, "inertia": 5)" + ok_tail,
                  R"(, "numerics": {"time_step": 10})")),
-      HasSubstr("numerics.time_step = 10 resolves"));
+      HasSubstr(
+          "numerics.time_step = 10: makes motion.free.duration = 50 5 steps"));
   EXPECT_THAT(
       Error(Spec(R"({"free": {"initial_deg": 2, "inertia": 5)" + ok_tail,
                  R"(, "identification": {"methods": ["integral"]})")),
@@ -114,12 +119,12 @@ TEST(RunPlanTest, BadFreeFields) {
 }
 
 TEST(RunPlanTest, RotaryRate) {
-  auto plan = MakeRunPlan(Spec(R"({"rotary": {}})"));
+  auto plan = test::ResolvedPlan(Spec(R"({"rotary": {}})"));
   ASSERT_TRUE(plan.ok()) << plan.status();
   EXPECT_DOUBLE_EQ(plan->pitch_rate, 0.01);
   EXPECT_THAT(Error(Spec(R"({"rotary": {"pitch_rate": 0.5}})")),
-              HasSubstr("motion.rotary.pitch_rate = 0.5 is outside (0, 0.1]"));
+              HasSubstr("motion.rotary.pitch_rate = 0.5: must be in (0, 0.1]"));
 }
 
 }  // namespace
-}  // namespace dynderiv::run
+}  // namespace dynderiv::spec

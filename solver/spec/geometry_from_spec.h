@@ -1,5 +1,5 @@
-#ifndef DYNDERIV_SOLVER_GEOMETRY_GEOMETRY_FROM_SPEC_H_
-#define DYNDERIV_SOLVER_GEOMETRY_GEOMETRY_FROM_SPEC_H_
+#ifndef DYNDERIV_SOLVER_SPEC_GEOMETRY_FROM_SPEC_H_
+#define DYNDERIV_SOLVER_SPEC_GEOMETRY_FROM_SPEC_H_
 
 #include <memory>
 #include <string>
@@ -9,12 +9,12 @@
 #include "solver/geometry/body_of_revolution.h"
 #include "solver/geometry/section_shape.h"
 
-namespace dynderiv::geometry {
+namespace dynderiv::spec {
 
 // The shape a case spec describes: exactly one of `body` and `section`.
 struct CaseGeometry {
-  std::unique_ptr<BodyOfRevolution> body;
-  std::unique_ptr<SectionShape> section;
+  std::unique_ptr<geometry::BodyOfRevolution> body;
+  std::unique_ptr<geometry::SectionShape> section;
   // The spec's oneof key: "sharp_cone", "blunt_cone", "ogive_cylinder",
   // "profile" or "section".
   std::string family;
@@ -27,6 +27,6 @@ struct CaseGeometry {
 // shape.
 absl::StatusOr<CaseGeometry> GeometryFromSpec(const v1::Geometry& geometry);
 
-}  // namespace dynderiv::geometry
+}  // namespace dynderiv::spec
 
-#endif  // DYNDERIV_SOLVER_GEOMETRY_GEOMETRY_FROM_SPEC_H_
+#endif  // DYNDERIV_SOLVER_SPEC_GEOMETRY_FROM_SPEC_H_

@@ -1,0 +1,191 @@
+#include "solver/spec/case_defaults.h"
+
+#include <google/protobuf/descriptor.h>
+#include <google/protobuf/message.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
+#include "absl/strings/str_split.h"
+
+namespace dynderiv::spec {
+namespace {
+
+using google::protobuf::FieldDescriptor;
+using google::protobuf::Message;
+using S = DefaultScope;
+
+bool Generated(const v1::CaseSpec& s) { return s.grid().plot3d_file().empty(); }
+
+bool Applies(DefaultScope scope, const v1::CaseSpec& s) {
+  const bool section = s.geometry().has_section();
+  const v1::MotionSpec& m = s.motion();
+  switch (scope) {
+    case S::kAlways:
+      return true;
+    case S::kGeneratedBody:
+      return Generated(s) && !section;
+    case S::kGeneratedSection:
+      return Generated(s) && section;
+    case S::kHalfBody:
+      return Generated(s) && !section && s.grid().half_body();
+    case S::kFullBody:
+      return Generated(s) && !section && !s.grid().half_body();
+    case S::kNnd:
+      return s.numerics().scheme() == "nnd";
+    case S::kRoe:
+      return s.numerics().scheme() == "roe";
+    case S::kHarmonic:
+      return m.has_pitch() || m.has_plunge() || m.has_flap();
+    case S::kFree:
+      return m.has_free();
+    case S::kViscous:
+      return s.flow().model() == v1::FlowSpec::LAMINAR ||
+             s.flow().model() == v1::FlowSpec::RANS_SA;
+  }
+  return false;
+}
+
+// The leaf field of `path` and its parent message, creating parents on the
+// way except members of a oneof (motion.rotary exists only in a rotary
+// case). Null when a parent is an unset oneof member.
+Message* ParentOf(Message* root, absl::string_view path,
+                  const FieldDescriptor** leaf) {
+  std::vector<absl::string_view> parts = absl::StrSplit(path, '.');
+  Message* m = root;
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    const FieldDescriptor* f =
+        m->GetDescriptor()->FindFieldByName(std::string(parts[i]));
+    if (f == nullptr) return nullptr;
+    const auto* reflection = m->GetReflection();
+    if (f->containing_oneof() != nullptr && !reflection->HasField(*m, f)) {
+      return nullptr;
+    }
+    m = reflection->MutableMessage(m, f);
+  }
+  *leaf = m->GetDescriptor()->FindFieldByName(std::string(parts.back()));
+  return *leaf == nullptr ? nullptr : m;
+}
+
+bool IsLeftOut(const Message& m, const FieldDescriptor* f) {
+  const auto* r = m.GetReflection();
+  if (f->has_presence()) return !r->HasField(m, f);
+  switch (f->cpp_type()) {
+    case FieldDescriptor::CPPTYPE_DOUBLE:
+      return r->GetDouble(m, f) == 0.0;
+    case FieldDescriptor::CPPTYPE_UINT32:
+      return r->GetUInt32(m, f) == 0;
+    case FieldDescriptor::CPPTYPE_STRING:
+      return r->GetString(m, f).empty();
+    case FieldDescriptor::CPPTYPE_ENUM:
+      return r->GetEnumValue(m, f) == 0;
+    default:
+      return false;
+  }
+}
+
+void Set(Message* m, const FieldDescriptor* f, const FieldDefault& d) {
+  const auto* r = m->GetReflection();
+  switch (f->cpp_type()) {
+    case FieldDescriptor::CPPTYPE_DOUBLE:
+      r->SetDouble(m, f, d.number);
+      break;
+    case FieldDescriptor::CPPTYPE_UINT32:
+      r->SetUInt32(m, f, static_cast<uint32_t>(d.number));
+      break;
+    case FieldDescriptor::CPPTYPE_STRING:
+      r->SetString(m, f, std::string(d.text));
+      break;
+    case FieldDescriptor::CPPTYPE_ENUM:
+      r->SetEnumValue(m, f, static_cast<int>(d.number));
+      break;
+    default:
+      break;
+  }
+}
+
+// Rows whose value is computed from the spec; the table gives the factor
+// or floor and says so in `rule`.
+constexpr absl::string_view kMaxCycles = "identification.max_cycles";
+constexpr absl::string_view kTimeStep = "numerics.time_step";
+constexpr absl::string_view kCheckpointInterval =
+    "numerics.checkpoint_interval";
+
+}  // namespace
+
+const std::vector<FieldDefault>& CaseDefaults() {
+  static const auto* table = new std::vector<FieldDefault>{
+      {"grid.axial", S::kGeneratedBody, 64, "", ""},
+      {"grid.axial", S::kGeneratedSection, 128, "", ""},
+      {"grid.circumferential", S::kHalfBody, 48, "", ""},
+      {"grid.circumferential", S::kFullBody, 96, "", ""},
+      {"grid.normal", S::kGeneratedBody, 48, "", ""},
+      {"grid.normal", S::kGeneratedSection, 64, "", ""},
+      {"grid.wall_spacing", S::kAlways, 1e-3, "", ""},
+      {"grid.growth_limit", S::kAlways, 1.15, "", ""},
+      {"flow.gamma", S::kAlways, 1.4, "", ""},
+      {"flow.model", S::kAlways, v1::FlowSpec::EULER, "", ""},
+      {"flow.temperature_k", S::kViscous, 288.15, "", ""},
+      {"flow.prandtl", S::kViscous, 0.72, "", ""},
+      {"motion.rotary.pitch_rate", S::kAlways, 0.01, "", ""},
+      {"numerics.scheme", S::kAlways, 0, "nnd", ""},
+      {"numerics.limiter", S::kNnd, 0, "minmod", ""},
+      {"numerics.limiter", S::kRoe, 0, "van_albada", ""},
+      {"numerics.entropy_fix", S::kRoe, 0.1, "", ""},
+      {"numerics.cfl", S::kAlways, 5, "", ""},
+      {"numerics.cfl_start", S::kAlways, 1, "", ""},
+      {"numerics.cfl_ramp_iterations", S::kAlways, 50, "", ""},
+      {"numerics.steps_per_cycle", S::kHarmonic, 60, "", ""},
+      {kTimeStep, S::kFree, 1e-3, "", "× motion.free.duration"},
+      {"numerics.max_inner_iterations", S::kAlways, 30, "", ""},
+      {"numerics.inner_residual_drop", S::kAlways, 3, "", ""},
+      {"numerics.steady_max_iterations", S::kAlways, 2000, "", ""},
+      {"numerics.steady_residual_drop", S::kAlways, 6, "", ""},
+      {kCheckpointInterval, S::kHarmonic, 1, "", "× numerics.steps_per_cycle"},
+      {kCheckpointInterval, S::kFree, 100, "", ""},
+      {"identification.normalization", S::kAlways, v1::L_OVER_V, "", ""},
+      {"identification.convergence_tolerance", S::kAlways, 0.005, "", ""},
+      {"identification.min_cycles", S::kAlways, 2, "", ""},
+      {kMaxCycles, S::kAlways, 8, "", "at least identification.min_cycles"},
+      {"identification.periodicity_tolerance", S::kAlways, 0.002, "", ""},
+      {"identification.harmonic_warning_ratio", S::kAlways, 0.05, "", ""},
+  };
+  return *table;
+}
+
+void ApplyDefaults(v1::CaseSpec* spec) {
+  for (const FieldDefault& d : CaseDefaults()) {
+    if (!Applies(d.scope, *spec)) continue;
+    const FieldDescriptor* leaf = nullptr;
+    Message* parent = ParentOf(spec, d.path, &leaf);
+    if (parent == nullptr || !IsLeftOut(*parent, leaf)) continue;
+    FieldDefault value = d;
+    if (d.path == kMaxCycles) {
+      value.number =
+          std::max<double>(d.number, spec->identification().min_cycles());
+    } else if (d.path == kTimeStep) {
+      value.number = d.number * spec->motion().free().duration();
+      if (value.number == 0.0) continue;  // no duration: the validator says so
+    } else if (d.path == kCheckpointInterval && d.scope == S::kHarmonic) {
+      value.number = d.number * spec->numerics().steps_per_cycle();
+    }
+    Set(parent, leaf, value);
+  }
+}
+
+std::string DefaultText(absl::string_view path) {
+  std::vector<std::string> texts;
+  for (const FieldDefault& d : CaseDefaults()) {
+    if (d.path != path) continue;
+    std::string t = d.text.empty() ? absl::StrFormat("%g", d.number)
+                                   : absl::StrCat("\"", d.text, "\"");
+    if (!d.rule.empty()) t = absl::StrCat(t, " ", d.rule);
+    texts.push_back(t);
+  }
+  return absl::StrJoin(texts, " or ");
+}
+
+}  // namespace dynderiv::spec

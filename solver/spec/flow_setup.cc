@@ -1,0 +1,142 @@
+#include "solver/spec/flow_setup.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "solver/spec/field_checks.h"
+#include "solver/spec/freestream.h"
+
+namespace dynderiv::spec {
+namespace {
+
+// Registry keys of the inviscid schemes and limiters.
+void CheckScheme(const v1::NumericsSpec& n, FlowSetup* s,
+                 FieldViolationList& violations) {
+  flow::SchemeOptions& o = s->scheme;
+  if (n.scheme() == "nnd") {
+    o.flux = flow::SchemeOptions::Flux::kStegerWarming;
+  } else if (n.scheme() == "roe") {
+    o.flux = flow::SchemeOptions::Flux::kRoe;
+  } else {
+    violations.Add("numerics.scheme", absl::StrCat("\"", n.scheme(), "\""),
+                   "one of \"nnd\", \"roe\"");
+  }
+  if (n.limiter() == "minmod") {
+    o.limiter = flow::SchemeOptions::Limiter::kMinmod;
+  } else if (n.limiter() == "van_albada") {
+    o.limiter = flow::SchemeOptions::Limiter::kVanAlbada;
+  } else if (n.limiter() == "none") {
+    o.limiter = flow::SchemeOptions::Limiter::kNone;
+  } else {
+    violations.Add("numerics.limiter", absl::StrCat("\"", n.limiter(), "\""),
+                   "one of \"minmod\", \"van_albada\", \"none\" (smooth flows "
+                   "only)");
+  }
+  // Read by Roe's flux only; an explicit 0 is no entropy fix.
+  o.entropy_fix = n.entropy_fix();
+  if (n.has_entropy_fix()) {
+    CheckRange(violations, "numerics.entropy_fix", n.entropy_fix(),
+               Closed(0, 0.5));
+  }
+}
+
+void CheckNumerics(const v1::NumericsSpec& n, FlowSetup* s,
+                   FieldViolationList& violations) {
+  CheckScheme(n, s, violations);
+  CheckRange(violations, "numerics.cfl", n.cfl(), OpenClosed(0, 1e4));
+  CheckRange(violations, "numerics.cfl_start", n.cfl_start(),
+             OpenClosed(0, 1e4));
+  CheckCount(violations, "numerics.cfl_ramp_iterations",
+             n.cfl_ramp_iterations(), 0, 100000);
+  CheckRange(violations, "numerics.steady_residual_drop",
+             n.steady_residual_drop(), OpenClosed(0, 15));
+  CheckRange(violations, "numerics.inner_residual_drop",
+             n.inner_residual_drop(), OpenClosed(0, 15));
+  CheckCount(violations, "numerics.steady_max_iterations",
+             n.steady_max_iterations(), 1, 1'000'000);
+  CheckCount(violations, "numerics.max_inner_iterations",
+             n.max_inner_iterations(), 1, 10000);
+  CheckCount(violations, "numerics.threads", n.threads(), 0, 256);
+  s->steady.cfl = n.cfl();
+  s->steady.cfl_start = std::min(n.cfl_start(), n.cfl());
+  s->steady.cfl_ramp_iterations = int(n.cfl_ramp_iterations());
+  s->steady.residual_drop = n.steady_residual_drop();
+  s->steady.max_iterations = int(n.steady_max_iterations());
+  s->max_inner_iterations = int(n.max_inner_iterations());
+  s->inner_residual_drop = n.inner_residual_drop();
+  s->threads = int(n.threads());
+}
+
+}  // namespace
+
+absl::StatusOr<FlowSetup> MakeFlowSetup(const v1::CaseSpec& spec) {
+  FlowSetup s;
+  FieldViolationList violations;
+  auto freestream = FreestreamFromSpec(spec.flow());
+  if (violations.Add(freestream.status())) {
+    s.mach = freestream->mach;
+    s.gas.gamma = freestream->gamma;
+    s.alpha = freestream->alpha;
+    s.beta = freestream->beta;
+  }
+  if (spec.flow().model() != v1::FlowSpec::EULER) {
+    violations.Add("flow.model", v1::FlowSpec::Model_Name(spec.flow().model()),
+                   "EULER (viscous models are not available yet)");
+  }
+  CheckNumerics(spec.numerics(), &s, violations);
+  auto lref = ReferenceLength(spec);
+  if (violations.Add(lref.status())) {
+    s.reference_length = *lref;
+    auto sref = ReferenceArea(spec, *lref);
+    if (violations.Add(sref.status())) {
+      s.reference_area = *sref;
+      s.reference.area = *sref / (*lref * *lref);
+    }
+  }
+  s.reference.length = 1.0;
+  const auto& mc = spec.reference().moment_center();
+  s.moment_centre = Eigen::Vector3d(mc.x(), mc.y(), mc.z());
+  if (!s.moment_centre.allFinite()) {
+    violations.Add("reference.moment_center",
+                   absl::StrFormat("(%g, %g, %g)", mc.x(), mc.y(), mc.z()),
+                   "every coordinate must be finite");
+  }
+  if (!violations.empty()) return violations.ToStatus();
+  s.moment_centre /= s.reference_length;
+  // A section's grid spans y = 0 to −1: the moments are taken in its
+  // mid-span plane, so the axial force makes no yawing moment.
+  if (spec.geometry().has_section()) {
+    s.moment_centre.y() = -0.5 / s.reference_length;
+  }
+  // Only a generated half body is known to be the y >= 0 half.
+  s.reference.half_body = spec.grid().plot3d_file().empty() &&
+                          !spec.geometry().has_section() &&
+                          spec.grid().half_body();
+  return s;
+}
+
+absl::Status BuildFlowGrid(const v1::CaseSpec& spec, const GridLimits& limits,
+                           const std::string& case_dir, FlowSetup& setup) {
+  auto grid = BuildCaseGrid(spec, limits, case_dir);
+  if (!grid.ok()) return grid.status();
+  if (grid->grid.blocks.size() != 1) {
+    return InvalidField(
+        "grid.plot3d_file",
+        absl::StrFormat("%d blocks", grid->grid.blocks.size()),
+        "the flow solver runs single-block grids (block-to-block interfaces "
+        "are not supported yet)");
+  }
+  setup.geometry_units_grid = grid->grid;
+  setup.grid = std::move(*grid);
+  const double lref = setup.reference_length;
+  for (grid::StructuredBlock& b : setup.grid.grid.blocks) {
+    for (std::vector<double>* c : {&b.x(), &b.y(), &b.z()}) {
+      for (double& v : *c) v /= lref;
+    }
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace dynderiv::spec

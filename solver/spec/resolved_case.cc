@@ -1,0 +1,54 @@
+#include "solver/spec/resolved_case.h"
+
+#include "solver/spec/canonical_spec.h"
+#include "solver/spec/case_defaults.h"
+#include "solver/spec/case_estimates.h"
+#include "solver/status/field_violation.h"
+
+namespace dynderiv::spec {
+
+absl::StatusOr<ResolvedCase> ResolveCase(const v1::CaseSpec& spec,
+                                         const ResolveOptions& options) {
+  ResolvedCase r;
+  r.spec = spec;
+  ApplyDefaults(&r.spec);
+  if (options.grid_only) return r;
+  // Each part reports all of its violations; the parts are independent,
+  // so a spec with a bad Mach number, amplitude and CFL names all three.
+  FieldViolationList violations;
+  auto plan = MakeRunPlan(r.spec);
+  if (violations.Add(plan.status())) r.plan = std::move(*plan);
+  auto flow = MakeFlowSetup(r.spec);
+  if (violations.Add(flow.status())) r.flow = std::move(*flow);
+  // The geometry (and, through it, the estimates) only once the flow side
+  // is sound: its errors would repeat the freestream's and the reference's.
+  if (violations.empty()) {
+    auto estimates = EstimatesForCase(r.spec);
+    if (violations.Add(estimates.status())) r.estimates = std::move(*estimates);
+  }
+  if (!violations.empty()) return violations.ToStatus();
+  // What ran, explicitly: the reference values the coefficients use.
+  r.spec.mutable_reference()->set_length(r.flow.reference_length);
+  r.spec.mutable_reference()->set_area(r.flow.reference_area);
+  r.canonical_bytes = CanonicalBytes(r.spec);
+  r.fingerprint = CanonicalFingerprint(r.canonical_bytes);
+  if (options.build_grid) {
+    if (auto s = BuildGrid(r, options.grid_limits, options.case_dir); !s.ok()) {
+      return s;
+    }
+  }
+  return r;
+}
+
+absl::Status BuildGrid(ResolvedCase& resolved, const GridLimits& limits,
+                       const std::string& case_dir) {
+  if (resolved.grid_built) return absl::OkStatus();
+  if (auto s = BuildFlowGrid(resolved.spec, limits, case_dir, resolved.flow);
+      !s.ok()) {
+    return s;
+  }
+  resolved.grid_built = true;
+  return absl::OkStatus();
+}
+
+}  // namespace dynderiv::spec

@@ -1,0 +1,248 @@
+#include "solver/spec/run_plan.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "solver/ident/forced_methods.h"
+#include "solver/ident/free_methods.h"
+#include "solver/ident/method_selection.h"
+#include "solver/spec/field_checks.h"
+#include "solver/spec/motion_from_spec.h"
+
+namespace dynderiv::spec {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+constexpr uint32_t kMinStepsPerCycle = 16;
+constexpr int kMaxSteps = 1'000'000;
+
+void PlanIdentification(const v1::IdentificationSpec& id, RunPlan& plan,
+                        FieldViolationList& violations) {
+  CheckRange(violations, "identification.convergence_tolerance",
+             id.convergence_tolerance(), OpenClosed(0, 0.1));
+  CheckRange(violations, "identification.periodicity_tolerance",
+             id.periodicity_tolerance(), OpenClosed(0, 0.5));
+  CheckRange(violations, "identification.harmonic_warning_ratio",
+             id.harmonic_warning_ratio(), OpenClosed(0, 1));
+  const bool min_ok = CheckCount(violations, "identification.min_cycles",
+                                 id.min_cycles(), 1, 1000);
+  if (min_ok) {
+    CheckCount(violations, "identification.max_cycles", id.max_cycles(),
+               id.min_cycles(), 1000);
+  }
+  if (id.max_cycles() > 0 && id.transient_cycles() >= id.max_cycles()) {
+    violations.Add("identification.transient_cycles",
+                   absl::StrCat(id.transient_cycles()),
+                   absl::StrFormat("must leave a cycle to analyse within "
+                                   "identification.max_cycles = %d",
+                                   id.max_cycles()));
+  }
+  plan.convergence_tolerance = id.convergence_tolerance();
+  plan.periodicity_tolerance = id.periodicity_tolerance();
+  plan.harmonic_warning_ratio = id.harmonic_warning_ratio();
+  plan.min_cycles = int(id.min_cycles());
+  plan.max_cycles = int(id.max_cycles());
+  plan.transient_cycles =
+      id.transient_cycles() == 0 ? -1 : int(id.transient_cycles());
+  plan.methods.assign(id.methods().begin(), id.methods().end());
+  plan.normalization = NormalizationOf(id);
+}
+
+void PlanHarmonic(const v1::CaseSpec& spec, const v1::HarmonicMotion& h,
+                  RunPlan& plan, FieldViolationList& violations) {
+  plan.reduced_frequency = h.reduced_frequency();
+  plan.amplitude_deg = h.amplitude_deg();
+  plan.mean_deg = h.mean_deg();
+  const uint32_t spc = spec.numerics().steps_per_cycle();
+  if (spc < kMinStepsPerCycle) {
+    violations.Add("numerics.steps_per_cycle", absl::StrCat(spc),
+                   absl::StrFormat("resolves fewer than %d steps per cycle; "
+                                   "allowed [%d, 100000]",
+                                   kMinStepsPerCycle, kMinStepsPerCycle));
+    return;
+  }
+  if (!CheckCount(violations, "numerics.steps_per_cycle", spc,
+                  kMinStepsPerCycle, 100000)) {
+    return;
+  }
+  plan.steps_per_cycle = int(spc);
+  if (plan.reduced_frequency > 0.0) {
+    plan.time_step = 2.0 * kPi / plan.reduced_frequency / plan.steps_per_cycle;
+  }
+  if (int64_t{plan.steps_per_cycle} * plan.max_cycles > kMaxSteps) {
+    violations.Add("numerics.steps_per_cycle", absl::StrCat(spc),
+                   absl::StrFormat("times identification.max_cycles = %d is "
+                                   "more than %d physical steps",
+                                   plan.max_cycles, kMaxSteps));
+  }
+  plan.max_steps = plan.steps_per_cycle * plan.max_cycles;
+  if (spec.numerics().time_step() != 0.0) {
+    plan.warnings.push_back(
+        "numerics.time_step is ignored by harmonic motions (the step is one "
+        "cycle / numerics.steps_per_cycle)");
+  }
+}
+
+void PlanFree(const v1::CaseSpec& spec, RunPlan& plan,
+              FieldViolationList& violations) {
+  const v1::FreeMotion& f = spec.motion().free();
+  CheckRange(violations, "motion.free.initial_deg", f.initial_deg(),
+             Closed(-30, 30));
+  CheckRange(violations, "motion.free.initial_rate", f.initial_rate(),
+             Closed(-1, 1));
+  if (f.initial_deg() == 0.0 && f.initial_rate() == 0.0) {
+    violations.Add("motion.free", "initial_deg = 0, initial_rate = 0",
+                   "the body is never disturbed; give a release angle or "
+                   "rate");
+  }
+  CheckRange(violations, "motion.free.inertia", f.inertia(),
+             OpenClosed(0, 1e9));
+  CheckRange(violations, "motion.free.damping", f.damping(), Closed(0, 1e9));
+  const bool duration_ok = CheckRange(violations, "motion.free.duration",
+                                      f.duration(), OpenClosed(0, 1e7));
+  plan.initial_theta = f.initial_deg() * kPi / 180.0;
+  plan.initial_rate = f.initial_rate();
+  plan.inertia = f.inertia();
+  plan.damping = f.damping();
+  plan.duration = f.duration();
+  const double dt = spec.numerics().time_step();
+  if (!CheckRange(violations, "numerics.time_step", dt, Open(0, INFINITY)) ||
+      !duration_ok) {
+    return;
+  }
+  plan.time_step = dt;
+  const double steps = std::ceil(f.duration() / plan.time_step - 1e-9);
+  if (steps > kMaxSteps || steps < 16) {
+    violations.Add("numerics.time_step", FieldValue(dt),
+                   absl::StrFormat("makes motion.free.duration = %g %g steps; "
+                                   "16 to %d are allowed",
+                                   f.duration(), steps, kMaxSteps));
+    return;
+  }
+  plan.max_steps = static_cast<int>(steps);
+  if (spec.numerics().steps_per_cycle() != 0) {
+    plan.warnings.push_back(
+        "numerics.steps_per_cycle is ignored by free motion (set "
+        "numerics.time_step)");
+  }
+}
+
+template <typename Registry>
+void CheckMethods(const Registry& registry, const RunPlan& plan,
+                  FieldViolationList& violations) {
+  auto methods =
+      ident::SelectMethods(registry, plan.methods, MotionKindName(plan.kind));
+  if (!methods.ok()) {
+    violations.Add("identification.methods",
+                   absl::StrCat(plan.methods.size(), " keys"),
+                   std::string(methods.status().message()));
+  }
+}
+
+}  // namespace
+
+const char* MotionKindName(MotionKind kind) {
+  switch (kind) {
+    case MotionKind::kSteady:
+      return "steady";
+    case MotionKind::kRotary:
+      return "rotary";
+    case MotionKind::kPitch:
+      return "pitch";
+    case MotionKind::kPlunge:
+      return "plunge";
+    case MotionKind::kFlap:
+      return "flap";
+    case MotionKind::kFree:
+      return "free";
+  }
+  return "steady";
+}
+
+absl::StatusOr<RunPlan> MakeRunPlan(const v1::CaseSpec& spec) {
+  RunPlan plan;
+  FieldViolationList violations;
+  PlanIdentification(spec.identification(), plan, violations);
+  const v1::MotionSpec& m = spec.motion();
+  switch (m.kind_case()) {
+    case v1::MotionSpec::KIND_NOT_SET:
+    case v1::MotionSpec::kSteady:
+      plan.kind = MotionKind::kSteady;
+      break;
+    case v1::MotionSpec::kRotary:
+      plan.kind = MotionKind::kRotary;
+      break;
+    case v1::MotionSpec::kPitch:
+      plan.kind = MotionKind::kPitch;
+      break;
+    case v1::MotionSpec::kPlunge:
+      plan.kind = MotionKind::kPlunge;
+      break;
+    case v1::MotionSpec::kFlap:
+      plan.kind = MotionKind::kFlap;
+      break;
+    case v1::MotionSpec::kFree:
+      plan.kind = MotionKind::kFree;
+      break;
+  }
+  const bool harmonic = plan.kind == MotionKind::kPitch ||
+                        plan.kind == MotionKind::kPlunge ||
+                        plan.kind == MotionKind::kFlap;
+  if (plan.kind == MotionKind::kFree) {
+    PlanFree(spec, plan, violations);
+    CheckMethods(ident::FreeMethods(), plan, violations);
+  } else {
+    auto motion = MotionFromSpec(m, spec.flow().alpha_deg());
+    if (violations.Add(motion.status())) plan.motion = std::move(*motion);
+    if (plan.kind == MotionKind::kRotary && plan.motion) {
+      plan.pitch_rate = plan.motion->At(0.0).q;
+    }
+    if (harmonic) {
+      const v1::HarmonicMotion& h = plan.kind == MotionKind::kPitch ? m.pitch()
+                                    : plan.kind == MotionKind::kPlunge
+                                        ? m.plunge()
+                                        : m.flap();
+      PlanHarmonic(spec, h, plan, violations);
+      CheckMethods(ident::ForcedMethods(), plan, violations);
+    }
+  }
+  if ((harmonic || plan.kind == MotionKind::kFree) &&
+      spec.flow().alpha_deg() != 0.0) {
+    violations.Add(
+        "flow.alpha_deg", FieldValue(spec.flow().alpha_deg()),
+        absl::StrFormat(
+            "applies to steady and rotary cases; a %s motion "
+            "sets its angle with motion.%s.%s",
+            MotionKindName(plan.kind), MotionKindName(plan.kind),
+            plan.kind == MotionKind::kFree ? "initial_deg" : "mean_deg"));
+  }
+  if (!violations.empty()) return violations.ToStatus();
+  plan.checkpoint_interval = int(spec.numerics().checkpoint_interval());
+  return plan;
+}
+
+ident::Normalization NormalizationOf(const v1::IdentificationSpec& spec) {
+  return spec.normalization() == v1::L_OVER_2V ? ident::Normalization::kLOver2V
+                                               : ident::Normalization::kLOverV;
+}
+
+ident::ForcedOptions ForcedOptionsOf(const RunPlan& plan) {
+  ident::ForcedOptions o;
+  o.motion = plan.kind == MotionKind::kPlunge ? ident::ForcedMotion::kPlunge
+             : plan.kind == MotionKind::kFlap ? ident::ForcedMotion::kFlap
+                                              : ident::ForcedMotion::kPitch;
+  o.reduced_frequency = plan.reduced_frequency;
+  o.amplitude_deg = plan.amplitude_deg;
+  o.mean_deg = plan.mean_deg;
+  o.methods = plan.methods;
+  o.normalization = plan.normalization;
+  o.transient_cycles = plan.transient_cycles;
+  o.min_cycles = plan.min_cycles;
+  o.periodicity_tolerance = plan.periodicity_tolerance;
+  o.harmonic_warning_ratio = plan.harmonic_warning_ratio;
+  return o;
+}
+
+}  // namespace dynderiv::spec

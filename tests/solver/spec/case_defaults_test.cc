@@ -1,0 +1,85 @@
+#include "solver/spec/case_defaults.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "solver/spec/case_file.h"
+
+namespace dynderiv::spec {
+namespace {
+
+v1::CaseSpec Parse(const std::string& json) {
+  auto spec = ParseCaseJson(json, "test");
+  EXPECT_TRUE(spec.ok()) << spec.status();
+  return spec.ok() ? *spec : v1::CaseSpec();
+}
+
+TEST(CaseDefaultsTest, LeftOutFieldsTakeTheTableAndExplicitOnesStay) {
+  v1::CaseSpec s = Parse(R"({"geometry": {"section": {"shape": "DIAMOND",
+      "thickness_ratio": 0.02, "chord": 1}}, "flow": {"mach": 2},
+      "motion": {"pitch": {"amplitude_deg": 1, "reduced_frequency": 0.1}},
+      "numerics": {"scheme": "roe", "entropy_fix": 0, "cfl_ramp_iterations": 0,
+                   "cfl": 7}})");
+  ApplyDefaults(&s);
+  // Explicit zeros are values, not "use the default" (round 1 replaced
+  // them by 0.1 and 50).
+  EXPECT_EQ(s.numerics().entropy_fix(), 0.0);
+  EXPECT_TRUE(s.numerics().has_entropy_fix());
+  EXPECT_EQ(s.numerics().cfl_ramp_iterations(), 0u);
+  EXPECT_EQ(s.numerics().cfl(), 7.0);
+  // Left out: the table, by scope.
+  EXPECT_EQ(s.numerics().limiter(), "van_albada");  // roe's
+  EXPECT_EQ(s.grid().axial(), 128u);                // sections'
+  EXPECT_EQ(s.grid().circumferential(), 0u);        // not for sections
+  EXPECT_EQ(s.numerics().steps_per_cycle(), 60u);   // harmonic motions'
+  EXPECT_EQ(s.numerics().checkpoint_interval(), 60u);
+  EXPECT_EQ(s.numerics().time_step(), 0.0);  // free motion's only
+  EXPECT_EQ(s.flow().gamma(), 1.4);
+  EXPECT_EQ(s.flow().temperature_k(), 0.0);  // viscous models only
+  EXPECT_EQ(s.identification().max_cycles(), 8u);
+  // Idempotent.
+  v1::CaseSpec again = s;
+  ApplyDefaults(&again);
+  EXPECT_EQ(again.SerializeAsString(), s.SerializeAsString());
+}
+
+TEST(CaseDefaultsTest, DerivedDefaults) {
+  v1::CaseSpec s = Parse(R"({"geometry": {"section": {"shape": "DIAMOND",
+      "thickness_ratio": 0.02, "chord": 1}}, "flow": {"mach": 2},
+      "grid": {"half_body": true},
+      "motion": {"free": {"initial_deg": 1, "inertia": 5, "duration": 40}},
+      "identification": {"min_cycles": 12}})");
+  ApplyDefaults(&s);
+  EXPECT_DOUBLE_EQ(s.numerics().time_step(), 40.0 / 1000.0);
+  EXPECT_EQ(s.numerics().checkpoint_interval(), 100u);
+  EXPECT_EQ(s.numerics().steps_per_cycle(), 0u);
+  EXPECT_EQ(s.numerics().limiter(), "minmod");      // nnd's, the default scheme
+  EXPECT_FALSE(s.numerics().has_entropy_fix());     // roe only
+  EXPECT_EQ(s.identification().max_cycles(), 12u);  // at least min_cycles
+}
+
+TEST(CaseDefaultsTest, EveryRowNamesARealFieldAndReadsInItsText) {
+  ASSERT_GT(CaseDefaults().size(), 20u);
+  std::set<std::string> paths;
+  for (const FieldDefault& d : CaseDefaults()) {
+    paths.insert(std::string(d.path));
+    EXPECT_FALSE(DefaultText(d.path).empty()) << d.path;
+  }
+  EXPECT_EQ(DefaultText("numerics.cfl"), "5");
+  EXPECT_EQ(DefaultText("grid.axial"), "64 or 128");
+  EXPECT_EQ(DefaultText("numerics.scheme"), "\"nnd\"");
+  EXPECT_EQ(DefaultText("flow.mach"), "");
+  // A misspelt path would never apply: the empty spec gets every
+  // always-scoped row.
+  v1::CaseSpec empty;
+  ApplyDefaults(&empty);
+  EXPECT_EQ(empty.numerics().cfl(), 5.0);
+  EXPECT_EQ(empty.numerics().steady_residual_drop(), 6.0);
+  EXPECT_EQ(empty.identification().harmonic_warning_ratio(), 0.05);
+  EXPECT_EQ(empty.identification().normalization(), v1::L_OVER_V);
+  EXPECT_EQ(empty.flow().model(), v1::FlowSpec::EULER);
+}
+
+}  // namespace
+}  // namespace dynderiv::spec

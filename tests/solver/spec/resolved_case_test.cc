@@ -1,0 +1,147 @@
+// The one resolution of a case: every violation at once, explicit values
+// kept, one canonical form for the fingerprint and the dedup hash.
+#include "solver/spec/resolved_case.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "solver/spec/case_file.h"
+#include "solver/status/field_violation.h"
+
+namespace dynderiv::spec {
+namespace {
+
+using ::testing::HasSubstr;
+
+v1::CaseSpec Parse(const std::string& json) {
+  auto spec = ParseCaseJson(json, "test");
+  EXPECT_TRUE(spec.ok()) << spec.status();
+  return spec.ok() ? *spec : v1::CaseSpec();
+}
+
+const char kSection[] =
+    R"("geometry": {"section": {"shape": "DIAMOND", "thickness_ratio": 0.03,
+                                "chord": 1}},
+       "grid": {"axial": 32, "normal": 16, "wall_spacing": 0.02,
+                "growth_limit": 1.3, "outer_distance": 3})";
+
+ResolveOptions NoGrid() {
+  ResolveOptions o;
+  o.build_grid = false;
+  return o;
+}
+
+TEST(ResolvedCaseTest, ThreeBadFieldsAreNamedTogether) {
+  const v1::CaseSpec spec = Parse(absl::StrCat("{", kSection,
+                                               R"(, "flow": {"mach": -2},
+          "motion": {"pitch": {"amplitude_deg": 50, "reduced_frequency": 0.1}},
+          "numerics": {"cfl": -1}})"));
+  auto r = ResolveCase(spec, NoGrid());
+  ASSERT_FALSE(r.ok());
+  EXPECT_EQ(r.status().code(), absl::StatusCode::kInvalidArgument);
+  const auto v = FieldViolationsOf(r.status());
+  ASSERT_EQ(v.size(), 3u) << r.status();
+  std::set<std::string> paths;
+  for (const auto& x : v) paths.insert(x.path);
+  EXPECT_EQ(paths,
+            (std::set<std::string>{"flow.mach", "motion.pitch.amplitude_deg",
+                                   "numerics.cfl"}));
+  EXPECT_THAT(r.status().message(), HasSubstr("3 fields are invalid"));
+  EXPECT_THAT(r.status().message(), HasSubstr("flow.mach = -2"));
+}
+
+TEST(ResolvedCaseTest, ExplicitEntropyFixZeroRunsWithoutOne) {
+  auto zero =
+      ResolveCase(Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2},
+          "numerics": {"scheme": "roe", "entropy_fix": 0,
+                       "cfl_ramp_iterations": 0}})")),
+                  NoGrid());
+  ASSERT_TRUE(zero.ok()) << zero.status();
+  EXPECT_EQ(zero->flow.scheme.flux, flow::SchemeOptions::Flux::kRoe);
+  EXPECT_EQ(zero->flow.scheme.entropy_fix, 0.0);
+  EXPECT_EQ(zero->flow.steady.cfl_ramp_iterations, 0);
+  auto omitted =
+      ResolveCase(Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2},
+          "numerics": {"scheme": "roe"}})")),
+                  NoGrid());
+  ASSERT_TRUE(omitted.ok()) << omitted.status();
+  EXPECT_EQ(omitted->flow.scheme.entropy_fix, 0.1);
+  EXPECT_EQ(omitted->flow.steady.cfl_ramp_iterations, 50);
+  EXPECT_NE(zero->fingerprint, omitted->fingerprint);
+}
+
+TEST(ResolvedCaseTest, AnExplicitDefaultAndAnOmittedFieldAreTheSameCase) {
+  const std::string flow = R"(, "flow": {"mach": 2},
+      "motion": {"pitch": {"amplitude_deg": 1, "reduced_frequency": 0.1}})";
+  auto omitted =
+      ResolveCase(Parse(absl::StrCat("{", kSection, flow, "}")), NoGrid());
+  auto spelled = ResolveCase(Parse(absl::StrCat("{", kSection, flow, R"(,
+          "name": "another label", "tags": ["x"],
+          "reference": {"length": 1, "area": 1},
+          "numerics": {"cfl": 5, "scheme": "nnd", "limiter": "minmod",
+                       "steps_per_cycle": 60, "threads": 2,
+                       "checkpoint_interval": 7},
+          "identification": {"min_cycles": 2, "max_cycles": 8,
+                             "normalization": "L_OVER_V"}})")),
+                             NoGrid());
+  ASSERT_TRUE(omitted.ok()) << omitted.status();
+  ASSERT_TRUE(spelled.ok()) << spelled.status();
+  EXPECT_EQ(omitted->canonical_bytes, spelled->canonical_bytes);
+  EXPECT_EQ(omitted->fingerprint, spelled->fingerprint);
+  auto other = ResolveCase(
+      Parse(absl::StrCat("{", kSection, flow, R"(, "numerics": {"cfl": 6}})")),
+      NoGrid());
+  ASSERT_TRUE(other.ok());
+  EXPECT_NE(other->fingerprint, omitted->fingerprint);
+  // The resolved spec resolves to itself: a daemon stores it, its worker
+  // resolves it again.
+  auto again = ResolveCase(omitted->spec, NoGrid());
+  ASSERT_TRUE(again.ok());
+  EXPECT_EQ(again->canonical_bytes, omitted->canonical_bytes);
+  EXPECT_EQ(again->spec.SerializeAsString(), omitted->spec.SerializeAsString());
+}
+
+TEST(ResolvedCaseTest, TheGridIsBuiltOnlyWhenAsked) {
+  const v1::CaseSpec spec =
+      Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2}})"));
+  auto cheap = ResolveCase(spec, NoGrid());
+  ASSERT_TRUE(cheap.ok());
+  EXPECT_FALSE(cheap->grid_built);
+  EXPECT_TRUE(cheap->flow.grid.grid.blocks.empty());
+  ASSERT_TRUE(BuildGrid(*cheap, GridLimits(), "").ok());
+  EXPECT_TRUE(cheap->grid_built);
+  EXPECT_EQ(cheap->flow.grid.grid.CellCount(), 32 * 16);
+  auto full = ResolveCase(spec, ResolveOptions());
+  ASSERT_TRUE(full.ok());
+  EXPECT_EQ(full->flow.grid.grid.CellCount(), 32 * 16);
+  GridLimits small;
+  small.max_cells = 100;
+  ResolveOptions limited;
+  limited.grid_limits = small;
+  EXPECT_EQ(ResolveCase(spec, limited).status().code(),
+            absl::StatusCode::kResourceExhausted);
+}
+
+TEST(ResolvedCaseTest, EstimatesAreThoseOfTheGeometry) {
+  const v1::CaseSpec body = Parse(R"({"name": "c",
+      "geometry": {"sharp_cone": {"half_angle_deg": 10, "length": 1}},
+      "flow": {"mach": 5}, "reference": {"moment_center": {"x": 0.6}}})");
+  auto e = ResolveCase(body, NoGrid());
+  ASSERT_TRUE(e.ok()) << e.status();
+  ASSERT_EQ(e->estimates.size(), 2u);
+  EXPECT_EQ(e->estimates[0].theory, "slender_body");
+  EXPECT_EQ(e->estimates[1].theory, "newtonian");
+  v1::CaseSpec subsonic = body;
+  subsonic.mutable_flow()->set_mach(0.8);
+  auto s = ResolveCase(subsonic, NoGrid());
+  ASSERT_TRUE(s.ok()) << s.status();
+  EXPECT_TRUE(s->estimates.empty());
+  v1::CaseSpec bad = body;
+  bad.mutable_geometry()->mutable_sharp_cone()->set_half_angle_deg(70);
+  const auto v = FieldViolationsOf(ResolveCase(bad, NoGrid()).status());
+  ASSERT_EQ(v.size(), 1u);
+  EXPECT_EQ(v[0].path, "geometry.sharp_cone.half_angle_deg");
+}
+
+}  // namespace
+}  // namespace dynderiv::spec
