@@ -25,6 +25,9 @@ int Run(int argc, char** argv) {
   CLI::App* estimate_cmd = dynderiv::client::AddEstimateCommand(app, estimate);
   dynderiv::client::RemoteCommands remote(app);
   CLI11_PARSE(app, argc, argv);
+  // A global --json (`dynderiv --json grid …`) applies to the local
+  // commands too.
+  if (remote.json()) grid.json = estimate.json = identify.json = true;
   if (const int code = remote.RunParsed(std::cout, std::cerr); code >= 0) {
     return code;
   }

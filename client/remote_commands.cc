@@ -77,6 +77,9 @@ int Health(ServerConnection& connection, bool json, std::ostream& out,
 }  // namespace
 
 RemoteCommands::RemoteCommands(CLI::App& app) {
+  // The connection flags are accepted before the subcommand too
+  // (`dynderiv --server ADDR submit …`), into the same settings.
+  AddConnectionFlags(app, connection_);
   auto add = [&](const char* name, const char* help) {
     CLI::App* cmd = app.add_subcommand(name, help);
     AddConnectionFlags(*cmd, connection_);

@@ -19,6 +19,8 @@ class RemoteCommands {
   explicit RemoteCommands(CLI::App& app);
   // The exit code of the parsed remote subcommand; -1 if none was parsed.
   int RunParsed(std::ostream& out, std::ostream& err);
+  // --json was given (before or after the subcommand).
+  bool json() const { return connection_.json; }
 
  private:
   ConnectionFlags connection_;

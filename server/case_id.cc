@@ -3,6 +3,7 @@
 #include "absl/strings/ascii.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
+#include "solver/status/field_violation.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/strip.h"
 
@@ -14,9 +15,8 @@ absl::StatusOr<int64_t> ParseCaseId(absl::string_view text,
                                     absl::string_view field) {
   const std::string original(text.substr(0, 64));
   auto invalid = [&] {
-    return absl::InvalidArgumentError(
-        absl::StrCat(field, " = \"", original,
-                     "\" is not a case id (\"c-\" and digits, e.g. c-000042)"));
+    return InvalidField(std::string(field), absl::StrCat("\"", original, "\""),
+                        "is not a case id (\"c-\" and digits, e.g. c-000042)");
   };
   if (!absl::ConsumePrefix(&text, "c-") || text.empty() || text.size() > 18) {
     return invalid();

@@ -9,6 +9,7 @@
 #include "absl/strings/str_cat.h"
 #include "server/case_id.h"
 #include "solver/ident/derivative.h"
+#include "solver/status/field_violation.h"
 
 namespace dynderiv::server {
 namespace {
@@ -166,9 +167,9 @@ absl::StatusOr<v1::QueryDerivativesResponse> DerivativeStore::Query(
     const v1::QueryDerivativesRequest& r, uint32_t page_size) {
   int64_t after = 0;
   if (!r.page_token().empty() && !absl::SimpleAtoi(r.page_token(), &after)) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "page_token = \"", r.page_token().substr(0, 64),
-        "\" is not a token from a previous QueryDerivatives response"));
+    return InvalidField(
+        "page_token", absl::StrCat("\"", r.page_token().substr(0, 64), "\""),
+        "a token from a previous QueryDerivatives response");
   }
   // The SQL varies with the filters present; every value is bound.
   std::string sql = absl::StrCat(

@@ -5,6 +5,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
+#include "solver/status/field_violation.h"
 #include "absl/strings/str_split.h"
 #include "server/case_id.h"
 
@@ -176,10 +177,11 @@ absl::StatusOr<HistorySlice> HistoryStore::Read(
       }
       auto it = std::find(stored->begin(), stored->end(), name);
       if (it == stored->end()) {
-        return absl::InvalidArgumentError(absl::StrCat(
-            "channels: \"", name.substr(0, 64), "\" is not a channel of case ",
-            FormatCaseId(case_id), " (known: t", stored->empty() ? "" : ", ",
-            absl::StrJoin(*stored, ", "), ")"));
+        return InvalidField(
+            "channels", absl::StrCat("\"", name.substr(0, 64), "\""),
+            absl::StrCat("a channel of case ", FormatCaseId(case_id),
+                         " (known: t", stored->empty() ? "" : ", ",
+                         absl::StrJoin(*stored, ", "), ")"));
       }
       source.push_back(static_cast<int>(it - stored->begin()));
     }

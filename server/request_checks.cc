@@ -3,20 +3,19 @@
 #include <cmath>
 
 #include "absl/strings/str_cat.h"
+#include "solver/status/field_violation.h"
 
 namespace dynderiv::server {
 namespace {
 
-absl::Status Invalid(auto... parts) {
-  return absl::InvalidArgumentError(absl::StrCat(parts...));
-}
+using absl::StrCat;
 
 absl::StatusOr<uint32_t> PageSize(uint32_t value, uint32_t fallback,
                                   uint32_t max, const char* field) {
   if (value == 0) return fallback;
   if (value > max) {
-    return Invalid(field, " = ", value, " is outside [1, ", max,
-                   "] (0: ", fallback, ")");
+    return InvalidField(field, StrCat(value),
+                        StrCat("must be in [1, ", max, "] (0: ", fallback, ")"));
   }
   return value;
 }
@@ -26,12 +25,14 @@ absl::Status CheckRange(const v1::Range& r, const std::string& field) {
        {std::tuple{r.has_min(), r.min(), "min"},
         std::tuple{r.has_max(), r.max(), "max"}}) {
     if (has && !std::isfinite(value)) {
-      return Invalid(field, ".", bound, " = ", value, " must be finite");
+      return InvalidField(StrCat(field, ".", bound), FieldValue(value),
+                          "must be finite");
     }
   }
   if (r.has_min() && r.has_max() && r.min() > r.max()) {
-    return Invalid(field, ".min = ", r.min(), " is above ", field,
-                   ".max = ", r.max());
+    return InvalidField(StrCat(field, ".min"), FieldValue(r.min()),
+                        StrCat("must not be above ", field, ".max = ",
+                               FieldValue(r.max())));
   }
   return absl::OkStatus();
 }
@@ -40,13 +41,14 @@ absl::Status CheckStrings(
     const google::protobuf::RepeatedPtrField<std::string>& list,
     const char* field, int max_count, size_t max_length) {
   if (list.size() > max_count) {
-    return Invalid(field, " has ", list.size(), " entries; at most ", max_count,
-                   " are allowed");
+    return InvalidField(field, StrCat(list.size(), " entries"),
+                        StrCat("at most ", max_count, " are allowed"));
   }
   for (int i = 0; i < list.size(); ++i) {
     if (list[i].empty() || list[i].size() > max_length) {
-      return Invalid(field, "[", i, "] has ", list[i].size(),
-                     " characters; 1..", max_length, " are allowed");
+      return InvalidField(StrCat(field, "[", i, "]"),
+                          StrCat(list[i].size(), " characters"),
+                          StrCat("1..", max_length, " are allowed"));
     }
   }
   return absl::OkStatus();
@@ -56,8 +58,8 @@ absl::Status CheckStrings(
 
 absl::Status CheckNormalization(v1::Normalization n, const char* field) {
   if (!v1::Normalization_IsValid(n)) {
-    return Invalid(field, " = ", int{n},
-                   " is not one of L_OVER_V, L_OVER_2V (or unspecified)");
+    return InvalidField(field, StrCat(int{n}),
+                        "one of L_OVER_V, L_OVER_2V (or unspecified)");
   }
   return absl::OkStatus();
 }
@@ -66,15 +68,16 @@ absl::StatusOr<uint32_t> CheckListCases(const v1::ListCasesRequest& r) {
   for (int i = 0; i < r.states_size(); ++i) {
     if (!v1::CaseState_IsValid(r.states(i)) ||
         r.states(i) == v1::CASE_STATE_UNSPECIFIED) {
-      return Invalid("states[", i, "] = ", r.states(i),
-                     " is not one of QUEUED, RUNNING, SUCCEEDED, FAILED, "
-                     "CANCELLED");
+      return InvalidField(StrCat("states[", i, "]"), StrCat(r.states(i)),
+                          "one of QUEUED, RUNNING, SUCCEEDED, FAILED, "
+                          "CANCELLED");
     }
   }
   if (auto s = CheckStrings(r.tags(), "tags", 32, 64); !s.ok()) return s;
   if (r.name_contains().size() > 128) {
-    return Invalid("name_contains has ", r.name_contains().size(),
-                   " characters; at most 128 are allowed");
+    return InvalidField("name_contains",
+                        StrCat(r.name_contains().size(), " characters"),
+                        "at most 128 are allowed");
   }
   return PageSize(r.page_size(), 50, 1000, "page_size");
 }
@@ -88,18 +91,20 @@ absl::StatusOr<uint32_t> CheckTimeHistory(const v1::GetTimeHistoryRequest& r) {
 
 absl::StatusOr<uint32_t> CheckQuery(const v1::QueryDerivativesRequest& r) {
   if (!v1::GeometryFamily_IsValid(r.geometry_family())) {
-    return Invalid("geometry_family = ", r.geometry_family(),
-                   " is not one of SHARP_CONE, BLUNT_CONE, OGIVE_CYLINDER, "
-                   "PROFILE, SECTION (or unspecified)");
+    return InvalidField("geometry_family", StrCat(r.geometry_family()),
+                        "one of SHARP_CONE, BLUNT_CONE, OGIVE_CYLINDER, "
+                        "PROFILE, SECTION (or unspecified)");
   }
   if (r.geometry_parameters_size() > 32) {
-    return Invalid("geometry_parameters has ", r.geometry_parameters_size(),
-                   " entries; at most 32 are allowed");
+    return InvalidField("geometry_parameters",
+                        StrCat(r.geometry_parameters_size(), " entries"),
+                        "at most 32 are allowed");
   }
   for (const auto& [name, range] : r.geometry_parameters()) {
     if (name.empty() || name.size() > 128) {
-      return Invalid("geometry_parameters: a key has ", name.size(),
-                     " characters; 1..128 are allowed");
+      return InvalidField("geometry_parameters",
+                          StrCat("a key of ", name.size(), " characters"),
+                          "keys have 1..128 characters");
     }
     if (auto s = CheckRange(
             range, absl::StrCat("geometry_parameters[\"", name, "\"]"));

@@ -137,6 +137,28 @@ def main():
            tiny_case(motion={"pitch": {"amplitude_deg": 25,
                                        "reduced_frequency": 0.2}}),
            field="spec.motion.pitch.amplitude_deg")
+    # Three bad fields: all three, as data, in one refusal (Python client).
+    three = tiny_case(flow={"mach": -2},
+                      motion={"pitch": {"amplitude_deg": 50,
+                                        "reduced_frequency": 0.2}},
+                      numerics__cfl=-1)
+    e = expect("INVALID_ARGUMENT", ["3 fields are invalid"], alice.submit,
+               three)
+    fields = sorted(f for f, _ in e.field_violations)
+    check(fields == ["spec.flow.mach", "spec.motion.pitch.amplitude_deg",
+                     "spec.numerics.cfl"], f"three violations: {fields}")
+    check(any("(0, 20]" in text for _, text in e.field_violations),
+          f"descriptions say what is allowed: {e.field_violations}")
+    # … and by the CLI, with the connection flags before the subcommand.
+    three_file = d.scratch / "three_bad_fields.json"
+    three_file.write_text(json.dumps(three))
+    r = subprocess.run([CLI, "--server", d.address, "--token",
+                        TOKENS["alice"][0], "submit", str(three_file)],
+                       capture_output=True, text=True, timeout=60)
+    check(r.returncode == 2, f"CLI exit {r.returncode}: {r.stderr}")
+    for path in ("spec.flow.mach = -2", "spec.motion.pitch.amplitude_deg = 50",
+                 "spec.numerics.cfl = -1"):
+        check(f"\n  {path}" in r.stderr, f"CLI names {path}: {r.stderr}")
     expect("INVALID_ARGUMENT", ["reduced_frequency"], alice.submit,
            tiny_case(motion={"pitch": {"amplitude_deg": 1,
                                        "reduced_frequency": -0.1}}))
