@@ -3,6 +3,7 @@
 #include <exception>
 #include <iostream>
 
+#include "client/defaults_command.h"
 #include "client/estimate_command.h"
 #include "client/grid_command.h"
 #include "client/identify_command.h"
@@ -23,11 +24,18 @@ int Run(int argc, char** argv) {
   CLI::App* run_cmd = dynderiv::client::AddRunCommand(app, run);
   dynderiv::client::EstimateFlags estimate;
   CLI::App* estimate_cmd = dynderiv::client::AddEstimateCommand(app, estimate);
+  dynderiv::client::DefaultsFlags defaults;
+  CLI::App* defaults_cmd = dynderiv::client::AddDefaultsCommand(app, defaults);
   dynderiv::client::RemoteCommands remote(app);
   CLI11_PARSE(app, argc, argv);
   // A global --json (`dynderiv --json grid …`) applies to the local
   // commands too.
-  if (remote.json()) grid.json = estimate.json = identify.json = true;
+  if (remote.json()) {
+    grid.json = estimate.json = identify.json = defaults.json = true;
+  }
+  if (defaults_cmd->parsed()) {
+    return dynderiv::client::RunDefaults(defaults, std::cout);
+  }
   if (const int code = remote.RunParsed(std::cout, std::cerr); code >= 0) {
     return code;
   }

@@ -61,10 +61,6 @@ int ReportRpcError(const grpc::Status& status, const std::string& command,
                    std::ostream& err);
 int ExitCodeForRpc(grpc::StatusCode code);
 
-inline bool IsFinishedState(v1::CaseState s) {
-  return s == v1::SUCCEEDED || s == v1::FAILED || s == v1::CANCELLED;
-}
-
 // A message in the proto JSON mapping with the proto's field names.
 std::string ToJson(const google::protobuf::Message& message);
 

@@ -61,6 +61,14 @@ if [ "${DYNDERIV_DEMO_KEEP:-0}" = 1 ]; then
   echo "dynderivd keeps running (pid $daemon_pid) for the web report; stop it with: kill -TERM $daemon_pid"
   exit 0
 fi
+# From a terminal the report stays up until the user is done with it;
+# otherwise (CI, a pipe) the demo stops here, and says how to keep it.
+if [ -t 0 ] && [ -t 1 ]; then
+  echo
+  read -r -p "The web report is up. Press Enter to stop dynderivd... " _ || true
+else
+  echo "(not a terminal: stopping now; DYNDERIV_DEMO_KEEP=1 keeps the daemon and its report running)"
+fi
 
 echo
 echo "== Stopping dynderivd (SIGTERM drains: checkpoint, requeue, exit 0)"

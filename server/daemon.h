@@ -36,10 +36,6 @@ class Daemon {
 
   // The address actually bound (port 0 in the config picks one).
   const std::string& address() const { return address_; }
-  // The web report's address; empty when no HTTP is served.
-  std::string http_address() const {
-    return web_ ? web_->address() : std::string();
-  }
   // Health NOT_SERVING, no new cases, running cases checkpointed and
   // requeued, then the server stops. Returns when all of it is done.
   void Drain();

@@ -1,5 +1,7 @@
 #include "server/store_recorder.h"
 
+#include <google/protobuf/util/time_util.h>
+
 #include "absl/strings/str_cat.h"
 #include "server/derivative_proto.h"
 
@@ -104,7 +106,10 @@ void StoreRecorder::OnCycle(int /*cycle*/,
                             const ident::IdentificationResult& r) {
   Flush();
   v1::CaseEvent event;
-  *event.mutable_derivatives() = DerivativesResponse(r, {}, {}, {});
+  DerivativeContext context = context_;
+  *context.provenance.mutable_time() =
+      google::protobuf::util::TimeUtil::GetCurrentTime();
+  *event.mutable_derivatives() = DerivativesResponse(r, {}, {}, context);
   Publish(std::move(event));
 }
 

@@ -9,6 +9,7 @@
 #include "absl/status/status.h"
 #include "dynderiv/v1/service.pb.h"
 #include "server/case_store.h"
+#include "server/derivative_proto.h"
 #include "server/event_hub.h"
 #include "server/history_store.h"
 #include "solver/run/cancel_token.h"
@@ -32,6 +33,12 @@ class StoreRecorder : public run::RunObserver {
   void OnProgress(const run::RunProgress& progress) override;
   void OnCycle(int cycle, const ident::IdentificationResult& result) override;
   void OnCheckpoint(int step) override;
+
+  // The reference values and provenance the per-cycle derivative events
+  // carry (the time of each is the cycle's).
+  void SetDerivativeContext(const DerivativeContext& context) {
+    context_ = context;
+  }
 
   // A notice in the event log.
   void Message(const std::string& text);
@@ -57,6 +64,7 @@ class StoreRecorder : public run::RunObserver {
   Clock::time_point last_progress_{};
   v1::Progress progress_;
   bool progress_pending_ = false;
+  DerivativeContext context_;
 };
 
 }  // namespace dynderiv::server

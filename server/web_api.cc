@@ -211,6 +211,26 @@ WebReply WebApi::History(const std::string& text, const Params& q) {
   return {200, body};
 }
 
+WebReply WebApi::Residuals(const std::string& text) {
+  auto id = ParseCaseId(text, "id");
+  if (!id.ok()) return ErrorReply(absl::NotFoundError(id.status().message()));
+  auto c = cases_.Get(*id);
+  if (!c.ok()) return ErrorReply(c.status());
+  auto rows = history_.Residuals(*id);
+  if (!rows.ok()) return ErrorReply(rows.status());
+  constexpr size_t kMaxRows = 200000;
+  json iterations = json::array(), residuals = json::array();
+  for (size_t n = 0; n < rows->size() && n < kMaxRows; ++n) {
+    iterations.push_back((*rows)[n].first);
+    residuals.push_back((*rows)[n].second);
+  }
+  return {200,
+          {{"case_id", text},
+           {"iterations", std::move(iterations)},
+           {"residuals", std::move(residuals)},
+           {"truncated", rows->size() > kMaxRows}}};
+}
+
 WebReply WebApi::Derivatives(const std::string& text, const Params& q) {
   auto id = ParseCaseId(text, "id");
   if (!id.ok()) return ErrorReply(absl::NotFoundError(id.status().message()));

@@ -33,6 +33,11 @@ class WebApi {
   // /api/cases/{id}/history?channels=a,b&stride=N&from_step=S
   WebReply History(const std::string& id,
                    const std::multimap<std::string, std::string>& query);
+  // /api/cases/{id}/residuals: the steady (pseudo-time) convergence of the
+  // case's steady solves — the initial flow of an unsteady case, both of a
+  // rotary pair — as {"iterations": [...], "residuals": [...]}, numbered on
+  // across the solves, at most 200000 rows.
+  WebReply Residuals(const std::string& id);
   // /api/cases/{id}/derivatives?normalization=L_OVER_2V
   WebReply Derivatives(const std::string& id,
                        const std::multimap<std::string, std::string>& query);

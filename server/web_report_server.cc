@@ -82,6 +82,10 @@ absl::StatusOr<std::unique_ptr<WebReportServer>> WebReportServer::Start(
            [&api](const httplib::Request& req, httplib::Response& res) {
              Send(res, api.History(req.matches[1], req.params));
            });
+  http.Get(R"(/api/cases/([^/]+)/residuals)",
+           [&api](const httplib::Request& req, httplib::Response& res) {
+             Send(res, api.Residuals(req.matches[1]));
+           });
   http.Get(R"(/api/cases/([^/]+)/derivatives)",
            [&api](const httplib::Request& req, httplib::Response& res) {
              Send(res, api.Derivatives(req.matches[1], req.params));

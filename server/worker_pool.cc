@@ -170,10 +170,8 @@ void WorkerPool::RunOne(int64_t id) {
             spec::MotionKindName(plan->kind), ", ",
             setup->grid.grid.CellCount(), " cells, ", setup->threads,
             " threads)");
-    auto result = run::RunCase(*setup, *plan, controls);
-    if (auto s = recorder.Finish(); !s.ok()) return s;
-    if (!result.ok()) return result.status();
-    if (result->cancelled) return absl::CancelledError("");
+    // The reference values and provenance of every derivative this case
+    // reports, per cycle (events) and at the end (the store).
     DerivativeContext context;
     context.reference_length = setup->reference_length;
     context.reference_area = setup->reference_area;
@@ -184,6 +182,11 @@ void WorkerPool::RunOne(int64_t id) {
     context.provenance.set_spec_hash(c->spec_hash());
     context.provenance.set_solver_version(options_.solver_version);
     context.provenance.set_grid_cells(setup->grid.grid.CellCount());
+    recorder.SetDerivativeContext(context);
+    auto result = run::RunCase(*setup, *plan, controls);
+    if (auto s = recorder.Finish(); !s.ok()) return s;
+    if (!result.ok()) return result.status();
+    if (result->cancelled) return absl::CancelledError("");
     *context.provenance.mutable_time() =
         google::protobuf::util::TimeUtil::GetCurrentTime();
     return DerivativesResponse(result->identification, resolved->estimates,

@@ -110,6 +110,19 @@ function drawHistories(h, c, frequency) {
             title: { display: true, text: "iterations" } } } } });
 }
 
+// The steady solves' residual history (log scale): how far the initial
+// flow, or a rotary pair, converged.
+function drawSteady(r) {
+  const data = r.iterations.map((it, i) => ({ x: it, y: r.residuals[i] }))
+    .filter((p) => p.y > 0);
+  makeChart("steady", document.getElementById("steady"), { type: "scatter",
+    data: { datasets: [{ label: "residual", data, showLine: true, pointRadius: 0,
+      borderColor: "#1f5fbf", borderWidth: 1 }] },
+    options: { scales: {
+      x: { type: "linear", title: { display: true, text: "iteration" } },
+      y: { type: "logarithmic", title: { display: true, text: "residual" } } } } });
+}
+
 function drawDerivatives(d) {
   const box = document.getElementById("derivatives");
   if (!d.derivatives.length) {
@@ -170,11 +183,13 @@ async function refresh() {
       "&channels=t,alpha_deg,theta_deg,Cm,CN,residual_drop,inner_iterations");
     if (h.steps.length) drawHistories(h, c, d.frequency);
     drawDerivatives(d);
+    drawSteady(await api("/api/cases/" + c.id + "/residuals"));
   } catch (e) {
     // A steady case has no time history; its derivatives still show.
     if (e.status === 400) {
       const d = await api("/api/cases/" + c.id + "/derivatives?normalization=" + norm);
       drawDerivatives(d);
+      drawSteady(await api("/api/cases/" + c.id + "/residuals"));
     } else {
       showMessage("status", "Cannot load the results: " + e.message, "error");
     }

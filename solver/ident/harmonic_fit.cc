@@ -29,13 +29,4 @@ absl::StatusOr<HarmonicFit> FitHarmonics(std::span<const double> t,
   return out;
 }
 
-double EvaluateFundamental(const HarmonicFit& fit, double omega, double t) {
-  return fit.mean + std::real(fit.amplitude[0] * std::polar(1.0, omega * t));
-}
-
-double EvaluateFundamentalRate(const HarmonicFit& fit, double omega, double t) {
-  return std::real(std::complex<double>(0.0, omega) * fit.amplitude[0] *
-                   std::polar(1.0, omega * t));
-}
-
 }  // namespace dynderiv::ident

@@ -29,10 +29,6 @@ absl::StatusOr<HarmonicFit> FitHarmonics(std::span<const double> t,
                                          std::span<const double> y,
                                          double omega, int harmonics);
 
-// Evaluates mean + Re(C_1 e^{iωt}) and its time derivative.
-double EvaluateFundamental(const HarmonicFit& fit, double omega, double t);
-double EvaluateFundamentalRate(const HarmonicFit& fit, double omega, double t);
-
 }  // namespace dynderiv::ident
 
 #endif  // DYNDERIV_SOLVER_IDENT_HARMONIC_FIT_H_

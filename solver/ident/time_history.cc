@@ -50,16 +50,6 @@ absl::Status TimeHistory::Validate(size_t min_samples) const {
   return absl::OkStatus();
 }
 
-absl::StatusOr<const std::vector<double>*> RequireChannel(
-    const TimeHistory& history, absl::string_view name) {
-  if (!history.Has(name)) {
-    return absl::InvalidArgumentError(absl::StrCat(
-        "history has no column '", name,
-        "' (columns: ", absl::StrJoin(history.ChannelNames(), ", "), ")"));
-  }
-  return &history.Channel(name);
-}
-
 absl::Status RequireVarying(const std::vector<double>& values,
                             absl::string_view name) {
   if (values.empty()) {

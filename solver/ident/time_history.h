@@ -56,10 +56,6 @@ class TimeHistory {
   std::map<std::string, std::vector<double>> channels_;
 };
 
-// Fails with a message naming `name` when the channel is missing.
-absl::StatusOr<const std::vector<double>*> RequireChannel(
-    const TimeHistory& history, absl::string_view name);
-
 // Fails when the channel does not vary (max - min <= 1e-12·max(1, |max|)),
 // which leaves nothing to identify.
 absl::Status RequireVarying(const std::vector<double>& values,

@@ -130,7 +130,10 @@ const std::vector<FieldDefault>& CaseDefaults() {
       {"flow.model", S::kAlways, v1::FlowSpec::EULER, "", ""},
       {"flow.temperature_k", S::kViscous, 288.15, "", ""},
       {"flow.prandtl", S::kViscous, 0.72, "", ""},
-      {"motion.rotary.pitch_rate", S::kAlways, 0.01, "", ""},
+      // Small: on the ANSR demo grid the ±q difference quotient is still
+      // 8 % (CNq) from its q → 0 limit at q = 0.001 … 26 % at 0.01, while a
+      // forced case at k = 0.05, 1° reaches q = 0.0009 (docs/rotary.md).
+      {"motion.rotary.pitch_rate", S::kAlways, 0.001, "", ""},
       {"numerics.scheme", S::kAlways, 0, "nnd", ""},
       {"numerics.limiter", S::kNnd, 0, "minmod", ""},
       {"numerics.limiter", S::kRoe, 0, "van_albada", ""},
@@ -176,14 +179,17 @@ void ApplyDefaults(v1::CaseSpec* spec) {
   }
 }
 
+std::string DefaultValueText(const FieldDefault& row) {
+  std::string t = row.text.empty() ? absl::StrFormat("%g", row.number)
+                                   : absl::StrCat("\"", row.text, "\"");
+  if (!row.rule.empty()) t = absl::StrCat(t, " ", row.rule);
+  return t;
+}
+
 std::string DefaultText(absl::string_view path) {
   std::vector<std::string> texts;
   for (const FieldDefault& d : CaseDefaults()) {
-    if (d.path != path) continue;
-    std::string t = d.text.empty() ? absl::StrFormat("%g", d.number)
-                                   : absl::StrCat("\"", d.text, "\"");
-    if (!d.rule.empty()) t = absl::StrCat(t, " ", d.rule);
-    texts.push_back(t);
+    if (d.path == path) texts.push_back(DefaultValueText(d));
   }
   return absl::StrJoin(texts, " or ");
 }

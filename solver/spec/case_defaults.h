@@ -49,8 +49,12 @@ const std::vector<FieldDefault>& CaseDefaults();
 // validators to report.
 void ApplyDefaults(v1::CaseSpec* spec);
 
-// "5", "\"nnd\"", "duration / 1000", "max(8, min_cycles)" — the default of
-// `path` for messages and the docs; "" when the table has none.
+// One row's value as people read it: "5", "\"nnd\"", "0.001 × motion.free
+// .duration".
+std::string DefaultValueText(const FieldDefault& row);
+
+// The default of `path` for messages and the docs, its rows joined by
+// " or " ("64 or 128"); "" when the table has none.
 std::string DefaultText(absl::string_view path);
 
 }  // namespace dynderiv::spec

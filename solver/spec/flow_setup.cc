@@ -110,7 +110,8 @@ absl::StatusOr<FlowSetup> MakeFlowSetup(const v1::CaseSpec& spec) {
   if (spec.geometry().has_section()) {
     s.moment_centre.y() = -0.5 / s.reference_length;
   }
-  // Only a generated half body is known to be the y >= 0 half.
+  // A generated half body is the y >= 0 half; a loaded grid is one when
+  // BuildFlowGrid finds it so.
   s.reference.half_body = spec.grid().plot3d_file().empty() &&
                           !spec.geometry().has_section() &&
                           spec.grid().half_body();
@@ -127,6 +128,21 @@ absl::Status BuildFlowGrid(const v1::CaseSpec& spec, const GridLimits& limits,
         absl::StrFormat("%d blocks", grid->grid.blocks.size()),
         "the flow solver runs single-block grids (block-to-block interfaces "
         "are not supported yet)");
+  }
+  // A loaded body grid is the y >= 0 half of a body symmetric about the
+  // pitch plane when it has symmetry patches and no point below y = 0 (the
+  // loads are then doubled, as for a generated half body).
+  if (!spec.grid().plot3d_file().empty() && !spec.geometry().has_section()) {
+    bool symmetry = false;
+    for (const grid::BoundaryPatch& p : grid->grid.patches) {
+      symmetry = symmetry || p.kind == grid::BoundaryKind::kSymmetry;
+    }
+    double y_min = 0.0, extent = 0.0;
+    for (const grid::StructuredBlock& b : grid->grid.blocks) {
+      for (double y : b.y()) y_min = std::min(y_min, y);
+      for (double z : b.z()) extent = std::max(extent, std::abs(z));
+    }
+    setup.reference.half_body = symmetry && y_min >= -1e-9 * extent;
   }
   setup.geometry_units_grid = grid->grid;
   setup.grid = std::move(*grid);

@@ -22,7 +22,8 @@ absl::StatusOr<ResolvedCase> ResolveCase(const v1::CaseSpec& spec,
   if (violations.Add(flow.status())) r.flow = std::move(*flow);
   // The geometry (and, through it, the estimates) only once the flow side
   // is sound: its errors would repeat the freestream's and the reference's.
-  if (violations.empty()) {
+  // A grid from a file may come without a geometry: then no theory applies.
+  if (violations.empty() && r.spec.has_geometry()) {
     auto estimates = EstimatesForCase(r.spec);
     if (violations.Add(estimates.status())) r.estimates = std::move(*estimates);
   }

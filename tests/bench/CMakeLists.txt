@@ -1,12 +1,15 @@
 # Google Benchmark targets. CI builds them and smoke-runs each once (label
-# bench); timings are read by people, never asserted.
+# bench); timings are read by people, never asserted. A benchmark that
+# skips with an error (state.SkipWithError: the program still exits 0)
+# fails its smoke test.
 foreach(name ident_bench grid_bench flow_bench run_bench)
   add_executable(${name} ${name}.cc)
   target_link_libraries(${name} PRIVATE dynderiv_test_support
     benchmark::benchmark dynderiv_options)
   add_test(NAME ${name}_smoke
     COMMAND ${name} --benchmark_min_time=0.000001 --benchmark_filter=.)
-  set_tests_properties(${name}_smoke PROPERTIES LABELS bench)
+  set_tests_properties(${name}_smoke PROPERTIES LABELS bench
+    FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
 endforeach()
 target_compile_definitions(run_bench PRIVATE
   DYNDERIV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -17,4 +20,5 @@ target_link_libraries(service_bench PRIVATE dynderiv_server
   benchmark::benchmark dynderiv_options)
 add_test(NAME service_bench_smoke
   COMMAND service_bench --benchmark_min_time=0.000001 --benchmark_filter=.)
-set_tests_properties(service_bench_smoke PROPERTIES LABELS bench TIMEOUT 600)
+set_tests_properties(service_bench_smoke PROPERTIES LABELS bench TIMEOUT 600
+  FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")

@@ -117,6 +117,23 @@ TEST(RunCliTest, BadNumericsNameTheField) {
   }
 }
 
+// The defaults table as the user reads it, and --json before the command.
+TEST(RunCliTest, DefaultsCommandPrintsTheTable) {
+  const CliRun text = RunCli("defaults");
+  EXPECT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_THAT(text.out, HasSubstr("numerics.cfl"));
+  const CliRun json = RunCli("--json defaults");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  const auto doc = nlohmann::json::parse(json.out);
+  ASSERT_GT(doc["defaults"].size(), 20u);
+  bool cfl = false;
+  for (const auto& row : doc["defaults"]) {
+    cfl = cfl || (row["field"] == "numerics.cfl" && row["default"] == "5" &&
+                  row["applies_to"] == "every case");
+  }
+  EXPECT_TRUE(cfl) << json.out;
+}
+
 // Every bad field at once, one line each, not only the first.
 TEST(RunCliTest, ThreeBadFieldsAreAllNamed) {
   nlohmann::json spec = Cone();

@@ -91,6 +91,11 @@ def main():
     full = api(base, f"/api/cases/{cid}/history", READ)
     check(len(full["steps"]) == 129 and "alpha_deg" in full["channels"],
           "the full history")
+    res = api(base, f"/api/cases/{cid}/residuals", READ)
+    check(len(res["iterations"]) == len(res["residuals"]) > 1
+          and res["iterations"][:2] == [1, 2] and res["truncated"] is False
+          and res["residuals"][-1] < res["residuals"][0],
+          f"the initial flow's steady convergence {str(res)[:200]}")
     dv = api(base, f"/api/cases/{cid}/derivatives", READ)
     check(set(dv) >= {"derivatives", "frequency", "cycles_used", "warnings"},
           f"derivatives keys {set(dv)}")
@@ -117,6 +122,7 @@ def main():
     # Errors.
     for path in ("/api/cases/c-999999", "/api/cases/xyz",
                  "/api/cases/c-999999/history", "/api/cases/c-999999/derivatives",
+                 "/api/cases/c-999999/residuals",
                  "/api/nothing"):
         api(base, path, READ, expect=404)
     for path, words in (
@@ -132,6 +138,10 @@ def main():
             (f"/api/cases/{cid}/history?stride=x", "stride")):
         doc = api(base, path, READ, expect=400)
         check(words in doc["error"], f"{path}: error {doc['error']!r} lacks {words!r}")
+    # Bad parameters as data, the same violations gRPC's BadRequest names.
+    doc = api(base, "/api/derivatives?mach_min=abc", READ, expect=400)
+    check([v["field"] for v in doc.get("violations", [])] == ["mach_min"],
+          f"violations of a bad parameter: {doc}")
     status, _, _ = get(base, "/api/cases", READ, method="POST")
     check(status == 405, f"POST /api/cases: {status}")
     status, _, _ = get(base, "/api/cases", READ, method="DELETE")

@@ -6,4 +6,4 @@ target_link_libraries(server_unit_test PRIVATE dynderiv_server
   GTest::gmock_main dynderiv_options)
 target_compile_definitions(server_unit_test PRIVATE
   DYNDERIV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(server_unit_test)
+gtest_discover_tests(server_unit_test PROPERTIES LABELS unit)

@@ -5,6 +5,8 @@
 
 #include "absl/status/statusor.h"
 #include "dynderiv/v1/case.pb.h"
+#include "solver/run/case_run.h"
+#include "solver/spec/case_file.h"
 #include "solver/spec/resolved_case.h"
 
 namespace dynderiv::test {
@@ -34,6 +36,16 @@ inline uint64_t ResolvedFingerprint(const v1::CaseSpec& spec) {
   options.build_grid = false;
   auto r = spec::ResolveCase(spec, options);
   return r.ok() ? r->fingerprint : 0;
+}
+
+// Parses a case in the JSON mapping, resolves it and runs it without
+// observers: what `dynderiv run` does, for tests of whole cases.
+inline absl::StatusOr<run::CaseResult> RunCaseJson(const std::string& json) {
+  auto spec = spec::ParseCaseJson(json, "test case");
+  if (!spec.ok()) return spec.status();
+  auto r = spec::ResolveCase(*spec, spec::ResolveOptions());
+  if (!r.ok()) return r.status();
+  return run::RunCase(r->flow, r->plan, run::RunControls());
 }
 
 }  // namespace dynderiv::test

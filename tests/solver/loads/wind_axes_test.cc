@@ -7,15 +7,13 @@
 #include <cmath>
 #include <numbers>
 
-#include "solver/run/case_run.h"
-#include "solver/spec/case_file.h"
 #include "tests/support/resolve_for_test.h"
 
 namespace dynderiv::run {
 namespace {
 
 TEST(WindAxesTest, PitchingHistoryLiftAndDragFollowTheInstantaneousAngle) {
-  auto spec = spec::ParseCaseJson(
+  auto result = test::RunCaseJson(
       R"({"name": "wind axes", "geometry": {"section": {"shape": "DIAMOND",
           "thickness_ratio": 0.05, "chord": 1}},
           "grid": {"axial": 32, "normal": 16, "wall_spacing": 0.02,
@@ -25,14 +23,7 @@ TEST(WindAxesTest, PitchingHistoryLiftAndDragFollowTheInstantaneousAngle) {
                                "reduced_frequency": 0.2}},
           "numerics": {"steps_per_cycle": 16, "cfl": 10,
                        "max_inner_iterations": 6, "steady_residual_drop": 2},
-          "identification": {"min_cycles": 1, "max_cycles": 1}})",
-      "wind axes");
-  ASSERT_TRUE(spec.ok()) << spec.status();
-  auto setup = test::ResolvedFlow(*spec);
-  ASSERT_TRUE(setup.ok()) << setup.status();
-  auto plan = test::ResolvedPlan(*spec);
-  ASSERT_TRUE(plan.ok()) << plan.status();
-  auto result = RunCase(*setup, *plan, RunControls());
+          "identification": {"min_cycles": 1, "max_cycles": 1}})");
   ASSERT_TRUE(result.ok()) << result.status();
   const ident::TimeHistory& h = result->history;
   ASSERT_EQ(h.size(), 17u);  // the steady start and one cycle of 16 steps

@@ -1,6 +1,8 @@
 add_executable(run_unit_test checkpoint_test.cc)
 target_link_libraries(run_unit_test PRIVATE dynderiv_test_support
   GTest::gmock_main dynderiv_options)
+target_compile_definitions(run_unit_test PRIVATE
+  DYNDERIV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(run_unit_test PROPERTIES LABELS unit)
 
 add_executable(run_restart_test restart_test.cc)
@@ -37,3 +39,8 @@ target_link_libraries(rotary_flap_test PRIVATE dynderiv_solver
   GTest::gtest_main dynderiv_options)
 gtest_discover_tests(rotary_flap_test PROPERTIES LABELS verification
   TIMEOUT 900)
+
+add_executable(loaded_grid_test loaded_grid_test.cc)
+target_link_libraries(loaded_grid_test PRIVATE dynderiv_test_support
+  GTest::gtest_main dynderiv_options)
+gtest_discover_tests(loaded_grid_test PROPERTIES LABELS integration)

@@ -5,10 +5,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "solver/numerics/fnv1a.h"
 #include "solver/spec/case_file.h"
 #include "tests/support/cli_run.h"
 #include "tests/support/resolve_for_test.h"
@@ -64,6 +67,50 @@ TEST(CheckpointTest, RoundTripIsExact) {
   EXPECT_TRUE(r->converged);
   EXPECT_EQ(r->channel_names, s.channel_names);
   EXPECT_EQ(r->channels, s.channels);
+}
+
+// The committed file of format version 1. A change of the format that
+// keeps the version number fails here; a change with a new version needs a
+// new golden file (regenerate: DYNDERIV_WRITE_GOLDEN=1 run_unit_test).
+const std::filesystem::path kGolden =
+    std::filesystem::path(DYNDERIV_SOURCE_DIR) /
+    "tests/solver/run/golden/checkpoint_v1.bin";
+
+TEST(CheckpointTest, GoldenFileOfThisVersion) {
+  if (std::getenv("DYNDERIV_WRITE_GOLDEN") != nullptr) {
+    ASSERT_TRUE(WriteCheckpoint(kGolden.string(), Sample()).ok());
+  }
+  const std::string golden = Slurp(kGolden);
+  ASSERT_GT(golden.size(), 100u) << kGolden;
+  const auto path = testing::Scratch("written.bin");
+  ASSERT_TRUE(WriteCheckpoint(path.string(), Sample()).ok());
+  EXPECT_EQ(Slurp(path), golden) << "the checkpoint format changed under "
+                                    "the same version number";
+  auto r = ReadCheckpoint(kGolden.string());
+  ASSERT_TRUE(r.ok()) << r.status();
+  const CheckpointState s = Sample();
+  EXPECT_EQ(r->spec_fingerprint, s.spec_fingerprint);
+  EXPECT_EQ(r->cells, s.cells);
+  EXPECT_EQ(r->u, s.u);
+  EXPECT_EQ(r->u_n, s.u_n);
+  EXPECT_EQ(r->oscillator.theta_n, s.oscillator.theta_n);
+  EXPECT_EQ(r->channels, s.channels);
+}
+
+TEST(CheckpointTest, AnotherVersionIsRefusedByName) {
+  std::string bytes = Slurp(kGolden);
+  ASSERT_GT(bytes.size(), 20u);
+  // The version follows the 8-byte magic; the checksum (FNV-1a of all
+  // that precedes it) closes the file: forge a sound version-2 file.
+  const uint32_t version = 2;
+  std::memcpy(bytes.data() + 8, &version, sizeof(version));
+  const uint64_t sum = numerics::Fnv1a(bytes.data(), bytes.size() - 8);
+  std::memcpy(bytes.data() + bytes.size() - 8, &sum, sizeof(sum));
+  const auto path = testing::Scratch("v2.bin");
+  std::ofstream(path, std::ios::binary) << bytes;
+  auto r = ReadCheckpoint(path.string());
+  ASSERT_FALSE(r.ok());
+  EXPECT_THAT(r.status().message(), HasSubstr("format version 2, expected 1"));
 }
 
 TEST(CheckpointTest, DamagedFilesAreRefused) {

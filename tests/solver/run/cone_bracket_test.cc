@@ -16,9 +16,8 @@
 
 #include "absl/strings/str_format.h"
 #include "solver/run/case_run.h"
-#include "solver/spec/case_estimates.h"
 #include "solver/spec/case_file.h"
-#include "tests/support/resolve_for_test.h"
+#include "solver/spec/resolved_case.h"
 
 namespace dynderiv::run {
 namespace {
@@ -45,20 +44,17 @@ void CheckBracket(double mach) {
           mach),
       "cone");
   ASSERT_TRUE(spec.ok()) << spec.status();
-  auto setup = test::ResolvedFlow(*spec);
-  ASSERT_TRUE(setup.ok()) << setup.status();
-  auto plan = test::ResolvedPlan(*spec);
-  ASSERT_TRUE(plan.ok()) << plan.status();
-  auto result = RunCase(*setup, *plan, RunControls());
+  auto resolved = spec::ResolveCase(*spec, spec::ResolveOptions());
+  ASSERT_TRUE(resolved.ok()) << resolved.status();
+  auto result = RunCase(resolved->flow, resolved->plan, RunControls());
   ASSERT_TRUE(result.ok()) << result.status();
   Values cfd;
   for (const auto& d : result->identification.derivatives) {
     cfd[d.name] = d.value;
   }
-  auto estimates = spec::EstimatesForCase(*spec);
-  ASSERT_TRUE(estimates.ok());
+  ASSERT_EQ(resolved->estimates.size(), 2u);
   std::map<std::string, Values> theory;
-  for (const auto& e : *estimates) {
+  for (const auto& e : resolved->estimates) {
     for (const auto& d : e.derivatives) theory[e.theory][d.name] = d.value;
   }
   for (const char* name : {"CN_alpha", "Cm_alpha", "Cm_q_plus_alphadot"}) {

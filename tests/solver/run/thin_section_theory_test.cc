@@ -57,15 +57,10 @@ Derivatives RunSection(const std::string& motion, double thickness,
                              "methods": ["%s"]}})",
       thickness, pivot, motion,
       motion.find("free") != std::string::npos ? "fit" : "integral");
-  auto spec = spec::ParseCaseJson(json, "thin section");
-  EXPECT_TRUE(spec.ok()) << spec.status();
-  auto setup = test::ResolvedFlow(*spec);
-  EXPECT_TRUE(setup.ok()) << setup.status();
-  auto plan = test::ResolvedPlan(*spec);
-  EXPECT_TRUE(plan.ok()) << plan.status();
-  auto result = RunCase(*setup, *plan, RunControls());
+  auto result = test::RunCaseJson(json);
   EXPECT_TRUE(result.ok()) << result.status();
   Derivatives d;
+  if (!result.ok()) return d;
   for (const auto& x : result->identification.derivatives) d[x.name] = x.value;
   if (frequency) *frequency = result->identification.frequency;
   return d;

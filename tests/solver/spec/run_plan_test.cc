@@ -121,7 +121,7 @@ TEST(RunPlanTest, BadFreeFields) {
 TEST(RunPlanTest, RotaryRate) {
   auto plan = test::ResolvedPlan(Spec(R"({"rotary": {}})"));
   ASSERT_TRUE(plan.ok()) << plan.status();
-  EXPECT_DOUBLE_EQ(plan->pitch_rate, 0.01);
+  EXPECT_DOUBLE_EQ(plan->pitch_rate, 0.001);
   EXPECT_THAT(Error(Spec(R"({"rotary": {"pitch_rate": 0.5}})")),
               HasSubstr("motion.rotary.pitch_rate = 0.5: must be in (0, 0.1]"));
 }
