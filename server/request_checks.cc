@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "absl/strings/str_cat.h"
+#include "solver/spec/enum_names.h"
 #include "solver/status/field_violation.h"
 
 namespace dynderiv::server {
@@ -14,8 +15,9 @@ absl::StatusOr<uint32_t> PageSize(uint32_t value, uint32_t fallback,
                                   uint32_t max, const char* field) {
   if (value == 0) return fallback;
   if (value > max) {
-    return InvalidField(field, StrCat(value),
-                        StrCat("must be in [1, ", max, "] (0: ", fallback, ")"));
+    return InvalidField(
+        field, StrCat(value),
+        StrCat("must be in [1, ", max, "] (0: ", fallback, ")"));
   }
   return value;
 }
@@ -30,9 +32,9 @@ absl::Status CheckRange(const v1::Range& r, const std::string& field) {
     }
   }
   if (r.has_min() && r.has_max() && r.min() > r.max()) {
-    return InvalidField(StrCat(field, ".min"), FieldValue(r.min()),
-                        StrCat("must not be above ", field, ".max = ",
-                               FieldValue(r.max())));
+    return InvalidField(
+        StrCat(field, ".min"), FieldValue(r.min()),
+        StrCat("must not be above ", field, ".max = ", FieldValue(r.max())));
   }
   return absl::OkStatus();
 }
@@ -58,8 +60,10 @@ absl::Status CheckStrings(
 
 absl::Status CheckNormalization(v1::Normalization n, const char* field) {
   if (!v1::Normalization_IsValid(n)) {
-    return InvalidField(field, StrCat(int{n}),
-                        "one of L_OVER_V, L_OVER_2V (or unspecified)");
+    return InvalidField(
+        field, StrCat(int{n}),
+        StrCat("one of ", spec::EnumValueList(v1::Normalization_descriptor()),
+               " (or unspecified)"));
   }
   return absl::OkStatus();
 }
@@ -68,9 +72,9 @@ absl::StatusOr<uint32_t> CheckListCases(const v1::ListCasesRequest& r) {
   for (int i = 0; i < r.states_size(); ++i) {
     if (!v1::CaseState_IsValid(r.states(i)) ||
         r.states(i) == v1::CASE_STATE_UNSPECIFIED) {
-      return InvalidField(StrCat("states[", i, "]"), StrCat(r.states(i)),
-                          "one of QUEUED, RUNNING, SUCCEEDED, FAILED, "
-                          "CANCELLED");
+      return InvalidField(
+          StrCat("states[", i, "]"), StrCat(r.states(i)),
+          StrCat("one of ", spec::EnumValueList(v1::CaseState_descriptor())));
     }
   }
   if (auto s = CheckStrings(r.tags(), "tags", 32, 64); !s.ok()) return s;
@@ -91,9 +95,10 @@ absl::StatusOr<uint32_t> CheckTimeHistory(const v1::GetTimeHistoryRequest& r) {
 
 absl::StatusOr<uint32_t> CheckQuery(const v1::QueryDerivativesRequest& r) {
   if (!v1::GeometryFamily_IsValid(r.geometry_family())) {
-    return InvalidField("geometry_family", StrCat(r.geometry_family()),
-                        "one of SHARP_CONE, BLUNT_CONE, OGIVE_CYLINDER, "
-                        "PROFILE, SECTION (or unspecified)");
+    return InvalidField(
+        "geometry_family", StrCat(r.geometry_family()),
+        StrCat("one of ", spec::EnumValueList(v1::GeometryFamily_descriptor()),
+               " (or unspecified)"));
   }
   if (r.geometry_parameters_size() > 32) {
     return InvalidField("geometry_parameters",

@@ -10,6 +10,7 @@
 #include "absl/strings/str_split.h"
 #include "server/case_id.h"
 #include "server/request_checks.h"
+#include "solver/spec/enum_names.h"
 #include "solver/status/field_violation.h"
 
 namespace dynderiv::server {
@@ -155,7 +156,9 @@ WebReply WebApi::Cases(const Params& q) {
     if (!v1::CaseState_Parse(s, &state) ||
         state == v1::CASE_STATE_UNSPECIFIED) {
       return ErrorReply(Invalid(
-          "state", s, "one of QUEUED, RUNNING, SUCCEEDED, FAILED, CANCELLED"));
+          "state", s,
+          absl::StrCat("one of ",
+                       spec::EnumValueList(v1::CaseState_descriptor()))));
     }
     r.add_states(state);
   }
@@ -247,9 +250,10 @@ WebReply WebApi::Query(const Params& q) {
   if (!family.empty()) {
     v1::GeometryFamily f;
     if (!v1::GeometryFamily_Parse(family, &f)) {
-      return ErrorReply(Invalid("family", family,
-                                "one of SHARP_CONE, BLUNT_CONE, "
-                                "OGIVE_CYLINDER, PROFILE, SECTION"));
+      return ErrorReply(Invalid(
+          "family", family,
+          absl::StrCat("one of ",
+                       spec::EnumValueList(v1::GeometryFamily_descriptor()))));
     }
     r.set_geometry_family(f);
   }

@@ -6,6 +6,7 @@
 #include "absl/strings/str_cat.h"
 #include "solver/geometry/analytic_bodies.h"
 #include "solver/geometry/profile_body.h"
+#include "solver/spec/enum_names.h"
 #include "solver/status/field_violation.h"
 
 namespace dynderiv::spec {
@@ -81,9 +82,10 @@ absl::StatusOr<CaseGeometry> GeometryFromSpec(const v1::Geometry& geometry) {
           params.shape = geometry::SectionParams::Shape::kNaca4Digit;
           break;
         default:
-          return InvalidField("geometry.section.shape",
-                              v1::Section::Shape_Name(s.shape()),
-                              "must be DIAMOND, BICONVEX or NACA_4DIGIT");
+          return InvalidField(
+              "geometry.section.shape", v1::Section::Shape_Name(s.shape()),
+              absl::StrCat("one of ",
+                           EnumValueList(v1::Section::Shape_descriptor())));
       }
       params.thickness_ratio = s.thickness_ratio();
       params.naca_digits = s.naca_digits();

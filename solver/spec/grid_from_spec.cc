@@ -14,6 +14,7 @@
 #include "solver/grid/grid_quality.h"
 #include "solver/grid/plot3d.h"
 #include "solver/grid/section_grid.h"
+#include "solver/spec/enum_names.h"
 #include "solver/spec/field_checks.h"
 #include "solver/spec/freestream.h"
 #include "solver/spec/geometry_from_spec.h"
@@ -115,8 +116,10 @@ absl::StatusOr<std::vector<BoundaryPatch>> PatchesFromSpec(
       good = false;
     }
     if (p.face() == v1::BoundaryPatch::FACE_UNSPECIFIED) {
-      violations.Add(at + ".face", "(not set)",
-                     "one of I_MIN, I_MAX, J_MIN, J_MAX, K_MIN, K_MAX");
+      violations.Add(
+          at + ".face", "(not set)",
+          absl::StrCat("one of ",
+                       EnumValueList(v1::BoundaryPatch::Face_descriptor())));
       good = false;
     }
     auto kind = grid::ParseBoundaryKind(p.kind());

@@ -134,6 +134,12 @@ async function main() {
     check(plots.angles[0].length === 129, `α plot has ${plots.angles[0].length} points`);
     check(plots.loads[0].length === 129 && plots.residuals[0].length === 129,
           "load or residual plot lacks points");
+    // The initial flow's steady convergence, residual falling.
+    await page.waitForFunction(() => window.dynderivCharts.steady);
+    const steady = await page.evaluate(
+      () => window.dynderivCharts.steady.data.datasets[0].data);
+    check(steady.length > 1 && steady[steady.length - 1].y < steady[0].y,
+          `steady convergence plot: ${steady.length} points`);
     const loop = plots.hysteresis[0];
     check(loop.length === 33, `the last cycle has ${loop.length} points, expected 33`);
     const ys = loop.map((p) => p.y);
