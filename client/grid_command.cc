@@ -20,6 +20,7 @@
 #include "solver/spec/case_file.h"
 #include "solver/spec/grid_from_spec.h"
 #include "solver/spec/resolved_case.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::client {
 namespace {
@@ -50,7 +51,7 @@ nlohmann::json PatchesJson(const grid::StructuredGrid& g) {
 absl::Status WriteGridFiles(const GridFlags& flags,
                             const std::vector<grid::BlockMetrics>& metrics,
                             GridReport* report) {
-  if (auto s = MakeOutputDirectory(flags.out_dir); !s.ok()) return s;
+  RETURN_IF_ERROR(MakeOutputDirectory(flags.out_dir));
   const fs::path dir(flags.out_dir);
   const auto& blocks = report->grid.grid.blocks;
   if (flags.format == "vtk") {
@@ -69,20 +70,15 @@ absl::Status WriteGridFiles(const GridFlags& flags,
     }
     if (blocks.size() > 1) {
       const std::string index = (dir / "grid.vtm").string();
-      if (auto s = grid::WriteVtkMultiBlockIndex(pieces, index); !s.ok()) {
-        return s;
-      }
+      RETURN_IF_ERROR(grid::WriteVtkMultiBlockIndex(pieces, index));
       report->files.push_back(index);
     }
   } else {
     const std::string path = (dir / "grid.xyz").string();
-    if (auto s = grid::WritePlot3d(blocks, path,
-                                   flags.format == "plot3d-ascii"
-                                       ? grid::Plot3dFormat::kAscii
-                                       : grid::Plot3dFormat::kBinary);
-        !s.ok()) {
-      return s;
-    }
+    RETURN_IF_ERROR(grid::WritePlot3d(blocks, path,
+                                      flags.format == "plot3d-ascii"
+                                          ? grid::Plot3dFormat::kAscii
+                                          : grid::Plot3dFormat::kBinary));
     report->files.push_back(path);
   }
   const std::string boundaries = (dir / "boundaries.json").string();
@@ -131,7 +127,7 @@ absl::StatusOr<GridReport> MakeGrid(const GridFlags& flags) {
     metrics.push_back(grid::ComputeMetrics(b));
   }
   report.quality = grid::AssessQuality(report.grid.grid, metrics);
-  if (auto s = WriteGridFiles(flags, metrics, &report); !s.ok()) return s;
+  RETURN_IF_ERROR(WriteGridFiles(flags, metrics, &report));
   return report;
 }
 

@@ -21,6 +21,7 @@
 #include "solver/run/checkpoint.h"
 #include "solver/spec/case_file.h"
 #include "solver/spec/resolved_case.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::client {
 namespace {
@@ -187,7 +188,7 @@ absl::Status WriteSteadyOutputs(const fs::path& dir,
   for (size_t n = 0; n < result.residual_history.size(); ++n) {
     csv += absl::StrFormat("%d,%.10g\n", n + 1, result.residual_history[n]);
   }
-  if (auto s = WriteText(dir / "residuals.csv", csv); !s.ok()) return s;
+  RETURN_IF_ERROR(WriteText(dir / "residuals.csv", csv));
   return grid::WriteVtkStructuredGrid(setup.geometry_units_grid.blocks[0],
                                       FieldList(result.fields),
                                       (dir / "flow.vts").string());
@@ -208,9 +209,7 @@ absl::Status WriteHistory(const fs::path& dir, const v1::CaseSpec& spec,
         plan.amplitude_deg, plan.mean_deg));
   }
   std::ofstream out(dir / "history.csv");
-  if (auto s = ident::WriteHistoryCsv(result.history, comments, out); !s.ok()) {
-    return s;
-  }
+  RETURN_IF_ERROR(ident::WriteHistoryCsv(result.history, comments, out));
   out.close();
   if (!out) {
     return absl::InternalError(

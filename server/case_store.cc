@@ -7,6 +7,7 @@
 #include "absl/strings/str_cat.h"
 #include "server/case_id.h"
 #include "server/derivative_store.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::server {
 namespace {
@@ -106,13 +107,13 @@ absl::StatusOr<v1::CaseEvent> AppendIn(Database& db, int64_t id,
       ->Bind(1, id)
       .Bind(2, static_cast<int64_t>(event.sequence()))
       .BindBlob(3, bytes.data(), bytes.size());
-  if (auto s = (*insert)->Run(); !s.ok()) return s;
+  RETURN_IF_ERROR((*insert)->Run());
   if (event.has_progress()) {
     const std::string progress = event.progress().SerializeAsString();
     auto update = db.Prepare("UPDATE cases SET progress = ? WHERE id = ?");
     if (!update.ok()) return update.status();
     (*update)->BindBlob(1, progress.data(), progress.size()).Bind(2, id);
-    if (auto s = (*update)->Run(); !s.ok()) return s;
+    RETURN_IF_ERROR((*update)->Run());
   }
   return event;
 }
@@ -145,7 +146,7 @@ absl::StatusOr<v1::CaseEvent> TransitionIn(Database& db, int64_t id,
   auto stmt = db.Prepare(sql);
   if (!stmt.ok()) return stmt.status();
   (*stmt)->Bind(1, int64_t{to}).Bind(2, now).Bind(3, error).Bind(4, id);
-  if (auto s = (*stmt)->Run(); !s.ok()) return s;
+  RETURN_IF_ERROR((*stmt)->Run());
   if (db.Changes() == 0) return NotFound(id);
   v1::CaseEvent event;
   event.set_state(to);
@@ -221,14 +222,14 @@ absl::StatusOr<SubmitOutcome> CaseStore::Insert(const NewCase& c) {
         .Bind(14, c.index.amplitude_deg)
         .Bind(15, c.index.cg_x_fraction)
         .Bind(16, c.index.grid_cells);
-    if (auto r = st.Run(); !r.ok()) return r;
+    RETURN_IF_ERROR(st.Run());
     const int64_t id = db.LastInsertId();
     for (const std::string& tag : c.spec.tags()) {
       auto t = db.Prepare(
           "INSERT OR IGNORE INTO case_tags (case_id, tag) VALUES (?, ?)");
       if (!t.ok()) return t.status();
       (*t)->Bind(1, id).Bind(2, tag);
-      if (auto r = (*t)->Run(); !r.ok()) return r;
+      RETURN_IF_ERROR((*t)->Run());
     }
     for (const auto& [name, value] : c.index.geometry_parameters) {
       auto p = db.Prepare(
@@ -236,7 +237,7 @@ absl::StatusOr<SubmitOutcome> CaseStore::Insert(const NewCase& c) {
           "(?, ?, ?)");
       if (!p.ok()) return p.status();
       (*p)->Bind(1, id).Bind(2, name).Bind(3, value);
-      if (auto r = (*p)->Run(); !r.ok()) return r;
+      RETURN_IF_ERROR((*p)->Run());
     }
     v1::CaseEvent event;
     event.set_state(v1::QUEUED);
@@ -352,7 +353,7 @@ absl::StatusOr<v1::CaseEvent> CaseStore::Succeed(
     int64_t id, const v1::GetDerivativesResponse& derivatives) {
   v1::CaseEvent event;
   absl::Status s = pool_.Write([&](Database& db) -> absl::Status {
-    if (auto w = WriteDerivatives(db, id, derivatives); !w.ok()) return w;
+    RETURN_IF_ERROR(WriteDerivatives(db, id, derivatives));
     auto e = TransitionIn(db, id, v1::SUCCEEDED, "");
     if (!e.ok()) return e.status();
     event = *std::move(e);

@@ -4,6 +4,7 @@
 #include "absl/strings/escaping.h"
 #include "absl/strings/str_cat.h"
 #include "solver/status/field_violation.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::server {
 namespace {
@@ -68,9 +69,7 @@ absl::StatusOr<ValidatedCase> ValidateCase(const v1::CaseSpec& spec,
         "this daemon runs at most ",
         limits.max_steps, " per case"));
   }
-  if (auto s = spec::BuildGrid(*resolved, options.grid_limits, ""); !s.ok()) {
-    return s;
-  }
+  RETURN_IF_ERROR(spec::BuildGrid(*resolved, options.grid_limits, ""));
   auto index = IndexCase(resolved->spec, resolved->plan,
                          resolved->flow.grid.grid.CellCount());
   if (!index.ok()) return index.status();

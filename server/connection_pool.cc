@@ -1,6 +1,7 @@
 #include "server/connection_pool.h"
 
 #include "server/schema.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::server {
 
@@ -9,7 +10,7 @@ absl::StatusOr<std::unique_ptr<ConnectionPool>> ConnectionPool::Open(
   std::unique_ptr<ConnectionPool> pool(new ConnectionPool(path));
   auto db = Database::Open(path);
   if (!db.ok()) return db.status();
-  if (auto s = MigrateSchema(**db); !s.ok()) return s;
+  RETURN_IF_ERROR(MigrateSchema(**db));
   pool->Return(std::move(*db));
   return pool;
 }

@@ -10,6 +10,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "server/server_log.h"
+#include "solver/status/status_macros.h"
 
 #ifndef DYNDERIV_VERSION
 #define DYNDERIV_VERSION "0.0.0"
@@ -44,7 +45,7 @@ absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> Credentials(
 
 absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(
     const DaemonConfig& config) {
-  if (auto s = ValidateDaemonConfig(config); !s.ok()) return s;
+  RETURN_IF_ERROR(ValidateDaemonConfig(config));
   std::unique_ptr<Daemon> d(new Daemon());
   d->config_ = config;
   std::error_code ec;
@@ -71,7 +72,7 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(
                                              *d->history_, *d->hub_, workers);
   d->scheduler_ = std::make_unique<CaseScheduler>(
       *d->cases_, *d->queue_, *d->workers_, *d->hub_, config.limits);
-  if (auto s = d->scheduler_->Recover(); !s.ok()) return s;
+  RETURN_IF_ERROR(d->scheduler_->Recover());
   d->auth_ = std::make_unique<TokenAuthenticator>(config.tokens);
   d->service_ = std::make_unique<DerivativeServiceImpl>(
       *d->scheduler_, *d->cases_, *d->history_, *d->derivatives_, *d->hub_,

@@ -10,6 +10,7 @@
 #include "server/case_id.h"
 #include "solver/ident/derivative.h"
 #include "solver/status/field_violation.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::server {
 namespace {
@@ -88,7 +89,7 @@ absl::Status WriteDerivatives(Database& db, int64_t case_id,
   auto clear = db.Prepare("DELETE FROM derivatives WHERE case_id = ?");
   if (!clear.ok()) return clear.status();
   (*clear)->Bind(1, case_id);
-  if (auto s = (*clear)->Run(); !s.ok()) return s;
+  RETURN_IF_ERROR((*clear)->Run());
   for (const v1::Derivative& d : response.derivatives()) {
     const ident::IdentifiedDerivative stored = Converted(
         d.value(), d.std_error(), d.is_rate(), d.normalization(), v1::L_OVER_V);
@@ -117,7 +118,7 @@ absl::Status WriteDerivatives(Database& db, int64_t case_id,
         .Bind(14, static_cast<int64_t>(p.grid_cells()))
         .Bind(15, int64_t{p.cycles_used()})
         .Bind(16, TimeUtil::TimestampToNanoseconds(p.time()) * 1e-9);
-    if (auto s = (*insert)->Run(); !s.ok()) return s;
+    RETURN_IF_ERROR((*insert)->Run());
   }
   v1::GetDerivativesResponse summary = response;
   summary.clear_derivatives();
@@ -167,9 +168,9 @@ absl::StatusOr<v1::QueryDerivativesResponse> DerivativeStore::Query(
     const v1::QueryDerivativesRequest& r, uint32_t page_size) {
   int64_t after = 0;
   if (!r.page_token().empty() && !absl::SimpleAtoi(r.page_token(), &after)) {
-    return InvalidField(
-        "page_token", absl::StrCat("\"", r.page_token().substr(0, 64), "\""),
-        "a token from a previous QueryDerivatives response");
+    return InvalidField("page_token",
+                        absl::StrCat("\"", r.page_token().substr(0, 64), "\""),
+                        "a token from a previous QueryDerivatives response");
   }
   // The SQL varies with the filters present; every value is bound.
   std::string sql = absl::StrCat(

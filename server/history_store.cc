@@ -5,9 +5,10 @@
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
-#include "solver/status/field_violation.h"
 #include "absl/strings/str_split.h"
 #include "server/case_id.h"
+#include "solver/status/field_violation.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::server {
 namespace {
@@ -47,7 +48,7 @@ absl::Status HistoryStore::Append(int64_t case_id,
       auto set = db.Prepare("UPDATE cases SET channels = ? WHERE id = ?");
       if (!set.ok()) return set.status();
       (*set)->Bind(1, absl::StrJoin(names, ",")).Bind(2, case_id);
-      if (auto s = (*set)->Run(); !s.ok()) return s;
+      RETURN_IF_ERROR((*set)->Run());
     } else if (*channels != names) {
       return absl::InternalError(absl::StrCat(
           "case ", FormatCaseId(case_id), ": samples with channels ",
@@ -81,7 +82,7 @@ absl::Status HistoryStore::Truncate(int64_t case_id, int64_t last_step) {
         db.Prepare("DELETE FROM samples WHERE case_id = ? AND step > ?");
     if (!samples.ok()) return samples.status();
     (*samples)->Bind(1, case_id).Bind(2, last_step);
-    if (auto s = (*samples)->Run(); !s.ok()) return s;
+    RETURN_IF_ERROR((*samples)->Run());
     if (last_step >= 0) return absl::OkStatus();
     // No sample left: the next run may carry other channels.
     auto channels = db.Prepare("UPDATE cases SET channels = '' WHERE id = ?");
@@ -128,7 +129,7 @@ absl::Status HistoryStore::AppendResiduals(
           "?)");
       if (!insert.ok()) return insert.status();
       (*insert)->Bind(1, case_id).Bind(2, int64_t{iteration}).Bind(3, residual);
-      if (auto s = (*insert)->Run(); !s.ok()) return s;
+      RETURN_IF_ERROR((*insert)->Run());
     }
     return absl::OkStatus();
   });

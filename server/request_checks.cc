@@ -5,6 +5,7 @@
 #include "absl/strings/str_cat.h"
 #include "solver/spec/enum_names.h"
 #include "solver/status/field_violation.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::server {
 namespace {
@@ -77,7 +78,7 @@ absl::StatusOr<uint32_t> CheckListCases(const v1::ListCasesRequest& r) {
           StrCat("one of ", spec::EnumValueList(v1::CaseState_descriptor())));
     }
   }
-  if (auto s = CheckStrings(r.tags(), "tags", 32, 64); !s.ok()) return s;
+  RETURN_IF_ERROR(CheckStrings(r.tags(), "tags", 32, 64));
   if (r.name_contains().size() > 128) {
     return InvalidField("name_contains",
                         StrCat(r.name_contains().size(), " characters"),
@@ -87,9 +88,7 @@ absl::StatusOr<uint32_t> CheckListCases(const v1::ListCasesRequest& r) {
 }
 
 absl::StatusOr<uint32_t> CheckTimeHistory(const v1::GetTimeHistoryRequest& r) {
-  if (auto s = CheckStrings(r.channels(), "channels", 64, 64); !s.ok()) {
-    return s;
-  }
+  RETURN_IF_ERROR(CheckStrings(r.channels(), "channels", 64, 64));
   return PageSize(r.chunk_size(), 1000, 10000, "chunk_size");
 }
 
@@ -111,25 +110,19 @@ absl::StatusOr<uint32_t> CheckQuery(const v1::QueryDerivativesRequest& r) {
                           StrCat("a key of ", name.size(), " characters"),
                           "keys have 1..128 characters");
     }
-    if (auto s = CheckRange(
-            range, absl::StrCat("geometry_parameters[\"", name, "\"]"));
-        !s.ok()) {
-      return s;
-    }
+    RETURN_IF_ERROR(
+        CheckRange(range, absl::StrCat("geometry_parameters[\"", name, "\"]")));
   }
   for (const auto& [range, field] :
        {std::pair{&r.mach(), "mach"}, std::pair{&r.alpha_deg(), "alpha_deg"},
         std::pair{&r.reduced_frequency(), "reduced_frequency"},
         std::pair{&r.amplitude_deg(), "amplitude_deg"},
         std::pair{&r.cg_x_fraction(), "cg_x_fraction"}}) {
-    if (auto s = CheckRange(*range, field); !s.ok()) return s;
+    RETURN_IF_ERROR(CheckRange(*range, field));
   }
-  if (auto s = CheckStrings(r.names(), "names", 64, 64); !s.ok()) return s;
-  if (auto s = CheckStrings(r.methods(), "methods", 32, 64); !s.ok()) return s;
-  if (auto s = CheckNormalization(r.normalization(), "normalization");
-      !s.ok()) {
-    return s;
-  }
+  RETURN_IF_ERROR(CheckStrings(r.names(), "names", 64, 64));
+  RETURN_IF_ERROR(CheckStrings(r.methods(), "methods", 32, 64));
+  RETURN_IF_ERROR(CheckNormalization(r.normalization(), "normalization"));
   return PageSize(r.page_size(), 1000, 10000, "page_size");
 }
 

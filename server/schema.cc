@@ -1,6 +1,7 @@
 #include "server/schema.h"
 
 #include "absl/strings/str_cat.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::server {
 namespace {
@@ -119,7 +120,7 @@ absl::Status MigrateSchema(Database& db) {
   }
   for (int v = *version; v < kSchemaVersion; ++v) {
     absl::Status s = db.WriteTransaction([&] {
-      if (auto st = db.Exec(kMigrations[v]); !st.ok()) return st;
+      RETURN_IF_ERROR(db.Exec(kMigrations[v]));
       // PRAGMA takes no bound parameters; the value is our own constant.
       return db.Exec(absl::StrCat("PRAGMA user_version = ", v + 1).c_str());
     });

@@ -1,6 +1,7 @@
 #include "server/sqlite_db.h"
 
 #include "absl/strings/str_cat.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::server {
 namespace {
@@ -152,7 +153,7 @@ void Database::ResetStatements() {
 
 absl::Status Database::WriteTransaction(
     const std::function<absl::Status()>& body) {
-  if (auto s = Exec("BEGIN IMMEDIATE"); !s.ok()) return s;
+  RETURN_IF_ERROR(Exec("BEGIN IMMEDIATE"));
   absl::Status s = body();
   ResetStatements();
   if (s.ok()) s = Exec("COMMIT");

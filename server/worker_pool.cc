@@ -12,6 +12,7 @@
 #include "solver/run/case_run.h"
 #include "solver/run/checkpoint.h"
 #include "solver/spec/resolved_case.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::server {
 namespace {
@@ -27,7 +28,7 @@ bool IsUnsteady(spec::MotionKind kind) {
 // and the store's copy of its last steps), and nothing after it.
 absl::Status RestoreHistory(int64_t id, const run::CheckpointState& cp,
                             HistoryStore& history) {
-  if (auto s = history.Truncate(id, -1); !s.ok()) return s;
+  RETURN_IF_ERROR(history.Truncate(id, -1));
   std::vector<run::StepSample> samples(cp.time.size());
   for (size_t n = 0; n < cp.time.size(); ++n) {
     samples[n].step = static_cast<int>(n);
@@ -152,7 +153,7 @@ void WorkerPool::RunOne(int64_t id) {
       auto cp = run::ReadCheckpoint(controls.checkpoint_path);
       if (cp.ok() && cp->spec_fingerprint == controls.spec_fingerprint) {
         controls.resume = true;
-        if (auto s = RestoreHistory(id, *cp, history_); !s.ok()) return s;
+        RETURN_IF_ERROR(RestoreHistory(id, *cp, history_));
         recorder.Message(
             absl::StrCat("resuming from the checkpoint at step ", cp->step));
         LogInfo(name, ": resuming from the checkpoint at step ", cp->step);
@@ -163,8 +164,8 @@ void WorkerPool::RunOne(int64_t id) {
       }
     }
     if (!controls.resume) {
-      if (auto s = history_.Truncate(id, -1); !s.ok()) return s;
-      if (auto s = history_.ClearResiduals(id); !s.ok()) return s;
+      RETURN_IF_ERROR(history_.Truncate(id, -1));
+      RETURN_IF_ERROR(history_.ClearResiduals(id));
     }
     LogInfo(name, ": running \"", spec.name(), "\" (",
             spec::MotionKindName(plan->kind), ", ",
@@ -184,7 +185,7 @@ void WorkerPool::RunOne(int64_t id) {
     context.provenance.set_grid_cells(setup->grid.grid.CellCount());
     recorder.SetDerivativeContext(context);
     auto result = run::RunCase(*setup, *plan, controls);
-    if (auto s = recorder.Finish(); !s.ok()) return s;
+    RETURN_IF_ERROR(recorder.Finish());
     if (!result.ok()) return result.status();
     if (result->cancelled) return absl::CancelledError("");
     *context.provenance.mutable_time() =

@@ -8,6 +8,7 @@
 #include "absl/strings/str_format.h"
 #include "solver/geometry/segmented_body.h"
 #include "solver/status/field_violation.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::geometry {
 namespace {
@@ -48,8 +49,8 @@ std::vector<MeridianSegment> SphereConeSegments(double x_front,
 
 absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeSharpCone(
     const SharpConeParams& params) {
-  if (auto s = RequireHalfAngle(params.half_angle_deg); !s.ok()) return s;
-  if (auto s = RequirePositive("length", params.length); !s.ok()) return s;
+  RETURN_IF_ERROR(RequireHalfAngle(params.half_angle_deg));
+  RETURN_IF_ERROR(RequirePositive("length", params.length));
   const double theta = params.half_angle_deg * kPi / 180.0;
   return std::make_unique<SegmentedBody>(
       std::vector<MeridianSegment>{MeridianSegment::Line(
@@ -59,13 +60,9 @@ absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeSharpCone(
 
 absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeBluntCone(
     const BluntConeParams& params) {
-  if (auto s = RequireHalfAngle(params.half_angle_deg); !s.ok()) return s;
-  if (auto s = RequirePositive("nose_radius", params.nose_radius); !s.ok()) {
-    return s;
-  }
-  if (auto s = RequirePositive("base_radius", params.base_radius); !s.ok()) {
-    return s;
-  }
+  RETURN_IF_ERROR(RequireHalfAngle(params.half_angle_deg));
+  RETURN_IF_ERROR(RequirePositive("nose_radius", params.nose_radius));
+  RETURN_IF_ERROR(RequirePositive("base_radius", params.base_radius));
   if (params.nose_radius >= params.base_radius) {
     return InvalidField("nose_radius", FieldValue(params.nose_radius),
                         absl::StrFormat("must be smaller than base_radius = %g",
@@ -85,7 +82,7 @@ absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeBluntCone(
 
 absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeOgiveCylinder(
     const OgiveCylinderParams& params) {
-  if (auto s = RequirePositive("diameter", params.diameter); !s.ok()) return s;
+  RETURN_IF_ERROR(RequirePositive("diameter", params.diameter));
   if (auto s =
           RequirePositive("nose_length_calibers", params.nose_length_calibers);
       !s.ok()) {
@@ -121,7 +118,7 @@ absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeOgiveCylinder(
 
 absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeSphereConeThrough(
     double x_front, double nose_radius, double x_base, double r_base) {
-  if (auto s = RequirePositive("nose_radius", nose_radius); !s.ok()) return s;
+  RETURN_IF_ERROR(RequirePositive("nose_radius", nose_radius));
   const double xc = x_front + nose_radius;
   const double distance = std::hypot(x_base - xc, r_base);
   if (r_base <= 0.0 || distance <= nose_radius) {

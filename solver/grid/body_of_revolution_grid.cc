@@ -8,6 +8,7 @@
 #include "absl/strings/str_format.h"
 #include "solver/grid/elliptic_smoothing.h"
 #include "solver/grid/outer_boundary.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::grid {
 namespace {
@@ -83,11 +84,8 @@ absl::StatusOr<Mesh2d> BuildMeridianMesh(const geometry::BodyOfRevolution& body,
   auto mesh = BuildNormalLineMesh(lines, clustering);
   if (!mesh.ok()) return mesh.status();
   if (options.smoothing_iterations > 0) {
-    if (auto s = SmoothMesh(options.smoothing_iterations, clustering,
-                            /*periodic_i=*/false, &*mesh);
-        !s.ok()) {
-      return s;
-    }
+    RETURN_IF_ERROR(SmoothMesh(options.smoothing_iterations, clustering,
+                               /*periodic_i=*/false, &*mesh));
   }
   // The axis line and the base plane exactly, whatever the curve round-off.
   for (int k = 0; k < mesh->nk; ++k) {

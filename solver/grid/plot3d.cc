@@ -11,6 +11,7 @@
 
 #include "absl/strings/str_format.h"
 #include "solver/grid/output_file.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::grid {
 namespace {
@@ -131,14 +132,14 @@ class AsciiReader {
 
   absl::StatusOr<std::vector<StructuredBlock>> Read(int64_t max_points) {
     int64_t count = 0;
-    if (auto s = Integer("the block count", &count); !s.ok()) return s;
+    RETURN_IF_ERROR(Integer("the block count", &count));
     if (count < 1 || count > kMaxBlocks) {
       return absl::InvalidArgumentError(absl::StrFormat(
           "%s: block count %d is outside [1, %d]", path_, count, kMaxBlocks));
     }
     std::vector<int64_t> dims(3 * count);
     for (int64_t n = 0; n < 3 * count; ++n) {
-      if (auto s = Integer("a block dimension", &dims[n]); !s.ok()) return s;
+      RETURN_IF_ERROR(Integer("a block dimension", &dims[n]));
     }
     auto blocks = AllocateBlocks(path_, count, dims, max_points);
     if (!blocks.ok()) return blocks.status();
@@ -146,7 +147,7 @@ class AsciiReader {
       for (std::vector<double>* c :
            {&(*blocks)[b].x(), &(*blocks)[b].y(), &(*blocks)[b].z()}) {
         for (double& v : *c) {
-          if (auto s = Real(b, &v); !s.ok()) return s;
+          RETURN_IF_ERROR(Real(b, &v));
         }
       }
     }
@@ -208,20 +209,14 @@ class BinaryReader {
 
   absl::StatusOr<std::vector<StructuredBlock>> Read(int64_t max_points) {
     int32_t count = 0;
-    if (auto s = Record("the block-count record", &count, sizeof count);
-        !s.ok()) {
-      return s;
-    }
+    RETURN_IF_ERROR(Record("the block-count record", &count, sizeof count));
     if (count < 1 || count > kMaxBlocks) {
       return absl::InvalidArgumentError(absl::StrFormat(
           "%s: block count %d is outside [1, %d]", path_, count, kMaxBlocks));
     }
     std::vector<int32_t> raw(3 * size_t(count));
-    if (auto s = Record("the dimensions record", raw.data(),
-                        raw.size() * sizeof(int32_t));
-        !s.ok()) {
-      return s;
-    }
+    RETURN_IF_ERROR(Record("the dimensions record", raw.data(),
+                           raw.size() * sizeof(int32_t)));
     const std::vector<int64_t> dims(raw.begin(), raw.end());
     auto blocks = AllocateBlocks(path_, count, dims, max_points);
     if (!blocks.ok()) return blocks.status();
@@ -328,7 +323,7 @@ absl::StatusOr<std::vector<StructuredBlock>> ReadPlot3d(const std::string& path,
       first == 4 ? BinaryReader(path, bytes).Read(max_points)
                  : AsciiReader(path, bytes).Read(max_points);
   if (!blocks.ok()) return blocks.status();
-  if (auto s = CheckFinite(path, *blocks); !s.ok()) return s;
+  RETURN_IF_ERROR(CheckFinite(path, *blocks));
   return blocks;
 }
 

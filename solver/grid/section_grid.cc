@@ -8,6 +8,7 @@
 #include "absl/strings/str_format.h"
 #include "solver/grid/elliptic_smoothing.h"
 #include "solver/grid/normal_line_mesh.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::grid {
 namespace {
@@ -79,11 +80,8 @@ absl::StatusOr<StructuredGrid> GenerateSectionGrid(
   auto mesh = BuildNormalLineMesh(lines, clustering);
   if (!mesh.ok()) return mesh.status();
   if (options.smoothing_iterations > 0) {
-    if (auto s = SmoothMesh(options.smoothing_iterations, clustering,
-                            /*periodic_i=*/true, &*mesh);
-        !s.ok()) {
-      return s;
-    }
+    RETURN_IF_ERROR(SmoothMesh(options.smoothing_iterations, clustering,
+                               /*periodic_i=*/true, &*mesh));
   }
 
   StructuredGrid grid;

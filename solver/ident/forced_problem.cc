@@ -9,6 +9,7 @@
 #include "absl/strings/string_view.h"
 #include "solver/ident/frequency_estimate.h"
 #include "solver/ident/harmonic_fit.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::ident {
 namespace {
@@ -40,11 +41,8 @@ absl::Status CheckOptions(const ForcedOptions& o) {
     }
     return absl::OkStatus();
   };
-  if (auto s = positive(o.reduced_frequency, "reduced frequency k", 100.0);
-      !s.ok())
-    return s;
-  if (auto s = positive(o.amplitude_deg, "amplitude_deg", 90.0); !s.ok())
-    return s;
+  RETURN_IF_ERROR(positive(o.reduced_frequency, "reduced frequency k", 100.0));
+  RETURN_IF_ERROR(positive(o.amplitude_deg, "amplitude_deg", 90.0));
   if (o.mean_deg &&
       !(std::isfinite(*o.mean_deg) && std::abs(*o.mean_deg) <= 90)) {
     return absl::InvalidArgumentError(

@@ -12,6 +12,7 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "solver/numerics/fnv1a.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::run {
 namespace {
@@ -139,7 +140,7 @@ absl::Status WriteCheckpoint(const std::string& path,
   w.Put(Fnv1a(w.bytes().data(), w.bytes().size()));
 
   const std::string tmp = path + ".tmp";
-  if (auto st = WriteAndSync(tmp, w.bytes()); !st.ok()) return st;
+  RETURN_IF_ERROR(WriteAndSync(tmp, w.bytes()));
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     return Errno("rename failed", path);
   }

@@ -13,6 +13,7 @@
 #include "solver/ident/free_identification.h"
 #include "solver/motion/free_pitch_oscillator.h"
 #include "solver/run/checkpoint.h"
+#include "solver/status/status_macros.h"
 #include "solver/time/dual_time_stepper.h"
 #include "solver/time/lu_sgs.h"
 
@@ -140,7 +141,7 @@ absl::Status UnsteadyRun::Start() {
   report.inner_iterations = steady->iterations;
   report.final_residual = steady->final_residual;
   report.orders_dropped = steady->orders_dropped;
-  if (auto st = Record(0, s0, report); !st.ok()) return st;
+  RETURN_IF_ERROR(Record(0, s0, report));
   if (free_) oscillator_->SetInitialMoment(columns_["Cm"].back());
   return absl::OkStatus();
 }
@@ -192,9 +193,7 @@ absl::Status UnsteadyRun::Checkpoint(int step) {
     cp.channel_names.push_back(name);
     cp.channels.push_back(values);
   }
-  if (auto s = WriteCheckpoint(controls_.checkpoint_path, cp); !s.ok()) {
-    return s;
-  }
+  RETURN_IF_ERROR(WriteCheckpoint(controls_.checkpoint_path, cp));
   last_checkpoint_ = step;
   for (RunObserver* o : controls_.observers) o->OnCheckpoint(step);
   return absl::OkStatus();
@@ -423,11 +422,11 @@ absl::StatusOr<CaseResult> UnsteadyRun::Run() {
   result.kind = plan_.kind;
   result.warnings = plan_.warnings;
   if (controls_.resume) {
-    if (auto s = Resume(); !s.ok()) return s;
+    RETURN_IF_ERROR(Resume());
     result.warnings.push_back(
         absl::StrCat("resumed from the checkpoint at step ", start_step_));
   } else {
-    if (auto s = Start(); !s.ok()) return s;
+    RETURN_IF_ERROR(Start());
     // Stopped inside the steady start: its state is not the converged
     // initial flow, so it is not checkpointed; the next run starts over
     // and computes exactly what an uninterrupted one would.
@@ -445,7 +444,7 @@ absl::StatusOr<CaseResult> UnsteadyRun::Run() {
   while (step < plan_.max_steps && !converged_) {
     if (controls_.cancel != nullptr && controls_.cancel->cancelled()) {
       result.cancelled = true;
-      if (auto s = Checkpoint(step); !s.ok()) return s;
+      RETURN_IF_ERROR(Checkpoint(step));
       break;
     }
     auto report = Advance(step + 1);
@@ -455,13 +454,13 @@ absl::StatusOr<CaseResult> UnsteadyRun::Run() {
     const motion::MotionState recorded =
         free_ ? oscillator_->Current()
               : PrescribedState(step * plan_.time_step);
-    if (auto st = Record(step, recorded, *report); !st.ok()) return st;
+    RETURN_IF_ERROR(Record(step, recorded, *report));
     if (spc > 0 && step % spc == 0) {
       result.cycles = step / spc;
       IdentifyCycle(result.cycles, result);
     }
     if (step % plan_.checkpoint_interval == 0) {
-      if (auto st = Checkpoint(step); !st.ok()) return st;
+      RETURN_IF_ERROR(Checkpoint(step));
     }
     const double elapsed = std::chrono::duration<double>(
                                std::chrono::steady_clock::now() - started)

@@ -19,6 +19,7 @@
 #include "solver/spec/freestream.h"
 #include "solver/spec/geometry_from_spec.h"
 #include "solver/status/field_violation.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::spec {
 namespace {
@@ -184,11 +185,8 @@ absl::StatusOr<CaseGrid> LoadPlot3dGrid(const v1::GridSpec& g,
   auto patches = PatchesFromSpec(g, result.grid.blocks);
   if (!patches.ok()) return patches.status();
   result.grid.patches = std::move(*patches);
-  if (auto s = CheckVolumes(result.grid, "grid.plot3d_file",
-                            absl::StrCat(path.string(), ": "));
-      !s.ok()) {
-    return s;
-  }
+  RETURN_IF_ERROR(CheckVolumes(result.grid, "grid.plot3d_file",
+                               absl::StrCat(path.string(), ": ")));
   result.description = absl::StrFormat(
       "Plot3D file %s, %d block(s)", path.string(), result.grid.blocks.size());
   return result;
@@ -288,12 +286,10 @@ absl::StatusOr<CaseGrid> BuildCaseGrid(const v1::CaseSpec& spec,
   }
   if (!grid.ok()) return grid.status();
   result.grid = std::move(*grid);
-  if (auto s = CheckVolumes(result.grid, "grid",
-                            "the generated grid folds over (refine grid.axial "
-                            "or smooth the profile): ");
-      !s.ok()) {
-    return s;
-  }
+  RETURN_IF_ERROR(
+      CheckVolumes(result.grid, "grid",
+                   "the generated grid folds over (refine grid.axial "
+                   "or smooth the profile): "));
   return result;
 }
 

@@ -4,6 +4,7 @@
 #include "solver/spec/case_defaults.h"
 #include "solver/spec/case_estimates.h"
 #include "solver/status/field_violation.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::spec {
 
@@ -34,9 +35,7 @@ absl::StatusOr<ResolvedCase> ResolveCase(const v1::CaseSpec& spec,
   r.canonical_bytes = CanonicalBytes(r.spec);
   r.fingerprint = CanonicalFingerprint(r.canonical_bytes);
   if (options.build_grid) {
-    if (auto s = BuildGrid(r, options.grid_limits, options.case_dir); !s.ok()) {
-      return s;
-    }
+    RETURN_IF_ERROR(BuildGrid(r, options.grid_limits, options.case_dir));
   }
   return r;
 }
@@ -44,10 +43,8 @@ absl::StatusOr<ResolvedCase> ResolveCase(const v1::CaseSpec& spec,
 absl::Status BuildGrid(ResolvedCase& resolved, const GridLimits& limits,
                        const std::string& case_dir) {
   if (resolved.grid_built) return absl::OkStatus();
-  if (auto s = BuildFlowGrid(resolved.spec, limits, case_dir, resolved.flow);
-      !s.ok()) {
-    return s;
-  }
+  RETURN_IF_ERROR(
+      BuildFlowGrid(resolved.spec, limits, case_dir, resolved.flow));
   resolved.grid_built = true;
   return absl::OkStatus();
 }

@@ -5,6 +5,7 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_format.h"
 #include "solver/flow/euler_flux.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::time {
 namespace {
@@ -116,7 +117,7 @@ absl::StatusOr<IterationReport> LuSgsSolver::Iterate(
     std::vector<double>& u, double cfl, const PhysicalTimeTerms* physical) {
   // A state handed in broken is reported where it is broken, before the
   // fluxes spread it to the neighbours.
-  if (auto s = CheckPositivity(u); !s.ok()) return s;
+  RETURN_IF_ERROR(CheckPositivity(u));
   residual_.Evaluate(u, r_);
   const int ci = block_.ci(), cj = block_.cj(), ck = block_.ck();
   const flow::FaceSet &fi = block_.Faces(0), &fj = block_.Faces(1),
@@ -195,7 +196,7 @@ absl::StatusOr<IterationReport> LuSgsSolver::Iterate(
       }
     }
   }
-  if (auto s = CheckPositivity(u); !s.ok()) return s;
+  RETURN_IF_ERROR(CheckPositivity(u));
   return report;
 }
 
