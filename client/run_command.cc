@@ -19,6 +19,7 @@
 #include "solver/ident/history_csv.h"
 #include "solver/run/case_run.h"
 #include "solver/run/checkpoint.h"
+#include "solver/run/history_channels.h"
 #include "solver/spec/case_file.h"
 #include "solver/spec/resolved_case.h"
 #include "solver/status/status_macros.h"
@@ -79,8 +80,8 @@ class ProgressPrinter : public run::RunObserver {
     }
   }
   void OnStep(const run::StepSample& s) override {
-    last_cm_ = s.channels.at("Cm");
-    last_alpha_ = s.channels.at("alpha_deg");
+    last_cm_ = s.channels.at(run::channel::kCm);
+    last_alpha_ = s.channels.at(run::channel::kAlphaDeg);
   }
   void OnProgress(const run::RunProgress& p) override {
     if (p.step % every_ != 0 && p.step != p.max_steps) return;

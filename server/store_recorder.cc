@@ -4,6 +4,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "server/derivative_proto.h"
+#include "solver/run/history_channels.h"
 
 namespace dynderiv::server {
 namespace {
@@ -72,17 +73,19 @@ void StoreRecorder::OnIteration(int iteration, double residual,
 
 void StoreRecorder::OnStep(const run::StepSample& sample) {
   samples_.push_back(sample);
-  for (const char* name : {"CN", "CA", "Cm", "alpha_deg", "theta_deg"}) {
+  for (const char* name :
+       {run::channel::kCN, run::channel::kCA, run::channel::kCm,
+        run::channel::kAlphaDeg, run::channel::kThetaDeg}) {
     auto it = sample.channels.find(name);
     if (it != sample.channels.end()) {
       (*progress_.mutable_coefficients())[name] = it->second;
     }
   }
-  if (auto it = sample.channels.find("residual_drop");
+  if (auto it = sample.channels.find(run::channel::kResidualDrop);
       it != sample.channels.end()) {
     progress_.set_inner_residual_drop(it->second);
   }
-  if (auto it = sample.channels.find("inner_iterations");
+  if (auto it = sample.channels.find(run::channel::kInnerIterations);
       it != sample.channels.end()) {
     progress_.set_inner_iterations(static_cast<uint32_t>(it->second));
   }

@@ -13,6 +13,7 @@
 #include "solver/ident/free_identification.h"
 #include "solver/motion/free_pitch_oscillator.h"
 #include "solver/run/checkpoint.h"
+#include "solver/run/history_channels.h"
 #include "solver/status/status_macros.h"
 #include "solver/time/dual_time_stepper.h"
 #include "solver/time/lu_sgs.h"
@@ -142,7 +143,7 @@ absl::Status UnsteadyRun::Start() {
   report.final_residual = steady->final_residual;
   report.orders_dropped = steady->orders_dropped;
   RETURN_IF_ERROR(Record(0, s0, report));
-  if (free_) oscillator_->SetInitialMoment(columns_["Cm"].back());
+  if (free_) oscillator_->SetInitialMoment(columns_[channel::kCm].back());
   return absl::OkStatus();
 }
 
@@ -268,21 +269,22 @@ absl::Status UnsteadyRun::Record(int step, const motion::MotionState& s,
   StepSample sample;
   sample.step = step;
   sample.t = s.t;
-  sample.channels = {{"alpha_deg", s.alpha * kRadToDeg},
-                     {"theta_deg", s.theta * kRadToDeg},
-                     {"q", s.q},
-                     {"z", s.z},
-                     {"CN", c.CN},
-                     {"CA", c.CA},
-                     {"CY", c.CY},
-                     {"Cl", c.Cl},
-                     {"Cm", c.Cm},
-                     {"Cn", c.Cn},
-                     {"CL", c.CL},
-                     {"CD", c.CD},
-                     {"inner_iterations", double(report.inner_iterations)},
-                     {"residual", report.final_residual},
-                     {"residual_drop", report.orders_dropped}};
+  sample.channels = {
+      {channel::kAlphaDeg, s.alpha * kRadToDeg},
+      {channel::kThetaDeg, s.theta * kRadToDeg},
+      {channel::kQ, s.q},
+      {channel::kZ, s.z},
+      {channel::kCN, c.CN},
+      {channel::kCA, c.CA},
+      {channel::kCY, c.CY},
+      {channel::kCl, c.Cl},
+      {channel::kCm, c.Cm},
+      {channel::kCn, c.Cn},
+      {channel::kCL, c.CL},
+      {channel::kCD, c.CD},
+      {channel::kInnerIterations, double(report.inner_iterations)},
+      {channel::kResidual, report.final_residual},
+      {channel::kResidualDrop, report.orders_dropped}};
   time_.push_back(s.t);
   for (const auto& [name, value] : sample.channels) {
     columns_[name].push_back(value);
@@ -376,7 +378,7 @@ void UnsteadyRun::Finish(CaseResult& result) {
   }
   // Steps whose inner iterations stopped on the cap: the time accuracy
   // is then that of a partly converged implicit step.
-  const std::vector<double>& drops = columns_["residual_drop"];
+  const std::vector<double>& drops = columns_[channel::kResidualDrop];
   int capped = 0;
   double worst = INFINITY;
   for (size_t n = 1; n < drops.size(); ++n) {
@@ -401,7 +403,9 @@ void UnsteadyRun::Finish(CaseResult& result) {
                        &result.coefficients.CY, &result.coefficients.Cl,
                        &result.coefficients.Cm, &result.coefficients.Cn,
                        &result.coefficients.CL, &result.coefficients.CD};
-  const char* names[] = {"CN", "CA", "CY", "Cl", "Cm", "Cn", "CL", "CD"};
+  const char* names[] = {channel::kCN, channel::kCA, channel::kCY,
+                         channel::kCl, channel::kCm, channel::kCn,
+                         channel::kCL, channel::kCD};
   for (int c = 0; c < 8; ++c) {
     const std::vector<double>& v = columns_[names[c]];
     double sum = 0.0;
