@@ -164,6 +164,39 @@ absl::StatusOr<v1::GetDerivativesResponse> DerivativeStore::Get(
   return response;
 }
 
+absl::StatusOr<std::map<int64_t, DerivativeStore::Headline>>
+DerivativeStore::Headlines(const std::vector<int64_t>& case_ids) {
+  std::map<int64_t, Headline> out;
+  if (case_ids.empty()) return out;
+  std::string marks;
+  for (size_t n = 0; n < case_ids.size(); ++n) marks += n == 0 ? "?" : ", ?";
+  absl::Status s = pool_.Read([&](Database& db) -> absl::Status {
+    auto stmt = db.Prepare(absl::StrCat(
+        "SELECT d.case_id, d.method, d.value, d.std_error FROM derivatives d "
+        "WHERE d.case_id IN (",
+        marks,
+        ") AND d.name = 'Cm_q_plus_alphadot' AND d.method = (SELECT "
+        "f.method FROM derivatives f WHERE f.case_id = d.case_id ORDER BY "
+        "f.id LIMIT 1) ORDER BY d.id"));
+    if (!stmt.ok()) return stmt.status();
+    for (size_t n = 0; n < case_ids.size(); ++n) {
+      (*stmt)->Bind(int(n) + 1, case_ids[n]);
+    }
+    for (;;) {
+      auto r = (*stmt)->Step();
+      if (!r.ok()) return r.status();
+      if (!*r) break;
+      // Rates are stored per q·Lref/V: the headline's normalization.
+      out.emplace(
+          (*stmt)->Int(0),
+          Headline{(*stmt)->Text(1), (*stmt)->Double(2), (*stmt)->Double(3)});
+    }
+    return absl::OkStatus();
+  });
+  if (!s.ok()) return s;
+  return out;
+}
+
 absl::StatusOr<v1::QueryDerivativesResponse> DerivativeStore::Query(
     const v1::QueryDerivativesRequest& r, uint32_t page_size) {
   int64_t after = 0;

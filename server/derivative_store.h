@@ -30,6 +30,15 @@ class DerivativeStore {
   absl::StatusOr<v1::QueryDerivativesResponse> Query(
       const v1::QueryDerivativesRequest& request, uint32_t page_size);
 
+  // The case list's headline of each case that has one: Cm_q_plus_alphadot
+  // (per q·Lref/V) by the case's first method. One query for the page.
+  struct Headline {
+    std::string method;
+    double value = 0.0, std_error = 0.0;
+  };
+  absl::StatusOr<std::map<int64_t, Headline>> Headlines(
+      const std::vector<int64_t>& case_ids);
+
  private:
   ConnectionPool& pool_;
 };

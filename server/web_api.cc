@@ -85,24 +85,6 @@ absl::Status RangeOf(const Params& q, const std::string& key, v1::Range* r) {
   return Bound(q, key + "_max", [&](double x) { r->set_max(x); });
 }
 
-// The headline of the case list: pitch damping by the first method.
-json Headline(DerivativeStore& store, const v1::Case& c) {
-  if (c.state() != v1::SUCCEEDED) return nullptr;
-  auto id = ParseCaseId(c.id(), "id");
-  auto d = store.Get(*id, v1::L_OVER_V);
-  if (!d.ok() || d->derivatives().empty()) return nullptr;
-  for (const auto& x : d->derivatives()) {
-    if (x.name() == "Cm_q_plus_alphadot" &&
-        x.method() == d->derivatives(0).method()) {
-      return {{"name", x.name()},
-              {"method", x.method()},
-              {"value", x.value()},
-              {"std_error", x.std_error()}};
-    }
-  }
-  return nullptr;
-}
-
 }  // namespace
 
 WebReply ErrorReply(const absl::Status& status) {
@@ -173,8 +155,27 @@ WebReply WebApi::Cases(const Params& q) {
   auto page = cases_.List(r, *page_size);
   if (!page.ok()) return ErrorReply(page.status());
   json body = ToJson(*page);
-  for (size_t n = 0; n < body["cases"].size(); ++n) {
-    body["cases"][n]["headline"] = Headline(derivatives_, page->cases(n));
+  // The headline (pitch damping by the first method) of every succeeded
+  // case on the page, in one query.
+  std::vector<int64_t> ids;
+  for (const v1::Case& c : page->cases()) {
+    auto id = ParseCaseId(c.id(), "id");
+    if (id.ok() && c.state() == v1::SUCCEEDED) ids.push_back(*id);
+  }
+  auto headlines = derivatives_.Headlines(ids);
+  if (!headlines.ok()) return ErrorReply(headlines.status());
+  for (int n = 0; n < page->cases_size(); ++n) {
+    json headline = nullptr;
+    auto id = ParseCaseId(page->cases(n).id(), "id");
+    if (id.ok()) {
+      if (auto it = headlines->find(*id); it != headlines->end()) {
+        headline = {{"name", "Cm_q_plus_alphadot"},
+                    {"method", it->second.method},
+                    {"value", it->second.value},
+                    {"std_error", it->second.std_error}};
+      }
+    }
+    body["cases"][n]["headline"] = std::move(headline);
   }
   return {200, body};
 }
