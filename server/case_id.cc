@@ -3,9 +3,9 @@
 #include "absl/strings/ascii.h"
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
-#include "solver/status/field_violation.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/strip.h"
+#include "solver/status/field_violation.h"
 
 namespace dynderiv::server {
 

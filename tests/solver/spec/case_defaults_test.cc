@@ -1,9 +1,9 @@
 #include "solver/spec/case_defaults.h"
 
+#include <google/protobuf/descriptor.h>
 #include <gtest/gtest.h>
 
-#include <set>
-
+#include "absl/strings/str_split.h"
 #include "solver/spec/case_file.h"
 
 namespace dynderiv::spec {
@@ -61,9 +61,18 @@ TEST(CaseDefaultsTest, DerivedDefaults) {
 
 TEST(CaseDefaultsTest, EveryRowNamesARealFieldAndReadsInItsText) {
   ASSERT_GT(CaseDefaults().size(), 20u);
-  std::set<std::string> paths;
   for (const FieldDefault& d : CaseDefaults()) {
-    paths.insert(std::string(d.path));
+    // Every segment of the path is a field of the case spec's schema, the
+    // last one a scalar: a misspelt row would otherwise never apply.
+    const google::protobuf::Descriptor* m = v1::CaseSpec::descriptor();
+    const google::protobuf::FieldDescriptor* f = nullptr;
+    for (absl::string_view part : absl::StrSplit(d.path, '.')) {
+      ASSERT_NE(m, nullptr) << d.path;
+      f = m->FindFieldByName(std::string(part));
+      ASSERT_NE(f, nullptr) << d.path << ": no field " << part;
+      m = f->message_type();
+    }
+    EXPECT_EQ(m, nullptr) << d.path << " is a message, not a value";
     EXPECT_FALSE(DefaultText(d.path).empty()) << d.path;
   }
   EXPECT_EQ(DefaultText("numerics.cfl"), "5");
