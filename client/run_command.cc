@@ -4,7 +4,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
@@ -18,8 +17,9 @@
 #include "solver/grid/vtk_writer.h"
 #include "solver/ident/history_csv.h"
 #include "solver/run/case_run.h"
-#include "solver/run/checkpoint.h"
-#include "solver/run/history_channels.h"
+#include "solver/run/flow_fields.h"
+#include "solver/run/progress_printer.h"
+#include "solver/run/vtk_snapshot_writer.h"
 #include "solver/spec/case_file.h"
 #include "solver/spec/resolved_case.h"
 #include "solver/status/status_macros.h"
@@ -59,120 +59,6 @@ class CancelOnSignal {
   }, old_term_{};
 };
 
-std::string Duration(double seconds) {
-  const int s = static_cast<int>(seconds + 0.5);
-  if (s >= 3600) return absl::StrFormat("%dh%02dm", s / 3600, s / 60 % 60);
-  if (s >= 60) return absl::StrFormat("%dm%02ds", s / 60, s % 60);
-  return absl::StrFormat("%ds", s);
-}
-
-// Progress lines on stderr: every N steps, and each identified cycle.
-class ProgressPrinter : public run::RunObserver {
- public:
-  ProgressPrinter(std::ostream& err, int every) : err_(err), every_(every) {}
-  void OnIteration(int it, double residual,
-                   const loads::Coefficients& c) override {
-    if (it == 1)
-      err_ << "iteration   residual     CN           CA           Cm\n";
-    if (it % every_ == 0) {
-      err_ << absl::StrFormat("%9d  %.4e  %+.5e  %+.5e  %+.5e\n", it, residual,
-                              c.CN, c.CA, c.Cm);
-    }
-  }
-  void OnStep(const run::StepSample& s) override {
-    last_cm_ = s.channels.at(run::channel::kCm);
-    last_alpha_ = s.channels.at(run::channel::kAlphaDeg);
-  }
-  void OnProgress(const run::RunProgress& p) override {
-    if (p.step % every_ != 0 && p.step != p.max_steps) return;
-    err_ << absl::StrFormat(
-        "step %6d/%d %5.1f%%  cycle %2d  alpha %+8.4f  Cm %+.5e  residual "
-        "%.2e  elapsed %s  ETA <= %s\n",
-        p.step, p.max_steps, p.percent, p.cycle, last_alpha_, last_cm_,
-        p.residual, Duration(p.elapsed_s), Duration(p.eta_s));
-  }
-  void OnCycle(int cycle, const ident::IdentificationResult& r) override {
-    err_ << "cycle " << cycle << ":";
-    for (const auto& d : r.derivatives) {
-      if (d.method == r.derivatives.front().method) {
-        err_ << absl::StrFormat("  %s = %.6g", d.name, d.value);
-      }
-    }
-    err_ << "  (" << r.derivatives.front().method << ")\n";
-  }
-
- private:
-  std::ostream& err_;
-  int every_;
-  double last_cm_ = 0.0, last_alpha_ = 0.0;
-};
-
-std::vector<grid::CellField> FieldList(const run::FlowFields& f) {
-  return {{"density", 1, f.density},
-          {"velocity", 3, f.velocity},
-          {"pressure", 1, f.pressure},
-          {"mach", 1, f.mach},
-          {"cp", 1, f.cp}};
-}
-
-// --vtk-every N: the flow on the moving grid as flow_NNNNNN.vts, indexed
-// by flow.pvd (a ParaView collection with t* as the time of each file).
-class VtkSnapshotWriter : public run::RunObserver {
- public:
-  VtkSnapshotWriter(const fs::path& dir, const spec::FlowSetup& setup,
-                    int every)
-      : dir_(dir), setup_(setup), every_(every) {}
-  int SnapshotInterval() const override { return every_; }
-  void OnSnapshot(int step, double t, const run::FlowFields& fields,
-                  const flow::RigidPose& pose) override {
-    if (!status_.ok()) return;
-    const std::string name = absl::StrFormat("flow_%06d.vts", step);
-    const grid::StructuredBlock moved =
-        run::MovedBlock(setup_.geometry_units_grid.blocks[0], pose,
-                        setup_.moment_centre, setup_.reference_length);
-    status_ = grid::WriteVtkStructuredGrid(moved, FieldList(fields),
-                                           (dir_ / name).string());
-    // A resumed run adds to the collection of the interrupted one.
-    entries_[step] = absl::StrFormat(
-        "    <DataSet timestep=\"%.17g\" file=\"%s\"/>\n", t, name);
-  }
-  absl::Status Finish() {
-    if (!status_.ok() || entries_.empty()) return status_;
-    std::string pvd =
-        "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" "
-        "version=\"0.1\">\n  <Collection>\n";
-    for (const auto& [step, line] : ExistingEntries()) pvd += line;
-    pvd += "  </Collection>\n</VTKFile>\n";
-    std::ofstream out(dir_ / "flow.pvd");
-    out << pvd;
-    out.close();
-    if (!out) return absl::InternalError("flow.pvd: write failed");
-    return absl::OkStatus();
-  }
-
- private:
-  // This run's entries plus the .vts files an interrupted run left.
-  std::map<int, std::string> ExistingEntries() const {
-    std::map<int, std::string> all = entries_;
-    std::ifstream in(dir_ / "flow.pvd");
-    std::string line;
-    while (std::getline(in, line)) {
-      int step = 0;
-      const size_t at = line.find("file=\"flow_");
-      if (at == std::string::npos) continue;
-      step = std::atoi(line.c_str() + at + 11);
-      all.emplace(step, line + "\n");
-    }
-    return all;
-  }
-
-  fs::path dir_;
-  const spec::FlowSetup& setup_;
-  int every_;
-  std::map<int, std::string> entries_;
-  absl::Status status_;
-};
-
 absl::Status WriteText(const fs::path& path, const std::string& text) {
   std::ofstream out(path);
   out << text;
@@ -191,7 +77,7 @@ absl::Status WriteSteadyOutputs(const fs::path& dir,
   }
   RETURN_IF_ERROR(WriteText(dir / "residuals.csv", csv));
   return grid::WriteVtkStructuredGrid(setup.geometry_units_grid.blocks[0],
-                                      FieldList(result.fields),
+                                      run::VtkCellFields(result.fields),
                                       (dir / "flow.vts").string());
 }
 
@@ -360,11 +246,11 @@ int RunRun(const RunFlags& flags, std::ostream& out, std::ostream& err) {
 
   run::CancelToken cancel;
   CancelOnSignal signals(cancel);
-  ProgressPrinter progress(err, flags.progress_every);
+  run::ProgressPrinter progress(err, flags.progress_every);
   run::RunControls controls;
   controls.cancel = &cancel;
   if (!flags.quiet) controls.observers.push_back(&progress);
-  VtkSnapshotWriter snapshots(dir, *setup, flags.vtk_every);
+  run::VtkSnapshotWriter snapshots(dir.string(), *setup, flags.vtk_every);
   if (flags.vtk_every > 0) controls.observers.push_back(&snapshots);
   if (unsteady && !flags.out_dir.empty()) {
     controls.checkpoint_path = (dir / "checkpoint.bin").string();

@@ -46,7 +46,8 @@ dynderiv_module(time
   SOURCES time/dual_time_stepper.cc time/lu_sgs.cc time/pseudo_time.cc
   DEPENDS dynderiv_flow)
 dynderiv_module(motion
-  SOURCES motion/free_pitch_oscillator.cc motion/prescribed_motion.cc
+  SOURCES motion/free_coupling.cc motion/free_pitch_oscillator.cc
+    motion/prescribed_motion.cc
   DEPENDS dynderiv_flow)
 dynderiv_module(loads
   SOURCES loads/force_integrator.cc
@@ -77,8 +78,10 @@ dynderiv_module(spec
     dynderiv_time dynderiv_motion dynderiv_loads dynderiv_ident
     dynderiv_theory)
 dynderiv_module(run
-  SOURCES run/case_run.cc run/checkpoint.cc run/flow_fields.cc
-    run/steady_run.cc run/unsteady_run.cc
+  SOURCES run/case_run.cc run/checkpoint.cc run/checkpoint_plugin.cc
+    run/cycle_convergence.cc run/flow_fields.cc run/non_finite_load_guard.cc
+    run/progress_printer.cc run/run_history.cc run/steady_run.cc
+    run/unsteady_run.cc run/vtk_snapshot_writer.cc
   DEPENDS dynderiv_spec OpenMP::OpenMP_CXX)
 
 # The whole core, for the server, the clients and the tests.

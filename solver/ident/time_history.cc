@@ -16,6 +16,11 @@ std::vector<std::string> TimeHistory::ChannelNames() const {
   return names;
 }
 
+void TimeHistory::Append(double t, const std::map<std::string, double>& row) {
+  time_.push_back(t);
+  for (const auto& [name, value] : row) channels_[name].push_back(value);
+}
+
 absl::Status TimeHistory::Validate(size_t min_samples) const {
   if (time_.size() < min_samples) {
     return absl::InvalidArgumentError(absl::StrCat("history has ", time_.size(),

@@ -44,6 +44,10 @@ class TimeHistory {
   void SetChannel(std::string name, std::vector<double> values) {
     channels_[std::move(name)] = std::move(values);
   }
+  // Adds one sample in place (amortized O(channels)): `t` and a value for
+  // each named channel. The first row creates the channels.
+  // REQUIRES: every row names the same channels (checked by Validate).
+  void Append(double t, const std::map<std::string, double>& row);
   std::vector<std::string> ChannelNames() const;
 
   // Checks what every identification relies on: at least `min_samples`

@@ -26,6 +26,14 @@ FlowFields CellFields(const flow::FlowBlock& block,
   return f;
 }
 
+std::vector<grid::CellField> VtkCellFields(const FlowFields& f) {
+  return {{"density", 1, f.density},
+          {"velocity", 3, f.velocity},
+          {"pressure", 1, f.pressure},
+          {"mach", 1, f.mach},
+          {"cp", 1, f.cp}};
+}
+
 grid::StructuredBlock MovedBlock(const grid::StructuredBlock& reference,
                                  const flow::RigidPose& pose,
                                  const Eigen::Vector3d& pivot_reference,

@@ -6,6 +6,7 @@
 #include "solver/flow/flow_block.h"
 #include "solver/flow/residual.h"
 #include "solver/grid/structured_block.h"
+#include "solver/grid/vtk_writer.h"
 
 namespace dynderiv::run {
 
@@ -19,6 +20,9 @@ struct FlowFields {
 // The fields of the state of the last residual evaluation.
 FlowFields CellFields(const flow::FlowBlock& block,
                       const flow::ResidualEvaluator& residual);
+
+// The fields as VTK cell arrays, named as ParaView shows them.
+std::vector<grid::CellField> VtkCellFields(const FlowFields& fields);
 
 // `reference` (geometry units) moved to `pose`, whose translation is in
 // reference lengths of `length`: the grid where the body is now.

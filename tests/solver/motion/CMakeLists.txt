@@ -6,3 +6,7 @@ add_executable(free_pitch_oscillator_test free_pitch_oscillator_test.cc)
 target_link_libraries(free_pitch_oscillator_test PRIVATE dynderiv_solver
   GTest::gtest_main dynderiv_options)
 gtest_discover_tests(free_pitch_oscillator_test PROPERTIES LABELS unit)
+add_executable(free_coupling_test free_coupling_test.cc)
+target_link_libraries(free_coupling_test PRIVATE dynderiv_motion
+  GTest::gtest_main dynderiv_options)
+gtest_discover_tests(free_coupling_test PROPERTIES LABELS unit)

@@ -1,0 +1,37 @@
+#ifndef DYNDERIV_SOLVER_RUN_PROGRESS_PRINTER_H_
+#define DYNDERIV_SOLVER_RUN_PROGRESS_PRINTER_H_
+
+#include <ostream>
+#include <string>
+
+#include "solver/run/run_observer.h"
+
+namespace dynderiv::run {
+
+// Progress lines for a person watching a terminal: the steady residual
+// and loads every N pseudo-time iterations, the step, cycle, α, Cm, inner
+// residual, elapsed time and ETA every N physical steps, and the
+// derivatives of each identified cycle.
+class ProgressPrinter : public RunObserver {
+ public:
+  // REQUIRES: every >= 1.
+  ProgressPrinter(std::ostream& out, int every) : out_(out), every_(every) {}
+
+  void OnIteration(int iteration, double residual,
+                   const loads::Coefficients& coefficients) override;
+  void OnStep(const StepSample& sample) override;
+  void OnProgress(const RunProgress& progress) override;
+  void OnCycle(int cycle, const ident::IdentificationResult& result) override;
+
+ private:
+  std::ostream& out_;
+  int every_;
+  double last_cm_ = 0.0, last_alpha_ = 0.0;
+};
+
+// "42s", "3m05s", "1h02m".
+std::string FormatDuration(double seconds);
+
+}  // namespace dynderiv::run
+
+#endif  // DYNDERIV_SOLVER_RUN_PROGRESS_PRINTER_H_
