@@ -21,6 +21,7 @@ add_library(dynderiv_server
   event_hub.cc
   grpc_status.cc
   history_store.cc
+  prepared_cases.cc
   request_checks.cc
   schema.cc
   server_log.cc
@@ -29,6 +30,7 @@ add_library(dynderiv_server
   store_recorder.cc
   stream_reactors.cc
   token_auth.cc
+  validation_pool.cc
   web_api.cc
   web_report_server.cc
   worker_pool.cc)

@@ -1,5 +1,8 @@
 #include "server/case_scheduler.h"
 
+#include <future>
+#include <memory>
+
 #include "absl/strings/str_cat.h"
 #include "server/case_id.h"
 #include "server/server_log.h"
@@ -28,29 +31,79 @@ absl::Status CaseScheduler::Recover() {
   return absl::OkStatus();
 }
 
-absl::StatusOr<SubmitOutcome> CaseScheduler::Submit(const SubmitRequest& r) {
+void CaseScheduler::SubmitAsync(const SubmitRequest& r, SubmitDone done) {
   if (draining_) {
-    return absl::UnavailableError(
+    done(absl::UnavailableError(
         "the daemon is draining for a stop and accepts no new cases; retry "
-        "after it restarts");
+        "after it restarts"));
+    return;
   }
   if (r.priority < -100 || r.priority > 100) {
-    return InvalidField("priority", absl::StrCat(r.priority),
-                        "must be in [-100, 100]");
+    done(InvalidField("priority", absl::StrCat(r.priority),
+                      "must be in [-100, 100]"));
+    return;
   }
   if (r.request_id.size() > 128) {
-    return InvalidField("request_id",
-                        absl::StrCat(r.request_id.size(), " characters"),
-                        "at most 128 are allowed");
+    done(InvalidField("request_id",
+                      absl::StrCat(r.request_id.size(), " characters"),
+                      "at most 128 are allowed"));
+    return;
   }
-  auto validated = ValidateCase(r.spec, limits_);
+  auto checked = CheckCase(r.spec, limits_);
   // The request's spec fields are "spec.…" on the wire.
+  if (!checked.ok()) {
+    done(PrefixFieldPaths(checked.status(), "spec"));
+    return;
+  }
+  std::string spec_hash = CanonicalSpecHash(checked->canonical_bytes);
+  auto existing = cases_.FindExisting(r.request_id, spec_hash, r.force);
+  if (!existing.ok()) {
+    done(existing.status());
+    return;
+  }
+  if (*existing) {
+    SubmitOutcome outcome;
+    outcome.c = **std::move(existing);
+    outcome.existing = true;
+    done(std::move(outcome));
+    return;
+  }
+  auto prepared = std::make_shared<spec::ResolvedCase>(*std::move(checked));
+  const bool scheduled = validation_.TrySchedule(
+      [this, r, prepared, spec_hash = std::move(spec_hash), done] {
+        done(Admit(r, std::move(*prepared), spec_hash));
+      });
+  if (!scheduled) {
+    done(draining_ ? absl::UnavailableError(
+                         "the daemon is draining for a stop and accepts no new "
+                         "cases; retry after it restarts")
+                   : absl::ResourceExhaustedError(
+                         "too many submissions are being validated; retry in a "
+                         "moment"));
+  }
+}
+
+absl::StatusOr<SubmitOutcome> CaseScheduler::Submit(const SubmitRequest& r) {
+  std::promise<absl::StatusOr<SubmitOutcome>> answer;
+  auto future = answer.get_future();
+  SubmitAsync(r, [&answer](absl::StatusOr<SubmitOutcome> outcome) {
+    answer.set_value(std::move(outcome));
+  });
+  return future.get();
+}
+
+absl::StatusOr<SubmitOutcome> CaseScheduler::Admit(
+    const SubmitRequest& r, spec::ResolvedCase checked,
+    const std::string& spec_hash) {
+  auto validated = PrepareCase(std::move(checked), limits_);
   if (!validated.ok()) return PrefixFieldPaths(validated.status(), "spec");
+  auto prepared =
+      std::make_shared<spec::ResolvedCase>(std::move(validated->resolved));
   NewCase c;
   // What runs: the spec with its defaults applied (the case page and
   // GetCase show it; the worker resolves it again to the same case).
-  c.spec = validated->resolved.spec;
-  c.spec_hash = CanonicalSpecHash(validated->resolved.canonical_bytes);
+  c.spec = prepared->spec;
+  c.spec_hash = spec_hash;
   c.request_id = r.request_id;
   c.priority = r.priority;
   c.owner = r.owner;
@@ -70,10 +123,13 @@ absl::StatusOr<SubmitOutcome> CaseScheduler::Submit(const SubmitRequest& r) {
     }
     auto id = ParseCaseId(outcome->c.id(), "id");
     if (!id.ok()) return id.status();
+    // Before the push: the worker that pops it takes the grid from here.
+    prepared_.Put(*id, std::move(prepared));
     queue_.Push(*id, r.priority);
     hub_.Notify(*id);
     LogInfo(outcome->c.id(), ": queued \"", r.spec.name(), "\" for ", r.owner,
-            " (priority ", r.priority, ")");
+            " (priority ", r.priority, "; grid of ", c.index.grid_cells,
+            " cells built at submission)");
   }
   return outcome;
 }

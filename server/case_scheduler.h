@@ -3,6 +3,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <string>
 
@@ -11,6 +12,8 @@
 #include "server/case_store.h"
 #include "server/case_validation.h"
 #include "server/event_hub.h"
+#include "server/prepared_cases.h"
+#include "server/validation_pool.h"
 #include "server/worker_pool.h"
 
 namespace dynderiv::server {
@@ -29,26 +32,50 @@ struct Requester {
   bool admin = false;
 };
 
+struct SchedulerOptions {
+  CaseLimits limits;
+  // Threads that build the grids of new submissions, and how many
+  // submissions may wait for one before the next is refused
+  // (RESOURCE_EXHAUSTED, retry later).
+  int validation_threads = 1;
+  int max_validating = 32;
+};
+
 // The life of cases between the service and the workers: admission
 // (validation, idempotency, the queue bound), cancellation, recovery after
 // a restart and the drain before a stop.
+//
+// Admission runs in two parts. On the caller's thread (gRPC's callback
+// thread): the cheap checks of the whole spec and the idempotency lookup,
+// so a repeat is answered at once. Then, for a new case only, the grid is
+// built on a validation thread; a grid that cannot be built is refused
+// naming its field, and the built one is handed to the worker that will
+// run the case (PreparedCases).
 class CaseScheduler {
  public:
   CaseScheduler(CaseStore& cases, CaseQueue& queue, WorkerPool& workers,
-                EventHub& hub, CaseLimits limits)
+                EventHub& hub, PreparedCases& prepared,
+                const SchedulerOptions& options)
       : cases_(cases),
         queue_(queue),
         workers_(workers),
         hub_(hub),
-        limits_(limits) {}
+        prepared_(prepared),
+        limits_(options.limits),
+        validation_(options.validation_threads, options.max_validating) {}
 
   // Cases left RUNNING by a daemon that died go back to QUEUED (their
   // checkpoint lets them continue), and every QUEUED case is queued again
   // in priority and submission order. Call before the workers start.
   absl::Status Recover();
 
-  // INVALID_ARGUMENT (bad spec, priority, request_id), RESOURCE_EXHAUSTED
-  // (queue full, case too large), UNAVAILABLE (draining).
+  using SubmitDone = std::function<void(absl::StatusOr<SubmitOutcome>)>;
+  // Calls `done` exactly once, on this thread (errors of the cheap checks,
+  // repeats) or on a validation thread (new cases): INVALID_ARGUMENT (bad
+  // spec, priority, request_id), RESOURCE_EXHAUSTED (queue full, case too
+  // large, too many submissions being validated), UNAVAILABLE (draining).
+  void SubmitAsync(const SubmitRequest& request, SubmitDone done);
+  // SubmitAsync, waiting for the answer.
   absl::StatusOr<SubmitOutcome> Submit(const SubmitRequest& request);
 
   // A queued case is cancelled at once; a running one stops at its next
@@ -57,19 +84,31 @@ class CaseScheduler {
   // admin; FAILED_PRECONDITION once finished.
   absl::StatusOr<v1::Case> Cancel(int64_t id, const Requester& who);
 
-  // Refuses new submissions from now on.
-  void StartDrain() { draining_ = true; }
+  // Refuses new submissions from now on and waits for the ones being
+  // validated to be answered.
+  void StartDrain() {
+    draining_ = true;
+    validation_.Close();
+  }
   bool draining() const { return draining_; }
 
  private:
   CaseStore& cases_;
   CaseQueue& queue_;
   WorkerPool& workers_;
+  // The grid-building part of admission, on a validation thread.
+  absl::StatusOr<SubmitOutcome> Admit(const SubmitRequest& request,
+                                      spec::ResolvedCase checked,
+                                      const std::string& spec_hash);
+
   EventHub& hub_;
+  PreparedCases& prepared_;
   const CaseLimits limits_;
   // Holds the queue-bound check and the insert together.
   std::mutex admit_mu_;
   std::atomic<bool> draining_{false};
+  // Last: its threads use the members above until it is closed.
+  ValidationPool validation_;
 };
 
 }  // namespace dynderiv::server

@@ -153,6 +153,32 @@ absl::StatusOr<v1::CaseEvent> TransitionIn(Database& db, int64_t id,
   return AppendIn(db, id, event);
 }
 
+// The case a submission repeats: the one with its request id, else
+// (unless forced) a queued, running or succeeded case of the same spec.
+absl::StatusOr<std::optional<int64_t>> ExistingId(Database& db,
+                                                  const std::string& request_id,
+                                                  const std::string& spec_hash,
+                                                  bool force) {
+  if (!request_id.empty()) {
+    auto stmt = db.Prepare("SELECT id FROM cases WHERE request_id = ?");
+    if (!stmt.ok()) return stmt.status();
+    (*stmt)->Bind(1, request_id);
+    auto id = FirstId(**stmt);
+    if (!id.ok() || id->has_value()) return id;
+  }
+  if (force) return std::optional<int64_t>();
+  auto stmt = db.Prepare(
+      "SELECT id FROM cases WHERE spec_hash = ? AND state IN (?, ?, ?) "
+      "ORDER BY id LIMIT 1");
+  if (!stmt.ok()) return stmt.status();
+  (*stmt)
+      ->Bind(1, spec_hash)
+      .Bind(2, int64_t{v1::QUEUED})
+      .Bind(3, int64_t{v1::RUNNING})
+      .Bind(4, int64_t{v1::SUCCEEDED});
+  return FirstId(**stmt);
+}
+
 }  // namespace
 
 bool IsFinished(v1::CaseState state) {
@@ -163,31 +189,10 @@ bool IsFinished(v1::CaseState state) {
 absl::StatusOr<SubmitOutcome> CaseStore::Insert(const NewCase& c) {
   SubmitOutcome outcome;
   absl::Status s = pool_.Write([&](Database& db) -> absl::Status {
-    std::optional<int64_t> existing;
-    if (!c.request_id.empty()) {
-      auto stmt = db.Prepare("SELECT id FROM cases WHERE request_id = ?");
-      if (!stmt.ok()) return stmt.status();
-      (*stmt)->Bind(1, c.request_id);
-      auto id = FirstId(**stmt);
-      if (!id.ok()) return id.status();
-      existing = *id;
-    }
-    if (!existing && !c.force) {
-      auto stmt = db.Prepare(
-          "SELECT id FROM cases WHERE spec_hash = ? AND state IN (?, ?, ?) "
-          "ORDER BY id LIMIT 1");
-      if (!stmt.ok()) return stmt.status();
-      (*stmt)
-          ->Bind(1, c.spec_hash)
-          .Bind(2, int64_t{v1::QUEUED})
-          .Bind(3, int64_t{v1::RUNNING})
-          .Bind(4, int64_t{v1::SUCCEEDED});
-      auto id = FirstId(**stmt);
-      if (!id.ok()) return id.status();
-      existing = *id;
-    }
-    if (existing) {
-      auto found = ReadCaseById(db, *existing);
+    auto existing = ExistingId(db, c.request_id, c.spec_hash, c.force);
+    if (!existing.ok()) return existing.status();
+    if (*existing) {
+      auto found = ReadCaseById(db, **existing);
       if (!found.ok()) return found.status();
       outcome.c = *std::move(found);
       outcome.existing = true;
@@ -251,6 +256,22 @@ absl::StatusOr<SubmitOutcome> CaseStore::Insert(const NewCase& c) {
   });
   if (!s.ok()) return s;
   return outcome;
+}
+
+absl::StatusOr<std::optional<v1::Case>> CaseStore::FindExisting(
+    const std::string& request_id, const std::string& spec_hash, bool force) {
+  std::optional<v1::Case> c;
+  absl::Status s = pool_.Read([&](Database& db) -> absl::Status {
+    auto id = ExistingId(db, request_id, spec_hash, force);
+    if (!id.ok()) return id.status();
+    if (!*id) return absl::OkStatus();
+    auto found = ReadCaseById(db, **id);
+    if (!found.ok()) return found.status();
+    c = *std::move(found);
+    return absl::OkStatus();
+  });
+  if (!s.ok()) return s;
+  return c;
 }
 
 absl::StatusOr<v1::Case> CaseStore::Get(int64_t id) {

@@ -46,6 +46,12 @@ class CaseStore {
   // (unless !may_insert: then `existing` is false and nothing is stored).
   absl::StatusOr<SubmitOutcome> Insert(const NewCase& c);
 
+  // The case Insert would return as existing for these keys, if any (a
+  // read: the cheap look before a submission's grid is built; Insert looks
+  // again in its own transaction).
+  absl::StatusOr<std::optional<v1::Case>> FindExisting(
+      const std::string& request_id, const std::string& spec_hash, bool force);
+
   // NOT_FOUND naming the id.
   absl::StatusOr<v1::Case> Get(int64_t id);
   // REQUIRES: the request was validated (page_size in 1..1000).

@@ -35,8 +35,8 @@ void CheckLabel(const std::string& value, const std::string& field,
 
 }  // namespace
 
-absl::StatusOr<ValidatedCase> ValidateCase(const v1::CaseSpec& spec,
-                                           const CaseLimits& limits) {
+absl::StatusOr<spec::ResolvedCase> CheckCase(const v1::CaseSpec& spec,
+                                             const CaseLimits& limits) {
   FieldViolationList violations;
   CheckLabel(spec.name(), "name", 128, violations);
   if (spec.tags_size() > limits.max_tags) {
@@ -69,11 +69,25 @@ absl::StatusOr<ValidatedCase> ValidateCase(const v1::CaseSpec& spec,
         "this daemon runs at most ",
         limits.max_steps, " per case"));
   }
-  RETURN_IF_ERROR(spec::BuildGrid(*resolved, options.grid_limits, ""));
-  auto index = IndexCase(resolved->spec, resolved->plan,
-                         resolved->flow.grid.grid.CellCount());
+  return resolved;
+}
+
+absl::StatusOr<ValidatedCase> PrepareCase(spec::ResolvedCase checked,
+                                          const CaseLimits& limits) {
+  spec::GridLimits grid_limits;
+  grid_limits.max_cells = limits.max_cells;
+  RETURN_IF_ERROR(spec::BuildGrid(checked, grid_limits, ""));
+  auto index =
+      IndexCase(checked.spec, checked.plan, checked.flow.grid.grid.CellCount());
   if (!index.ok()) return index.status();
-  return ValidatedCase{std::move(*resolved), std::move(*index)};
+  return ValidatedCase{std::move(checked), std::move(*index)};
+}
+
+absl::StatusOr<ValidatedCase> ValidateCase(const v1::CaseSpec& spec,
+                                           const CaseLimits& limits) {
+  auto checked = CheckCase(spec, limits);
+  if (!checked.ok()) return checked.status();
+  return PrepareCase(*std::move(checked), limits);
 }
 
 }  // namespace dynderiv::server

@@ -32,6 +32,15 @@ struct ValidatedCase {
 absl::StatusOr<ValidatedCase> ValidateCase(const v1::CaseSpec& spec,
                                            const CaseLimits& limits);
 
+// ValidateCase in its two parts. CheckCase is cheap (no grid: fit for an
+// RPC thread, before the idempotency lookup); PrepareCase builds the grid
+// (errors naming grid and geometry fields, RESOURCE_EXHAUSTED past
+// max_cells) and indexes the case.
+absl::StatusOr<spec::ResolvedCase> CheckCase(const v1::CaseSpec& spec,
+                                             const CaseLimits& limits);
+absl::StatusOr<ValidatedCase> PrepareCase(spec::ResolvedCase checked,
+                                          const CaseLimits& limits);
+
 }  // namespace dynderiv::server
 
 #endif  // DYNDERIV_SERVER_CASE_VALIDATION_H_

@@ -68,10 +68,17 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(
   workers.data_dir = config.data_dir;
   workers.limits = config.limits;
   workers.solver_version = DYNDERIV_VERSION;
-  d->workers_ = std::make_unique<WorkerPool>(*d->queue_, *d->cases_,
-                                             *d->history_, *d->hub_, workers);
-  d->scheduler_ = std::make_unique<CaseScheduler>(
-      *d->cases_, *d->queue_, *d->workers_, *d->hub_, config.limits);
+  // The grids of up to 8 cases, and no more cells than 4 of the largest
+  // allowed, wait for their workers (PreparedCases).
+  d->prepared_ =
+      std::make_unique<PreparedCases>(8, 4 * config.limits.max_cells);
+  d->workers_ = std::make_unique<WorkerPool>(
+      *d->queue_, *d->cases_, *d->history_, *d->hub_, *d->prepared_, workers);
+  SchedulerOptions scheduling;
+  scheduling.limits = config.limits;
+  d->scheduler_ =
+      std::make_unique<CaseScheduler>(*d->cases_, *d->queue_, *d->workers_,
+                                      *d->hub_, *d->prepared_, scheduling);
   RETURN_IF_ERROR(d->scheduler_->Recover());
   d->auth_ = std::make_unique<TokenAuthenticator>(config.tokens);
   d->service_ = std::make_unique<DerivativeServiceImpl>(

@@ -55,6 +55,7 @@ class Daemon {
   std::unique_ptr<DerivativeStore> derivatives_;
   std::unique_ptr<EventHub> hub_;
   std::unique_ptr<CaseQueue> queue_;
+  std::unique_ptr<PreparedCases> prepared_;
   std::unique_ptr<WorkerPool> workers_;
   std::unique_ptr<CaseScheduler> scheduler_;
   std::unique_ptr<TokenAuthenticator> auth_;

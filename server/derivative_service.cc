@@ -40,11 +40,21 @@ grpc::ServerUnaryReactor* DerivativeServiceImpl::SubmitCase(
   submit.priority = request->priority();
   submit.force = request->force();
   submit.owner = who->name;
-  auto outcome = scheduler_.Submit(submit);
-  if (!outcome.ok()) return Reply(context, outcome.status());
-  *response->mutable_case_() = std::move(outcome->c);
-  response->set_existing(outcome->existing);
-  return Reply(context, absl::OkStatus());
+  // The reactor is finished by whichever thread answers: this one for a
+  // repeat or a bad spec, a validation thread once a new case's grid is
+  // built (gRPC keeps `response` alive until Finish).
+  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+  scheduler_.SubmitAsync(
+      submit, [reactor, response](absl::StatusOr<SubmitOutcome> outcome) {
+        if (!outcome.ok()) {
+          reactor->Finish(ToGrpcStatus(outcome.status()));
+          return;
+        }
+        *response->mutable_case_() = std::move(outcome->c);
+        response->set_existing(outcome->existing);
+        reactor->Finish(grpc::Status::OK);
+      });
+  return reactor;
 }
 
 grpc::ServerUnaryReactor* DerivativeServiceImpl::GetCase(

@@ -11,6 +11,7 @@
 #include "server/store_recorder.h"
 #include "solver/run/case_run.h"
 #include "solver/run/checkpoint.h"
+#include "solver/spec/canonical_spec.h"
 #include "solver/spec/resolved_case.h"
 #include "solver/status/status_macros.h"
 
@@ -44,11 +45,12 @@ absl::Status RestoreHistory(int64_t id, const run::CheckpointState& cp,
 
 WorkerPool::WorkerPool(CaseQueue& queue, CaseStore& cases,
                        HistoryStore& history, EventHub& hub,
-                       WorkerOptions options)
+                       PreparedCases& prepared, WorkerOptions options)
     : queue_(queue),
       cases_(cases),
       history_(history),
       hub_(hub),
+      prepared_(prepared),
       options_(std::move(options)) {}
 
 WorkerPool::~WorkerPool() {
@@ -131,10 +133,20 @@ void WorkerPool::RunOne(int64_t id) {
   const fs::path checkpoint = dir / "checkpoint.bin";
 
   auto execute = [&]() -> absl::StatusOr<v1::GetDerivativesResponse> {
-    spec::ResolveOptions resolve;
-    resolve.grid_limits.max_cells = options_.limits.max_cells;
-    auto resolved = spec::ResolveCase(spec, resolve);
-    if (!resolved.ok()) return resolved.status();
+    // The grid built at submission, when this is the case it was built
+    // for; otherwise (after a restart, or dropped from the bounded cache)
+    // the stored spec is resolved and its grid built here.
+    std::shared_ptr<spec::ResolvedCase> resolved = prepared_.Take(
+        id, spec::CanonicalFingerprint(spec::CanonicalBytes(spec)));
+    if (resolved == nullptr) {
+      spec::ResolveOptions resolve;
+      resolve.grid_limits.max_cells = options_.limits.max_cells;
+      auto built = spec::ResolveCase(spec, resolve);
+      if (!built.ok()) return built.status();
+      resolved = std::make_shared<spec::ResolvedCase>(*std::move(built));
+    } else {
+      LogInfo(name, ": using the grid built at submission");
+    }
     const spec::RunPlan* plan = &resolved->plan;
     spec::FlowSetup* setup = &resolved->flow;
     if (setup->threads == 0) setup->threads = options_.threads_per_case;

@@ -14,6 +14,7 @@
 #include "server/case_validation.h"
 #include "server/event_hub.h"
 #include "server/history_store.h"
+#include "server/prepared_cases.h"
 #include "solver/run/cancel_token.h"
 
 namespace dynderiv::server {
@@ -34,8 +35,9 @@ struct WorkerOptions {
 // store holds past the checkpoint are replaced by the recomputed ones.
 class WorkerPool {
  public:
+  // A case whose grid was built at submission takes it from `prepared`.
   WorkerPool(CaseQueue& queue, CaseStore& cases, HistoryStore& history,
-             EventHub& hub, WorkerOptions options);
+             EventHub& hub, PreparedCases& prepared, WorkerOptions options);
   ~WorkerPool();
 
   void Start();
@@ -61,6 +63,7 @@ class WorkerPool {
   CaseStore& cases_;
   HistoryStore& history_;
   EventHub& hub_;
+  PreparedCases& prepared_;
   const WorkerOptions options_;
   mutable std::mutex mu_;
   std::map<int64_t, std::shared_ptr<Running>> running_;

@@ -119,6 +119,14 @@ def main():
         check(not forced["existing"] and forced["id"] != cid,
               "force did not queue a new case")
         c.cancel(forced["id"])
+        # The grid is built once per case: at submission (never for a
+        # repeat), and the worker runs on that grid.
+        log = "".join(d.log)
+        built = log.count(f"{cid}: queued")
+        check(built == 1 and "cells built at submission" in log,
+              f"{cid} admitted {built} times:\n{log[-2000:]}")
+        check(f"{cid}: using the grid built at submission" in log,
+              f"the worker built {cid}'s grid again:\n{log[-2000:]}")
 
         # The CLI over the same daemon.
         addr = d.address

@@ -10,6 +10,7 @@
 #include "server/derivative_store.h"
 #include "server/history_store.h"
 #include "server/schema.h"
+#include "tests/server/server_test_support.h"
 
 namespace dynderiv::server {
 namespace {
@@ -19,15 +20,7 @@ using ::testing::HasSubstr;
 class CaseStoreTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    path_ =
-        std::filesystem::temp_directory_path() /
-        ("dynderiv_store_" +
-         std::string(
-             ::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-         ".db");
-    for (const char* suffix : {"", "-wal", "-shm"}) {
-      std::filesystem::remove(path_.string() + suffix);
-    }
+    path_ = test::FreshDatabasePath("dynderiv_store_");
     auto pool = ConnectionPool::Open(path_.string());
     ASSERT_TRUE(pool.ok()) << pool.status();
     pool_ = *std::move(pool);

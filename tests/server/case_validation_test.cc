@@ -4,22 +4,16 @@
 #include <gtest/gtest.h>
 
 #include "server/spec_hash.h"
-#include "solver/spec/case_file.h"
 #include "solver/status/field_violation.h"
+#include "tests/server/server_test_support.h"
 
 namespace dynderiv::server {
 namespace {
 
 using ::testing::HasSubstr;
 
-v1::CaseSpec Demo() {
-  auto spec = spec::ReadCaseFile(DYNDERIV_SOURCE_DIR "/cases/demo.json");
-  EXPECT_TRUE(spec.ok()) << spec.status();
-  return *spec;
-}
-
 TEST(CaseValidationTest, IndexesTheConditionOfAValidCase) {
-  auto validated = ValidateCase(Demo(), CaseLimits{});
+  auto validated = ValidateCase(test::DemoSpec(), CaseLimits{});
   ASSERT_TRUE(validated.ok()) << validated.status();
   const CaseIndex* index = &validated->index;
   EXPECT_EQ(index->family, v1::OGIVE_CYLINDER);
@@ -36,29 +30,29 @@ TEST(CaseValidationTest, IndexesTheConditionOfAValidCase) {
 }
 
 TEST(CaseValidationTest, RefusesBadLabelsFilesAndCasesPastTheLimits) {
-  v1::CaseSpec spec = Demo();
+  v1::CaseSpec spec = test::DemoSpec();
   spec.set_name("");
   EXPECT_THAT(ValidateCase(spec, {}).status().message(),
               HasSubstr("name = 0 characters: 1..128 are allowed"));
-  spec = Demo();
+  spec = test::DemoSpec();
   spec.add_tags(std::string(65, 'x'));
   EXPECT_THAT(ValidateCase(spec, {}).status().message(),
               HasSubstr("tags[3] = 65 characters"));
-  spec = Demo();
+  spec = test::DemoSpec();
   spec.mutable_grid()->set_plot3d_file("/etc/passwd");
   EXPECT_THAT(ValidateCase(spec, {}).status().message(),
               HasSubstr("grid.plot3d_file = \"/etc/passwd\""));
   CaseLimits small;
   small.max_cells = 10000;
-  auto cells = ValidateCase(Demo(), small);
+  auto cells = ValidateCase(test::DemoSpec(), small);
   EXPECT_EQ(cells.status().code(), absl::StatusCode::kResourceExhausted);
   EXPECT_THAT(cells.status().message(), HasSubstr("20480 cells"));
   small = {};
   small.max_steps = 100;
-  auto steps = ValidateCase(Demo(), small);
+  auto steps = ValidateCase(test::DemoSpec(), small);
   EXPECT_EQ(steps.status().code(), absl::StatusCode::kResourceExhausted);
   EXPECT_THAT(steps.status().message(), HasSubstr("160 physical steps"));
-  spec = Demo();
+  spec = test::DemoSpec();
   spec.mutable_motion()->mutable_pitch()->set_amplitude_deg(25);
   auto bad = ValidateCase(spec, {});
   EXPECT_EQ(bad.status().code(), absl::StatusCode::kInvalidArgument);
@@ -80,7 +74,7 @@ TEST(SpecHashTest, SamePhysicsSameHash) {
     return v.ok() ? CanonicalSpecHash(v->resolved.canonical_bytes)
                   : std::string();
   };
-  const v1::CaseSpec spec = Demo();
+  const v1::CaseSpec spec = test::DemoSpec();
   v1::CaseSpec relabelled = spec;
   relabelled.set_name("another name");
   relabelled.clear_tags();
