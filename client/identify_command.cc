@@ -38,12 +38,6 @@ bool Given(const CLI::Option* option) {
 
 absl::StatusOr<ident::IdentificationResult> Identify(
     const IdentifyFlags& flags) {
-  absl::StatusOr<ident::Normalization> normalization =
-      ident::ParseNormalization(flags.normalization);
-  if (!normalization.ok()) {
-    return absl::InvalidArgumentError(
-        absl::StrCat("--normalization: ", normalization.status().message()));
-  }
   const std::vector<std::string> methods = SplitMethods(flags.methods);
   if (flags.motion == "free") {
     for (const CLI::Option* o : {flags.k_option, flags.amplitude_option,
@@ -64,7 +58,6 @@ absl::StatusOr<ident::IdentificationResult> Identify(
     options.inertia = flags.inertia;
     options.damping = flags.damping;
     options.methods = methods;
-    options.normalization = *normalization;
     return ident::IdentifyFree(*history, options);
   }
 
@@ -90,7 +83,6 @@ absl::StatusOr<ident::IdentificationResult> Identify(
     options.transient_cycles = flags.skip_cycles;
   }
   options.methods = methods;
-  options.normalization = *normalization;
   absl::StatusOr<ident::TimeHistory> history =
       ident::ReadHistoryCsvFile(flags.history);
   if (!history.ok()) return history.status();
@@ -180,11 +172,21 @@ nlohmann::json IdentificationToJson(const ident::IdentificationResult& r,
 
 int RunIdentify(const IdentifyFlags& flags, std::ostream& out,
                 std::ostream& err) {
-  absl::StatusOr<ident::IdentificationResult> result = Identify(flags);
-  if (!result.ok()) {
-    err << "dynderiv identify: error: " << result.status().message() << "\n";
-    return ExitCodeFor(result.status());
+  auto fail = [&](const absl::Status& s) {
+    err << "dynderiv identify: error: " << s.message() << "\n";
+    return ExitCodeFor(s);
+  };
+  absl::StatusOr<ident::Normalization> normalization =
+      ident::ParseNormalization(flags.normalization);
+  if (!normalization.ok()) {
+    return fail(absl::InvalidArgumentError(
+        absl::StrCat("--normalization: ", normalization.status().message())));
   }
+  absl::StatusOr<ident::IdentificationResult> result = Identify(flags);
+  if (!result.ok()) return fail(result.status());
+  // The identification speaks per L/V; the reader asked for this.
+  result->derivatives =
+      ident::ToNormalization(std::move(result->derivatives), *normalization);
   if (flags.json) {
     out << IdentificationToJson(*result, flags.motion).dump(2) << "\n";
   } else {

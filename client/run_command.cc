@@ -113,7 +113,8 @@ nlohmann::json ResultJson(const v1::CaseSpec& spec, const spec::RunPlan& plan,
       {"case", spec.name()},
       {"motion", spec::MotionKindName(plan.kind)},
       {"coefficients", CoefficientsJson(r.coefficients)},
-      {"derivatives", DerivativesJson(r.identification.derivatives)},
+      {"derivatives", DerivativesJson(ident::ToNormalization(
+                          r.identification.derivatives, plan.normalization))},
       {"estimates", EstimatesJson(e, plan.normalization)},
       {"cycles", r.cycles},
       {"steps", r.steps},
@@ -152,7 +153,7 @@ void PrintSummary(const run::CaseResult& r,
   for (const auto& e : estimates) err << absl::StrFormat(" %17s", e.theory);
   err << "\n";
   const std::string& method = derivatives.front().method;
-  for (const auto& d : derivatives) {
+  for (const auto& d : ident::ToNormalization(derivatives, normalization)) {
     if (d.method != method) continue;
     err << absl::StrFormat("%-20s %12.5f %10.2e", d.name, d.value, d.std_error);
     for (const auto& e : estimates) {
@@ -246,7 +247,7 @@ int RunRun(const RunFlags& flags, std::ostream& out, std::ostream& err) {
 
   run::CancelToken cancel;
   CancelOnSignal signals(cancel);
-  run::ProgressPrinter progress(err, flags.progress_every);
+  run::ProgressPrinter progress(err, flags.progress_every, plan->normalization);
   run::RunControls controls;
   controls.cancel = &cancel;
   if (!flags.quiet) controls.observers.push_back(&progress);

@@ -8,15 +8,16 @@ namespace {
 void Add(const ident::IdentifiedDerivative& d, const DerivativeContext& context,
          v1::GetDerivativesResponse& response) {
   v1::Derivative* out = response.add_derivatives();
-  // Stored per q·L/V∞; GetDerivatives converts on request.
-  const ident::IdentifiedDerivative stored =
-      ident::ToNormalization(d, ident::Normalization::kLOverV);
-  out->set_name(stored.name);
-  out->set_method(stored.method);
-  out->set_value(stored.value);
-  out->set_std_error(stored.std_error);
-  out->set_is_rate(stored.is_rate);
-  out->set_normalization(v1::L_OVER_V);
+  // As the solver gives them (rates per q·L/V∞, which the store keeps);
+  // GetDerivatives converts on request, where they are shown.
+  out->set_name(d.name);
+  out->set_method(d.method);
+  out->set_value(d.value);
+  out->set_std_error(d.std_error);
+  out->set_is_rate(d.is_rate);
+  out->set_normalization(d.normalization == ident::Normalization::kLOver2V
+                             ? v1::L_OVER_2V
+                             : v1::L_OVER_V);
   out->set_reference_length(context.reference_length);
   out->set_reference_area(context.reference_area);
   *out->mutable_moment_center() = context.moment_center;

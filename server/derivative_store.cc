@@ -29,15 +29,15 @@ ident::Normalization ToIdent(v1::Normalization n) {
                             : ident::Normalization::kLOverV;
 }
 
-// `d`'s value and error in `to`, through the solver's own conversion.
+// A stored value and error (per L/V) in `to`, through the solver's own
+// conversion: the one place a stored derivative is converted.
 ident::IdentifiedDerivative Converted(double value, double std_error,
-                                      bool is_rate, v1::Normalization from,
-                                      v1::Normalization to) {
+                                      bool is_rate, v1::Normalization to) {
   ident::IdentifiedDerivative d;
   d.value = value;
   d.std_error = std_error;
   d.is_rate = is_rate;
-  d.normalization = ToIdent(from);
+  d.normalization = ident::Normalization::kLOverV;
   return ident::ToNormalization(d, ToIdent(to));
 }
 
@@ -46,7 +46,7 @@ v1::Derivative ReadDerivative(const Statement& stmt, v1::Normalization to) {
   v1::Derivative d;
   const bool is_rate = stmt.Int(5) != 0;
   const ident::IdentifiedDerivative value =
-      Converted(stmt.Double(3), stmt.Double(4), is_rate, v1::L_OVER_V, to);
+      Converted(stmt.Double(3), stmt.Double(4), is_rate, to);
   d.set_name(stmt.Text(1));
   d.set_method(stmt.Text(2));
   d.set_value(value.value);
@@ -91,8 +91,12 @@ absl::Status WriteDerivatives(Database& db, int64_t case_id,
   (*clear)->Bind(1, case_id);
   RETURN_IF_ERROR((*clear)->Run());
   for (const v1::Derivative& d : response.derivatives()) {
-    const ident::IdentifiedDerivative stored = Converted(
-        d.value(), d.std_error(), d.is_rate(), d.normalization(), v1::L_OVER_V);
+    // One convention in the store; conversion happens on the way out.
+    if (d.is_rate() && d.normalization() == v1::L_OVER_2V) {
+      return absl::InvalidArgumentError(absl::StrCat(
+          "derivative ", d.name(), " (", d.method(),
+          ") is per L/2V; the store keeps rate derivatives per L/V"));
+    }
     auto insert = db.Prepare(
         "INSERT INTO derivatives (case_id, name, method, value, std_error, "
         "is_rate, reference_length, reference_area, moment_center_x, "
@@ -105,8 +109,8 @@ absl::Status WriteDerivatives(Database& db, int64_t case_id,
         ->Bind(1, case_id)
         .Bind(2, d.name())
         .Bind(3, d.method())
-        .Bind(4, stored.value)
-        .Bind(5, stored.std_error)
+        .Bind(4, d.value())
+        .Bind(5, d.std_error())
         .Bind(6, int64_t{d.is_rate()})
         .Bind(7, d.reference_length())
         .Bind(8, d.reference_area())

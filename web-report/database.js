@@ -59,8 +59,15 @@ async function refresh() {
     status.append(el("div", { class: "message warning", text: ref.error }));
   } else if (ref && ref.parameter === parameter && ref.derivative === value("name") &&
              (!ref.family || ref.family === value("family"))) {
-    const scale = ref.normalization !== value("normalization") &&
-                  /_q|dot/.test(ref.derivative)
+    // Rate values scale with the normalization; the file says which it
+    // holds (is_rate), as every derivative the API returns does.
+    const differs = (ref.normalization || "L_OVER_V") !== value("normalization");
+    if (differs && typeof ref.is_rate !== "boolean") {
+      status.append(el("div", { class: "message warning",
+        text: "reference file " + value("reference") + " gives no is_rate: " +
+              "its points are shown as they are, in " + (ref.normalization || "L_OVER_V") }));
+    }
+    const scale = differs && ref.is_rate === true
       ? (value("normalization") === "L_OVER_2V" ? 2 : 0.5) : 1;
     datasets.push({ label: ref.title || "reference", pointStyle: "rectRot",
       pointRadius: 7, borderColor: "#000", backgroundColor: "#fff",

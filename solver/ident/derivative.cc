@@ -29,4 +29,10 @@ IdentifiedDerivative ToNormalization(IdentifiedDerivative d,
   return d;
 }
 
+std::vector<IdentifiedDerivative> ToNormalization(
+    std::vector<IdentifiedDerivative> derivatives, Normalization target) {
+  for (IdentifiedDerivative& d : derivatives) d = ToNormalization(d, target);
+  return derivatives;
+}
+
 }  // namespace dynderiv::ident

@@ -29,9 +29,13 @@ struct IdentifiedDerivative {
   bool is_rate = false;  // true for q, α̇ and q + α̇ derivatives
 };
 
-// Converts rate derivatives stored per L/V to `target`.
+// Converts rate derivatives to `target`. The solver and the store speak
+// per L/V only; this runs once, where values are shown (the CLI, the
+// store's reads for GetDerivatives and the web API).
 IdentifiedDerivative ToNormalization(IdentifiedDerivative d,
                                      Normalization target);
+std::vector<IdentifiedDerivative> ToNormalization(
+    std::vector<IdentifiedDerivative> derivatives, Normalization target);
 
 // Everything an identification reports besides the derivatives.
 struct IdentificationResult {

@@ -71,16 +71,14 @@ absl::StatusOr<IdentificationResult> IdentifyForced(
       const auto [static_name, rate_name] =
           DerivativeNames(options.motion, response);
       if (!static_name.empty()) {
-        result.derivatives.push_back(ToNormalization(
-            {static_name, std::string(method->key), e->static_value,
-             e->static_se, Normalization::kLOverV, false},
-            options.normalization));
+        result.derivatives.push_back({static_name, std::string(method->key),
+                                      e->static_value, e->static_se,
+                                      Normalization::kLOverV, false});
         result.cycle_spread = std::max(result.cycle_spread, e->static_spread);
       }
-      result.derivatives.push_back(
-          ToNormalization({rate_name, std::string(method->key), e->rate_value,
-                           e->rate_se, Normalization::kLOverV, true},
-                          options.normalization));
+      result.derivatives.push_back({rate_name, std::string(method->key),
+                                    e->rate_value, e->rate_se,
+                                    Normalization::kLOverV, true});
       result.cycle_spread = std::max(result.cycle_spread, e->rate_spread);
       result.warnings.insert(result.warnings.end(), e->warnings.begin(),
                              e->warnings.end());

@@ -30,7 +30,6 @@ struct ForcedOptions {
   std::optional<double> mean_deg;
   // Method keys; empty = every forced method.
   std::vector<std::string> methods;
-  Normalization normalization = Normalization::kLOverV;
   // Whole cycles to discard at the start; negative = detect automatically.
   int transient_cycles = -1;
   // Whole periodic cycles required.

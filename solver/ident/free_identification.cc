@@ -49,14 +49,12 @@ absl::StatusOr<IdentificationResult> IdentifyFree(const TimeHistory& history,
         e->roots.regime == DampingRegime::kOscillatory) {
       result.frequency = e->roots.nu;
     }
+    result.derivatives.push_back({"Cm_alpha", std::string(method->key),
+                                  e->cm_alpha, e->cm_alpha_se,
+                                  Normalization::kLOverV, false});
     result.derivatives.push_back(
-        ToNormalization({"Cm_alpha", std::string(method->key), e->cm_alpha,
-                         e->cm_alpha_se, Normalization::kLOverV, false},
-                        options.normalization));
-    result.derivatives.push_back(ToNormalization(
         {"Cm_q_plus_alphadot", std::string(method->key), e->cm_damping,
-         e->cm_damping_se, Normalization::kLOverV, true},
-        options.normalization));
+         e->cm_damping_se, Normalization::kLOverV, true});
     result.warnings.insert(result.warnings.end(), e->warnings.begin(),
                            e->warnings.end());
   }

@@ -20,7 +20,6 @@ struct FreeOptions {
   double inertia = 0.0;              // I* = I·V∞²/(q∞·S·L³), > 0
   double damping = 0.0;              // c* = c·V∞/(q∞·S·L²), >= 0
   std::vector<std::string> methods;  // empty = every free method
-  Normalization normalization = Normalization::kLOverV;
 };
 
 enum class DampingRegime { kOscillatory, kOverdamped, kCritical };

@@ -110,18 +110,15 @@ absl::StatusOr<CaseResult> RunRotaryCase(const spec::FlowSetup& setup,
       &loads::Coefficients::Cm, &loads::Coefficients::Cn,
       &loads::Coefficients::CL, &loads::Coefficients::CD};
   for (auto f : fields) out.coefficients.*f = 0.5 * (p.*f + m.*f);
-  const double scale =
-      plan.normalization == ident::Normalization::kLOver2V ? 2.0 : 1.0;
   auto add = [&](const char* name, double plus, double minus,
                  const std::vector<double>& hp, const std::vector<double>& hm) {
     ident::IdentifiedDerivative d;
     d.name = name;
     d.method = "rotary";
-    d.value = scale * (plus - minus) / (2.0 * q);
-    d.std_error = scale *
-                  std::hypot(ConvergenceSpread(hp), ConvergenceSpread(hm)) /
-                  (2.0 * q);
-    d.normalization = plan.normalization;
+    d.value = (plus - minus) / (2.0 * q);
+    d.std_error =
+        std::hypot(ConvergenceSpread(hp), ConvergenceSpread(hm)) / (2.0 * q);
+    d.normalization = ident::Normalization::kLOverV;
     d.is_rate = true;
     out.identification.derivatives.push_back(d);
   };

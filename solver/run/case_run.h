@@ -33,7 +33,8 @@ struct CaseResult {
   // unsteady: the mean over the analysed cycles (free: the whole record).
   loads::Coefficients coefficients;
   // The identification (or the rotary pair's differences), rate
-  // derivatives in the plan's normalization.
+  // derivatives per q·Lref/V∞ (the plan's normalization is applied where
+  // they are shown).
   ident::IdentificationResult identification;
   int steps = 0;   // physical steps (unsteady)
   int cycles = 0;  // whole forcing cycles completed

@@ -39,7 +39,7 @@ void ProgressPrinter::OnProgress(const RunProgress& p) {
 void ProgressPrinter::OnCycle(int cycle, const ident::IdentificationResult& r) {
   if (r.derivatives.empty()) return;
   out_ << "cycle " << cycle << ":";
-  for (const auto& d : r.derivatives) {
+  for (const auto& d : ident::ToNormalization(r.derivatives, normalization_)) {
     if (d.method == r.derivatives.front().method) {
       out_ << absl::StrFormat("  %s = %.6g", d.name, d.value);
     }

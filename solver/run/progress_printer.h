@@ -14,8 +14,11 @@ namespace dynderiv::run {
 // derivatives of each identified cycle.
 class ProgressPrinter : public RunObserver {
  public:
+  // Rate derivatives are shown per `normalization`.
   // REQUIRES: every >= 1.
-  ProgressPrinter(std::ostream& out, int every) : out_(out), every_(every) {}
+  ProgressPrinter(std::ostream& out, int every,
+                  ident::Normalization normalization)
+      : out_(out), every_(every), normalization_(normalization) {}
 
   void OnIteration(int iteration, double residual,
                    const loads::Coefficients& coefficients) override;
@@ -26,6 +29,7 @@ class ProgressPrinter : public RunObserver {
  private:
   std::ostream& out_;
   int every_;
+  ident::Normalization normalization_;
   double last_cm_ = 0.0, last_alpha_ = 0.0;
 };
 

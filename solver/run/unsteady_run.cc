@@ -270,7 +270,6 @@ void UnsteadyRun::FinishFree(CaseResult& result) const {
   options.inertia = plan_.inertia;
   options.damping = plan_.damping;
   options.methods = plan_.methods;
-  options.normalization = plan_.normalization;
   auto r = ident::IdentifyFree(history_.view(), options);
   if (!r.ok()) {
     result.warnings.push_back(

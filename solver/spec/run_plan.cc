@@ -237,7 +237,6 @@ ident::ForcedOptions ForcedOptionsOf(const RunPlan& plan) {
   o.amplitude_deg = plan.amplitude_deg;
   o.mean_deg = plan.mean_deg;
   o.methods = plan.methods;
-  o.normalization = plan.normalization;
   o.transient_cycles = plan.transient_cycles;
   o.min_cycles = plan.min_cycles;
   o.periodicity_tolerance = plan.periodicity_tolerance;

@@ -28,7 +28,7 @@ void BM_FreeAllMethods(benchmark::State& state) {
   s.samples = static_cast<int>(state.range(0));
   s.noise = 0.01;
   const ident::TimeHistory h = testing::MakeFreeHistory(s);
-  ident::FreeOptions o{s.inertia, s.damping, {}, ident::Normalization::kLOverV};
+  ident::FreeOptions o{s.inertia, s.damping, {}};
   for (auto _ : state) {
     auto r = ident::IdentifyFree(h, o);
     benchmark::DoNotOptimize(r);

@@ -195,6 +195,27 @@ async function main() {
     await page.waitForSelector("#status .message");
     check((await page.textContent("#status")).includes("No integral values"),
           "no empty-state message for a family without cases");
+    // The reference points follow the L/V <-> L/2V toggle by the file's
+    // is_rate (slender-body Cmq+Cmadot is -8.0 per L/V at CG 3 cal).
+    const referenceAt = async (normalization, expected) => {
+      await page.selectOption("#family", "OGIVE_CYLINDER");
+      await page.selectOption("#normalization", normalization);
+      try {
+        await page.waitForFunction((y) => {
+          const chart = window.dynderivCharts.database;
+          const ref = chart && chart.data.datasets.find((d) => d.pointStyle === "rectRot");
+          return ref && ref.data[1].y === y;
+        }, expected, { timeout: 10000 });
+      } catch (e) {
+        const got = await page.evaluate(() => window.dynderivCharts.database.data.datasets
+          .filter((d) => d.pointStyle === "rectRot").map((d) => d.data.map((p) => p.y)));
+        check(false, `reference points per ${normalization}: ${JSON.stringify(got)}, ` +
+                     `expected ${expected} at CG 3 cal`);
+      }
+    };
+    await referenceAt("L_OVER_V", -8.0);
+    await referenceAt("L_OVER_2V", -16.0);
+    await page.selectOption("#normalization", "L_OVER_V");
 
     // A narrow screen: no page scrolls sideways (tables scroll in place).
     await page.setViewportSize({ width: 390, height: 800 });

@@ -177,7 +177,7 @@ TEST_F(CaseStoreTest, DerivativesStorePerLOverVAndQueryByCondition) {
     auto* damping = r.add_derivatives();
     damping->set_name("Cm_q_plus_alphadot");
     damping->set_method("integral");
-    damping->set_value(-2.0 * mach);  // per q·L/2V
+    damping->set_value(-2.0 * mach);  // as if per q·L/2V
     damping->set_std_error(0.2);
     damping->set_normalization(v1::L_OVER_2V);
     damping->set_is_rate(true);
@@ -186,6 +186,16 @@ TEST_F(CaseStoreTest, DerivativesStorePerLOverVAndQueryByCondition) {
     stiffness->set_method("integral");
     stiffness->set_value(-mach);
     stiffness->set_normalization(v1::L_OVER_2V);
+    // The store keeps one convention and converts only on the way out: a
+    // rate per L/2V is refused, and the case is left as it was.
+    const absl::StatusOr<v1::CaseEvent> refused = cases_->Succeed(id, r);
+    EXPECT_EQ(refused.status().code(), absl::StatusCode::kInvalidArgument);
+    EXPECT_THAT(std::string(refused.status().message()),
+                HasSubstr("Cm_q_plus_alphadot (integral) is per L/2V"));
+    EXPECT_EQ(cases_->Get(id)->state(), v1::QUEUED);
+    damping->set_value(-mach);  // per q·L/V
+    damping->set_std_error(0.1);
+    damping->set_normalization(v1::L_OVER_V);
     ASSERT_TRUE(cases_->Succeed(id, r).ok());
     ids.push_back(id);
   }
@@ -193,7 +203,7 @@ TEST_F(CaseStoreTest, DerivativesStorePerLOverVAndQueryByCondition) {
   ASSERT_TRUE(stored.ok()) << stored.status();
   EXPECT_EQ(cases_->Get(ids[1])->state(), v1::SUCCEEDED);
   ASSERT_EQ(stored->derivatives_size(), 2);
-  EXPECT_DOUBLE_EQ(stored->derivatives(0).value(), -2.5);  // halved: L/V
+  EXPECT_DOUBLE_EQ(stored->derivatives(0).value(), -2.5);  // per L/V
   EXPECT_DOUBLE_EQ(stored->derivatives(0).std_error(), 0.1);
   EXPECT_DOUBLE_EQ(stored->derivatives(1).value(), -2.5);  // static: as is
   EXPECT_EQ(stored->cycles_used(), 3u);

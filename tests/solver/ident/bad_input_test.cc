@@ -111,7 +111,7 @@ TEST(BadInputTest, UnknownOrRepeatedMethod) {
   // A free-only method is unknown for forced motion and vice versa.
   o.methods = {"logdec"};
   EXPECT_FALSE(Forced(h, o).ok());
-  FreeOptions f{10.0, 0.0, {"integral"}, Normalization::kLOverV};
+  FreeOptions f{10.0, 0.0, {"integral"}};
   EXPECT_THAT(IdentifyFree(testing::MakeFreeHistory({}), f).status().message(),
               HasSubstr("allowed: fit, logdec, regression"));
 }
@@ -126,13 +126,13 @@ TEST(BadInputTest, TooFewSamplesPerCycle) {
 
 TEST(BadInputTest, FreeParameters) {
   const TimeHistory h = testing::MakeFreeHistory({});
-  FreeOptions o{0.0, 0.0, {}, Normalization::kLOverV};
+  FreeOptions o{0.0, 0.0, {}};
   EXPECT_THAT(IdentifyFree(h, o).status().message(),
               HasSubstr("inertia I* must be > 0 (got 0)"));
-  o = {10.0, -1.0, {}, Normalization::kLOverV};
+  o = {10.0, -1.0, {}};
   EXPECT_THAT(IdentifyFree(h, o).status().message(),
               HasSubstr("damping c* must be >= 0 (got -1)"));
-  o = {10.0, 0.0, {}, Normalization::kLOverV};
+  o = {10.0, 0.0, {}};
   const TimeHistory flat(h.time(),
                          {{"theta_deg", std::vector<double>(h.size(), 1.0)}});
   EXPECT_THAT(IdentifyFree(flat, o).status().message(),

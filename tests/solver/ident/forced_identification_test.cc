@@ -157,22 +157,36 @@ INSTANTIATE_TEST_SUITE_P(
       return std::string(ForcedMotionName(info.param));
     });
 
-TEST(ForcedIdentificationTest, NormalizationHalfChordDoublesRateDerivatives) {
+// The identification speaks per L/V only; the one conversion, where the
+// values are shown, doubles the rate derivatives and leaves the static ones.
+TEST(ForcedIdentificationTest, RatesComePerLOverVAndConvertOnceToLOver2V) {
   ForcedSignal s;
   const TimeHistory h = MakeForcedHistory(s);
   ForcedOptions o;
   o.methods = {"fft"};
   auto per_l_v = IdentifyForced(h, o);
-  o.normalization = Normalization::kLOver2V;
-  auto per_l_2v = IdentifyForced(h, o);
-  ASSERT_TRUE(per_l_v.ok() && per_l_2v.ok());
+  ASSERT_TRUE(per_l_v.ok()) << per_l_v.status();
+  for (const auto& d : per_l_v->derivatives) {
+    EXPECT_EQ(d.normalization, Normalization::kLOverV) << d.name;
+  }
+  IdentificationResult per_l_2v = *per_l_v;
+  per_l_2v.derivatives =
+      ToNormalization(per_l_v->derivatives, Normalization::kLOver2V);
   const auto* rate_1 = Find(*per_l_v, "Cm_q_plus_alphadot", "fft");
-  const auto* rate_2 = Find(*per_l_2v, "Cm_q_plus_alphadot", "fft");
+  const auto* rate_2 = Find(per_l_2v, "Cm_q_plus_alphadot", "fft");
   const auto* static_1 = Find(*per_l_v, "Cm_alpha", "fft");
-  const auto* static_2 = Find(*per_l_2v, "Cm_alpha", "fft");
+  const auto* static_2 = Find(per_l_2v, "Cm_alpha", "fft");
+  ASSERT_TRUE(rate_1 && rate_2 && static_1 && static_2);
+  EXPECT_TRUE(rate_1->is_rate);
+  EXPECT_FALSE(static_1->is_rate);
   EXPECT_NEAR(rate_2->value, 2.0 * rate_1->value, 1e-12);
+  EXPECT_NEAR(rate_2->std_error, 2.0 * rate_1->std_error, 1e-15);
   EXPECT_EQ(rate_2->normalization, Normalization::kLOver2V);
   EXPECT_DOUBLE_EQ(static_2->value, static_1->value);
+  // And back: the conversion is its own inverse's partner.
+  const auto back =
+      ToNormalization(per_l_2v.derivatives, Normalization::kLOverV);
+  EXPECT_NEAR(back[0].value, per_l_v->derivatives[0].value, 1e-15);
 }
 
 TEST(ForcedIdentificationTest, MotionFromGivenParametersWithoutMotionColumn) {

@@ -83,7 +83,7 @@ TEST(FreeIdentificationTest, NoiseFreeEveryRegimeToOneInTenToTheFifth) {
     for (double jitter : {0.0, 0.5}) {
       FreeSignal s = regime.signal;
       s.jitter = jitter;
-      FreeOptions o{s.inertia, s.damping, {}, Normalization::kLOverV};
+      FreeOptions o{s.inertia, s.damping, {}};
       auto r = IdentifyFree(MakeFreeHistory(s), o);
       ASSERT_TRUE(r.ok()) << regime.name << ": " << r.status();
       EXPECT_EQ(r->regime, regime.name);
@@ -96,7 +96,7 @@ TEST(FreeIdentificationTest, OnePercentNoiseWithinOnePercent) {
   for (const Regime& regime : Regimes()) {
     FreeSignal s = regime.signal;
     s.noise = 0.01;
-    FreeOptions o{s.inertia, s.damping, regime.methods, Normalization::kLOverV};
+    FreeOptions o{s.inertia, s.damping, regime.methods};
     auto r = IdentifyFree(MakeFreeHistory(s), o);
     ASSERT_TRUE(r.ok()) << regime.name << ": " << r.status();
     ExpectRecovered(regime, *r, 0.01, true);
@@ -105,8 +105,7 @@ TEST(FreeIdentificationTest, OnePercentNoiseWithinOnePercent) {
 
 TEST(FreeIdentificationTest, NonOscillatingResponseSkipsLogDecrement) {
   const Regime large = Regimes()[1];
-  FreeOptions o{
-      large.signal.inertia, large.signal.damping, {}, Normalization::kLOverV};
+  FreeOptions o{large.signal.inertia, large.signal.damping, {}};
   auto r = IdentifyFree(MakeFreeHistory(large.signal), o);
   ASSERT_TRUE(r.ok());
   EXPECT_EQ(Find(*r, "Cm_alpha", "logdec"), nullptr);
@@ -121,7 +120,7 @@ TEST(FreeIdentificationTest, NonOscillatingResponseSkipsLogDecrement) {
 
 TEST(FreeIdentificationTest, OscillatoryFrequencyIsTheDampedOne) {
   const FreeSignal s = Regimes()[0].signal;
-  FreeOptions o{s.inertia, s.damping, {}, Normalization::kLOverV};
+  FreeOptions o{s.inertia, s.damping, {}};
   auto r = IdentifyFree(MakeFreeHistory(s), o);
   ASSERT_TRUE(r.ok());
   const double a1 = (s.cm_damping - s.damping) / s.inertia;
