@@ -5,7 +5,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <utility>
 
+#include "solver/grid/structured_block.h"
+#include "solver/run/flow_fields.h"
 #include "solver/run/steady_run.h"
 #include "solver/spec/flow_setup.h"
 #include "tests/support/resolve_for_test.h"
@@ -65,14 +69,65 @@ ConeSolution IntegrateFromShock(double mach, double beta) {
   return {theta, 2.0 / (g * mach * mach) * (pc - 1.0)};
 }
 
-// The weak-shock solution for a given cone angle, by bisection on β.
-double TaylorMaccollCp(double mach, double cone_angle) {
+// The weak-shock solution for a given cone angle, by bisection on β: the
+// shock angle and the surface Cp.
+struct ConicalFlow {
+  double shock_angle;
+  double surface_cp;
+};
+ConicalFlow TaylorMaccoll(double mach, double cone_angle) {
   double lo = std::asin(1.0 / mach) + 1e-6, hi = lo + 0.6;
   for (int it = 0; it < 60; ++it) {
     const double mid = 0.5 * (lo + hi);
     (IntegrateFromShock(mach, mid).cone_angle < cone_angle ? lo : hi) = mid;
   }
-  return IntegrateFromShock(mach, 0.5 * (lo + hi)).surface_cp;
+  const double beta = 0.5 * (lo + hi);
+  return {beta, IntegrateFromShock(mach, beta).surface_cp};
+}
+double TaylorMaccollCp(double mach, double cone_angle) {
+  return TaylorMaccoll(mach, cone_angle).surface_cp;
+}
+
+// The shock's polar angle from the apex in a computed conical flow: the
+// cells between 40 % and 80 % of the length binned by polar angle, and the
+// outermost angle where the bins' mean pressure crosses halfway from the
+// freestream to the exact post-shock value.
+double ComputedShockAngle(const grid::StructuredBlock& block,
+                          const run::FlowFields& fields, double length,
+                          double p_free, double p_shock) {
+  constexpr double kBin = 0.1 * M_PI / 180;
+  std::map<int, std::pair<double, int>> bins;  // bin → (sum of p, count)
+  const int ni = block.ni() - 1, nj = block.nj() - 1, nk = block.nk() - 1;
+  for (int k = 0; k < nk; ++k) {
+    for (int j = 0; j < nj; ++j) {
+      for (int i = 0; i < ni; ++i) {
+        Eigen::Vector3d c = Eigen::Vector3d::Zero();
+        for (int corner = 0; corner < 8; ++corner) {
+          c += block.Point(i + (corner & 1), j + (corner >> 1 & 1),
+                           k + (corner >> 2 & 1));
+        }
+        c /= 8.0;
+        if (c.x() < 0.4 * length || c.x() > 0.8 * length) continue;
+        const double phi = std::atan2(std::hypot(c.y(), c.z()), c.x());
+        auto& bin = bins[static_cast<int>(phi / kBin)];
+        bin.first += fields.pressure[i + int64_t{ni} * (j + int64_t{nj} * k)];
+        ++bin.second;
+      }
+    }
+  }
+  const double p_mid = 0.5 * (p_free + p_shock);
+  double outer_phi = 0.0, outer_p = p_free;
+  for (auto it = bins.rbegin(); it != bins.rend(); ++it) {
+    const double phi = (it->first + 0.5) * kBin;
+    const double p = it->second.first / it->second.second;
+    if (p > p_mid) {
+      if (outer_phi == 0.0) return phi;
+      return phi + (outer_phi - phi) * (p - p_mid) / (p - outer_p);
+    }
+    outer_phi = phi;
+    outer_p = p;
+  }
+  return 0.0;
 }
 
 v1::CaseSpec Cone(int axial, int circumferential, int normal, double mach = 2.0,
@@ -96,11 +151,17 @@ v1::CaseSpec Cone(int axial, int circumferential, int normal, double mach = 2.0,
 }
 
 TEST(TaylorMaccollTest, ConeSurfacePressureAndAxialForce) {
-  const double exact = TaylorMaccollCp(2.0, 10.0 * M_PI / 180.0);
+  const ConicalFlow conical = TaylorMaccoll(2.0, 10.0 * M_PI / 180.0);
+  const double exact = conical.surface_cp;
+  // The oblique-shock pressure behind the exact shock (ρ∞ V∞² units).
+  const double p_free = 1.0 / (kGamma * 4.0);
+  const double m_normal = 2.0 * std::sin(conical.shock_angle);
+  const double p_shock =
+      p_free * (1 + 2 * kGamma / (kGamma + 1) * (m_normal * m_normal - 1));
   // Independent check of the ODE solver: the NACA 1135 chart gives a
   // surface Cp of about 0.1 at M = 2, 10°.
   EXPECT_NEAR(exact, 0.1, 0.01);
-  double error[2];
+  double error[2], shock_error[2];
   const int sizes[2][3] = {{12, 8, 16}, {32, 24, 32}};
   for (int level = 0; level < 2; ++level) {
     auto setup = test::ResolvedFlow(
@@ -121,7 +182,8 @@ TEST(TaylorMaccollTest, ConeSurfacePressureAndAxialForce) {
     ASSERT_GT(count, 0);
     error[level] = std::abs(sum / count / exact - 1.0);
     // CA referred to the base area is the surface Cp of a sharp cone.
-    EXPECT_NEAR(result->coefficients.CA, exact, 0.01 * exact);
+    // Measured 2026-12-16: 0.04 % (coarse), 0.08 % (fine).
+    EXPECT_NEAR(result->coefficients.CA, exact, 0.002 * exact);
     std::printf(
         "level %d: surface Cp %.5f, CA %.5f vs Taylor-Maccoll %.5f "
         "(%.2f %%), %d its, %.1f orders\n",
@@ -133,8 +195,23 @@ TEST(TaylorMaccollTest, ConeSurfacePressureAndAxialForce) {
     // The grid is mirror-exact about z = 0: no normal force at α = 0.
     EXPECT_NEAR(result->coefficients.CN, 0.0, 1e-6);
     EXPECT_NEAR(result->coefficients.Cm, 0.0, 1e-6);
+    shock_error[level] =
+        ComputedShockAngle(setup->grid.grid.blocks[0], result->fields, length,
+                           p_free, p_shock) -
+        conical.shock_angle;
+    std::printf("level %d: shock angle %.3f deg vs Taylor-Maccoll %.3f deg\n",
+                level, (conical.shock_angle + shock_error[level]) * 180 / M_PI,
+                conical.shock_angle * 180 / M_PI);
   }
-  EXPECT_LT(error[1], 0.01);
+  // The shock stands where the exact conical solution puts it (31.2° at
+  // Mach 2, 10°; the Mach angle is 30°), nearer on the finer grid.
+  // Measured 2026-12-16: +0.66° (coarse), +0.42° (fine; the captured
+  // shock's halfway point sits on its outer side); the bar is twice that.
+  EXPECT_NEAR(conical.shock_angle * 180 / M_PI, 31.2, 0.1);
+  EXPECT_LT(std::abs(shock_error[1]) * 180 / M_PI, 0.85);
+  EXPECT_LT(std::abs(shock_error[1]), std::abs(shock_error[0]));
+  // Measured 2026-12-16: 2.85 % (coarse), 0.19 % (fine).
+  EXPECT_LT(error[1], 0.004);
   EXPECT_LT(error[1], error[0]);
 }
 
