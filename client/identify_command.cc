@@ -12,6 +12,7 @@
 #include "solver/ident/forced_identification.h"
 #include "solver/ident/free_identification.h"
 #include "solver/ident/history_csv.h"
+#include "solver/spec/run_plan.h"
 
 namespace dynderiv::client {
 namespace {
@@ -69,7 +70,7 @@ absl::StatusOr<ident::IdentificationResult> Identify(
           absl::StrCat(o->get_name(), " applies to --motion free only"));
     }
   }
-  ident::ForcedOptions options;
+  ident::ForcedOptions options = spec::DefaultForcedOptions();
   options.motion = *motion;
   if (Given(flags.k_option)) options.reduced_frequency = flags.k;
   if (Given(flags.amplitude_option))

@@ -22,7 +22,9 @@ struct SchemeOptions {
   enum class Limiter { kMinmod, kVanAlbada, kNone };
   Flux flux = Flux::kStegerWarming;
   Limiter limiter = Limiter::kMinmod;
-  double entropy_fix = 0.1;
+  // Harten's δ for Roe's scheme, as a fraction of the spectral radius;
+  // 0: none. (The case default is in spec/case_defaults.cc.)
+  double entropy_fix = 0.0;
   // False: first-order (piecewise-constant) reconstruction.
   bool second_order = true;
 };

@@ -16,6 +16,8 @@ using Primitive = std::array<double, 5>;
 // p = 1/(γ M∞²), a = 1/M∞, time is t* = t·V∞/Lref, and a pressure
 // coefficient is Cp = 2(p − p∞).
 struct IdealGas {
+  // Air's ratio of specific heats: a property of the gas model, which a
+  // case sets from flow.gamma (its default is in spec/case_defaults.cc).
   double gamma = 1.4;
 
   double Pressure(const double* u) const {

@@ -97,6 +97,16 @@ absl::StatusOr<Mesh2d> BuildMeridianMesh(const geometry::BodyOfRevolution& body,
 
 absl::StatusOr<StructuredGrid> GenerateBodyOfRevolutionGrid(
     const geometry::BodyOfRevolution& body, const BodyGridOptions& options) {
+  // The options carry no defaults (spec:: fills them): catch one left out.
+  if (options.axial < 2 || options.circumferential < 2 || options.normal < 2 ||
+      !(options.wall_spacing > 0.0) || !(options.growth_limit > 1.0) ||
+      !(options.gamma > 1.0)) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "body grid options: axial %d, circumferential %d, normal %d (each "
+        ">= 2), wall_spacing %g (> 0), growth_limit %g (> 1), gamma %g (> 1)",
+        options.axial, options.circumferential, options.normal,
+        options.wall_spacing, options.growth_limit, options.gamma));
+  }
   auto meridian = BuildMeridianMesh(body, options);
   if (!meridian.ok()) return meridian.status();
   const int nc = options.circumferential;

@@ -8,19 +8,22 @@
 
 namespace dynderiv::grid {
 
-// Lengths in geometry units.
+// Lengths in geometry units. The cell counts, spacing, growth limit and
+// freestream have no defaults: spec/case_defaults.cc is the one place a case
+// default is written, and spec:: fills every field from the resolved case;
+// other callers (tests, benchmarks) set them.
 struct BodyGridOptions {
-  int axial = 64;            // cells along the body (i)
-  int circumferential = 48;  // cells around it (j)
-  int normal = 48;           // cells from the wall outward (k)
-  bool half_body = true;     // 180° with symmetry planes, else 360° periodic
-  double wall_spacing = 1e-3;
-  double growth_limit = 1.15;
+  int axial = 0;            // cells along the body (i)
+  int circumferential = 0;  // cells around it (j)
+  int normal = 0;           // cells from the wall outward (k)
+  bool half_body = true;    // 180° with symmetry planes, else 360° periodic
+  double wall_spacing = 0.0;
+  double growth_limit = 0.0;
   // Radial gap to the outer boundary in the base plane; 0 = automatic.
   double outer_gap = 0.0;
   int smoothing_iterations = 0;
-  double mach = 2.0;
-  double gamma = 1.4;
+  double mach = 0.0;
+  double gamma = 0.0;
   double reference_length = 1.0;
 };
 

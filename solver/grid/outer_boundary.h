@@ -30,7 +30,7 @@ ShockEstimate EstimateShock(const geometry::BodyOfRevolution& body, double mach,
 
 struct OuterBoundaryRequest {
   double mach = 0.0;
-  double gamma = 1.4;
+  double gamma = 0.0;
   double reference_length = 1.0;
   // Radial gap between the body's shoulder and the outer boundary in the
   // base plane, geometry units; 0 = choose one.

@@ -30,6 +30,15 @@ double SmoothStep(double t) {
 
 absl::StatusOr<StructuredGrid> GenerateSectionGrid(
     const geometry::SectionShape& section, const SectionGridOptions& options) {
+  // The options carry no defaults (spec:: fills them): catch one left out.
+  if (options.around < 4 || options.normal < 2 ||
+      !(options.wall_spacing > 0.0) || !(options.growth_limit > 1.0)) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "section grid options: around %d (>= 4), normal %d (>= 2), "
+        "wall_spacing %g (> 0), growth_limit %g (> 1)",
+        options.around, options.normal, options.wall_spacing,
+        options.growth_limit));
+  }
   const double chord = section.Chord();
   const double radius = options.far_field_radius > 0.0
                             ? options.far_field_radius

@@ -7,12 +7,15 @@
 
 namespace dynderiv::grid {
 
-// Lengths in geometry units.
+// Lengths in geometry units. The cell counts, spacing and growth limit have
+// no defaults: spec/case_defaults.cc is the one place a case default is
+// written, and spec:: fills every field from the resolved case; other
+// callers (tests, benchmarks) set them.
 struct SectionGridOptions {
-  int around = 128;  // cells around the contour (i)
-  int normal = 64;   // cells from the wall outward (k)
-  double wall_spacing = 2e-3;
-  double growth_limit = 1.15;
+  int around = 0;  // cells around the contour (i)
+  int normal = 0;  // cells from the wall outward (k)
+  double wall_spacing = 0.0;
+  double growth_limit = 0.0;
   // Radius of the circular far field about mid-chord; 0 = 10 chords.
   double far_field_radius = 0.0;
   int smoothing_iterations = 0;

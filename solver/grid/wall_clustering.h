@@ -13,7 +13,7 @@ namespace dynderiv::grid {
 struct WallClustering {
   int cells = 0;
   double first_spacing = 0.0;
-  double growth_limit = 1.15;
+  double growth_limit = 0.0;  // REQUIRES: > 1
 };
 
 // Distances from the wall of the cells + 1 points, 0 first, `length` last.

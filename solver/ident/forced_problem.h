@@ -35,9 +35,13 @@ struct ForcedOptions {
   // Whole periodic cycles required.
   int min_cycles = 1;
   // Relative deviation from the last cycle under which a cycle is periodic.
-  double periodicity_tolerance = 0.002;
+  // REQUIRES: > 0. Like the next one it has no defaults: spec/case_defaults.cc
+  // is the one place a case default is written, and spec:: fills every field
+  // from the resolved case; other callers (tests, benchmarks) set them.
+  double periodicity_tolerance = 0.0;
   // Warn when √(|C2|² + |C3|²) / |C1| of a response exceeds this.
-  double harmonic_warning_ratio = 0.05;
+  // REQUIRES: > 0.
+  double harmonic_warning_ratio = 0.0;
 };
 
 // A forced-motion history cut to whole periodic cycles, with the regressors

@@ -186,6 +186,13 @@ std::string DefaultValueText(const FieldDefault& row) {
   return t;
 }
 
+double DefaultNumber(absl::string_view path) {
+  for (const FieldDefault& d : CaseDefaults()) {
+    if (d.path == path && d.scope == S::kAlways) return d.number;
+  }
+  return 0.0;
+}
+
 std::string DefaultText(absl::string_view path) {
   std::vector<std::string> texts;
   for (const FieldDefault& d : CaseDefaults()) {

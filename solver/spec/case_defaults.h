@@ -53,6 +53,11 @@ void ApplyDefaults(v1::CaseSpec* spec);
 // .duration".
 std::string DefaultValueText(const FieldDefault& row);
 
+// The number of `path`'s row that holds for every case (scope kAlways),
+// for callers without a case spec (`dynderiv identify` on a history).
+// REQUIRES: the table has such a row (a test walks the callers' paths).
+double DefaultNumber(absl::string_view path);
+
 // The default of `path` for messages and the docs, its rows joined by
 // " or " ("64 or 128"); "" when the table has none.
 std::string DefaultText(absl::string_view path);

@@ -8,6 +8,7 @@
 #include "solver/ident/forced_methods.h"
 #include "solver/ident/free_methods.h"
 #include "solver/ident/method_selection.h"
+#include "solver/spec/case_defaults.h"
 #include "solver/spec/field_checks.h"
 #include "solver/spec/motion_from_spec.h"
 
@@ -226,6 +227,15 @@ absl::StatusOr<RunPlan> MakeRunPlan(const v1::CaseSpec& spec) {
 ident::Normalization NormalizationOf(const v1::IdentificationSpec& spec) {
   return spec.normalization() == v1::L_OVER_2V ? ident::Normalization::kLOver2V
                                                : ident::Normalization::kLOverV;
+}
+
+ident::ForcedOptions DefaultForcedOptions() {
+  ident::ForcedOptions o;
+  o.periodicity_tolerance =
+      DefaultNumber("identification.periodicity_tolerance");
+  o.harmonic_warning_ratio =
+      DefaultNumber("identification.harmonic_warning_ratio");
+  return o;
 }
 
 ident::ForcedOptions ForcedOptionsOf(const RunPlan& plan) {

@@ -67,6 +67,10 @@ absl::StatusOr<RunPlan> MakeRunPlan(const v1::CaseSpec& spec);
 // identification.normalization as the identification's enum.
 ident::Normalization NormalizationOf(const v1::IdentificationSpec& spec);
 
+// Forced-identification options for a history without a case spec
+// (`dynderiv identify`): the thresholds a case gets by default.
+ident::ForcedOptions DefaultForcedOptions();
+
 // The forced-motion identification options of a plan (pitch, plunge, flap).
 ident::ForcedOptions ForcedOptionsOf(const RunPlan& plan);
 

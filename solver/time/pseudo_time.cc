@@ -19,6 +19,14 @@ absl::StatusOr<ConvergenceReport> IterateToConvergence(
     LuSgsSolver& solver, std::vector<double>& u,
     const PseudoTimeControls& controls, const PhysicalTimeTerms* physical,
     const IterationObserver& observer, const CoupledUpdate& coupled) {
+  if (!(controls.cfl > 0.0) || controls.max_iterations < 1 ||
+      !(controls.residual_drop > 0.0)) {
+    return absl::InvalidArgumentError(absl::StrCat(
+        "pseudo-time controls: cfl = ", controls.cfl,
+        " (must be > 0), max_iterations = ", controls.max_iterations,
+        " (>= 1), residual_drop = ", controls.residual_drop,
+        " (> 0); a caller outside spec:: must set each"));
+  }
   ConvergenceReport report;
   for (int it = 1; it <= controls.max_iterations; ++it) {
     auto step = solver.Iterate(u, RampedCfl(controls, it - 1), physical);

@@ -10,15 +10,20 @@
 namespace dynderiv::time {
 
 // Pseudo-time iteration controls (numerics.cfl, cfl_start,
-// cfl_ramp_iterations, and the iteration cap and residual drop).
+// cfl_ramp_iterations, and the iteration cap and residual drop). There are
+// no defaults: spec/case_defaults.cc is the one place a case default is
+// written, and spec:: fills every field from the resolved case; other
+// callers (tests, benchmarks) set them.
+// REQUIRES: cfl > 0, max_iterations >= 1, residual_drop > 0 (checked by
+// IterateToConvergence); cfl_ramp_iterations 0 means no ramp.
 struct PseudoTimeControls {
-  double cfl = 5.0;
-  double cfl_start = 1.0;
-  int cfl_ramp_iterations = 50;
-  int max_iterations = 2000;
+  double cfl = 0.0;
+  double cfl_start = 0.0;
+  int cfl_ramp_iterations = 0;
+  int max_iterations = 0;
   // Stop when the residual has fallen this many orders below the first
   // iteration's.
-  double residual_drop = 6.0;
+  double residual_drop = 0.0;
 };
 
 struct ConvergenceReport {

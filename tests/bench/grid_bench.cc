@@ -24,6 +24,7 @@ grid::BodyGridOptions AnsrOptions(int axial) {
   o.wall_spacing = 2e-3;
   o.growth_limit = 1.15;
   o.mach = 2.5;
+  o.gamma = 1.4;
   return o;
 }
 

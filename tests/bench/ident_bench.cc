@@ -3,6 +3,7 @@
 
 #include "solver/ident/forced_identification.h"
 #include "solver/ident/free_identification.h"
+#include "solver/spec/run_plan.h"
 #include "tests/support/synthetic_history.h"
 
 namespace dynderiv {
@@ -14,7 +15,7 @@ void BM_ForcedAllMethods(benchmark::State& state) {
   s.samples_per_cycle = static_cast<int>(state.range(0));
   s.noise = 0.01;
   const ident::TimeHistory h = testing::MakeForcedHistory(s);
-  ident::ForcedOptions o;
+  ident::ForcedOptions o = dynderiv::spec::DefaultForcedOptions();
   for (auto _ : state) {
     auto r = ident::IdentifyForced(h, o);
     benchmark::DoNotOptimize(r);

@@ -76,6 +76,7 @@ TEST_P(FreestreamSchemeTest, UniformFlowStaysUniformFor100Steps) {
                   Eigen::Vector3d(0.3, -0.2, 0.25));
   const IdealGas gas{1.4};
   SchemeOptions scheme;
+  scheme.entropy_fix = 0.1;  // Harten's δ for Roe (the case default)
   scheme.flux = GetParam();
   scheme.limiter = GetParam() == SchemeOptions::Flux::kRoe
                        ? SchemeOptions::Limiter::kVanAlbada
@@ -132,6 +133,7 @@ void ExpectPreserved(FlowBlock& block, const Primitive& inf,
   for (auto flux :
        {SchemeOptions::Flux::kStegerWarming, SchemeOptions::Flux::kRoe}) {
     SchemeOptions scheme;
+    scheme.entropy_fix = 0.1;  // Harten's δ for Roe (the case default)
     scheme.flux = flux;
     ResidualEvaluator residual(block, gas, scheme, inf);
     time::LuSgsSolver lusgs(residual);
@@ -181,6 +183,7 @@ TEST(FreestreamPreservationTest, AxisSymmetryOutflowFarFieldOnAPitchingCone) {
   o.wall_spacing = 0.02;
   o.growth_limit = 1.3;
   o.mach = 2.0;
+  o.gamma = 1.4;
   auto grid = grid::GenerateBodyOfRevolutionGrid(**body, o);
   ASSERT_TRUE(grid.ok()) << grid.status();
   for (auto& patch : grid->patches) {

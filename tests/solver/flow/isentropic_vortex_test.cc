@@ -51,6 +51,7 @@ double DensityError(int n, bool moving, SchemeOptions::Flux flux) {
   FlowBlock block(grid.blocks[0], grid.patches, Eigen::Vector3d::Zero());
   const IdealGas gas{kGamma};
   SchemeOptions scheme;
+  scheme.entropy_fix = 0.1;  // Harten's δ for Roe (the case default)
   scheme.flux = flux;
   scheme.limiter = SchemeOptions::Limiter::kNone;
   const Primitive inf = FreestreamState(1.0 / std::sqrt(kGamma), kGamma, 0, 0);

@@ -86,7 +86,11 @@ TEST(RobustnessTest, NonPhysicalStateNamesStepIterationAndCell) {
   // Negative internal energy in one cell.
   u[flow::kVars * block.Cell(3, 0, 5) + 4] = 0.1 * q[4] - 1.0;
   time::PseudoTimeControls inner;
+  inner.cfl = 5.0;
+  inner.cfl_start = 1.0;
+  inner.cfl_ramp_iterations = 50;
   inner.max_iterations = 5;
+  inner.residual_drop = 6.0;
   time::DualTimeStepper stepper(lusgs, inner);
   auto step = stepper.Step(u, 0.1);
   ASSERT_FALSE(step.ok());

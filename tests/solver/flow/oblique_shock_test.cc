@@ -55,6 +55,7 @@ TEST_P(ObliqueShockTest, ShockAngleAndPressureRatio) {
   FlowBlock block(grid.blocks[0], grid.patches, Eigen::Vector3d::Zero());
   const IdealGas gas{kGamma};
   SchemeOptions scheme;
+  scheme.entropy_fix = 0.1;  // Harten's δ for Roe (the case default)
   scheme.flux = GetParam().flux;
   scheme.limiter = GetParam().limiter;
   const Primitive inf = FreestreamState(mach, kGamma, 0.0, 0.0);
@@ -67,6 +68,8 @@ TEST_P(ObliqueShockTest, ShockAngleAndPressureRatio) {
   }
   time::PseudoTimeControls controls;
   controls.cfl = 10.0;
+  controls.cfl_start = 1.0;
+  controls.cfl_ramp_iterations = 50;
   controls.max_iterations = 1500;
   controls.residual_drop = 8.0;
   auto report = time::IterateToConvergence(lusgs, u, controls, nullptr);

@@ -62,6 +62,7 @@ BodyGridOptions Options(double mach, int axial, int circumferential,
   o.wall_spacing = 2e-3;
   o.growth_limit = 1.2;
   o.mach = mach;
+  o.gamma = 1.4;
   return o;
 }
 
@@ -180,6 +181,7 @@ TEST(BodyGridConvergenceTest, AreaAndVolumeConvergeAtSecondOrder) {
       // The outer boundary the generator builds (same request).
       OuterBoundaryRequest request;
       request.mach = options.mach;
+      request.gamma = options.gamma;
       request.min_front_gap = 2.0 * options.normal * options.wall_spacing;
       auto outer = MakeOuterBoundary(*body, request);
       ASSERT_TRUE(outer.ok());

@@ -27,7 +27,9 @@ std::vector<StructuredBlock> TwoBlocks() {
   o.circumferential = 6;
   o.normal = 22;
   o.wall_spacing = 0.01;
+  o.growth_limit = 1.15;
   o.mach = 3.0;
+  o.gamma = 1.4;
   auto a = GenerateBodyOfRevolutionGrid(**body, o);
   auto section = geometry::MakeSection(
       {.shape = geometry::SectionParams::Shape::kNaca4Digit,
@@ -38,6 +40,7 @@ std::vector<StructuredBlock> TwoBlocks() {
   so.normal = 26;
   so.far_field_radius = 4.0;
   so.wall_spacing = 0.02;
+  so.growth_limit = 1.15;
   auto b = GenerateSectionGrid(**section, so);
   EXPECT_TRUE(a.ok() && b.ok());
   return {a->blocks[0], b->blocks[0]};

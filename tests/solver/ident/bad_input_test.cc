@@ -8,6 +8,7 @@
 
 #include "solver/ident/forced_identification.h"
 #include "solver/ident/free_identification.h"
+#include "solver/spec/run_plan.h"
 #include "tests/support/synthetic_history.h"
 
 namespace dynderiv::ident {
@@ -17,7 +18,8 @@ using testing::ForcedSignal;
 using ::testing::HasSubstr;
 using testing::MakeForcedHistory;
 
-absl::Status Forced(const TimeHistory& h, ForcedOptions o = {}) {
+absl::Status Forced(const TimeHistory& h,
+                    ForcedOptions o = spec::DefaultForcedOptions()) {
   return IdentifyForced(h, o).status();
 }
 
@@ -53,7 +55,7 @@ TEST(BadInputTest, TooFewCycles) {
   for (const auto& name : one.ChannelNames()) {
     ch[name] = {one.Channel(name).begin(), one.Channel(name).begin() + 60};
   }
-  ForcedOptions o;
+  ForcedOptions o = spec::DefaultForcedOptions();
   o.reduced_frequency = s.k;
   const absl::Status status = Forced(TimeHistory(t, ch), o);
   EXPECT_THAT(status.message(), HasSubstr("forcing cycles"));
@@ -90,7 +92,7 @@ TEST(BadInputTest, ZeroAmplitude) {
   const absl::Status s =
       Forced(WithChannel(h, "alpha_deg", std::vector<double>(h.size(), 2.0)));
   EXPECT_THAT(s.message(), HasSubstr("amplitude is zero"));
-  ForcedOptions o;
+  ForcedOptions o = spec::DefaultForcedOptions();
   o.amplitude_deg = 0.0;
   EXPECT_THAT(Forced(h, o).message(),
               HasSubstr("amplitude_deg must be in (0, 90] (got 0)"));
@@ -100,7 +102,7 @@ TEST(BadInputTest, ZeroAmplitude) {
 
 TEST(BadInputTest, UnknownOrRepeatedMethod) {
   const TimeHistory h = MakeForcedHistory(ForcedSignal{});
-  ForcedOptions o;
+  ForcedOptions o = spec::DefaultForcedOptions();
   o.methods = {"fft", "wavelet"};
   const absl::Status s = Forced(h, o);
   EXPECT_THAT(s.message(),

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <string>
 
+#include "solver/spec/run_plan.h"
 #include "tests/support/synthetic_history.h"
 
 namespace dynderiv::ident {
@@ -68,7 +69,7 @@ TEST_P(NoiseFreeTest, EveryMethodIsExact) {
   s.jitter = GetParam().jitter;
   s.samples_per_cycle = 73;  // non-integer samples per window quarter
   const TimeHistory h = MakeForcedHistory(s);
-  ForcedOptions o;
+  ForcedOptions o = spec::DefaultForcedOptions();
   o.motion = s.motion;
   if (!GetParam().estimate_k) o.reduced_frequency = s.k;
   auto r = IdentifyForced(h, o);
@@ -117,7 +118,7 @@ TEST_P(NoisyTest, RobustToNoiseTransientAndHarmonic) {
   s.transient_cycles = 0.4;
   s.jitter = 0.3;
   const TimeHistory h = MakeForcedHistory(s);
-  ForcedOptions o;
+  ForcedOptions o = spec::DefaultForcedOptions();
   o.motion = s.motion;
   auto r = IdentifyForced(h, o);
   ASSERT_TRUE(r.ok()) << r.status();
@@ -162,7 +163,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(ForcedIdentificationTest, RatesComePerLOverVAndConvertOnceToLOver2V) {
   ForcedSignal s;
   const TimeHistory h = MakeForcedHistory(s);
-  ForcedOptions o;
+  ForcedOptions o = spec::DefaultForcedOptions();
   o.methods = {"fft"};
   auto per_l_v = IdentifyForced(h, o);
   ASSERT_TRUE(per_l_v.ok()) << per_l_v.status();
@@ -193,7 +194,7 @@ TEST(ForcedIdentificationTest, MotionFromGivenParametersWithoutMotionColumn) {
   ForcedSignal s;
   TimeHistory full = MakeForcedHistory(s);
   const TimeHistory h(full.time(), {{"Cm", full.Channel("Cm")}});
-  ForcedOptions o;
+  ForcedOptions o = spec::DefaultForcedOptions();
   o.reduced_frequency = s.k;
   o.amplitude_deg = s.amplitude_deg;
   o.mean_deg = s.mean_deg;
@@ -206,7 +207,7 @@ TEST(ForcedIdentificationTest, MotionFromGivenParametersWithoutMotionColumn) {
 
 TEST(ForcedIdentificationTest, FixedTransientCyclesAreDiscarded) {
   ForcedSignal s;
-  ForcedOptions o;
+  ForcedOptions o = spec::DefaultForcedOptions();
   o.transient_cycles = 2;
   auto r = IdentifyForced(MakeForcedHistory(s), o);
   ASSERT_TRUE(r.ok());
@@ -218,7 +219,7 @@ TEST(ForcedIdentificationTest, FixedTransientCyclesAreDiscarded) {
 }
 
 TEST(ForcedIdentificationTest, MethodSubsetKeepsRegistryOrder) {
-  ForcedOptions o;
+  ForcedOptions o = spec::DefaultForcedOptions();
   o.methods = {"regression", "integral"};
   auto r = IdentifyForced(MakeForcedHistory(ForcedSignal{}), o);
   ASSERT_TRUE(r.ok());

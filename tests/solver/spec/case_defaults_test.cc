@@ -90,5 +90,18 @@ TEST(CaseDefaultsTest, EveryRowNamesARealFieldAndReadsInItsText) {
   EXPECT_EQ(empty.flow().model(), v1::FlowSpec::EULER);
 }
 
+// `dynderiv identify` (no case spec) takes its thresholds by path: each
+// path it asks for has a row for every case, equal to what a case gets.
+TEST(CaseDefaultsTest, DefaultNumberOfThePathsWithoutACase) {
+  v1::CaseSpec empty;
+  ApplyDefaults(&empty);
+  EXPECT_EQ(DefaultNumber("identification.periodicity_tolerance"),
+            empty.identification().periodicity_tolerance());
+  EXPECT_EQ(DefaultNumber("identification.harmonic_warning_ratio"),
+            empty.identification().harmonic_warning_ratio());
+  EXPECT_GT(DefaultNumber("identification.periodicity_tolerance"), 0.0);
+  EXPECT_EQ(DefaultNumber("grid.axial"), 0.0);  // scoped rows only
+}
+
 }  // namespace
 }  // namespace dynderiv::spec
