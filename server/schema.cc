@@ -1,16 +1,58 @@
 #include "server/schema.h"
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "absl/strings/str_cat.h"
+#include "server/spec_hash.h"
+#include "solver/spec/resolved_case.h"
 #include "solver/status/status_macros.h"
 
 namespace dynderiv::server {
 namespace {
 
-// Migration N takes user_version N-1 to N. Append only: a released
-// migration is never edited.
-constexpr const char* kMigrations[] = {
+// Rehashes every stored spec with the one canonical form of round 2
+// (solver/spec/canonical_spec.h: defaults applied, so an explicit default
+// and an omitted field hash alike). Without it a resubmission of a case
+// stored before would not find it. A spec that no longer resolves keeps its
+// hash: no new submission, which must resolve, can match it anyway.
+absl::Status RehashSpecs(Database& db) {
+  auto select = db.Prepare("SELECT id, spec FROM cases");
+  if (!select.ok()) return select.status();
+  std::vector<std::pair<int64_t, std::string>> rows;
+  for (;;) {
+    auto row = (*select)->Step();
+    if (!row.ok()) return row.status();
+    if (!*row) break;
+    rows.emplace_back((*select)->Int(0), (*select)->Blob(1));
+  }
+  spec::ResolveOptions cheap;
+  cheap.build_grid = false;
+  for (const auto& [id, bytes] : rows) {
+    v1::CaseSpec spec;
+    if (!spec.ParseFromString(bytes)) continue;
+    auto resolved = spec::ResolveCase(spec, cheap);
+    if (!resolved.ok()) continue;
+    auto update = db.Prepare("UPDATE cases SET spec_hash = ? WHERE id = ?");
+    if (!update.ok()) return update.status();
+    (*update)
+        ->Bind(1, CanonicalSpecHash(resolved->canonical_bytes))
+        .Bind(2, id);
+    RETURN_IF_ERROR((*update)->Run());
+  }
+  return absl::OkStatus();
+}
+
+// Migration N takes user_version N-1 to N: its SQL, then its code. Append
+// only: a released migration is never edited.
+struct Migration {
+  const char* sql;
+  absl::Status (*code)(Database&);
+};
+const Migration kMigrations[] = {
     // 1: cases, tags, samples, residuals, derivatives, events.
-    R"sql(
+    {R"sql(
 CREATE TABLE cases (
   id INTEGER PRIMARY KEY,
   name TEXT NOT NULL,
@@ -93,6 +135,9 @@ CREATE TABLE events (
   PRIMARY KEY (case_id, sequence)
 ) WITHOUT ROWID;
 )sql",
+     nullptr},
+    // 2: spec hashes of the canonical form (issue 13).
+    {nullptr, &RehashSpecs},
 };
 
 constexpr int kMigrationCount = sizeof(kMigrations) / sizeof(kMigrations[0]);
@@ -110,7 +155,7 @@ absl::StatusOr<int> SchemaVersion(Database& db) {
   return version;
 }
 
-absl::Status MigrateSchema(Database& db) {
+absl::Status MigrateSchema(Database& db, int target) {
   auto version = SchemaVersion(db);
   if (!version.ok()) return version.status();
   if (*version > kSchemaVersion) {
@@ -118,9 +163,14 @@ absl::Status MigrateSchema(Database& db) {
         "the database has schema version ", *version, "; this dynderivd ",
         "understands up to ", kSchemaVersion, " (upgrade dynderivd)"));
   }
-  for (int v = *version; v < kSchemaVersion; ++v) {
+  for (int v = *version; v < target; ++v) {
     absl::Status s = db.WriteTransaction([&] {
-      RETURN_IF_ERROR(db.Exec(kMigrations[v]));
+      if (kMigrations[v].sql != nullptr) {
+        RETURN_IF_ERROR(db.Exec(kMigrations[v].sql));
+      }
+      if (kMigrations[v].code != nullptr) {
+        RETURN_IF_ERROR(kMigrations[v].code(db));
+      }
       // PRAGMA takes no bound parameters; the value is our own constant.
       return db.Exec(absl::StrCat("PRAGMA user_version = ", v + 1).c_str());
     });

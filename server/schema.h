@@ -7,12 +7,13 @@
 namespace dynderiv::server {
 
 // The store's schema version this build writes.
-inline constexpr int kSchemaVersion = 1;
+inline constexpr int kSchemaVersion = 2;
 
-// Brings the database to kSchemaVersion by applying each migration after
-// PRAGMA user_version in its own transaction. FAILED_PRECONDITION for a
-// database written by a newer dynderiv (never downgraded in place).
-absl::Status MigrateSchema(Database& db);
+// Brings the database to `target` (kSchemaVersion; tests stop earlier) by
+// applying each migration after PRAGMA user_version in its own
+// transaction. FAILED_PRECONDITION for a database written by a newer
+// dynderiv (never downgraded in place).
+absl::Status MigrateSchema(Database& db, int target = kSchemaVersion);
 
 // PRAGMA user_version of `db`.
 absl::StatusOr<int> SchemaVersion(Database& db);

@@ -10,6 +10,8 @@
 #include "server/derivative_store.h"
 #include "server/history_store.h"
 #include "server/schema.h"
+#include "server/spec_hash.h"
+#include "solver/spec/resolved_case.h"
 #include "tests/server/server_test_support.h"
 
 namespace dynderiv::server {
@@ -68,6 +70,56 @@ TEST_F(CaseStoreTest, MigratesOnceAndRefusesANewerSchema) {
   auto newer = ConnectionPool::Open(path_.string());
   EXPECT_EQ(newer.status().code(), absl::StatusCode::kFailedPrecondition);
   EXPECT_THAT(newer.status().message(), HasSubstr("schema version 99"));
+}
+
+// A store written by round 1 hashed the spec as submitted; migration 2
+// rehashes it in the canonical form, so the same case submitted now (its
+// defaults applied) finds the stored one.
+TEST(SchemaMigrationTest, VersionTwoRehashesStoredSpecs) {
+  const auto path = test::FreshDatabasePath("dynderiv_rehash_");
+  auto db = Database::Open(path.string());
+  ASSERT_TRUE(db.ok()) << db.status();
+  ASSERT_TRUE(MigrateSchema(**db, 1).ok());
+  const v1::CaseSpec spec = test::DemoSpec();
+  const std::string good = spec.SerializeAsString();
+  const std::string bad = "not a spec";
+  for (const std::string* bytes : {&good, &bad}) {
+    auto insert = (*db)->Prepare(
+        "INSERT INTO cases (name, spec, spec_hash, state, priority, owner, "
+        "submit_time, geometry_family, motion, mach, alpha_deg, "
+        "reduced_frequency, amplitude_deg, cg_x_fraction, grid_cells) VALUES "
+        "('round 1', ?, 'old', ?, 0, 'x', 0, 0, 'pitch', 2.5, 0, 0.1, 1, 0.6, "
+        "20480)");
+    ASSERT_TRUE(insert.ok()) << insert.status();
+    (*insert)
+        ->BindBlob(1, bytes->data(), bytes->size())
+        .Bind(2, int64_t{v1::SUCCEEDED});
+    ASSERT_TRUE((*insert)->Run().ok());
+  }
+  ASSERT_TRUE(MigrateSchema(**db).ok());
+  EXPECT_EQ(*SchemaVersion(**db), 2);
+  db->reset();
+
+  spec::ResolveOptions cheap;
+  cheap.build_grid = false;
+  auto resolved = spec::ResolveCase(spec, cheap);
+  ASSERT_TRUE(resolved.ok()) << resolved.status();
+  const std::string now = CanonicalSpecHash(resolved->canonical_bytes);
+  auto pool = ConnectionPool::Open(path.string());
+  ASSERT_TRUE(pool.ok()) << pool.status();
+  CaseStore cases(**pool);
+  auto found = cases.FindExisting("", now, false);
+  ASSERT_TRUE(found.ok()) << found.status();
+  ASSERT_TRUE(found->has_value());
+  EXPECT_EQ((*found)->id(), "c-000001");
+  EXPECT_EQ((*found)->spec_hash(), now);
+  // The row whose spec does not parse keeps its hash.
+  auto raw = Database::Open(path.string());
+  ASSERT_TRUE(raw.ok());
+  auto hash = (*raw)->Prepare("SELECT spec_hash FROM cases WHERE id = 2");
+  ASSERT_TRUE(hash.ok());
+  ASSERT_TRUE(*(*hash)->Step());
+  EXPECT_EQ((*hash)->Text(0), "old");
 }
 
 TEST_F(CaseStoreTest, RequestIdAndSpecHashReturnTheExistingCase) {
