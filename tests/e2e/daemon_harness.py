@@ -7,6 +7,7 @@ The daemon listens on 127.0.0.1 with a port it picks (its log line
 "serving dynderiv.v1 on ADDR" gives it); its store and checkpoints live in
 `scratch`, so a second Daemon on the same directory is a restart.
 """
+import atexit
 import json
 import os
 import pathlib
@@ -101,6 +102,9 @@ class Daemon:
                     self.address = m.group(1)
                     ready.set()
         threading.Thread(target=pump, daemon=True).start()
+        # A failed check exits the test at once; the daemon must not
+        # outlive it (ctest would wait on its pipes until the timeout).
+        atexit.register(self._kill_if_alive)
         if not ready.wait(timeout):
             self.process.kill()
             fail("dynderivd did not start:\n" + "".join(self.log))
@@ -116,6 +120,11 @@ class Daemon:
     def terminate(self, timeout=60):
         self.process.send_signal(signal.SIGTERM)
         return self.process.wait(timeout)
+
+    def _kill_if_alive(self):
+        if self.alive():
+            self.process.kill()
+            self.process.wait()
 
     def alive(self):
         return self.process is not None and self.process.poll() is None
