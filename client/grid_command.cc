@@ -104,14 +104,13 @@ absl::StatusOr<GridReport> MakeGrid(const GridFlags& flags) {
     return absl::InvalidArgumentError(
         absl::StrCat("--max-cells ", flags.max_cells, " must be >= 1"));
   }
-  auto case_spec = spec::ReadCaseFile(flags.case_file);
-  if (!case_spec.ok()) return case_spec.status();
+  ASSIGN_OR_RETURN(auto case_spec, spec::ReadCaseFile(flags.case_file));
   // The grid's part of the case, with the run's defaults; the grid may
   // have several blocks (the flow solver's limit is not this command's).
   spec::ResolveOptions options;
   options.build_grid = false;
   options.grid_only = true;
-  auto resolved = spec::ResolveCase(*case_spec, options);
+  auto resolved = spec::ResolveCase(case_spec, options);
   if (!resolved.ok()) {
     return WithMessagePrefix(resolved.status(), flags.case_file);
   }

@@ -5,6 +5,7 @@
 
 #include "absl/strings/str_cat.h"
 #include "solver/spec/geometry_from_spec.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::server {
 namespace {
@@ -60,10 +61,9 @@ void CollectParameters(const google::protobuf::Message& message,
 absl::StatusOr<CaseIndex> IndexCase(const v1::CaseSpec& spec,
                                     const spec::RunPlan& plan,
                                     int64_t grid_cells) {
-  auto geometry = spec::GeometryFromSpec(spec.geometry());
-  if (!geometry.ok()) return geometry.status();
+  ASSIGN_OR_RETURN(auto geometry, spec::GeometryFromSpec(spec.geometry()));
   CaseIndex index;
-  index.family = FamilyOf(geometry->family);
+  index.family = FamilyOf(geometry.family);
   index.motion = spec::MotionKindName(plan.kind);
   index.mach = spec.flow().mach();
   index.alpha_deg = spec.flow().alpha_deg() + plan.mean_deg;
@@ -72,11 +72,11 @@ absl::StatusOr<CaseIndex> IndexCase(const v1::CaseSpec& spec,
                             ? spec.motion().free().initial_deg()
                             : plan.amplitude_deg;
   const double x = spec.reference().moment_center().x();
-  if (geometry->body) {
+  if (geometry.body) {
     index.cg_x_fraction =
-        (x - geometry->body->NoseX()) / geometry->body->Length();
-  } else if (geometry->natural_length > 0.0) {
-    index.cg_x_fraction = x / geometry->natural_length;
+        (x - geometry.body->NoseX()) / geometry.body->Length();
+  } else if (geometry.natural_length > 0.0) {
+    index.cg_x_fraction = x / geometry.natural_length;
   }
   index.grid_cells = grid_cells;
   const auto* reflection = spec.geometry().GetReflection();

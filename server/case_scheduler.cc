@@ -8,26 +8,23 @@
 #include "server/server_log.h"
 #include "server/spec_hash.h"
 #include "solver/status/field_violation.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::server {
 
 absl::Status CaseScheduler::Recover() {
-  auto stale = cases_.IdsInState(v1::RUNNING);
-  if (!stale.ok()) return stale.status();
-  for (int64_t id : *stale) {
-    auto e = cases_.Transition(id, v1::QUEUED);
-    if (!e.ok()) return e.status();
+  ASSIGN_OR_RETURN(auto stale, cases_.IdsInState(v1::RUNNING));
+  for (int64_t id : stale) {
+    RETURN_IF_ERROR(cases_.Transition(id, v1::QUEUED).status());
     LogInfo(FormatCaseId(id),
             ": was running when the daemon stopped; queued to resume");
   }
-  auto queued = cases_.IdsInState(v1::QUEUED);
-  if (!queued.ok()) return queued.status();
-  for (int64_t id : *queued) {
-    auto c = cases_.Get(id);
-    if (!c.ok()) return c.status();
-    queue_.Push(id, c->priority());
+  ASSIGN_OR_RETURN(auto queued, cases_.IdsInState(v1::QUEUED));
+  for (int64_t id : queued) {
+    ASSIGN_OR_RETURN(auto c, cases_.Get(id));
+    queue_.Push(id, c.priority());
   }
-  if (!queued->empty()) LogInfo(queued->size(), " queued cases recovered");
+  if (!queued.empty()) LogInfo(queued.size(), " queued cases recovered");
   return absl::OkStatus();
 }
 
@@ -113,21 +110,19 @@ absl::StatusOr<SubmitOutcome> CaseScheduler::Admit(
   // A repeat of an accepted request is answered even when the queue is
   // full; only a new case needs room.
   c.may_insert = queue_.HasRoom();
-  auto outcome = cases_.Insert(c);
-  if (!outcome.ok()) return outcome.status();
-  if (!outcome->existing) {
+  ASSIGN_OR_RETURN(auto outcome, cases_.Insert(c));
+  if (!outcome.existing) {
     if (!c.may_insert) {
       return absl::ResourceExhaustedError(absl::StrCat(
           "the queue is full (", queue_.capacity(),
           " cases waiting); retry later, or raise limits.max_queue"));
     }
-    auto id = ParseCaseId(outcome->c.id(), "id");
-    if (!id.ok()) return id.status();
+    ASSIGN_OR_RETURN(auto id, ParseCaseId(outcome.c.id(), "id"));
     // Before the push: the worker that pops it takes the grid from here.
-    prepared_.Put(*id, std::move(prepared));
-    queue_.Push(*id, r.priority);
-    hub_.Notify(*id);
-    LogInfo(outcome->c.id(), ": queued \"", r.spec.name(), "\" for ", r.owner,
+    prepared_.Put(id, std::move(prepared));
+    queue_.Push(id, r.priority);
+    hub_.Notify(id);
+    LogInfo(outcome.c.id(), ": queued \"", r.spec.name(), "\" for ", r.owner,
             " (priority ", r.priority, "; grid of ", c.index.grid_cells,
             " cells built at submission)");
   }
@@ -136,16 +131,14 @@ absl::StatusOr<SubmitOutcome> CaseScheduler::Admit(
 
 absl::StatusOr<v1::Case> CaseScheduler::Cancel(int64_t id,
                                                const Requester& who) {
-  auto c = cases_.Get(id);
-  if (!c.ok()) return c.status();
-  if (!who.admin && c->owner() != who.name) {
+  ASSIGN_OR_RETURN(auto c, cases_.Get(id));
+  if (!who.admin && c.owner() != who.name) {
     return absl::PermissionDeniedError(
-        absl::StrCat("case ", c->id(), " belongs to ", c->owner(),
+        absl::StrCat("case ", c.id(), " belongs to ", c.owner(),
                      "; cancelling another's case needs the admin role"));
   }
-  auto event = cases_.CancelIfQueued(id);
-  if (!event.ok()) return event.status();
-  if (*event) {
+  ASSIGN_OR_RETURN(auto event, cases_.CancelIfQueued(id));
+  if (event) {
     queue_.Remove(id);
     hub_.Notify(id);
   } else if (!workers_.Cancel(id, absl::StrCat("cancelled by ", who.name))) {
@@ -157,7 +150,7 @@ absl::StatusOr<v1::Case> CaseScheduler::Cancel(int64_t id,
           v1::CaseState_Name(now->state()), "); nothing to cancel"));
     }
   }
-  LogInfo(c->id(), ": cancel requested by ", who.name);
+  LogInfo(c.id(), ": cancel requested by ", who.name);
   return cases_.Get(id);
 }
 

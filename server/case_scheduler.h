@@ -37,8 +37,8 @@ struct SchedulerOptions {
   // Threads that build the grids of new submissions, and how many
   // submissions may wait for one before the next is refused
   // (RESOURCE_EXHAUSTED, retry later).
-  int validation_threads = 1;
-  int max_validating = 32;
+  int validation_threads = 2;
+  int max_validating = 1024;
 };
 
 // The life of cases between the service and the workers: admission

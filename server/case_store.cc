@@ -58,14 +58,13 @@ absl::StatusOr<v1::Case> ReadCase(Database& db, Statement& stmt) {
     return Corrupt(id, "progress");
   }
   c.set_owner(stmt.Text(10));
-  auto tags = db.Prepare("SELECT tag FROM case_tags WHERE case_id = ?");
-  if (!tags.ok()) return tags.status();
-  (*tags)->Bind(1, id);
+  ASSIGN_OR_RETURN(auto tags,
+                   db.Prepare("SELECT tag FROM case_tags WHERE case_id = ?"));
+  tags->Bind(1, id);
   for (;;) {
-    auto row = (*tags)->Step();
-    if (!row.ok()) return row.status();
-    if (!*row) break;
-    c.add_tags((*tags)->Text(0));
+    ASSIGN_OR_RETURN(auto row, tags->Step());
+    if (!row) break;
+    c.add_tags(tags->Text(0));
   }
   return c;
 }
@@ -75,17 +74,15 @@ absl::StatusOr<v1::Case> ReadCaseById(Database& db, int64_t id) {
       absl::StrCat("SELECT ", kCaseColumns, " FROM cases WHERE id = ?"));
   if (!stmt.ok()) return stmt.status();
   (*stmt)->Bind(1, id);
-  auto row = (*stmt)->Step();
-  if (!row.ok()) return row.status();
-  if (!*row) return NotFound(id);
+  ASSIGN_OR_RETURN(auto row, (*stmt)->Step());
+  if (!row) return NotFound(id);
   return ReadCase(db, **stmt);
 }
 
 // The first id of a query returning one id column, if any row.
 absl::StatusOr<std::optional<int64_t>> FirstId(Statement& stmt) {
-  auto row = stmt.Step();
-  if (!row.ok()) return row.status();
-  if (!*row) return std::optional<int64_t>();
+  ASSIGN_OR_RETURN(auto row, stmt.Step());
+  if (!row) return std::optional<int64_t>();
   return std::optional<int64_t>(stmt.Int(0));
 }
 
@@ -110,22 +107,21 @@ absl::StatusOr<v1::CaseEvent> AppendIn(Database& db, int64_t id,
   RETURN_IF_ERROR((*insert)->Run());
   if (event.has_progress()) {
     const std::string progress = event.progress().SerializeAsString();
-    auto update = db.Prepare("UPDATE cases SET progress = ? WHERE id = ?");
-    if (!update.ok()) return update.status();
-    (*update)->BindBlob(1, progress.data(), progress.size()).Bind(2, id);
-    RETURN_IF_ERROR((*update)->Run());
+    ASSIGN_OR_RETURN(auto update,
+                     db.Prepare("UPDATE cases SET progress = ? WHERE id = ?"));
+    update->BindBlob(1, progress.data(), progress.size()).Bind(2, id);
+    RETURN_IF_ERROR(update->Run());
   }
   return event;
 }
 
 absl::StatusOr<v1::CaseState> StateIn(Database& db, int64_t id) {
-  auto stmt = db.Prepare("SELECT state FROM cases WHERE id = ?");
-  if (!stmt.ok()) return stmt.status();
-  (*stmt)->Bind(1, id);
-  auto row = (*stmt)->Step();
-  if (!row.ok()) return row.status();
-  if (!*row) return NotFound(id);
-  return static_cast<v1::CaseState>((*stmt)->Int(0));
+  ASSIGN_OR_RETURN(auto stmt,
+                   db.Prepare("SELECT state FROM cases WHERE id = ?"));
+  stmt->Bind(1, id);
+  ASSIGN_OR_RETURN(auto row, stmt->Step());
+  if (!row) return NotFound(id);
+  return static_cast<v1::CaseState>(stmt->Int(0));
 }
 
 absl::StatusOr<v1::CaseEvent> TransitionIn(Database& db, int64_t id,
@@ -143,10 +139,9 @@ absl::StatusOr<v1::CaseEvent> TransitionIn(Database& db, int64_t id,
             "error = ?3 WHERE id = ?4 AND ?2 IS NOT NULL"
           : "UPDATE cases SET state = ?1, end_time = ?2, error = ?3 WHERE id = "
             "?4";
-  auto stmt = db.Prepare(sql);
-  if (!stmt.ok()) return stmt.status();
-  (*stmt)->Bind(1, int64_t{to}).Bind(2, now).Bind(3, error).Bind(4, id);
-  RETURN_IF_ERROR((*stmt)->Run());
+  ASSIGN_OR_RETURN(auto stmt, db.Prepare(sql));
+  stmt->Bind(1, int64_t{to}).Bind(2, now).Bind(3, error).Bind(4, id);
+  RETURN_IF_ERROR(stmt->Run());
   if (db.Changes() == 0) return NotFound(id);
   v1::CaseEvent event;
   event.set_state(to);
@@ -160,10 +155,10 @@ absl::StatusOr<std::optional<int64_t>> ExistingId(Database& db,
                                                   const std::string& spec_hash,
                                                   bool force) {
   if (!request_id.empty()) {
-    auto stmt = db.Prepare("SELECT id FROM cases WHERE request_id = ?");
-    if (!stmt.ok()) return stmt.status();
-    (*stmt)->Bind(1, request_id);
-    auto id = FirstId(**stmt);
+    ASSIGN_OR_RETURN(auto stmt,
+                     db.Prepare("SELECT id FROM cases WHERE request_id = ?"));
+    stmt->Bind(1, request_id);
+    auto id = FirstId(*stmt);
     if (!id.ok() || id->has_value()) return id;
   }
   if (force) return std::optional<int64_t>();
@@ -189,12 +184,11 @@ bool IsFinished(v1::CaseState state) {
 absl::StatusOr<SubmitOutcome> CaseStore::Insert(const NewCase& c) {
   SubmitOutcome outcome;
   absl::Status s = pool_.Write([&](Database& db) -> absl::Status {
-    auto existing = ExistingId(db, c.request_id, c.spec_hash, c.force);
-    if (!existing.ok()) return existing.status();
-    if (*existing) {
-      auto found = ReadCaseById(db, **existing);
-      if (!found.ok()) return found.status();
-      outcome.c = *std::move(found);
+    ASSIGN_OR_RETURN(auto existing,
+                     ExistingId(db, c.request_id, c.spec_hash, c.force));
+    if (existing) {
+      ASSIGN_OR_RETURN(auto found, ReadCaseById(db, *existing));
+      outcome.c = std::move(found);
       outcome.existing = true;
       return absl::OkStatus();
     }
@@ -246,12 +240,10 @@ absl::StatusOr<SubmitOutcome> CaseStore::Insert(const NewCase& c) {
     }
     v1::CaseEvent event;
     event.set_state(v1::QUEUED);
-    auto logged = AppendIn(db, id, event);
-    if (!logged.ok()) return logged.status();
-    outcome.event = *std::move(logged);
-    auto stored = ReadCaseById(db, id);
-    if (!stored.ok()) return stored.status();
-    outcome.c = *std::move(stored);
+    ASSIGN_OR_RETURN(auto logged, AppendIn(db, id, event));
+    outcome.event = std::move(logged);
+    ASSIGN_OR_RETURN(auto stored, ReadCaseById(db, id));
+    outcome.c = std::move(stored);
     return absl::OkStatus();
   });
   if (!s.ok()) return s;
@@ -262,12 +254,10 @@ absl::StatusOr<std::optional<v1::Case>> CaseStore::FindExisting(
     const std::string& request_id, const std::string& spec_hash, bool force) {
   std::optional<v1::Case> c;
   absl::Status s = pool_.Read([&](Database& db) -> absl::Status {
-    auto id = ExistingId(db, request_id, spec_hash, force);
-    if (!id.ok()) return id.status();
-    if (!*id) return absl::OkStatus();
-    auto found = ReadCaseById(db, **id);
-    if (!found.ok()) return found.status();
-    c = *std::move(found);
+    ASSIGN_OR_RETURN(auto id, ExistingId(db, request_id, spec_hash, force));
+    if (!id) return absl::OkStatus();
+    ASSIGN_OR_RETURN(auto found, ReadCaseById(db, *id));
+    c = std::move(found);
     return absl::OkStatus();
   });
   if (!s.ok()) return s;
@@ -277,9 +267,8 @@ absl::StatusOr<std::optional<v1::Case>> CaseStore::FindExisting(
 absl::StatusOr<v1::Case> CaseStore::Get(int64_t id) {
   v1::Case c;
   absl::Status s = pool_.Read([&](Database& db) -> absl::Status {
-    auto found = ReadCaseById(db, id);
-    if (!found.ok()) return found.status();
-    c = *std::move(found);
+    ASSIGN_OR_RETURN(auto found, ReadCaseById(db, id));
+    c = std::move(found);
     return absl::OkStatus();
   });
   if (!s.ok()) return s;
@@ -303,32 +292,28 @@ absl::StatusOr<v1::ListCasesResponse> CaseStore::List(
   sql += " ORDER BY id LIMIT ?";
   int64_t after = 0;
   if (!r.page_token().empty()) {
-    auto id = ParseCaseId(r.page_token(), "page_token");
-    if (!id.ok()) return id.status();
-    after = *id;
+    ASSIGN_OR_RETURN(auto id, ParseCaseId(r.page_token(), "page_token"));
+    after = id;
   }
   v1::ListCasesResponse response;
   absl::Status s = pool_.Read([&](Database& db) -> absl::Status {
-    auto stmt = db.Prepare(sql);
-    if (!stmt.ok()) return stmt.status();
+    ASSIGN_OR_RETURN(auto stmt, db.Prepare(sql));
     int n = 1;
-    (*stmt)->Bind(n++, after);
-    for (int state : r.states()) (*stmt)->Bind(n++, int64_t{state});
-    for (const std::string& tag : r.tags()) (*stmt)->Bind(n++, tag);
-    if (!r.name_contains().empty()) (*stmt)->Bind(n++, r.name_contains());
+    stmt->Bind(n++, after);
+    for (int state : r.states()) stmt->Bind(n++, int64_t{state});
+    for (const std::string& tag : r.tags()) stmt->Bind(n++, tag);
+    if (!r.name_contains().empty()) stmt->Bind(n++, r.name_contains());
     // One more than a page tells whether another page follows.
-    (*stmt)->Bind(n++, int64_t{page_size} + 1);
+    stmt->Bind(n++, int64_t{page_size} + 1);
     for (;;) {
-      auto row = (*stmt)->Step();
-      if (!row.ok()) return row.status();
-      if (!*row) break;
+      ASSIGN_OR_RETURN(auto row, stmt->Step());
+      if (!row) break;
       if (response.cases_size() == static_cast<int>(page_size)) {
         response.set_next_page_token(response.cases().rbegin()->id());
         break;
       }
-      auto c = ReadCase(db, **stmt);
-      if (!c.ok()) return c.status();
-      *response.add_cases() = *std::move(c);
+      ASSIGN_OR_RETURN(auto c, ReadCase(db, *stmt));
+      *response.add_cases() = std::move(c);
     }
     return absl::OkStatus();
   });
@@ -345,9 +330,8 @@ absl::StatusOr<std::vector<int64_t>> CaseStore::IdsInState(
     if (!stmt.ok()) return stmt.status();
     (*stmt)->Bind(1, int64_t{state});
     for (;;) {
-      auto row = (*stmt)->Step();
-      if (!row.ok()) return row.status();
-      if (!*row) break;
+      ASSIGN_OR_RETURN(bool row, (*stmt)->Step());
+      if (!row) break;
       ids.push_back((*stmt)->Int(0));
     }
     return absl::OkStatus();
@@ -361,9 +345,8 @@ absl::StatusOr<v1::CaseEvent> CaseStore::Transition(int64_t id,
                                                     const std::string& error) {
   v1::CaseEvent event;
   absl::Status s = pool_.Write([&](Database& db) -> absl::Status {
-    auto e = TransitionIn(db, id, to, error);
-    if (!e.ok()) return e.status();
-    event = *std::move(e);
+    ASSIGN_OR_RETURN(auto e, TransitionIn(db, id, to, error));
+    event = std::move(e);
     return absl::OkStatus();
   });
   if (!s.ok()) return s;
@@ -375,9 +358,8 @@ absl::StatusOr<v1::CaseEvent> CaseStore::Succeed(
   v1::CaseEvent event;
   absl::Status s = pool_.Write([&](Database& db) -> absl::Status {
     RETURN_IF_ERROR(WriteDerivatives(db, id, derivatives));
-    auto e = TransitionIn(db, id, v1::SUCCEEDED, "");
-    if (!e.ok()) return e.status();
-    event = *std::move(e);
+    ASSIGN_OR_RETURN(auto e, TransitionIn(db, id, v1::SUCCEEDED, ""));
+    event = std::move(e);
     return absl::OkStatus();
   });
   if (!s.ok()) return s;
@@ -388,12 +370,10 @@ absl::StatusOr<std::optional<v1::CaseEvent>> CaseStore::StartIfQueued(
     int64_t id) {
   std::optional<v1::CaseEvent> event;
   absl::Status s = pool_.Write([&](Database& db) -> absl::Status {
-    auto state = StateIn(db, id);
-    if (!state.ok()) return state.status();
-    if (*state != v1::QUEUED) return absl::OkStatus();
-    auto e = TransitionIn(db, id, v1::RUNNING, "");
-    if (!e.ok()) return e.status();
-    event = *std::move(e);
+    ASSIGN_OR_RETURN(auto state, StateIn(db, id));
+    if (state != v1::QUEUED) return absl::OkStatus();
+    ASSIGN_OR_RETURN(auto e, TransitionIn(db, id, v1::RUNNING, ""));
+    event = std::move(e);
     return absl::OkStatus();
   });
   if (!s.ok()) return s;
@@ -404,18 +384,17 @@ absl::StatusOr<std::optional<v1::CaseEvent>> CaseStore::CancelIfQueued(
     int64_t id) {
   std::optional<v1::CaseEvent> event;
   absl::Status s = pool_.Write([&](Database& db) -> absl::Status {
-    auto found = StateIn(db, id);
-    if (!found.ok()) return found.status();
-    const v1::CaseState state = *found;
+    ASSIGN_OR_RETURN(auto found, StateIn(db, id));
+    const v1::CaseState state = found;
     if (IsFinished(state)) {
       return absl::FailedPreconditionError(
           absl::StrCat("case ", FormatCaseId(id), " has already finished (",
                        v1::CaseState_Name(state), "); nothing to cancel"));
     }
     if (state == v1::QUEUED) {
-      auto e = TransitionIn(db, id, v1::CANCELLED, "cancelled while queued");
-      if (!e.ok()) return e.status();
-      event = *std::move(e);
+      ASSIGN_OR_RETURN(auto e, TransitionIn(db, id, v1::CANCELLED,
+                                            "cancelled while queued"));
+      event = std::move(e);
     }
     return absl::OkStatus();
   });
@@ -426,9 +405,8 @@ absl::StatusOr<std::optional<v1::CaseEvent>> CaseStore::CancelIfQueued(
 absl::StatusOr<v1::CaseEvent> CaseStore::Append(int64_t id,
                                                 v1::CaseEvent event) {
   absl::Status s = pool_.Write([&](Database& db) -> absl::Status {
-    auto e = AppendIn(db, id, std::move(event));
-    if (!e.ok()) return e.status();
-    event = *std::move(e);
+    ASSIGN_OR_RETURN(auto e, AppendIn(db, id, std::move(event)));
+    event = std::move(e);
     return absl::OkStatus();
   });
   if (!s.ok()) return s;
@@ -448,9 +426,8 @@ absl::StatusOr<std::vector<v1::CaseEvent>> CaseStore::EventsAfter(
         .Bind(2, static_cast<int64_t>(after_sequence))
         .Bind(3, int64_t{limit});
     for (;;) {
-      auto row = (*stmt)->Step();
-      if (!row.ok()) return row.status();
-      if (!*row) break;
+      ASSIGN_OR_RETURN(bool row, (*stmt)->Step());
+      if (!row) break;
       if (!events.emplace_back().ParseFromString((*stmt)->Blob(0))) {
         return Corrupt(id, "event");
       }
@@ -468,8 +445,7 @@ absl::StatusOr<uint64_t> CaseStore::LastSequence(int64_t id) {
         "SELECT COALESCE(MAX(sequence), 0) FROM events WHERE case_id = ?");
     if (!stmt.ok()) return stmt.status();
     (*stmt)->Bind(1, id);
-    auto row = (*stmt)->Step();
-    if (!row.ok()) return row.status();
+    RETURN_IF_ERROR((*stmt)->Step().status());
     last = static_cast<uint64_t>((*stmt)->Int(0));
     return absl::OkStatus();
   });

@@ -85,9 +85,8 @@ absl::StatusOr<ValidatedCase> PrepareCase(spec::ResolvedCase checked,
 
 absl::StatusOr<ValidatedCase> ValidateCase(const v1::CaseSpec& spec,
                                            const CaseLimits& limits) {
-  auto checked = CheckCase(spec, limits);
-  if (!checked.ok()) return checked.status();
-  return PrepareCase(*std::move(checked), limits);
+  ASSIGN_OR_RETURN(auto checked, CheckCase(spec, limits));
+  return PrepareCase(std::move(checked), limits);
 }
 
 }  // namespace dynderiv::server

@@ -8,10 +8,9 @@ namespace dynderiv::server {
 absl::StatusOr<std::unique_ptr<ConnectionPool>> ConnectionPool::Open(
     const std::string& path) {
   std::unique_ptr<ConnectionPool> pool(new ConnectionPool(path));
-  auto db = Database::Open(path);
-  if (!db.ok()) return db.status();
-  RETURN_IF_ERROR(MigrateSchema(**db));
-  pool->Return(std::move(*db));
+  ASSIGN_OR_RETURN(auto db, Database::Open(path));
+  RETURN_IF_ERROR(MigrateSchema(*db));
+  pool->Return(std::move(db));
   return pool;
 }
 
@@ -34,30 +33,28 @@ void ConnectionPool::Return(std::unique_ptr<Database> db) {
 
 absl::Status ConnectionPool::Read(
     const std::function<absl::Status(Database&)>& body) {
-  auto db = Borrow();
-  if (!db.ok()) return db.status();
-  absl::Status s = (*db)->Exec("BEGIN");
+  ASSIGN_OR_RETURN(auto db, Borrow());
+  absl::Status s = db->Exec("BEGIN");
   if (s.ok()) {
-    s = body(**db);
-    (*db)->ResetStatements();
+    s = body(*db);
+    db->ResetStatements();
     // A read-only transaction has nothing to keep; COMMIT only ends it.
-    absl::Status end = (*db)->Exec(s.ok() ? "COMMIT" : "ROLLBACK");
+    absl::Status end = db->Exec(s.ok() ? "COMMIT" : "ROLLBACK");
     if (s.ok()) s = end;
   }
-  Return(std::move(*db));
+  Return(std::move(db));
   return s;
 }
 
 absl::Status ConnectionPool::Write(
     const std::function<absl::Status(Database&)>& body) {
-  auto db = Borrow();
-  if (!db.ok()) return db.status();
+  ASSIGN_OR_RETURN(auto db, Borrow());
   absl::Status s;
   {
     std::lock_guard<std::mutex> lock(write_mu_);
-    s = (*db)->WriteTransaction([&] { return body(**db); });
+    s = db->WriteTransaction([&] { return body(*db); });
   }
-  Return(std::move(*db));
+  Return(std::move(db));
   return s;
 }
 

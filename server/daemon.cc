@@ -32,12 +32,10 @@ absl::StatusOr<std::string> ReadPem(const std::string& path) {
 absl::StatusOr<std::shared_ptr<grpc::ServerCredentials>> Credentials(
     const DaemonConfig& c) {
   if (c.tls_cert.empty()) return grpc::InsecureServerCredentials();
-  auto cert = ReadPem(c.tls_cert);
-  if (!cert.ok()) return cert.status();
-  auto key = ReadPem(c.tls_key);
-  if (!key.ok()) return key.status();
+  ASSIGN_OR_RETURN(auto cert, ReadPem(c.tls_cert));
+  ASSIGN_OR_RETURN(auto key, ReadPem(c.tls_key));
   grpc::SslServerCredentialsOptions options;
-  options.pem_key_cert_pairs.push_back({*key, *cert});
+  options.pem_key_cert_pairs.push_back({key, cert});
   return grpc::SslServerCredentials(options);
 }
 
@@ -54,9 +52,8 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(
     return absl::InternalError(absl::StrCat("data_dir ", config.data_dir,
                                             ": cannot create: ", ec.message()));
   }
-  auto pool = ConnectionPool::Open(config.db);
-  if (!pool.ok()) return pool.status();
-  d->pool_ = *std::move(pool);
+  ASSIGN_OR_RETURN(auto pool, ConnectionPool::Open(config.db));
+  d->pool_ = std::move(pool);
   d->cases_ = std::make_unique<CaseStore>(*d->pool_);
   d->history_ = std::make_unique<HistoryStore>(*d->pool_);
   d->derivatives_ = std::make_unique<DerivativeStore>(*d->pool_);
@@ -85,13 +82,12 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(
       *d->scheduler_, *d->cases_, *d->history_, *d->derivatives_, *d->hub_,
       *d->auth_);
 
-  auto credentials = Credentials(config);
-  if (!credentials.ok()) return credentials.status();
+  ASSIGN_OR_RETURN(auto credentials, Credentials(config));
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
   int port = 0;
-  builder.AddListeningPort(config.listen, *credentials, &port);
+  builder.AddListeningPort(config.listen, credentials, &port);
   builder.RegisterService(d->service_.get());
   builder.SetMaxReceiveMessageSize(static_cast<int>(config.max_request_bytes));
   d->server_ = builder.BuildAndStart();

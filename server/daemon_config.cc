@@ -10,6 +10,7 @@
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_join.h"
 #include "server/server_log.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::server {
 namespace {
@@ -102,9 +103,8 @@ const char* RoleName(Role role) {
 }
 
 absl::StatusOr<DaemonConfig> LoadDaemonConfig(const std::string& path) {
-  auto text = ReadText(path, "config file");
-  if (!text.ok()) return text.status();
-  json doc = json::parse(*text, nullptr, /*allow_exceptions=*/false);
+  ASSIGN_OR_RETURN(auto text, ReadText(path, "config file"));
+  json doc = json::parse(text, nullptr, /*allow_exceptions=*/false);
   if (doc.is_discarded()) {
     return absl::InvalidArgumentError(absl::StrCat(path, ": not valid JSON"));
   }
@@ -153,9 +153,9 @@ absl::StatusOr<DaemonConfig> LoadDaemonConfig(const std::string& path) {
       r.String(t, where, "role", role);
       if (!r.status().ok()) break;
       if (!file.empty()) {
-        auto secret = ReadText(file, absl::StrCat(where, ".token_file"));
-        if (!secret.ok()) return secret.status();
-        entry.token = std::string(absl::StripAsciiWhitespace(*secret));
+        ASSIGN_OR_RETURN(auto secret,
+                         ReadText(file, absl::StrCat(where, ".token_file")));
+        entry.token = std::string(absl::StripAsciiWhitespace(secret));
       }
       if (entry.name.empty()) r.Fail(where + ".name", "must be set");
       if (entry.token.size() < 16) {

@@ -86,10 +86,10 @@ void AddRange(const v1::Range& range, const char* column, std::string& sql,
 
 absl::Status WriteDerivatives(Database& db, int64_t case_id,
                               const v1::GetDerivativesResponse& response) {
-  auto clear = db.Prepare("DELETE FROM derivatives WHERE case_id = ?");
-  if (!clear.ok()) return clear.status();
-  (*clear)->Bind(1, case_id);
-  RETURN_IF_ERROR((*clear)->Run());
+  ASSIGN_OR_RETURN(auto clear,
+                   db.Prepare("DELETE FROM derivatives WHERE case_id = ?"));
+  clear->Bind(1, case_id);
+  RETURN_IF_ERROR(clear->Run());
   for (const v1::Derivative& d : response.derivatives()) {
     // One convention in the store; conversion happens on the way out.
     if (d.is_rate() && d.normalization() == v1::L_OVER_2V) {
@@ -127,27 +127,25 @@ absl::Status WriteDerivatives(Database& db, int64_t case_id,
   v1::GetDerivativesResponse summary = response;
   summary.clear_derivatives();
   const std::string bytes = summary.SerializeAsString();
-  auto update = db.Prepare("UPDATE cases SET result = ? WHERE id = ?");
-  if (!update.ok()) return update.status();
-  (*update)->BindBlob(1, bytes.data(), bytes.size()).Bind(2, case_id);
-  return (*update)->Run();
+  ASSIGN_OR_RETURN(auto update,
+                   db.Prepare("UPDATE cases SET result = ? WHERE id = ?"));
+  update->BindBlob(1, bytes.data(), bytes.size()).Bind(2, case_id);
+  return update->Run();
 }
 
 absl::StatusOr<v1::GetDerivativesResponse> DerivativeStore::Get(
     int64_t case_id, v1::Normalization normalization) {
   v1::GetDerivativesResponse response;
   absl::Status s = pool_.Read([&](Database& db) -> absl::Status {
-    auto summary = db.Prepare("SELECT result FROM cases WHERE id = ?");
-    if (!summary.ok()) return summary.status();
-    (*summary)->Bind(1, case_id);
-    auto row = (*summary)->Step();
-    if (!row.ok()) return row.status();
-    if (!*row) {
+    ASSIGN_OR_RETURN(auto summary,
+                     db.Prepare("SELECT result FROM cases WHERE id = ?"));
+    summary->Bind(1, case_id);
+    ASSIGN_OR_RETURN(auto row, summary->Step());
+    if (!row) {
       return absl::NotFoundError(
           absl::StrCat("case ", FormatCaseId(case_id), " does not exist"));
     }
-    if (!(*summary)->IsNull(0) &&
-        !response.ParseFromString((*summary)->Blob(0))) {
+    if (!summary->IsNull(0) && !response.ParseFromString(summary->Blob(0))) {
       return absl::DataLossError(absl::StrCat("case ", FormatCaseId(case_id),
                                               ": stored result unreadable"));
     }
@@ -157,9 +155,8 @@ absl::StatusOr<v1::GetDerivativesResponse> DerivativeStore::Get(
     if (!stmt.ok()) return stmt.status();
     (*stmt)->Bind(1, case_id);
     for (;;) {
-      auto r = (*stmt)->Step();
-      if (!r.ok()) return r.status();
-      if (!*r) break;
+      ASSIGN_OR_RETURN(auto r, (*stmt)->Step());
+      if (!r) break;
       *response.add_derivatives() = ReadDerivative(**stmt, normalization);
     }
     return absl::OkStatus();
@@ -187,9 +184,8 @@ DerivativeStore::Headlines(const std::vector<int64_t>& case_ids) {
       (*stmt)->Bind(int(n) + 1, case_ids[n]);
     }
     for (;;) {
-      auto r = (*stmt)->Step();
-      if (!r.ok()) return r.status();
-      if (!*r) break;
+      ASSIGN_OR_RETURN(auto r, (*stmt)->Step());
+      if (!r) break;
       // Rates are stored per q·Lref/V: the headline's normalization.
       out.emplace(
           (*stmt)->Int(0),
@@ -251,9 +247,8 @@ absl::StatusOr<v1::QueryDerivativesResponse> DerivativeStore::Query(
 
   v1::QueryDerivativesResponse response;
   absl::Status s = pool_.Read([&](Database& db) -> absl::Status {
-    auto stmt = db.Prepare(sql);
-    if (!stmt.ok()) return stmt.status();
-    Statement& st = **stmt;
+    ASSIGN_OR_RETURN(auto stmt, db.Prepare(sql));
+    Statement& st = *stmt;
     int n = 1;
     st.Bind(n++, after);
     for (double v : numbers) st.Bind(n++, v);
@@ -265,9 +260,8 @@ absl::StatusOr<v1::QueryDerivativesResponse> DerivativeStore::Query(
     st.Bind(n++, int64_t{page_size} + 1);
     int64_t last_id = 0;
     for (;;) {
-      auto row = st.Step();
-      if (!row.ok()) return row.status();
-      if (!*row) break;
+      ASSIGN_OR_RETURN(auto row, st.Step());
+      if (!row) break;
       if (response.rows_size() == static_cast<int>(page_size)) {
         response.set_next_page_token(absl::StrCat(last_id));
         break;

@@ -15,16 +15,15 @@ namespace {
 
 absl::StatusOr<std::vector<std::string>> ChannelsOf(Database& db,
                                                     int64_t case_id) {
-  auto stmt = db.Prepare("SELECT channels FROM cases WHERE id = ?");
-  if (!stmt.ok()) return stmt.status();
-  (*stmt)->Bind(1, case_id);
-  auto row = (*stmt)->Step();
-  if (!row.ok()) return row.status();
-  if (!*row) {
+  ASSIGN_OR_RETURN(auto stmt,
+                   db.Prepare("SELECT channels FROM cases WHERE id = ?"));
+  stmt->Bind(1, case_id);
+  ASSIGN_OR_RETURN(auto row, stmt->Step());
+  if (!row) {
     return absl::NotFoundError(
         absl::StrCat("case ", FormatCaseId(case_id), " does not exist"));
   }
-  const std::string text = (*stmt)->Text(0);
+  const std::string text = stmt->Text(0);
   if (text.empty()) return std::vector<std::string>();
   return std::vector<std::string>(absl::StrSplit(text, ','));
 }
@@ -41,18 +40,17 @@ absl::Status HistoryStore::Append(int64_t case_id,
                                   const std::vector<run::StepSample>& samples) {
   if (samples.empty()) return absl::OkStatus();
   return pool_.Write([&](Database& db) -> absl::Status {
-    auto channels = ChannelsOf(db, case_id);
-    if (!channels.ok()) return channels.status();
+    ASSIGN_OR_RETURN(auto channels, ChannelsOf(db, case_id));
     const std::vector<std::string> names = NamesOf(samples.front());
-    if (channels->empty()) {
-      auto set = db.Prepare("UPDATE cases SET channels = ? WHERE id = ?");
-      if (!set.ok()) return set.status();
-      (*set)->Bind(1, absl::StrJoin(names, ",")).Bind(2, case_id);
-      RETURN_IF_ERROR((*set)->Run());
-    } else if (*channels != names) {
+    if (channels.empty()) {
+      ASSIGN_OR_RETURN(
+          auto set, db.Prepare("UPDATE cases SET channels = ? WHERE id = ?"));
+      set->Bind(1, absl::StrJoin(names, ",")).Bind(2, case_id);
+      RETURN_IF_ERROR(set->Run());
+    } else if (channels != names) {
       return absl::InternalError(absl::StrCat(
           "case ", FormatCaseId(case_id), ": samples with channels ",
-          absl::StrJoin(names, ","), " after ", absl::StrJoin(*channels, ",")));
+          absl::StrJoin(names, ","), " after ", absl::StrJoin(channels, ",")));
     }
     std::vector<double> packed;
     for (const run::StepSample& sample : samples) {
@@ -85,10 +83,10 @@ absl::Status HistoryStore::Truncate(int64_t case_id, int64_t last_step) {
     RETURN_IF_ERROR((*samples)->Run());
     if (last_step >= 0) return absl::OkStatus();
     // No sample left: the next run may carry other channels.
-    auto channels = db.Prepare("UPDATE cases SET channels = '' WHERE id = ?");
-    if (!channels.ok()) return channels.status();
-    (*channels)->Bind(1, case_id);
-    return (*channels)->Run();
+    ASSIGN_OR_RETURN(auto channels,
+                     db.Prepare("UPDATE cases SET channels = '' WHERE id = ?"));
+    channels->Bind(1, case_id);
+    return channels->Run();
   });
 }
 
@@ -101,8 +99,7 @@ absl::StatusOr<std::pair<int64_t, int64_t>> HistoryStore::Extent(
         "= ?");
     if (!stmt.ok()) return stmt.status();
     (*stmt)->Bind(1, case_id);
-    auto row = (*stmt)->Step();
-    if (!row.ok()) return row.status();
+    RETURN_IF_ERROR((*stmt)->Step().status());
     extent = {(*stmt)->Int(0), (*stmt)->Int(1)};
     return absl::OkStatus();
   });
@@ -112,10 +109,10 @@ absl::StatusOr<std::pair<int64_t, int64_t>> HistoryStore::Extent(
 
 absl::Status HistoryStore::ClearResiduals(int64_t case_id) {
   return pool_.Write([&](Database& db) -> absl::Status {
-    auto residuals = db.Prepare("DELETE FROM residuals WHERE case_id = ?");
-    if (!residuals.ok()) return residuals.status();
-    (*residuals)->Bind(1, case_id);
-    return (*residuals)->Run();
+    ASSIGN_OR_RETURN(auto residuals,
+                     db.Prepare("DELETE FROM residuals WHERE case_id = ?"));
+    residuals->Bind(1, case_id);
+    return residuals->Run();
   });
 }
 
@@ -145,9 +142,8 @@ absl::StatusOr<std::vector<std::pair<int, double>>> HistoryStore::Residuals(
     if (!stmt.ok()) return stmt.status();
     (*stmt)->Bind(1, case_id);
     for (;;) {
-      auto row = (*stmt)->Step();
-      if (!row.ok()) return row.status();
-      if (!*row) break;
+      ASSIGN_OR_RETURN(auto row, (*stmt)->Step());
+      if (!row) break;
       out.emplace_back(static_cast<int>((*stmt)->Int(0)), (*stmt)->Double(1));
     }
     return absl::OkStatus();
@@ -161,14 +157,13 @@ absl::StatusOr<HistorySlice> HistoryStore::Read(
     uint64_t from_step, uint32_t stride, uint32_t limit) {
   HistorySlice slice;
   absl::Status s = pool_.Read([&](Database& db) -> absl::Status {
-    auto stored = ChannelsOf(db, case_id);
-    if (!stored.ok()) return stored.status();
+    ASSIGN_OR_RETURN(auto stored, ChannelsOf(db, case_id));
     // -1 selects the t column, otherwise the index in the packed row.
     std::vector<int> source;
     const std::vector<std::string> wanted = [&] {
       if (!channels.empty()) return channels;
       std::vector<std::string> all = {"t"};
-      all.insert(all.end(), stored->begin(), stored->end());
+      all.insert(all.end(), stored.begin(), stored.end());
       return all;
     }();
     for (const std::string& name : wanted) {
@@ -176,15 +171,15 @@ absl::StatusOr<HistorySlice> HistoryStore::Read(
         source.push_back(-1);
         continue;
       }
-      auto it = std::find(stored->begin(), stored->end(), name);
-      if (it == stored->end()) {
+      auto it = std::find(stored.begin(), stored.end(), name);
+      if (it == stored.end()) {
         return InvalidField(
             "channels", absl::StrCat("\"", name.substr(0, 64), "\""),
             absl::StrCat("a channel of case ", FormatCaseId(case_id),
-                         " (known: t", stored->empty() ? "" : ", ",
-                         absl::StrJoin(*stored, ", "), ")"));
+                         " (known: t", stored.empty() ? "" : ", ",
+                         absl::StrJoin(stored, ", "), ")"));
       }
-      source.push_back(static_cast<int>(it - stored->begin()));
+      source.push_back(static_cast<int>(it - stored.begin()));
     }
     slice.channels = wanted;
     slice.columns.resize(wanted.size());
@@ -199,16 +194,15 @@ absl::StatusOr<HistorySlice> HistoryStore::Read(
         .Bind(4, int64_t{stride})
         .Bind(5, int64_t{limit} + 1);
     for (;;) {
-      auto row = (*stmt)->Step();
-      if (!row.ok()) return row.status();
-      if (!*row) break;
+      ASSIGN_OR_RETURN(auto row, (*stmt)->Step());
+      if (!row) break;
       const int64_t step = (*stmt)->Int(0);
       if (slice.steps.size() == limit) {
         slice.next_step = step;
         break;
       }
       const std::string data = (*stmt)->Blob(2);
-      if (data.size() != stored->size() * sizeof(double)) {
+      if (data.size() != stored.size() * sizeof(double)) {
         return absl::DataLossError(
             absl::StrCat("case ", FormatCaseId(case_id), " step ", step,
                          ": stored sample has the wrong size"));

@@ -18,14 +18,12 @@ namespace {
 // stored before would not find it. A spec that no longer resolves keeps its
 // hash: no new submission, which must resolve, can match it anyway.
 absl::Status RehashSpecs(Database& db) {
-  auto select = db.Prepare("SELECT id, spec FROM cases");
-  if (!select.ok()) return select.status();
+  ASSIGN_OR_RETURN(auto select, db.Prepare("SELECT id, spec FROM cases"));
   std::vector<std::pair<int64_t, std::string>> rows;
   for (;;) {
-    auto row = (*select)->Step();
-    if (!row.ok()) return row.status();
-    if (!*row) break;
-    rows.emplace_back((*select)->Int(0), (*select)->Blob(1));
+    ASSIGN_OR_RETURN(auto row, select->Step());
+    if (!row) break;
+    rows.emplace_back(select->Int(0), select->Blob(1));
   }
   spec::ResolveOptions cheap;
   cheap.build_grid = false;
@@ -34,12 +32,10 @@ absl::Status RehashSpecs(Database& db) {
     if (!spec.ParseFromString(bytes)) continue;
     auto resolved = spec::ResolveCase(spec, cheap);
     if (!resolved.ok()) continue;
-    auto update = db.Prepare("UPDATE cases SET spec_hash = ? WHERE id = ?");
-    if (!update.ok()) return update.status();
-    (*update)
-        ->Bind(1, CanonicalSpecHash(resolved->canonical_bytes))
-        .Bind(2, id);
-    RETURN_IF_ERROR((*update)->Run());
+    ASSIGN_OR_RETURN(auto update,
+                     db.Prepare("UPDATE cases SET spec_hash = ? WHERE id = ?"));
+    (update)->Bind(1, CanonicalSpecHash(resolved->canonical_bytes)).Bind(2, id);
+    RETURN_IF_ERROR(update->Run());
   }
   return absl::OkStatus();
 }
@@ -146,24 +142,21 @@ static_assert(kMigrationCount == kSchemaVersion);
 }  // namespace
 
 absl::StatusOr<int> SchemaVersion(Database& db) {
-  auto stmt = db.Prepare("PRAGMA user_version");
-  if (!stmt.ok()) return stmt.status();
-  auto row = (*stmt)->Step();
-  if (!row.ok()) return row.status();
-  const int version = static_cast<int>((*stmt)->Int(0));
+  ASSIGN_OR_RETURN(auto stmt, db.Prepare("PRAGMA user_version"));
+  RETURN_IF_ERROR(stmt->Step().status());
+  const int version = static_cast<int>(stmt->Int(0));
   db.ResetStatements();
   return version;
 }
 
 absl::Status MigrateSchema(Database& db, int target) {
-  auto version = SchemaVersion(db);
-  if (!version.ok()) return version.status();
-  if (*version > kSchemaVersion) {
+  ASSIGN_OR_RETURN(auto version, SchemaVersion(db));
+  if (version > kSchemaVersion) {
     return absl::FailedPreconditionError(absl::StrCat(
-        "the database has schema version ", *version, "; this dynderivd ",
+        "the database has schema version ", version, "; this dynderivd ",
         "understands up to ", kSchemaVersion, " (upgrade dynderivd)"));
   }
-  for (int v = *version; v < target; ++v) {
+  for (int v = version; v < target; ++v) {
     absl::Status s = db.WriteTransaction([&] {
       if (kMigrations[v].sql != nullptr) {
         RETURN_IF_ERROR(db.Exec(kMigrations[v].sql));

@@ -61,9 +61,7 @@ absl::StatusOr<bool> Statement::Step() {
 }
 
 absl::Status Statement::Run() {
-  auto row = Step();
-  if (!row.ok()) return row.status();
-  return absl::OkStatus();
+  return Step().status();
 }
 
 std::string Statement::Text(int column) const {

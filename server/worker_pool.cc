@@ -141,9 +141,8 @@ void WorkerPool::RunOne(int64_t id) {
     if (resolved == nullptr) {
       spec::ResolveOptions resolve;
       resolve.grid_limits.max_cells = options_.limits.max_cells;
-      auto built = spec::ResolveCase(spec, resolve);
-      if (!built.ok()) return built.status();
-      resolved = std::make_shared<spec::ResolvedCase>(*std::move(built));
+      ASSIGN_OR_RETURN(auto built, spec::ResolveCase(spec, resolve));
+      resolved = std::make_shared<spec::ResolvedCase>(std::move(built));
     } else {
       LogInfo(name, ": using the grid built at submission");
     }

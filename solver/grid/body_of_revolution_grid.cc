@@ -51,10 +51,9 @@ absl::StatusOr<Mesh2d> BuildMeridianMesh(const geometry::BodyOfRevolution& body,
   request.reference_length = options.reference_length;
   request.base_gap = options.outer_gap;
   request.min_front_gap = 2.0 * options.normal * options.wall_spacing;
-  auto outer = MakeOuterBoundary(body, request);
-  if (!outer.ok()) return outer.status();
+  ASSIGN_OR_RETURN(auto outer, MakeOuterBoundary(body, request));
 
-  const double body_arc = body.ArcLength(), outer_arc = (*outer)->ArcLength();
+  const double body_arc = body.ArcLength(), outer_arc = outer->ArcLength();
   const bool pointed = body.NoseRadius() == 0.0;
   const Eigen::Vector2d forward(-1.0, 0.0), radial(0.0, 1.0);
   std::vector<GridLine> lines(static_cast<size_t>(options.axial) + 1);
@@ -62,7 +61,7 @@ absl::StatusOr<Mesh2d> BuildMeridianMesh(const geometry::BodyOfRevolution& body,
     const double xi = static_cast<double>(i) / options.axial;
     const double f = i == options.axial ? 1.0 : StationFraction(xi);
     const geometry::MeridianPoint w = body.AtArc(body_arc * f);
-    const geometry::MeridianPoint o = (*outer)->AtArc(outer_arc * f);
+    const geometry::MeridianPoint o = outer->AtArc(outer_arc * f);
     GridLine& line = lines[i];
     line.wall = {w.x, w.r};
     line.outer = {o.x, o.r};
@@ -81,16 +80,15 @@ absl::StatusOr<Mesh2d> BuildMeridianMesh(const geometry::BodyOfRevolution& body,
   lines.back().direction = radial;
   lines.back().outer.x() = lines.back().wall.x();
 
-  auto mesh = BuildNormalLineMesh(lines, clustering);
-  if (!mesh.ok()) return mesh.status();
+  ASSIGN_OR_RETURN(auto mesh, BuildNormalLineMesh(lines, clustering));
   if (options.smoothing_iterations > 0) {
     RETURN_IF_ERROR(SmoothMesh(options.smoothing_iterations, clustering,
-                               /*periodic_i=*/false, &*mesh));
+                               /*periodic_i=*/false, &mesh));
   }
   // The axis line and the base plane exactly, whatever the curve round-off.
-  for (int k = 0; k < mesh->nk; ++k) {
-    mesh->at(0, k).y() = 0.0;
-    mesh->at(mesh->ni - 1, k).x() = lines.back().wall.x();
+  for (int k = 0; k < mesh.nk; ++k) {
+    mesh.at(0, k).y() = 0.0;
+    mesh.at(mesh.ni - 1, k).x() = lines.back().wall.x();
   }
   return mesh;
 }
@@ -107,8 +105,7 @@ absl::StatusOr<StructuredGrid> GenerateBodyOfRevolutionGrid(
         options.axial, options.circumferential, options.normal,
         options.wall_spacing, options.growth_limit, options.gamma));
   }
-  auto meridian = BuildMeridianMesh(body, options);
-  if (!meridian.ok()) return meridian.status();
+  ASSIGN_OR_RETURN(auto meridian, BuildMeridianMesh(body, options));
   const int nc = options.circumferential;
   const double sweep = options.half_body ? kPi : 2.0 * kPi;
   // Mirror-exact angles: the node at sweep − φ is the exact mirror image of
@@ -130,12 +127,12 @@ absl::StatusOr<StructuredGrid> GenerateBodyOfRevolutionGrid(
   cos_phi[nc] = options.half_body ? -1.0 : 1.0;
 
   StructuredGrid grid;
-  grid.blocks.emplace_back(meridian->ni, nc + 1, meridian->nk);
+  grid.blocks.emplace_back(meridian.ni, nc + 1, meridian.nk);
   StructuredBlock& block = grid.blocks.back();
-  for (int k = 0; k < meridian->nk; ++k) {
+  for (int k = 0; k < meridian.nk; ++k) {
     for (int j = 0; j <= nc; ++j) {
-      for (int i = 0; i < meridian->ni; ++i) {
-        const Eigen::Vector2d& p = meridian->at(i, k);
+      for (int i = 0; i < meridian.ni; ++i) {
+        const Eigen::Vector2d& p = meridian.at(i, k);
         block.SetPoint(i, j, k,
                        {p.x(), p.y() * sin_phi[j], p.y() * cos_phi[j]});
       }

@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "solver/numerics/cubic_spline.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::grid {
 namespace {
@@ -73,9 +74,9 @@ absl::Status SmoothMesh(int sweeps, const WallClustering& clustering,
   for (int i = 0; i < mesh->ni; ++i) Repopulate(i, uniform, true, mesh);
   for (int sweep = 0; sweep < sweeps; ++sweep) WinslowSweep(periodic_i, mesh);
   for (int i = 0; i < mesh->ni; ++i) {
-    auto distances = GeometricDistribution(LineLength(*mesh, i), clustering);
-    if (!distances.ok()) return distances.status();
-    Repopulate(i, *distances, false, mesh);
+    ASSIGN_OR_RETURN(auto distances,
+                     GeometricDistribution(LineLength(*mesh, i), clustering));
+    Repopulate(i, distances, false, mesh);
   }
   if (periodic_i) {
     for (int k = 0; k < mesh->nk; ++k)

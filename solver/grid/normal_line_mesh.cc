@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "solver/numerics/arc_length.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::grid {
 namespace {
@@ -55,10 +56,10 @@ absl::StatusOr<Mesh2d> BuildNormalLineMesh(const std::vector<GridLine>& lines,
     }
   }
   for (int i = 0; i < mesh.ni; ++i) {
-    auto distances = GeometricDistribution(arcs[i].Total(), clustering);
-    if (!distances.ok()) return distances.status();
+    ASSIGN_OR_RETURN(auto distances,
+                     GeometricDistribution(arcs[i].Total(), clustering));
     for (int k = 0; k < mesh.nk; ++k) {
-      mesh.at(i, k) = curves[i](arcs[i].ParameterAt((*distances)[k]));
+      mesh.at(i, k) = curves[i](arcs[i].ParameterAt((distances)[k]));
     }
     // The ends exactly: the wall point on the body, the outer point on the
     // outer boundary, without the Bézier sum's round-off.

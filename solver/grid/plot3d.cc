@@ -141,11 +141,11 @@ class AsciiReader {
     for (int64_t n = 0; n < 3 * count; ++n) {
       RETURN_IF_ERROR(Integer("a block dimension", &dims[n]));
     }
-    auto blocks = AllocateBlocks(path_, count, dims, max_points);
-    if (!blocks.ok()) return blocks.status();
-    for (size_t b = 0; b < blocks->size(); ++b) {
+    ASSIGN_OR_RETURN(auto blocks,
+                     AllocateBlocks(path_, count, dims, max_points));
+    for (size_t b = 0; b < blocks.size(); ++b) {
       for (std::vector<double>* c :
-           {&(*blocks)[b].x(), &(*blocks)[b].y(), &(*blocks)[b].z()}) {
+           {&(blocks)[b].x(), &(blocks)[b].y(), &(blocks)[b].z()}) {
         for (double& v : *c) {
           RETURN_IF_ERROR(Real(b, &v));
         }
@@ -218,10 +218,10 @@ class BinaryReader {
     RETURN_IF_ERROR(Record("the dimensions record", raw.data(),
                            raw.size() * sizeof(int32_t)));
     const std::vector<int64_t> dims(raw.begin(), raw.end());
-    auto blocks = AllocateBlocks(path_, count, dims, max_points);
-    if (!blocks.ok()) return blocks.status();
-    for (size_t b = 0; b < blocks->size(); ++b) {
-      StructuredBlock& block = (*blocks)[b];
+    ASSIGN_OR_RETURN(auto blocks,
+                     AllocateBlocks(path_, count, dims, max_points));
+    for (size_t b = 0; b < blocks.size(); ++b) {
+      StructuredBlock& block = (blocks)[b];
       const uint64_t n = uint64_t(block.PointCount());
       uint32_t marker = 0;
       if (!Take(&marker, sizeof marker)) return Truncated(b);
@@ -293,13 +293,13 @@ class BinaryReader {
 
 absl::Status WritePlot3d(const std::vector<StructuredBlock>& blocks,
                          const std::string& path, Plot3dFormat format) {
-  auto file = OpenForWriting(path, format == Plot3dFormat::kBinary);
-  if (!file.ok()) return file.status();
+  ASSIGN_OR_RETURN(auto file,
+                   OpenForWriting(path, format == Plot3dFormat::kBinary));
   absl::Status s = format == Plot3dFormat::kAscii
-                       ? WriteAscii(blocks, file->get())
-                       : WriteBinary(blocks, file->get());
+                       ? WriteAscii(blocks, file.get())
+                       : WriteBinary(blocks, file.get());
   if (!s.ok()) return s;
-  return CloseChecked(std::move(*file), path);
+  return CloseChecked(std::move(file), path);
 }
 
 absl::StatusOr<std::vector<StructuredBlock>> ReadPlot3d(const std::string& path,

@@ -86,20 +86,19 @@ absl::StatusOr<StructuredGrid> GenerateSectionGrid(
   lines[n] = lines[0];
   const WallClustering clustering{options.normal, options.wall_spacing,
                                   options.growth_limit};
-  auto mesh = BuildNormalLineMesh(lines, clustering);
-  if (!mesh.ok()) return mesh.status();
+  ASSIGN_OR_RETURN(auto mesh, BuildNormalLineMesh(lines, clustering));
   if (options.smoothing_iterations > 0) {
     RETURN_IF_ERROR(SmoothMesh(options.smoothing_iterations, clustering,
-                               /*periodic_i=*/true, &*mesh));
+                               /*periodic_i=*/true, &mesh));
   }
 
   StructuredGrid grid;
-  grid.blocks.emplace_back(mesh->ni, 2, mesh->nk);
+  grid.blocks.emplace_back(mesh.ni, 2, mesh.nk);
   StructuredBlock& block = grid.blocks.back();
-  for (int k = 0; k < mesh->nk; ++k) {
+  for (int k = 0; k < mesh.nk; ++k) {
     for (int j = 0; j < 2; ++j) {
-      for (int i = 0; i < mesh->ni; ++i) {
-        const Eigen::Vector2d& p = mesh->at(i, k);
+      for (int i = 0; i < mesh.ni; ++i) {
+        const Eigen::Vector2d& p = mesh.at(i, k);
         // The section's (x, y) plane is the pitch plane x–z of the body axes
         // (z up, so positive α lifts); the span runs along −y, which keeps
         // the block right-handed.

@@ -5,6 +5,7 @@
 #include "absl/strings/ascii.h"
 #include "absl/strings/str_format.h"
 #include "solver/grid/output_file.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::grid {
 namespace {
@@ -41,9 +42,8 @@ absl::Status WriteVtkStructuredGrid(const StructuredBlock& block,
           block.CellCount()));
     }
   }
-  auto file = OpenForWriting(path, /*binary=*/false);
-  if (!file.ok()) return file.status();
-  std::FILE* f = file->get();
+  ASSIGN_OR_RETURN(auto file, OpenForWriting(path, /*binary=*/false));
+  std::FILE* f = file.get();
   const std::string extent = absl::StrFormat("0 %d 0 %d 0 %d", block.ni() - 1,
                                              block.nj() - 1, block.nk() - 1);
   std::fprintf(f,
@@ -79,7 +79,7 @@ absl::Status WriteVtkStructuredGrid(const StructuredBlock& block,
                "    </Piece>\n"
                "  </StructuredGrid>\n"
                "</VTKFile>\n");
-  return CloseChecked(std::move(*file), path);
+  return CloseChecked(std::move(file), path);
 }
 
 absl::Status WriteVtkMultiBlockIndex(const std::vector<std::string>& pieces,
@@ -91,9 +91,8 @@ absl::Status WriteVtkMultiBlockIndex(const std::vector<std::string>& pieces,
           piece));
     }
   }
-  auto file = OpenForWriting(path, /*binary=*/false);
-  if (!file.ok()) return file.status();
-  std::FILE* f = file->get();
+  ASSIGN_OR_RETURN(auto file, OpenForWriting(path, /*binary=*/false));
+  std::FILE* f = file.get();
   std::fprintf(f,
                "<?xml version=\"1.0\"?>\n"
                "<VTKFile type=\"vtkMultiBlockDataSet\" version=\"1.0\">\n"
@@ -105,7 +104,7 @@ absl::Status WriteVtkMultiBlockIndex(const std::vector<std::string>& pieces,
   std::fprintf(f,
                "  </vtkMultiBlockDataSet>\n"
                "</VTKFile>\n");
-  return CloseChecked(std::move(*file), path);
+  return CloseChecked(std::move(file), path);
 }
 
 }  // namespace dynderiv::grid

@@ -6,6 +6,7 @@
 #include "absl/strings/str_format.h"
 #include "solver/motion/prescribed_motion.h"
 #include "solver/run/unsteady_run.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::run {
 namespace {
@@ -70,13 +71,12 @@ absl::StatusOr<CaseResult> RunSteadyCase(const spec::FlowSetup& setup,
   CaseResult out;
   out.kind = plan.kind;
   out.warnings = plan.warnings;
-  auto solve = Solve(setup, std::nullopt, controls);
-  if (!solve.ok()) return solve.status();
-  out.cancelled = solve->cancelled;
-  out.coefficients = solve->result.coefficients;
-  out.converged = solve->result.convergence.converged;
-  AddSteadyWarnings(solve->result, out);
-  out.steady = std::move(solve->result);
+  ASSIGN_OR_RETURN(auto solve, Solve(setup, std::nullopt, controls));
+  out.cancelled = solve.cancelled;
+  out.coefficients = solve.result.coefficients;
+  out.converged = solve.result.convergence.converged;
+  AddSteadyWarnings(solve.result, out);
+  out.steady = std::move(solve.result);
   return out;
 }
 
@@ -92,10 +92,9 @@ absl::StatusOr<CaseResult> RunRotaryCase(const spec::FlowSetup& setup,
   const double q = plan.pitch_rate;
   std::vector<SteadySolve> pair;
   for (double sign : {1.0, -1.0}) {
-    auto solve = Solve(setup, sign * q, controls);
-    if (!solve.ok()) return solve.status();
-    AddSteadyWarnings(solve->result, out);
-    pair.push_back(std::move(*solve));
+    ASSIGN_OR_RETURN(auto solve, Solve(setup, sign * q, controls));
+    AddSteadyWarnings(solve.result, out);
+    pair.push_back(std::move(solve));
     if (pair.back().cancelled) {
       out.cancelled = true;
       return out;

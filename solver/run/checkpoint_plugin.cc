@@ -35,10 +35,9 @@ absl::Status CheckpointPlugin::Write(const UnsteadyState& state) {
 
 absl::StatusOr<CheckpointState> CheckpointPlugin::Load(
     int64_t cells, bool free, size_t state_size) const {
-  auto cp = ReadCheckpoint(path_);
-  if (!cp.ok()) return cp.status();
-  if (cp->spec_fingerprint != spec_fingerprint_ || cp->cells != cells ||
-      cp->has_oscillator != free || cp->u.size() != state_size) {
+  ASSIGN_OR_RETURN(auto cp, ReadCheckpoint(path_));
+  if (cp.spec_fingerprint != spec_fingerprint_ || cp.cells != cells ||
+      cp.has_oscillator != free || cp.u.size() != state_size) {
     return absl::FailedPreconditionError(absl::StrCat(
         path_,
         ": the checkpoint belongs to another case (spec or grid differs); "

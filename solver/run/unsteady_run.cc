@@ -382,14 +382,13 @@ absl::StatusOr<CaseResult> UnsteadyRun::Run() {
       for (StepPlugin* p : plugins_) RETURN_IF_ERROR(p->OnStop(State(step)));
       break;
     }
-    auto report = Advance(step + 1);
-    if (!report.ok()) return report.status();
+    ASSIGN_OR_RETURN(auto report, Advance(step + 1));
     ++step;
     if (free_) oscillator_->Accept();
     const motion::MotionState recorded =
         free_ ? oscillator_->Current()
               : PrescribedState(step * plan_.time_step);
-    RETURN_IF_ERROR(Record(step, recorded, *report));
+    RETURN_IF_ERROR(Record(step, recorded, report));
     if (spc > 0 && step % spc == 0) {
       result.cycles = step / spc;
       IdentifyCycle(result.cycles, result);
@@ -405,7 +404,7 @@ absl::StatusOr<CaseResult> UnsteadyRun::Run() {
     progress.percent = 100.0 * step / plan_.max_steps;
     progress.elapsed_s = elapsed;
     progress.eta_s = elapsed / (step - start_step_) * (plan_.max_steps - step);
-    progress.residual = report->final_residual;
+    progress.residual = report.final_residual;
     for (RunObserver* o : controls_.observers) o->OnProgress(progress);
   }
   result.steps = step;

@@ -3,6 +3,7 @@
 #include "solver/spec/freestream.h"
 #include "solver/spec/geometry_from_spec.h"
 #include "solver/spec/grid_from_spec.h"
+#include "solver/status/status_macros.h"
 #include "solver/theory/newtonian_theory.h"
 #include "solver/theory/slender_body_theory.h"
 #include "solver/theory/thin_section_theory.h"
@@ -31,34 +32,30 @@ theory::ThinSection ThinSectionOf(const v1::Section& spec) {
 
 absl::StatusOr<std::vector<theory::TheoryEstimate>> EstimatesForCase(
     const v1::CaseSpec& spec) {
-  auto freestream = FreestreamFromSpec(spec.flow());
-  if (!freestream.ok()) return freestream.status();
-  auto geometry = GeometryFromSpec(spec.geometry());
-  if (!geometry.ok()) return geometry.status();
-  auto lref = ReferenceLength(spec);
-  if (!lref.ok()) return lref.status();
-  auto sref = ReferenceArea(spec, *lref);
-  if (!sref.ok()) return sref.status();
+  ASSIGN_OR_RETURN(auto freestream, FreestreamFromSpec(spec.flow()));
+  ASSIGN_OR_RETURN(auto geometry, GeometryFromSpec(spec.geometry()));
+  ASSIGN_OR_RETURN(auto lref, ReferenceLength(spec));
+  ASSIGN_OR_RETURN(auto sref, ReferenceArea(spec, lref));
   theory::ReferenceFrame frame;
-  frame.length = *lref;
-  frame.area = *sref;
+  frame.length = lref;
+  frame.area = sref;
   frame.moment_x = spec.reference().moment_center().x();
   std::vector<theory::TheoryEstimate> out;
-  if (freestream->mach <= 1.0) return out;
-  if (geometry->body) {
-    out.push_back(theory::SlenderBodyEstimate(*geometry->body, frame));
-    out.push_back(theory::NewtonianEstimate(*geometry->body, freestream->mach,
-                                            freestream->gamma, frame));
+  if (freestream.mach <= 1.0) return out;
+  if (geometry.body) {
+    out.push_back(theory::SlenderBodyEstimate(*geometry.body, frame));
+    out.push_back(theory::NewtonianEstimate(*geometry.body, freestream.mach,
+                                            freestream.gamma, frame));
   } else {
     theory::ThinSection s = ThinSectionOf(spec.geometry().section());
     s.pivot_fraction = frame.moment_x / s.chord;
-    out.push_back(theory::LinearSupersonicEstimate(s, freestream->mach,
-                                                   freestream->gamma, frame));
+    out.push_back(theory::LinearSupersonicEstimate(s, freestream.mach,
+                                                   freestream.gamma, frame));
     if (spec.geometry().section().shape() == v1::Section::NACA_4DIGIT) {
       out.back().notes.push_back(
           "NACA section: no thickness correction (flat-plate values)");
     }
-    out.push_back(theory::PistonTheoryEstimate(s, freestream->mach, frame));
+    out.push_back(theory::PistonTheoryEstimate(s, freestream.mach, frame));
   }
   return out;
 }

@@ -7,6 +7,7 @@
 #include "absl/strings/str_format.h"
 #include "solver/spec/field_checks.h"
 #include "solver/spec/freestream.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::spec {
 namespace {
@@ -120,12 +121,11 @@ absl::StatusOr<FlowSetup> MakeFlowSetup(const v1::CaseSpec& spec) {
 
 absl::Status BuildFlowGrid(const v1::CaseSpec& spec, const GridLimits& limits,
                            const std::string& case_dir, FlowSetup& setup) {
-  auto grid = BuildCaseGrid(spec, limits, case_dir);
-  if (!grid.ok()) return grid.status();
-  if (grid->grid.blocks.size() != 1) {
+  ASSIGN_OR_RETURN(auto grid, BuildCaseGrid(spec, limits, case_dir));
+  if (grid.grid.blocks.size() != 1) {
     return InvalidField(
         "grid.plot3d_file",
-        absl::StrFormat("%d blocks", grid->grid.blocks.size()),
+        absl::StrFormat("%d blocks", grid.grid.blocks.size()),
         "the flow solver runs single-block grids (block-to-block interfaces "
         "are not supported yet)");
   }
@@ -134,18 +134,18 @@ absl::Status BuildFlowGrid(const v1::CaseSpec& spec, const GridLimits& limits,
   // loads are then doubled, as for a generated half body).
   if (!spec.grid().plot3d_file().empty() && !spec.geometry().has_section()) {
     bool symmetry = false;
-    for (const grid::BoundaryPatch& p : grid->grid.patches) {
+    for (const grid::BoundaryPatch& p : grid.grid.patches) {
       symmetry = symmetry || p.kind == grid::BoundaryKind::kSymmetry;
     }
     double y_min = 0.0, extent = 0.0;
-    for (const grid::StructuredBlock& b : grid->grid.blocks) {
+    for (const grid::StructuredBlock& b : grid.grid.blocks) {
       for (double y : b.y()) y_min = std::min(y_min, y);
       for (double z : b.z()) extent = std::max(extent, std::abs(z));
     }
     setup.reference.half_body = symmetry && y_min >= -1e-9 * extent;
   }
-  setup.geometry_units_grid = grid->grid;
-  setup.grid = std::move(*grid);
+  setup.geometry_units_grid = grid.grid;
+  setup.grid = std::move(grid);
   const double lref = setup.reference_length;
   for (grid::StructuredBlock& b : setup.grid.grid.blocks) {
     for (std::vector<double>* c : {&b.x(), &b.y(), &b.z()}) {

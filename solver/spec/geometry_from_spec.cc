@@ -8,6 +8,7 @@
 #include "solver/geometry/profile_body.h"
 #include "solver/spec/enum_names.h"
 #include "solver/status/field_violation.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::spec {
 namespace {
@@ -22,10 +23,10 @@ absl::StatusOr<T> WithPath(absl::StatusOr<T> result, absl::string_view path) {
 absl::StatusOr<CaseGeometry> FromBody(
     absl::StatusOr<std::unique_ptr<geometry::BodyOfRevolution>> body,
     absl::string_view family, double natural_length) {
-  auto named = WithPath(std::move(body), absl::StrCat("geometry.", family));
-  if (!named.ok()) return named.status();
+  ASSIGN_OR_RETURN(
+      auto named, WithPath(std::move(body), absl::StrCat("geometry.", family)));
   CaseGeometry g;
-  g.body = std::move(*named);
+  g.body = std::move(named);
   g.family = std::string(family);
   g.natural_length = natural_length;
   return g;

@@ -182,9 +182,8 @@ absl::StatusOr<CaseGrid> LoadPlot3dGrid(const v1::GridSpec& g,
         "of %d cells per case",
         path.string(), result.grid.CellCount(), limits.max_cells));
   }
-  auto patches = PatchesFromSpec(g, result.grid.blocks);
-  if (!patches.ok()) return patches.status();
-  result.grid.patches = std::move(*patches);
+  ASSIGN_OR_RETURN(auto patches, PatchesFromSpec(g, result.grid.blocks));
+  result.grid.patches = std::move(patches);
   RETURN_IF_ERROR(CheckVolumes(result.grid, "grid.plot3d_file",
                                absl::StrCat(path.string(), ": ")));
   result.description = absl::StrFormat(
@@ -204,9 +203,8 @@ absl::StatusOr<double> ReferenceLength(const v1::CaseSpec& spec) {
     return given;
   }
   if (spec.grid().plot3d_file().empty() || spec.has_geometry()) {
-    auto geometry = GeometryFromSpec(spec.geometry());
-    if (!geometry.ok()) return geometry.status();
-    return geometry->natural_length;
+    ASSIGN_OR_RETURN(auto geometry, GeometryFromSpec(spec.geometry()));
+    return geometry.natural_length;
   }
   return InvalidField("reference.length", "(absent)",
                       "is required when the grid comes from a Plot3D file "
@@ -238,51 +236,47 @@ absl::StatusOr<CaseGrid> BuildCaseGrid(const v1::CaseSpec& spec,
                         "applies only to a grid.plot3d_file; generated grids "
                         "set their own boundary conditions");
   }
-  auto geometry = GeometryFromSpec(spec.geometry());
-  if (!geometry.ok()) return geometry.status();
-  auto lref = ReferenceLength(spec);
-  if (!lref.ok()) return lref.status();
-  const bool section = geometry->section != nullptr;
-  auto r = ResolveGridSpec(g, section, limits);
-  if (!r.ok()) return r.status();
+  ASSIGN_OR_RETURN(auto geometry, GeometryFromSpec(spec.geometry()));
+  ASSIGN_OR_RETURN(auto lref, ReferenceLength(spec));
+  const bool section = geometry.section != nullptr;
+  ASSIGN_OR_RETURN(auto r, ResolveGridSpec(g, section, limits));
 
   CaseGrid result;
   absl::StatusOr<StructuredGrid> grid;
   if (section) {
     grid::SectionGridOptions o;
-    o.around = r->axial;
-    o.normal = r->normal;
-    o.wall_spacing = r->wall_spacing * *lref;
-    o.growth_limit = r->growth_limit;
-    o.far_field_radius = r->outer_distance * *lref;
-    o.smoothing_iterations = r->smoothing;
-    grid = grid::GenerateSectionGrid(*geometry->section, o);
+    o.around = r.axial;
+    o.normal = r.normal;
+    o.wall_spacing = r.wall_spacing * lref;
+    o.growth_limit = r.growth_limit;
+    o.far_field_radius = r.outer_distance * lref;
+    o.smoothing_iterations = r.smoothing;
+    grid = grid::GenerateSectionGrid(*geometry.section, o);
     result.description = absl::StrFormat(
         "section O-grid, %d x %d cells (around x normal), one cell in z",
-        r->axial, r->normal);
+        r.axial, r.normal);
   } else {
-    auto flow = FreestreamFromSpec(spec.flow());
-    if (!flow.ok()) return flow.status();
+    ASSIGN_OR_RETURN(auto flow, FreestreamFromSpec(spec.flow()));
     grid::BodyGridOptions o;
-    o.axial = r->axial;
-    o.circumferential = r->circumferential;
-    o.normal = r->normal;
+    o.axial = r.axial;
+    o.circumferential = r.circumferential;
+    o.normal = r.normal;
     o.half_body = g.half_body();
-    o.wall_spacing = r->wall_spacing * *lref;
-    o.growth_limit = r->growth_limit;
-    o.outer_gap = r->outer_distance * *lref;
-    o.smoothing_iterations = r->smoothing;
-    o.mach = flow->mach;
-    o.gamma = flow->gamma;
-    o.reference_length = *lref;
-    grid = grid::GenerateBodyOfRevolutionGrid(*geometry->body, o);
+    o.wall_spacing = r.wall_spacing * lref;
+    o.growth_limit = r.growth_limit;
+    o.outer_gap = r.outer_distance * lref;
+    o.smoothing_iterations = r.smoothing;
+    o.mach = flow.mach;
+    o.gamma = flow.gamma;
+    o.reference_length = lref;
+    grid = grid::GenerateBodyOfRevolutionGrid(*geometry.body, o);
     result.description = absl::StrFormat(
         "%s body of revolution, %s, %d x %d x %d cells (axial x "
         "circumferential x normal)",
-        geometry->family,
+        geometry.family,
         g.half_body() ? "half body (180 deg, symmetry planes)"
                       : "full body (360 deg, periodic seam)",
-        r->axial, r->circumferential, r->normal);
+        r.axial, r.circumferential, r.normal);
   }
   if (!grid.ok()) return grid.status();
   result.grid = std::move(*grid);

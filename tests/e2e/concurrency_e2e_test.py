@@ -23,9 +23,12 @@ CLIENTS = 50
 
 
 def steady(i, j):
-    # Each a distinct spec (Mach differs), cheap: a steady solve.
+    # Each a distinct spec (Mach differs: client i in steps of 1e-3, its
+    # j-th case in steps of 1e-7, so no two clients meet below j = 10 000;
+    # equal specs would rightly be one case), cheap: a steady solve.
+    assert j < 10000
     return tiny_case(name=f"load {i}-{j}", motion={"steady": {}},
-                     flow={"mach": 2.0 + 0.001 * i + 0.00001 * j},
+                     flow={"mach": 2.0 + 0.001 * i + 1e-7 * j},
                      numerics={"steady_residual_drop": 2,
                                "steady_max_iterations": 200, "threads": 1})
 
