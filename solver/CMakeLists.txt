@@ -40,7 +40,7 @@ dynderiv_module(grid
   DEPENDS dynderiv_geometry OpenMP::OpenMP_CXX)
 dynderiv_module(flow
   SOURCES flow/boundary_conditions.cc flow/flow_block.cc
-    flow/looping_flight.cc flow/residual.cc
+    flow/flux_jacobian.cc flow/looping_flight.cc flow/residual.cc
   DEPENDS dynderiv_grid OpenMP::OpenMP_CXX)
 dynderiv_module(time
   SOURCES time/dual_time_stepper.cc time/lu_sgs.cc time/pseudo_time.cc

@@ -2,6 +2,7 @@
 #define DYNDERIV_SOLVER_FLOW_EULER_FLUX_H_
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "solver/flow/ideal_gas.h"
@@ -61,6 +62,49 @@ inline void StegerWarmingFlux(const IdealGas& gas, const Primitive& w,
                  (3.0 - g) * (l4 + l5) * c * c / (2.0 * (g - 1.0)));
 }
 
+// |λ| of the waves Θ, Θ + a, Θ − a of the relative motion, each below
+// δ = entropy_fix·(|Θ| + a) replaced by Harten's (λ² + δ²)/2δ (Harten,
+// J. Comput. Phys. 49, 1983).
+inline std::array<double, 3> HartenModuli(double theta, double c,
+                                          double entropy_fix) {
+  const double delta = entropy_fix * (std::abs(theta) + c);
+  auto fix = [delta](double lambda) {
+    const double a = std::abs(lambda);
+    return a < delta ? 0.5 * (lambda * lambda + delta * delta) / delta : a;
+  };
+  return {fix(theta), fix(theta + c), fix(theta - c)};
+}
+
+// The state Roe's dissipation is linearized about: density, velocity,
+// q² = |u|², total enthalpy, sound speed and its square, u·n̂.
+struct WaveState {
+  double rho, u, v, w, q2, h, c, c2, un;
+};
+
+// |A|·ΔU of Roe's scheme: the jump `dw` in primitive variables (ρ, u, v,
+// w, p) split into waves about `s`, each carried at its eigenvalue modulus
+// (l1 for the entropy and shear waves, l4 and l5 for the acoustic ones).
+// Shared by RoeFlux and the implicit operator's |A| (flux_jacobian.h).
+inline void RoeDissipation(const WaveState& s, const FaceFrame& f, double l1,
+                           double l4, double l5, const Primitive& dw,
+                           double* d) {
+  const double dr = dw[0], du = dw[1], dv = dw[2], dwz = dw[3], dp = dw[4];
+  const double dun = du * f.nx + dv * f.ny + dwz * f.nz;
+  const double a1 = l1 * (dr - dp / s.c2);
+  const double a4 = l4 * (dp + s.rho * s.c * dun) / (2.0 * s.c2);
+  const double a5 = l5 * (dp - s.rho * s.c * dun) / (2.0 * s.c2);
+  // Shear waves: ρ̃ (Δu − Δu_n n̂), carried at λ1.
+  const double sx = l1 * s.rho * (du - dun * f.nx);
+  const double sy = l1 * s.rho * (dv - dun * f.ny);
+  const double sz = l1 * s.rho * (dwz - dun * f.nz);
+  d[0] = a1 + a4 + a5;
+  d[1] = a1 * s.u + a4 * (s.u + s.c * f.nx) + a5 * (s.u - s.c * f.nx) + sx;
+  d[2] = a1 * s.v + a4 * (s.v + s.c * f.ny) + a5 * (s.v - s.c * f.ny) + sy;
+  d[3] = a1 * s.w + a4 * (s.w + s.c * f.nz) + a5 * (s.w - s.c * f.nz) + sz;
+  d[4] = a1 * 0.5 * s.q2 + a4 * (s.h + s.c * s.un) + a5 * (s.h - s.c * s.un) +
+         s.u * sx + s.v * sy + s.w * sz;
+}
+
 // Roe's approximate Riemann solver (Roe, J. Comput. Phys. 43, 1981) on a
 // moving face, with Harten's entropy fix (Harten, J. Comput. Phys. 49,
 // 1983): |λ| below δ = entropy_fix·(|Θ̃| + ã) is replaced by (λ² + δ²)/2δ.
@@ -86,31 +130,13 @@ inline void RoeFlux(const IdealGas& gas, const Primitive& wl,
   const double c2 = std::max((g - 1.0) * (h - 0.5 * q2), 1e-300);
   const double c = std::sqrt(c2);
   const double un = u * f.nx + v * f.ny + w * f.nz;
-  const double theta = un - f.grid_speed;
-  const double delta = entropy_fix * (std::abs(theta) + c);
-  auto fix = [delta](double lambda) {
-    const double a = std::abs(lambda);
-    return a < delta ? 0.5 * (lambda * lambda + delta * delta) / delta : a;
-  };
-  const double l1 = fix(theta), l4 = fix(theta + c), l5 = fix(theta - c);
+  const auto [l1, l4, l5] = HartenModuli(un - f.grid_speed, c, entropy_fix);
 
   const double dr = wr[0] - wl[0], dp = wr[4] - wl[4];
   const double du = wr[1] - wl[1], dv = wr[2] - wl[2], dw = wr[3] - wl[3];
-  const double dun = du * f.nx + dv * f.ny + dw * f.nz;
-  const double a1 = l1 * (dr - dp / c2);
-  const double a4 = l4 * (dp + rho * c * dun) / (2.0 * c2);
-  const double a5 = l5 * (dp - rho * c * dun) / (2.0 * c2);
-  // Shear waves: ρ̃ (Δu − Δu_n n̂), carried at λ1.
-  const double sx = l1 * rho * (du - dun * f.nx);
-  const double sy = l1 * rho * (dv - dun * f.ny);
-  const double sz = l1 * rho * (dw - dun * f.nz);
   double d[5];
-  d[0] = a1 + a4 + a5;
-  d[1] = a1 * u + a4 * (u + c * f.nx) + a5 * (u - c * f.nx) + sx;
-  d[2] = a1 * v + a4 * (v + c * f.ny) + a5 * (v - c * f.ny) + sy;
-  d[3] = a1 * w + a4 * (w + c * f.nz) + a5 * (w - c * f.nz) + sz;
-  d[4] = a1 * 0.5 * q2 + a4 * (h + c * un) + a5 * (h - c * un) + u * sx +
-         v * sy + w * sz;
+  RoeDissipation({rho, u, v, w, q2, h, c, c2, un}, f, l1, l4, l5,
+                 {dr, du, dv, dw, dp}, d);
   for (int m = 0; m < 5; ++m) flux[m] = 0.5 * (fl[m] + fr[m] - d[m]);
 }
 

@@ -1,0 +1,42 @@
+#ifndef DYNDERIV_SOLVER_FLOW_FLUX_JACOBIAN_H_
+#define DYNDERIV_SOLVER_FLOW_FLUX_JACOBIAN_H_
+
+#include <Eigen/Core>
+
+#include "solver/flow/euler_flux.h"
+#include "solver/flow/ideal_gas.h"
+
+namespace dynderiv::flow {
+
+// 5×5 blocks for the implicit operator: derivatives of face fluxes with
+// respect to the conservative state (ρ, ρu, ρv, ρw, ρE).
+using FluxJacobian = Eigen::Matrix<double, 5, 5>;
+
+// A = ∂(F·n̂)/∂U of the Euler flux through a moving face (ALE form: the
+// static Jacobian minus the grid's normal speed on the diagonal). Exact.
+FluxJacobian EulerFluxJacobian(const IdealGas& gas, const Primitive& w,
+                               const FaceFrame& face);
+
+// |A| = R·|Λ|·R⁻¹ at one state: the matrix Roe's dissipation applies to a
+// state difference (Roe, J. Comput. Phys. 43, 1981), eigenvalues Θ, Θ ± a
+// of the relative motion, each |λ| below δ = entropy_fix·(|Θ| + a)
+// replaced by Harten's (λ² + δ²)/2δ as in RoeFlux.
+FluxJacobian AbsoluteFluxJacobian(const IdealGas& gas, const Primitive& w,
+                                  const FaceFrame& face, double entropy_fix);
+
+// A± = ½(A ± |A|): the split Jacobians of a first-order upwind face flux,
+// the blocks of the implicit operator. For Roe's flux they are its exact
+// derivatives with respect to the left and the right state where the two
+// states are equal (without an entropy fix); for Steger–Warming they are
+// exact wherever no eigenvalue changes sign, and otherwise the usual
+// frozen-eigenvalue approximation (Wright, Candler & Bose, AIAA J. 36,
+// 1998, use the same).
+struct SplitJacobians {
+  FluxJacobian plus, minus;
+};
+SplitJacobians SplitFluxJacobians(const IdealGas& gas, const Primitive& w,
+                                  const FaceFrame& face, double entropy_fix);
+
+}  // namespace dynderiv::flow
+
+#endif  // DYNDERIV_SOLVER_FLOW_FLUX_JACOBIAN_H_
