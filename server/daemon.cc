@@ -61,7 +61,21 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(
   d->queue_ = std::make_unique<CaseQueue>(config.max_queue);
   WorkerOptions workers;
   workers.workers = config.workers;
-  workers.threads_per_case = config.threads_per_case;
+  // Never more solver threads than cores, whatever a case asks for.
+  const int cores = AvailableCores();
+  workers.max_threads_per_case =
+      SolverThreadsPerCase(256, config.workers, cores);
+  workers.threads_per_case =
+      std::min(config.threads_per_case, workers.max_threads_per_case);
+  if (config.workers > cores) {
+    LogWarning(config.workers, " workers on ", cores,
+               " cores: running cases will share cores");
+  }
+  if (workers.threads_per_case < config.threads_per_case) {
+    LogWarning("threads_per_case = ", config.threads_per_case, " with ",
+               config.workers, " workers would run more solver threads than ",
+               "the ", cores, " cores here; using ", workers.threads_per_case);
+  }
   workers.data_dir = config.data_dir;
   workers.limits = config.limits;
   workers.solver_version = DYNDERIV_VERSION;
@@ -120,8 +134,9 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(
   d->workers_->Start();
   LogInfo("dynderivd ", DYNDERIV_VERSION, " serving dynderiv.v1 on ",
           d->address_, config.tls_cert.empty() ? " (plaintext)" : " (TLS)",
-          ", ", config.workers, " workers x ", config.threads_per_case,
-          " threads, store ", config.db,
+          ", ", config.workers, " workers x ", workers.threads_per_case,
+          " threads (at most ", workers.max_threads_per_case, " a case, ",
+          cores, " cores), store ", config.db,
           d->auth_->enabled()
               ? absl::StrCat(", ", config.tokens.size(), " tokens")
               : std::string(", no tokens (anyone on this machine is admin)"));

@@ -1,8 +1,11 @@
 #include "server/worker_pool.h"
 
 #include <google/protobuf/util/time_util.h>
+#include <sched.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <thread>
 
 #include "absl/strings/str_cat.h"
 #include "server/case_id.h"
@@ -42,6 +45,19 @@ absl::Status RestoreHistory(int64_t id, const run::CheckpointState& cp,
 }
 
 }  // namespace
+
+int SolverThreadsPerCase(int requested, int workers, int cores) {
+  return std::max(1, std::min(requested, cores / workers));
+}
+
+int AvailableCores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof(set), &set) == 0) {
+    return std::max(1, CPU_COUNT(&set));
+  }
+  return std::max(1u, std::thread::hardware_concurrency());
+}
 
 WorkerPool::WorkerPool(CaseQueue& queue, CaseStore& cases,
                        HistoryStore& history, EventHub& hub,
@@ -149,6 +165,7 @@ void WorkerPool::RunOne(int64_t id) {
     const spec::RunPlan* plan = &resolved->plan;
     spec::FlowSetup* setup = &resolved->flow;
     if (setup->threads == 0) setup->threads = options_.threads_per_case;
+    setup->threads = std::min(setup->threads, options_.max_threads_per_case);
     run::RunControls controls;
     controls.cancel = &running->token;
     controls.observers.push_back(&recorder);

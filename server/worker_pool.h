@@ -19,10 +19,23 @@
 
 namespace dynderiv::server {
 
+// Solver threads one case may use so that `workers` cases at once never
+// run more threads than `cores`: at least 1, at most cores / workers. The
+// solver's results do not depend on the thread count, so the cap changes
+// only the speed, and more threads than cores make a run many times slower
+// on a shared machine (the sweeps wait at their barriers).
+// REQUIRES: requested >= 1, workers >= 1.
+int SolverThreadsPerCase(int requested, int workers, int cores);
+
+// The cores this process may run on (its CPU affinity), at least 1.
+int AvailableCores();
+
 struct WorkerOptions {
   int workers = 1;
-  // OpenMP threads of one case unless its numerics.threads says otherwise.
+  // OpenMP threads of one case unless its numerics.threads says otherwise;
+  // either is capped at max_threads_per_case.
   int threads_per_case = 1;
+  int max_threads_per_case = 1;
   // Checkpoints live in data_dir/cases/<id>/.
   std::string data_dir;
   CaseLimits limits;

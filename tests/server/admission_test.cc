@@ -190,5 +190,15 @@ TEST_F(SchedulerAdmissionTest, DrainingRefusesAndAnswersWhatWasAccepted) {
   EXPECT_EQ(a.outcome.status().code(), absl::StatusCode::kUnavailable);
 }
 
+// Never more solver threads than cores: workers × threads per case.
+TEST(SolverThreadsTest, CappedAtTheCoresPerWorker) {
+  EXPECT_EQ(SolverThreadsPerCase(4, 1, 2), 2);
+  EXPECT_EQ(SolverThreadsPerCase(1, 1, 2), 1);
+  EXPECT_EQ(SolverThreadsPerCase(8, 2, 16), 8);
+  EXPECT_EQ(SolverThreadsPerCase(8, 4, 16), 4);
+  EXPECT_EQ(SolverThreadsPerCase(2, 3, 2), 1);  // more workers than cores
+  EXPECT_GE(AvailableCores(), 1);
+}
+
 }  // namespace
 }  // namespace dynderiv::server
