@@ -1,6 +1,5 @@
 #include "server/case_scheduler.h"
 
-#include <future>
 #include <memory>
 
 #include "absl/strings/str_cat.h"
@@ -78,15 +77,6 @@ void CaseScheduler::SubmitAsync(const SubmitRequest& r, SubmitDone done) {
                          "too many submissions are being validated; retry in a "
                          "moment"));
   }
-}
-
-absl::StatusOr<SubmitOutcome> CaseScheduler::Submit(const SubmitRequest& r) {
-  std::promise<absl::StatusOr<SubmitOutcome>> answer;
-  auto future = answer.get_future();
-  SubmitAsync(r, [&answer](absl::StatusOr<SubmitOutcome> outcome) {
-    answer.set_value(std::move(outcome));
-  });
-  return future.get();
 }
 
 absl::StatusOr<SubmitOutcome> CaseScheduler::Admit(

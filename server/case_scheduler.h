@@ -75,8 +75,6 @@ class CaseScheduler {
   // spec, priority, request_id), RESOURCE_EXHAUSTED (queue full, case too
   // large, too many submissions being validated), UNAVAILABLE (draining).
   void SubmitAsync(const SubmitRequest& request, SubmitDone done);
-  // SubmitAsync, waiting for the answer.
-  absl::StatusOr<SubmitOutcome> Submit(const SubmitRequest& request);
 
   // A queued case is cancelled at once; a running one stops at its next
   // physical step (the returned case may still say RUNNING; WatchCase

@@ -64,7 +64,7 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(
   // Never more solver threads than cores, whatever a case asks for.
   const int cores = AvailableCores();
   workers.max_threads_per_case =
-      SolverThreadsPerCase(256, config.workers, cores);
+      SolverThreadsPerCase(cores, config.workers, cores);
   workers.threads_per_case =
       std::min(config.threads_per_case, workers.max_threads_per_case);
   if (config.workers > cores) {

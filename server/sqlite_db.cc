@@ -60,9 +60,7 @@ absl::StatusOr<bool> Statement::Step() {
   return SqliteError(db_, sqlite3_sql(stmt_));
 }
 
-absl::Status Statement::Run() {
-  return Step().status();
-}
+absl::Status Statement::Run() { return Step().status(); }
 
 std::string Statement::Text(int column) const {
   const auto* text = sqlite3_column_text(stmt_, column);

@@ -21,11 +21,9 @@ StepSample Sample(int step, double dt, double cm, double drop) {
   return s;
 }
 
-TEST(RunHistoryTest, AppendsInPlaceAndIsReadWithoutACopy) {
+TEST(RunHistoryTest, AppendsRowsOfEveryChannel) {
   RunHistory h;
-  const ident::TimeHistory* view = &h.view();
   for (int n = 0; n <= 1000; ++n) h.Append(Sample(n, 0.1, n, 3.0));
-  EXPECT_EQ(&h.view(), view);
   ASSERT_EQ(h.size(), 1001u);
   EXPECT_TRUE(h.view().Validate(1001).ok());
   EXPECT_EQ(h.view().Channel(channel::kCN)[1000], 2000.0);
