@@ -12,12 +12,10 @@
 namespace dynderiv::server {
 namespace {
 
-// Rehashes every stored spec with the one canonical form of round 2
-// (solver/spec/canonical_spec.h: defaults applied, so an explicit default
-// and an omitted field hash alike). Without it a resubmission of a case
-// stored before would not find it. A spec that no longer resolves keeps its
-// hash: no new submission, which must resolve, can match it anyway.
-absl::Status RehashSpecs(Database& db) {
+// Every stored case's id and serialized spec, read before a migration
+// rewrites the rows.
+absl::StatusOr<std::vector<std::pair<int64_t, std::string>>> StoredSpecs(
+    Database& db) {
   ASSIGN_OR_RETURN(auto select, db.Prepare("SELECT id, spec FROM cases"));
   std::vector<std::pair<int64_t, std::string>> rows;
   for (;;) {
@@ -25,6 +23,16 @@ absl::Status RehashSpecs(Database& db) {
     if (!row) break;
     rows.emplace_back(select->Int(0), select->Blob(1));
   }
+  return rows;
+}
+
+// Rehashes every stored spec with the one canonical form of round 2
+// (solver/spec/canonical_spec.h: defaults applied, so an explicit default
+// and an omitted field hash alike). Without it a resubmission of a case
+// stored before would not find it. A spec that no longer resolves keeps its
+// hash: no new submission, which must resolve, can match it anyway.
+absl::Status RehashSpecs(Database& db) {
+  ASSIGN_OR_RETURN(auto rows, StoredSpecs(db));
   spec::ResolveOptions cheap;
   cheap.build_grid = false;
   for (const auto& [id, bytes] : rows) {
@@ -38,6 +46,26 @@ absl::Status RehashSpecs(Database& db) {
     RETURN_IF_ERROR(update->Run());
   }
   return absl::OkStatus();
+}
+
+// Cases stored before numerics.inner_solver existed were run by LU-SGS:
+// their specs say so from now on, so that their results stay described by
+// their spec and a new submission, which defaults to the line-implicit
+// solver, is a new case. Then every hash is made again.
+absl::Status PinLuSgsOnStoredSpecs(Database& db) {
+  ASSIGN_OR_RETURN(auto rows, StoredSpecs(db));
+  for (const auto& [id, bytes] : rows) {
+    v1::CaseSpec spec;
+    if (!spec.ParseFromString(bytes)) continue;
+    if (!spec.numerics().inner_solver().empty()) continue;
+    spec.mutable_numerics()->set_inner_solver("lu_sgs");
+    ASSIGN_OR_RETURN(auto update,
+                     db.Prepare("UPDATE cases SET spec = ? WHERE id = ?"));
+    const std::string pinned = spec.SerializeAsString();
+    update->BindBlob(1, pinned.data(), pinned.size()).Bind(2, id);
+    RETURN_IF_ERROR(update->Run());
+  }
+  return RehashSpecs(db);
 }
 
 // Migration N takes user_version N-1 to N: its SQL, then its code. Append
@@ -134,6 +162,8 @@ CREATE TABLE events (
      nullptr},
     // 2: spec hashes of the canonical form (issue 13).
     {nullptr, &RehashSpecs},
+    // 3: numerics.inner_solver (issue 14): stored cases ran LU-SGS.
+    {nullptr, &PinLuSgsOnStoredSpecs},
 };
 
 constexpr int kMigrationCount = sizeof(kMigrations) / sizeof(kMigrations[0]);

@@ -40,10 +40,13 @@ dynderiv_module(grid
   DEPENDS dynderiv_geometry OpenMP::OpenMP_CXX)
 dynderiv_module(flow
   SOURCES flow/boundary_conditions.cc flow/flow_block.cc
-    flow/flux_jacobian.cc flow/looping_flight.cc flow/residual.cc
+    flow/flux_jacobian.cc flow/implicit_operator.cc flow/looping_flight.cc
+    flow/residual.cc
   DEPENDS dynderiv_grid OpenMP::OpenMP_CXX)
 dynderiv_module(time
-  SOURCES time/dual_time_stepper.cc time/lu_sgs.cc time/pseudo_time.cc
+  SOURCES time/dual_time_stepper.cc time/line_implicit_solver.cc
+    time/lu_sgs.cc time/pseudo_time.cc time/solver_registry.cc
+    time/time_terms.cc
   DEPENDS dynderiv_flow)
 dynderiv_module(motion
   SOURCES motion/free_coupling.cc motion/free_pitch_oscillator.cc

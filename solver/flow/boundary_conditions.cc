@@ -94,6 +94,55 @@ std::vector<BoundaryRow> BoundaryRows(const FlowBlock& block,
   return rows;
 }
 
+void GhostStates(const FlowBlock& block, const IdealGas& gas,
+                 const Primitive& freestream, grid::BoundaryKind kind,
+                 const BoundaryRow& row, const double* i0, const double* i1,
+                 const double* o0, const double* o1, double* g0, double* g1) {
+  const FaceSet& faces = block.Faces(row.d);
+  switch (kind) {
+    case grid::BoundaryKind::kPeriodic:
+      for (int m = 0; m < kVars; ++m) {
+        g0[m] = o0[m];
+        g1[m] = o1[m];
+      }
+      break;
+    case grid::BoundaryKind::kAxis:
+    case grid::BoundaryKind::kSupersonicOutflow:
+      for (int m = 0; m < kVars; ++m) g0[m] = g1[m] = i0[m];
+      break;
+    case grid::BoundaryKind::kSupersonicInflow:
+      Store(gas, freestream, g0);
+      Store(gas, freestream, g1);
+      break;
+    case grid::BoundaryKind::kFarField: {
+      const Eigen::Vector3d n = row.outward * faces.normal[row.face];
+      const Primitive b =
+          FarFieldState(gas, gas.ToPrimitive(i0), freestream, n,
+                        row.outward * faces.grid_speed[row.face]);
+      Store(gas, b, g0);
+      Store(gas, b, g1);
+      break;
+    }
+    case grid::BoundaryKind::kWall:
+    case grid::BoundaryKind::kSymmetry: {
+      const Eigen::Vector3d n = faces.normal[row.face];
+      const Eigen::Vector3d& x0 = faces.centre0[row.face];
+      const Eigen::Vector3d v = block.GridVelocity(x0);
+      Primitive w0 = Mirror(gas.ToPrimitive(i0), n, v);
+      Primitive w1 = Mirror(gas.ToPrimitive(i1), n, v);
+      if (kind == grid::BoundaryKind::kWall) {
+        // p_ghost = p_inside + ∂p/∂n_out · 2·depth, ∂p/∂n_out = −ρ a·n_out.
+        const double an = row.outward * block.GridAcceleration(x0).dot(n);
+        w0[4] -= 2.0 * row.depth[0] * w0[0] * an;
+        w1[4] -= 2.0 * row.depth[1] * w1[0] * an;
+      }
+      Store(gas, w0, g0);
+      Store(gas, w1, g1);
+      break;
+    }
+  }
+}
+
 void ApplyBoundaryConditions(const FlowBlock& block, const IdealGas& gas,
                              const Primitive& freestream,
                              const std::vector<grid::BoundaryKind>& kinds,
@@ -106,56 +155,10 @@ void ApplyBoundaryConditions(const FlowBlock& block, const IdealGas& gas,
 #pragma omp parallel for schedule(static)
     for (size_t r = 0; r < patch_rows.size(); ++r) {
       const BoundaryRow& row = patch_rows[r];
-      const FaceSet& faces = block.Faces(row.d);
-      double* g0 = q + kVars * row.ghost[0];
-      double* g1 = q + kVars * row.ghost[1];
-      const double* i0 = q + kVars * row.inside[0];
-      const double* i1 = q + kVars * row.inside[1];
-      switch (kind) {
-        case grid::BoundaryKind::kPeriodic: {
-          const double* o0 = q + kVars * row.opposite[0];
-          const double* o1 = q + kVars * row.opposite[1];
-          for (int m = 0; m < kVars; ++m) {
-            g0[m] = o0[m];
-            g1[m] = o1[m];
-          }
-          break;
-        }
-        case grid::BoundaryKind::kAxis:
-        case grid::BoundaryKind::kSupersonicOutflow:
-          for (int m = 0; m < kVars; ++m) g0[m] = g1[m] = i0[m];
-          break;
-        case grid::BoundaryKind::kSupersonicInflow:
-          Store(gas, freestream, g0);
-          Store(gas, freestream, g1);
-          break;
-        case grid::BoundaryKind::kFarField: {
-          const Eigen::Vector3d n = row.outward * faces.normal[row.face];
-          const Primitive b =
-              FarFieldState(gas, gas.ToPrimitive(i0), freestream, n,
-                            row.outward * faces.grid_speed[row.face]);
-          Store(gas, b, g0);
-          Store(gas, b, g1);
-          break;
-        }
-        case grid::BoundaryKind::kWall:
-        case grid::BoundaryKind::kSymmetry: {
-          const Eigen::Vector3d n = faces.normal[row.face];
-          const Eigen::Vector3d& x0 = faces.centre0[row.face];
-          const Eigen::Vector3d v = block.GridVelocity(x0);
-          Primitive w0 = Mirror(gas.ToPrimitive(i0), n, v);
-          Primitive w1 = Mirror(gas.ToPrimitive(i1), n, v);
-          if (kind == grid::BoundaryKind::kWall) {
-            // p_ghost = p_inside + ∂p/∂n_out · 2·depth, ∂p/∂n_out = −ρ a·n_out.
-            const double an = row.outward * block.GridAcceleration(x0).dot(n);
-            w0[4] -= 2.0 * row.depth[0] * w0[0] * an;
-            w1[4] -= 2.0 * row.depth[1] * w1[0] * an;
-          }
-          Store(gas, w0, g0);
-          Store(gas, w1, g1);
-          break;
-        }
-      }
+      GhostStates(block, gas, freestream, kind, row, q + kVars * row.inside[0],
+                  q + kVars * row.inside[1], q + kVars * row.opposite[0],
+                  q + kVars * row.opposite[1], q + kVars * row.ghost[0],
+                  q + kVars * row.ghost[1]);
     }
   }
 }

@@ -31,6 +31,15 @@ struct BoundaryRow {
 std::vector<BoundaryRow> BoundaryRows(const FlowBlock& block,
                                       const grid::BoundaryPatch& patch);
 
+// The two ghost states of one boundary row of a patch of `kind`, from the
+// conservative states inside (i0, i1) and, for a periodic patch, at the
+// opposite end (o0, o1). The first ghost depends on i0 (or o0) alone, which
+// is what the implicit operator linearizes.
+void GhostStates(const FlowBlock& block, const IdealGas& gas,
+                 const Primitive& freestream, grid::BoundaryKind kind,
+                 const BoundaryRow& row, const double* i0, const double* i1,
+                 const double* o0, const double* o1, double* g0, double* g1);
+
 // Fills the ghost layers of every patch of `block` in `u` (conservative,
 // FlowBlock::Cell indexing). Walls and symmetry planes mirror the velocity
 // relative to the moving face; the wall ghost pressure carries the normal

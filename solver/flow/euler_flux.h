@@ -38,20 +38,24 @@ inline void PhysicalFlux(const IdealGas& gas, const Primitive& w,
 // 40, 1981) on a moving face: the static splitting formula with the
 // eigenvalues Θ, Θ ± a of the relative motion (the eigenvectors do not
 // change). sign = +1 gives F⁺, −1 gives F⁻; F⁺ + F⁻ = PhysicalFlux.
-inline void StegerWarmingFlux(const IdealGas& gas, const Primitive& w,
-                              const FaceFrame& f, double sign, double* flux) {
-  const double g = gas.gamma;
-  const double c = std::sqrt(g * w[4] / w[0]);
-  const double un = w[1] * f.nx + w[2] * f.ny + w[3] * f.nz;
-  const double theta = un - f.grid_speed;
-  auto split = [sign](double lambda) {
-    return 0.5 * (lambda + sign * std::abs(lambda));
+// Written for doubles and for Dual numbers (forward_derivative.h), which
+// give the split flux's exact Jacobian (flux_jacobian.h).
+template <typename T>
+inline void StegerWarmingFluxOf(double g, const T* w, const FaceFrame& f,
+                                double sign, T* flux) {
+  using std::abs;
+  using std::sqrt;
+  const T c = sqrt(g * w[4] / w[0]);
+  const T un = w[1] * f.nx + w[2] * f.ny + w[3] * f.nz;
+  const T theta = un - f.grid_speed;
+  auto split = [sign](const T& lambda) {
+    return 0.5 * (lambda + sign * abs(lambda));
   };
-  const double l1 = split(theta), l4 = split(theta + c), l5 = split(theta - c);
-  const double s = w[0] / (2.0 * g);
-  const double a = 2.0 * (g - 1.0) * l1 + l4 + l5;
-  const double q2 = w[1] * w[1] + w[2] * w[2] + w[3] * w[3];
-  const double cn = c * un;
+  const T l1 = split(theta), l4 = split(theta + c), l5 = split(theta - c);
+  const T s = w[0] / (2.0 * g);
+  const T a = 2.0 * (g - 1.0) * l1 + l4 + l5;
+  const T q2 = w[1] * w[1] + w[2] * w[2] + w[3] * w[3];
+  const T cn = c * un;
   flux[0] = s * a;
   flux[1] = s * (a * w[1] + c * f.nx * (l4 - l5));
   flux[2] = s * (a * w[2] + c * f.ny * (l4 - l5));
@@ -60,6 +64,11 @@ inline void StegerWarmingFlux(const IdealGas& gas, const Primitive& w,
   flux[4] = s * ((g - 1.0) * l1 * q2 + l4 * (0.5 * q2 + cn + 0.5 * c * c) +
                  l5 * (0.5 * q2 - cn + 0.5 * c * c) +
                  (3.0 - g) * (l4 + l5) * c * c / (2.0 * (g - 1.0)));
+}
+
+inline void StegerWarmingFlux(const IdealGas& gas, const Primitive& w,
+                              const FaceFrame& f, double sign, double* flux) {
+  StegerWarmingFluxOf(gas.gamma, w.data(), f, sign, flux);
 }
 
 // |λ| of the waves Θ, Θ + a, Θ − a of the relative motion, each below
@@ -105,16 +114,11 @@ inline void RoeDissipation(const WaveState& s, const FaceFrame& f, double l1,
          s.u * sx + s.v * sy + s.w * sz;
 }
 
-// Roe's approximate Riemann solver (Roe, J. Comput. Phys. 43, 1981) on a
-// moving face, with Harten's entropy fix (Harten, J. Comput. Phys. 49,
-// 1983): |λ| below δ = entropy_fix·(|Θ̃| + ã) is replaced by (λ² + δ²)/2δ.
-inline void RoeFlux(const IdealGas& gas, const Primitive& wl,
-                    const Primitive& wr, const FaceFrame& f, double entropy_fix,
-                    double* flux) {
+// Roe's average of two states (Roe, J. Comput. Phys. 43, 1981), with u·n̂
+// taken on face f. Shared by RoeFlux and the implicit operator.
+inline WaveState RoeAverage(const IdealGas& gas, const Primitive& wl,
+                            const Primitive& wr, const FaceFrame& f) {
   const double g = gas.gamma;
-  double fl[5], fr[5];
-  PhysicalFlux(gas, wl, f, fl);
-  PhysicalFlux(gas, wr, f, fr);
   const double hl = g / (g - 1.0) * wl[4] / wl[0] +
                     0.5 * (wl[1] * wl[1] + wl[2] * wl[2] + wl[3] * wl[3]);
   const double hr = g / (g - 1.0) * wr[4] / wr[0] +
@@ -130,13 +134,25 @@ inline void RoeFlux(const IdealGas& gas, const Primitive& wl,
   const double c2 = std::max((g - 1.0) * (h - 0.5 * q2), 1e-300);
   const double c = std::sqrt(c2);
   const double un = u * f.nx + v * f.ny + w * f.nz;
-  const auto [l1, l4, l5] = HartenModuli(un - f.grid_speed, c, entropy_fix);
+  return {rho, u, v, w, q2, h, c, c2, un};
+}
+
+// Roe's approximate Riemann solver (Roe, J. Comput. Phys. 43, 1981) on a
+// moving face, with Harten's entropy fix (Harten, J. Comput. Phys. 49,
+// 1983): |λ| below δ = entropy_fix·(|Θ̃| + ã) is replaced by (λ² + δ²)/2δ.
+inline void RoeFlux(const IdealGas& gas, const Primitive& wl,
+                    const Primitive& wr, const FaceFrame& f, double entropy_fix,
+                    double* flux) {
+  double fl[5], fr[5];
+  PhysicalFlux(gas, wl, f, fl);
+  PhysicalFlux(gas, wr, f, fr);
+  const WaveState s = RoeAverage(gas, wl, wr, f);
+  const auto [l1, l4, l5] = HartenModuli(s.un - f.grid_speed, s.c, entropy_fix);
 
   const double dr = wr[0] - wl[0], dp = wr[4] - wl[4];
   const double du = wr[1] - wl[1], dv = wr[2] - wl[2], dw = wr[3] - wl[3];
   double d[5];
-  RoeDissipation({rho, u, v, w, q2, h, c, c2, un}, f, l1, l4, l5,
-                 {dr, du, dv, dw, dp}, d);
+  RoeDissipation(s, f, l1, l4, l5, {dr, du, dv, dw, dp}, d);
   for (int m = 0; m < 5; ++m) flux[m] = 0.5 * (fl[m] + fr[m] - d[m]);
 }
 

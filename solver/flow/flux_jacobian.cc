@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "solver/flow/forward_derivative.h"
+
 namespace dynderiv::flow {
 
 FluxJacobian EulerFluxJacobian(const IdealGas& gas, const Primitive& w,
@@ -65,6 +67,26 @@ SplitJacobians SplitFluxJacobians(const IdealGas& gas, const Primitive& w,
   const FluxJacobian a = EulerFluxJacobian(gas, w, face);
   const FluxJacobian abs = AbsoluteFluxJacobian(gas, w, face, entropy_fix);
   return {0.5 * (a + abs), 0.5 * (a - abs)};
+}
+
+FluxJacobian StegerWarmingJacobian(const IdealGas& gas, const Primitive& w,
+                                   const FaceFrame& face, double sign) {
+  using D = Dual<5>;
+  const Conservative q = gas.ToConservative(w);
+  D u[5];
+  for (int m = 0; m < 5; ++m) u[m] = D::Variable(q[m], m);
+  const D rho = u[0];
+  const D vx = u[1] / rho, vy = u[2] / rho, vz = u[3] / rho;
+  const D p =
+      (gas.gamma - 1.0) * (u[4] - 0.5 * (u[1] * vx + u[2] * vy + u[3] * vz));
+  const D primitive[5] = {rho, vx, vy, vz, p};
+  D f[5];
+  StegerWarmingFluxOf(gas.gamma, primitive, face, sign, f);
+  FluxJacobian out;
+  for (int v = 0; v < 5; ++v) {
+    for (int m = 0; m < 5; ++m) out(v, m) = f[v].d[m];
+  }
+  return out;
 }
 
 }  // namespace dynderiv::flow

@@ -37,6 +37,38 @@ struct SplitJacobians {
 SplitJacobians SplitFluxJacobians(const IdealGas& gas, const Primitive& w,
                                   const FaceFrame& face, double entropy_fix);
 
+// ∂f/∂U at the conservative state q of a flux function f(q, out[5]) by
+// central differences with steps 1e-6 of ρ, ρa, ρa, ρa, ρa² (relative error
+// near 1e-10): for fluxes whose exact derivative is long to write and that
+// only an implicit operator needs.
+template <typename FluxFunction>
+FluxJacobian CentralDifferenceJacobian(const IdealGas& gas, const double* q,
+                                       const FluxFunction& flux) {
+  const Primitive w = gas.ToPrimitive(q);
+  const double c = gas.SoundSpeed(w);
+  const double scale[5] = {w[0], w[0] * c, w[0] * c, w[0] * c, w[0] * c * c};
+  FluxJacobian out;
+  for (int m = 0; m < 5; ++m) {
+    double plus[5], minus[5], fp[5], fm[5];
+    for (int v = 0; v < 5; ++v) plus[v] = minus[v] = q[v];
+    const double h = 1e-6 * scale[m];
+    plus[m] += h;
+    minus[m] -= h;
+    flux(plus, fp);
+    flux(minus, fm);
+    for (int v = 0; v < 5; ++v) out(v, m) = (fp[v] - fm[v]) / (2.0 * h);
+  }
+  return out;
+}
+
+// ∂F±/∂U of Steger–Warming's split flux (sign +1: F⁺, −1: F⁻) at one
+// state, exact (forward-mode differentiation of StegerWarmingFluxOf); at a
+// kink of λ± = ½(λ ± |λ|) the mean of the one-sided derivatives. Where no
+// eigenvalue changes sign it is A (sign +1 with all positive) or zero, and
+// J⁺ + J⁻ = A everywhere.
+FluxJacobian StegerWarmingJacobian(const IdealGas& gas, const Primitive& w,
+                                   const FaceFrame& face, double sign);
+
 }  // namespace dynderiv::flow
 
 #endif  // DYNDERIV_SOLVER_FLOW_FLUX_JACOBIAN_H_

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "solver/flow/euler_flux.h"
+#include "solver/flow/face_flux.h"
 
 namespace dynderiv::flow {
 namespace {
@@ -94,15 +95,7 @@ void ResidualEvaluator::ComputeFaceFluxes(int d) {
         }
         const Eigen::Vector3d& n = faces.normal[e];
         const FaceFrame frame{n.x(), n.y(), n.z(), faces.grid_speed[e]};
-        if (scheme.flux == SchemeOptions::Flux::kStegerWarming) {
-          double fp[kVars], fm[kVars];
-          StegerWarmingFlux(gas, left, frame, 1.0, fp);
-          StegerWarmingFlux(gas, right, frame, -1.0, fm);
-          for (int m = 0; m < kVars; ++m) f[m] = (fp[m] + fm[m]) * area;
-        } else {
-          RoeFlux(gas, left, right, frame, scheme.entropy_fix, f);
-          for (int m = 0; m < kVars; ++m) f[m] *= area;
-        }
+        SchemeFlux(gas, scheme, left, right, frame, area, f);
         // Spectral radius from the mean of the two cell states.
         const double rho = 0.5 * (w0[0] + w1[0]), p = 0.5 * (w0[4] + w1[4]);
         const double un =
@@ -140,13 +133,8 @@ void ResidualEvaluator::Evaluate(std::vector<double>& u,
       double* f = flux_[row.d].data() + kVars * row.face;
       const double area = faces.area[row.face];
       if (area == 0.0) continue;
-      const Eigen::Vector3d& n = faces.normal[row.face];
-      const double pw = (f[1] * n.x() + f[2] * n.y() + f[3] * n.z()) / area;
-      f[0] = 0.0;
-      f[1] = pw * n.x() * area;
-      f[2] = pw * n.y() * area;
-      f[3] = pw * n.z() * area;
-      f[4] = pw * faces.grid_speed[row.face] * area;
+      const double pw = ImpermeableWallFlux(
+          faces.normal[row.face], faces.grid_speed[row.face], area, f);
       wall_faces_.push_back({row.d, row.face, row.outward, pw});
     }
   }

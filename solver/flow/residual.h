@@ -52,6 +52,14 @@ class ResidualEvaluator {
   void SetLoopingFlight(const LoopingFlight& looping) { looping_ = looping; }
 
   const IdealGas& gas() const { return gas_; }
+  const SchemeOptions& scheme() const { return scheme_; }
+  // The patches' kinds and rows, in block.patches() order.
+  const std::vector<grid::BoundaryKind>& boundary_kinds() const {
+    return kinds_;
+  }
+  const std::vector<std::vector<BoundaryRow>>& boundary_rows() const {
+    return rows_;
+  }
   const Primitive& freestream() const { return freestream_; }
   const FlowBlock& block() const { return block_; }
   // Primitive variables of every stored cell from the last Evaluate.

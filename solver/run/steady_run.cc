@@ -4,7 +4,7 @@
 #include <optional>
 
 #include "solver/flow/residual.h"
-#include "solver/time/lu_sgs.h"
+#include "solver/time/solver_registry.h"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -50,7 +50,7 @@ absl::StatusOr<SteadyResult> Solve(const spec::FlowSetup& setup,
     block.SetPose(pose);
     residual.SetLoopingFlight(looping);
   }
-  time::LuSgsSolver lusgs(residual);
+  const auto solver = time::MakePseudoTimeSolver(setup.inner_solver, residual);
   std::vector<double> u(size_t(flow::kVars * block.StoredCells()));
   const flow::Conservative q = setup.gas.ToConservative(inf);
   for (int64_t c = 0; c < block.StoredCells(); ++c) {
@@ -58,7 +58,7 @@ absl::StatusOr<SteadyResult> Solve(const spec::FlowSetup& setup,
   }
   SteadyResult result;
   auto report = time::IterateToConvergence(
-      lusgs, u, setup.steady, nullptr, [&](int it, double res) {
+      *solver, u, setup.steady, nullptr, [&](int it, double res) {
         result.residual_history.push_back(res);
         if (!observer) return true;
         // The wall pressures are those of the state the residual was taken

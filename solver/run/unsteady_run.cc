@@ -20,7 +20,7 @@
 #include "solver/run/step_plugin.h"
 #include "solver/status/status_macros.h"
 #include "solver/time/dual_time_stepper.h"
-#include "solver/time/lu_sgs.h"
+#include "solver/time/solver_registry.h"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -47,8 +47,8 @@ class UnsteadyRun {
         residual_(block_, setup.gas, setup.scheme,
                   flow::FreestreamState(setup.mach, setup.gas.gamma, 0.0,
                                         setup.beta)),
-        lusgs_(residual_),
-        stepper_(lusgs_, InnerControls(setup)),
+        solver_(time::MakePseudoTimeSolver(setup.inner_solver, residual_)),
+        stepper_(*solver_, InnerControls(setup)),
         free_(plan.kind == spec::MotionKind::kFree),
         convergence_(plan.convergence_tolerance) {
     if (free_) {
@@ -106,7 +106,7 @@ class UnsteadyRun {
   const RunControls& controls_;
   flow::FlowBlock block_;
   flow::ResidualEvaluator residual_;
-  time::LuSgsSolver lusgs_;
+  std::unique_ptr<time::PseudoTimeSolver> solver_;
   time::DualTimeStepper stepper_;
   const bool free_;
   std::optional<motion::FreePitchOscillator> oscillator_;
@@ -135,7 +135,7 @@ absl::Status UnsteadyRun::Start() {
   // The initial state is the steady flow about the body held at its t = 0
   // pose (with the grid velocities of that instant).
   auto steady = time::IterateToConvergence(
-      lusgs_, u_, setup_.steady, nullptr, [&](int it, double res) {
+      *solver_, u_, setup_.steady, nullptr, [&](int it, double res) {
         if (!controls_.observers.empty()) {
           const loads::Coefficients c =
               loads::IntegrateLoads(residual_, setup_.reference, s0.alpha, 0.0);

@@ -43,6 +43,30 @@ void CheckScheme(const v1::NumericsSpec& n, FlowSetup* s,
   }
 }
 
+// Registry keys of the pseudo-time solvers.
+void CheckInnerSolver(const v1::NumericsSpec& n, FlowSetup* s,
+                      FieldViolationList& violations) {
+  time::InnerSolverOptions& o = s->inner_solver;
+  if (n.inner_solver() == "line_implicit") {
+    o.method = time::InnerSolverOptions::Method::kLineImplicit;
+  } else if (n.inner_solver() == "lu_sgs") {
+    o.method = time::InnerSolverOptions::Method::kLuSgs;
+  } else {
+    violations.Add("numerics.inner_solver",
+                   absl::StrCat("\"", n.inner_solver(), "\""),
+                   "one of \"line_implicit\", \"lu_sgs\"");
+  }
+  CheckCount(violations, "numerics.line_sweeps", n.line_sweeps(), 1, 20);
+  o.line.sweeps = int(n.line_sweeps());
+  CheckCount(violations, "numerics.operator_refresh", n.operator_refresh(), 1,
+             100);
+  o.line.refresh_interval = int(n.operator_refresh());
+  // A solver constant, not a case setting: a cell's density and pressure
+  // change by at most a fifth per iteration (SU2 limits its updates the
+  // same way), which only the first iterations from a uniform start meet.
+  o.line.max_relative_change = 0.2;
+}
+
 void CheckNumerics(const v1::NumericsSpec& n, FlowSetup* s,
                    FieldViolationList& violations) {
   CheckScheme(n, s, violations);
@@ -60,6 +84,7 @@ void CheckNumerics(const v1::NumericsSpec& n, FlowSetup* s,
   CheckCount(violations, "numerics.max_inner_iterations",
              n.max_inner_iterations(), 1, 10000);
   CheckCount(violations, "numerics.threads", n.threads(), 0, 256);
+  CheckInnerSolver(n, s, violations);
   s->steady.cfl = n.cfl();
   s->steady.cfl_start = std::min(n.cfl_start(), n.cfl());
   s->steady.cfl_ramp_iterations = int(n.cfl_ramp_iterations());

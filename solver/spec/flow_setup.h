@@ -11,6 +11,7 @@
 #include "solver/loads/force_integrator.h"
 #include "solver/spec/grid_from_spec.h"
 #include "solver/time/pseudo_time.h"
+#include "solver/time/solver_registry.h"
 
 namespace dynderiv::spec {
 
@@ -30,6 +31,7 @@ struct FlowSetup {
   time::PseudoTimeControls steady;
   int max_inner_iterations = 0;
   double inner_residual_drop = 0.0;
+  time::InnerSolverOptions inner_solver;
   int threads = 0;
 };
 

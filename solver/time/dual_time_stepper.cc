@@ -4,7 +4,7 @@
 
 namespace dynderiv::time {
 
-DualTimeStepper::DualTimeStepper(LuSgsSolver& solver,
+DualTimeStepper::DualTimeStepper(PseudoTimeSolver& solver,
                                  const PseudoTimeControls& inner)
     : solver_(solver), inner_(inner) {}
 
@@ -29,6 +29,7 @@ absl::StatusOr<StepReport> DualTimeStepper::Step(std::vector<double>& u,
   }
   PseudoTimeControls controls = inner_;
   if (steps_ > 0) controls.cfl_ramp_iterations = 0;
+  solver_.BeginStep();
   auto inner =
       IterateToConvergence(solver_, u, controls, &terms, nullptr, coupled);
   ++steps_;

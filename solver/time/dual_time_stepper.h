@@ -4,8 +4,8 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "solver/time/lu_sgs.h"
 #include "solver/time/pseudo_time.h"
+#include "solver/time/pseudo_time_solver.h"
 
 namespace dynderiv::time {
 
@@ -24,8 +24,8 @@ struct StepReport {
 
 // Implicit dual time stepping (Jameson, AIAA 91-1596, 1991): BDF2 in
 // physical time (BDF1 on the first step and after a change of Δt), the
-// nonlinear system of each step solved by LU-SGS in pseudo time until the
-// inner residual has dropped `inner.residual_drop` orders or
+// nonlinear system of each step solved in pseudo time (LU-SGS or line-implicit)
+// until the inner residual has dropped `inner.residual_drop` orders or
 // `inner.max_iterations` iterations. The CFL ramp applies to the first
 // step only.
 //
@@ -34,7 +34,7 @@ struct StepReport {
 // the scheme keeps the geometric conservation law.
 class DualTimeStepper {
  public:
-  DualTimeStepper(LuSgsSolver& solver, const PseudoTimeControls& inner);
+  DualTimeStepper(PseudoTimeSolver& solver, const PseudoTimeControls& inner);
 
   // Advances `u` by dt. A positivity failure names the step too.
   // `coupled` (optional) runs after every inner iteration (strong coupling
@@ -57,7 +57,7 @@ class DualTimeStepper {
   }
 
  private:
-  LuSgsSolver& solver_;
+  PseudoTimeSolver& solver_;
   PseudoTimeControls inner_;
   std::vector<double> u_n_, u_nm1_;
   double last_dt_ = 0.0;

@@ -6,6 +6,7 @@
 #include "absl/strings/str_format.h"
 #include "solver/flow/euler_flux.h"
 #include "solver/status/status_macros.h"
+#include "solver/time/time_terms.h"
 
 namespace dynderiv::time {
 namespace {
@@ -85,82 +86,28 @@ void LuSgsSolver::UpdateCell(int i, int j, int k, const std::vector<double>& u,
   }
 }
 
-absl::Status LuSgsSolver::CheckPositivity(const std::vector<double>& u) const {
-  const flow::IdealGas& gas = residual_.gas();
-  const int ci = block_.ci(), cj = block_.cj(), ck = block_.ck();
-  // The first bad cell of each k-plane, then the first plane with one: the
-  // same cell is named whatever the number of threads.
-  std::vector<int64_t> first_bad(ck, -1);
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < ck; ++k) {
-    for (int n = 0; n < cj * ci && first_bad[k] < 0; ++n) {
-      const double* q = u.data() + kVars * block_.Cell(n % ci, n / ci, k);
-      const double p = gas.Pressure(q);
-      if (!(q[0] > 0.0) || !(p > 0.0) || !std::isfinite(q[4])) {
-        first_bad[k] = n;
-      }
-    }
-  }
-  for (int k = 0; k < ck; ++k) {
-    if (first_bad[k] < 0) continue;
-    const int i = int(first_bad[k] % ci), j = int(first_bad[k] / ci);
-    const double* q = u.data() + kVars * block_.Cell(i, j, k);
-    return absl::FailedPreconditionError(absl::StrFormat(
-        "the solution lost positivity at cell i=%d j=%d k=%d (density %g, "
-        "pressure %g)",
-        i, j, k, q[0], gas.Pressure(q)));
-  }
-  return absl::OkStatus();
-}
-
 absl::StatusOr<IterationReport> LuSgsSolver::Iterate(
     std::vector<double>& u, double cfl, const PhysicalTimeTerms* physical) {
   // A state handed in broken is reported where it is broken, before the
   // fluxes spread it to the neighbours.
-  RETURN_IF_ERROR(CheckPositivity(u));
+  RETURN_IF_ERROR(CheckPositivity(block_, residual_.gas(), u));
   residual_.Evaluate(u, r_);
+  IterationReport report;
+  report.residual = AddPhysicalTimeTerms(block_, physical, u, r_);
   const int ci = block_.ci(), cj = block_.cj(), ck = block_.ck();
-  const flow::FaceSet &fi = block_.Faces(0), &fj = block_.Faces(1),
-                      &fk = block_.Faces(2);
-  const std::vector<double>&li = residual_.SpectralRadius(0),
-        &lj = residual_.SpectralRadius(1), &lk = residual_.SpectralRadius(2);
-  // Per-plane partial sums added in order: the norm, and so the iteration
-  // that meets the tolerance, do not depend on the number of threads.
-  std::vector<double> plane_squares(ck, 0.0);
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < ck; ++k) {
     for (int j = 0; j < cj; ++j) {
       for (int i = 0; i < ci; ++i) {
-        const int64_t c = block_.Cell(i, j, k);
-        const double volume = block_.Volume(i, j, k);
-        const double lambda =
-            li[fi.Index(i, j, k)] + li[fi.Index(i + 1, j, k)] +
-            lj[fj.Index(i, j, k)] + lj[fj.Index(i, j + 1, k)] +
-            lk[fk.Index(i, j, k)] + lk[fk.Index(i, j, k + 1)];
+        const double lambda = SpectralRadiusSum(residual_, i, j, k);
         double d = lambda * (1.0 / cfl + 0.5);
         if (physical != nullptr) {
-          const double* un = physical->u_n->data() + kVars * c;
-          const double* unm1 =
-              physical->a2 != 0.0 ? physical->u_nm1->data() + kVars * c : un;
-          const double* uc = u.data() + kVars * c;
-          for (int v = 0; v < kVars; ++v) {
-            r_[kVars * c + v] += volume *
-                                 (physical->a0 * uc[v] + physical->a1 * un[v] +
-                                  physical->a2 * unm1[v]) /
-                                 physical->dt;
-          }
-          d += physical->a0 * volume / physical->dt;
+          d += physical->a0 * block_.Volume(i, j, k) / physical->dt;
         }
-        diagonal_[c] = d;
-        const double rho = r_[kVars * c] / volume;
-        plane_squares[k] += rho * rho;
+        diagonal_[block_.Cell(i, j, k)] = d;
       }
     }
   }
-  double sum_squares = 0.0;
-  for (double s : plane_squares) sum_squares += s;
-  IterationReport report;
-  report.residual = std::sqrt(sum_squares / double(block_.CellCount()));
 
   // The i-lines plane by plane, each line in order: the same dependencies
   // and the same arithmetic per cell as the lexicographic sweep, so the
@@ -196,7 +143,7 @@ absl::StatusOr<IterationReport> LuSgsSolver::Iterate(
       }
     }
   }
-  RETURN_IF_ERROR(CheckPositivity(u));
+  RETURN_IF_ERROR(CheckPositivity(block_, residual_.gas(), u));
   return report;
 }
 

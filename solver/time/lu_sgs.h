@@ -6,23 +6,9 @@
 
 #include "absl/status/statusor.h"
 #include "solver/flow/residual.h"
+#include "solver/time/pseudo_time_solver.h"
 
 namespace dynderiv::time {
-
-// The physical-time terms of dual time stepping: dU/dt ≈ (a0·U + a1·Uⁿ +
-// a2·Uⁿ⁻¹)/Δt, so BDF2 is (3/2, −2, 1/2) and BDF1 (1, −1, 0).
-struct PhysicalTimeTerms {
-  double dt = 0.0;
-  double a0 = 1.5, a1 = -2.0, a2 = 0.5;
-  const std::vector<double>* u_n = nullptr;
-  const std::vector<double>* u_nm1 = nullptr;  // unused when a2 == 0
-};
-
-struct IterationReport {
-  // RMS over the cells of the density residual per unit volume, before
-  // the update.
-  double residual = 0.0;
-};
 
 // Matrix-free LU-SGS (Yoon & Jameson, AIAA J. 26(9), 1988) in pseudo time
 // with local time steps Δτ = CFL·V/Σλ: the implicit operator is factored as
@@ -35,22 +21,16 @@ struct IterationReport {
 // lines of the plane before, so threads share a plane, every line streams
 // through memory, and the result is bit-identical to the serial
 // lexicographic sweep for any number of threads.
-class LuSgsSolver {
+class LuSgsSolver : public PseudoTimeSolver {
  public:
   explicit LuSgsSolver(flow::ResidualEvaluator& residual);
 
-  // One pseudo-time iteration: U += ΔU. `physical` null: steady.
-  // FAILED_PRECONDITION naming the cell (i, j, k) and the value when the
-  // update produces a non-finite or non-positive density or pressure.
   absl::StatusOr<IterationReport> Iterate(
       std::vector<double>& u, double cfl,
-      const PhysicalTimeTerms* physical = nullptr);
-
-  // R* of the last Iterate (interior cells, FlowBlock::Cell indexing).
-  const std::vector<double>& residual() const { return r_; }
+      const PhysicalTimeTerms* physical) override;
+  const std::vector<double>& residual() const override { return r_; }
 
  private:
-  absl::Status CheckPositivity(const std::vector<double>& u) const;
   void UpdateCell(int i, int j, int k, const std::vector<double>& u,
                   bool forward);
 

@@ -16,7 +16,7 @@ double RampedCfl(const PseudoTimeControls& c, int iteration) {
 }
 
 absl::StatusOr<ConvergenceReport> IterateToConvergence(
-    LuSgsSolver& solver, std::vector<double>& u,
+    PseudoTimeSolver& solver, std::vector<double>& u,
     const PseudoTimeControls& controls, const PhysicalTimeTerms* physical,
     const IterationObserver& observer, const CoupledUpdate& coupled) {
   if (!(controls.cfl > 0.0) || controls.max_iterations < 1 ||

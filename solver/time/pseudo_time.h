@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "absl/status/statusor.h"
-#include "solver/time/lu_sgs.h"
+#include "solver/time/pseudo_time_solver.h"
 
 namespace dynderiv::time {
 
@@ -48,11 +48,11 @@ using CoupledUpdate = std::function<bool()>;
 // CFL ramped linearly from cfl_start to cfl over the ramp iterations.
 double RampedCfl(const PseudoTimeControls& controls, int iteration);
 
-// Iterates LU-SGS until the residual drop or the cap (steady problems with
-// `physical` null, or the inner iterations of one dual-time step). A
-// positivity failure comes back with the iteration number added.
+// Iterates the pseudo-time solver until the residual drop or the cap (steady
+// problems with `physical` null, or the inner iterations of one dual-time
+// step). A positivity failure comes back with the iteration number added.
 absl::StatusOr<ConvergenceReport> IterateToConvergence(
-    LuSgsSolver& solver, std::vector<double>& u,
+    PseudoTimeSolver& solver, std::vector<double>& u,
     const PseudoTimeControls& controls, const PhysicalTimeTerms* physical,
     const IterationObserver& observer = nullptr,
     const CoupledUpdate& coupled = nullptr);

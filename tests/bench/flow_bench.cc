@@ -1,9 +1,13 @@
 // Flow-solver throughput: one inner iteration (residual with boundary
-// conditions, second-order fluxes, LU-SGS forward and backward sweeps and
-// the update) on the 131 072-cell (64 × 32 × 64) half-body grid of the
-// ANSR 9-caliber case at Mach 2.5, after 20 warm-up iterations. Arguments:
-// scheme (0 = nnd, 1 = roe) and threads. Read the numbers; tests never
-// assert them.
+// conditions, second-order fluxes, the relaxation and the update) on the
+// 131 072-cell (64 × 32 × 64) half-body grid of the ANSR 9-caliber case at
+// Mach 2.5, after 20 warm-up LU-SGS iterations. Arguments: scheme (0 = nnd,
+// 1 = roe), threads, and the inner solver: 0 = LU-SGS, 1 = line-implicit
+// with the operator rebuilt every iteration, 2 = line-implicit with the
+// default numerics.operator_refresh of 10 (the cost of a typical inner
+// iteration). bytes_per_cell is the resident memory of the grid, the
+// residual and the solver together. Read the numbers; tests never assert
+// them.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -15,6 +19,7 @@
 #include "solver/flow/residual.h"
 #include "solver/spec/flow_setup.h"
 #include "solver/time/lu_sgs.h"
+#include "solver/time/solver_registry.h"
 #include "tests/support/resolve_for_test.h"
 
 namespace dynderiv {
@@ -24,11 +29,11 @@ struct Solver {
   spec::FlowSetup setup;
   std::unique_ptr<flow::FlowBlock> block;
   std::unique_ptr<flow::ResidualEvaluator> residual;
-  std::unique_ptr<time::LuSgsSolver> lusgs;
+  std::unique_ptr<time::PseudoTimeSolver> relaxation;
   std::vector<double> u;
 };
 
-std::unique_ptr<Solver> MakeSolver(const std::string& scheme) {
+std::unique_ptr<Solver> MakeSolver(const std::string& scheme, int method) {
   v1::CaseSpec spec;
   auto* body = spec.mutable_geometry()->mutable_ogive_cylinder();
   body->set_diameter(1.0);
@@ -51,13 +56,23 @@ std::unique_ptr<Solver> MakeSolver(const std::string& scheme) {
       flow::FreestreamState(2.5, s->setup.gas.gamma, 0.0, 0.0);
   s->residual = std::make_unique<flow::ResidualEvaluator>(
       *s->block, s->setup.gas, s->setup.scheme, inf);
-  s->lusgs = std::make_unique<time::LuSgsSolver>(*s->residual);
   s->u.resize(size_t(flow::kVars * s->block->StoredCells()));
   const flow::Conservative q = s->setup.gas.ToConservative(inf);
   for (int64_t c = 0; c < s->block->StoredCells(); ++c) {
     for (int m = 0; m < flow::kVars; ++m) s->u[flow::kVars * c + m] = q[m];
   }
-  for (int it = 0; it < 20; ++it) (void)s->lusgs->Iterate(s->u, 2.0);
+  {
+    time::LuSgsSolver warm_up(*s->residual);
+    for (int it = 0; it < 20; ++it) (void)warm_up.Iterate(s->u, 2.0, nullptr);
+  }
+  time::InnerSolverOptions options;
+  options.method = method == 0
+                       ? time::InnerSolverOptions::Method::kLuSgs
+                       : time::InnerSolverOptions::Method::kLineImplicit;
+  options.line.sweeps = 2;
+  options.line.refresh_interval = method == 1 ? 1 : 10;
+  options.line.max_relative_change = 0.2;
+  s->relaxation = time::MakePseudoTimeSolver(options, *s->residual);
   return s;
 }
 
@@ -72,12 +87,13 @@ double ResidentBytes() {
 
 void BM_InnerIteration(benchmark::State& state) {
   const double before = ResidentBytes();
-  auto solver = MakeSolver(state.range(0) == 0 ? "nnd" : "roe");
+  auto solver =
+      MakeSolver(state.range(0) == 0 ? "nnd" : "roe", int(state.range(2)));
   const double after = ResidentBytes();
   omp_set_num_threads(int(state.range(1)));
   const int64_t cells = solver->block->CellCount();
   for (auto _ : state) {
-    auto report = solver->lusgs->Iterate(solver->u, 5.0);
+    auto report = solver->relaxation->Iterate(solver->u, 5.0, nullptr);
     benchmark::DoNotOptimize(report);
   }
   state.counters["cells"] = double(cells);
@@ -87,10 +103,14 @@ void BM_InnerIteration(benchmark::State& state) {
   state.counters["bytes_per_cell"] = (after - before) / double(cells);
 }
 BENCHMARK(BM_InnerIteration)
-    ->Args({0, 1})
-    ->Args({0, 2})
-    ->Args({1, 1})
-    ->Args({1, 2})
+    ->Args({0, 1, 0})
+    ->Args({0, 2, 0})
+    ->Args({1, 1, 0})
+    ->Args({1, 2, 0})
+    ->Args({0, 1, 1})
+    ->Args({0, 1, 2})
+    ->Args({0, 2, 2})
+    ->Args({1, 1, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -96,13 +96,17 @@ TEST(SchemaMigrationTest, VersionTwoRehashesStoredSpecs) {
         .Bind(2, int64_t{v1::SUCCEEDED});
     ASSERT_TRUE((*insert)->Run().ok());
   }
-  ASSERT_TRUE(MigrateSchema(**db).ok());
+  ASSERT_TRUE(MigrateSchema(**db, 2).ok());
   EXPECT_EQ(*SchemaVersion(**db), 2);
   db->reset();
 
   spec::ResolveOptions cheap;
   cheap.build_grid = false;
-  auto resolved = spec::ResolveCase(spec, cheap);
+  // Opening the store completes the migrations: the third says the stored
+  // case ran LU-SGS (VersionThreePinsLuSgsOnStoredSpecs).
+  v1::CaseSpec run_by = spec;
+  run_by.mutable_numerics()->set_inner_solver("lu_sgs");
+  auto resolved = spec::ResolveCase(run_by, cheap);
   ASSERT_TRUE(resolved.ok()) << resolved.status();
   const std::string now = CanonicalSpecHash(resolved->canonical_bytes);
   auto pool = ConnectionPool::Open(path.string());
@@ -120,6 +124,54 @@ TEST(SchemaMigrationTest, VersionTwoRehashesStoredSpecs) {
   ASSERT_TRUE(hash.ok());
   ASSERT_TRUE(*(*hash)->Step());
   EXPECT_EQ((*hash)->Text(0), "old");
+}
+
+// Cases stored before numerics.inner_solver were run by LU-SGS: migration
+// 3 writes that into their specs, so the same spec submitted now (the
+// line-implicit solver by default) is a new case, and one that asks for
+// lu_sgs finds the stored one.
+TEST(SchemaMigrationTest, VersionThreePinsLuSgsOnStoredSpecs) {
+  const auto path = test::FreshDatabasePath("dynderiv_pin_lusgs_");
+  auto db = Database::Open(path.string());
+  ASSERT_TRUE(db.ok()) << db.status();
+  ASSERT_TRUE(MigrateSchema(**db, 2).ok());
+  const v1::CaseSpec spec = test::DemoSpec();
+  ASSERT_TRUE(spec.numerics().inner_solver().empty());
+  const std::string bytes = spec.SerializeAsString();
+  auto insert = (*db)->Prepare(
+      "INSERT INTO cases (name, spec, spec_hash, state, priority, owner, "
+      "submit_time, geometry_family, motion, mach, alpha_deg, "
+      "reduced_frequency, amplitude_deg, cg_x_fraction, grid_cells) VALUES "
+      "('round 2', ?, 'old', ?, 0, 'x', 0, 0, 'pitch', 2.5, 0, 0.1, 1, 0.6, "
+      "20480)");
+  ASSERT_TRUE(insert.ok()) << insert.status();
+  (*insert)
+      ->BindBlob(1, bytes.data(), bytes.size())
+      .Bind(2, int64_t{v1::SUCCEEDED});
+  ASSERT_TRUE((*insert)->Run().ok());
+  ASSERT_TRUE(MigrateSchema(**db).ok());
+  EXPECT_EQ(*SchemaVersion(**db), 3);
+  db->reset();
+
+  spec::ResolveOptions cheap;
+  cheap.build_grid = false;
+  auto hash_of = [&](const v1::CaseSpec& s) {
+    auto resolved = spec::ResolveCase(s, cheap);
+    EXPECT_TRUE(resolved.ok()) << resolved.status();
+    return CanonicalSpecHash(resolved->canonical_bytes);
+  };
+  v1::CaseSpec lusgs = spec;
+  lusgs.mutable_numerics()->set_inner_solver("lu_sgs");
+  auto pool = ConnectionPool::Open(path.string());
+  ASSERT_TRUE(pool.ok()) << pool.status();
+  CaseStore cases(**pool);
+  auto found = cases.FindExisting("", hash_of(lusgs), false);
+  ASSERT_TRUE(found.ok()) << found.status();
+  ASSERT_TRUE(found->has_value());
+  EXPECT_EQ((*found)->spec().numerics().inner_solver(), "lu_sgs");
+  auto fresh = cases.FindExisting("", hash_of(spec), false);
+  ASSERT_TRUE(fresh.ok()) << fresh.status();
+  EXPECT_FALSE(fresh->has_value());
 }
 
 TEST_F(CaseStoreTest, RequestIdAndSpecHashReturnTheExistingCase) {

@@ -152,5 +152,28 @@ TEST(FluxJacobianTest, EntropyFixBoundsTheSmallestEigenvalue) {
   EXPECT_NEAR(smallest, 0.5 * (lambda * lambda + delta * delta) / delta, 1e-9);
 }
 
+TEST(FluxJacobianTest, StegerWarmingSplitDerivativesAtAnyMach) {
+  // Subsonic, both sides of a stagnant face and supersonic: the exact
+  // derivative of each split flux, and the two add up to A.
+  for (double mn : {-1.7, -0.4, 0.05, 0.6, 2.3}) {
+    const Primitive w = State(mn);
+    const FaceFrame f = Face(0.15);
+    for (double sign : {1.0, -1.0}) {
+      const FluxJacobian fd =
+          Differentiate(w, [&](const Primitive& s, double* out) {
+            StegerWarmingFlux(kGas, s, f, sign, out);
+          });
+      EXPECT_LT(RelativeError(StegerWarmingJacobian(kGas, w, f, sign), fd),
+                1e-7)
+          << "Mn " << mn << " sign " << sign;
+    }
+    EXPECT_LT(RelativeError(StegerWarmingJacobian(kGas, w, f, 1.0) +
+                                StegerWarmingJacobian(kGas, w, f, -1.0),
+                            EulerFluxJacobian(kGas, w, f)),
+              1e-13)
+        << "Mn " << mn;
+  }
+}
+
 }  // namespace
 }  // namespace dynderiv::flow

@@ -11,6 +11,7 @@
 #include "solver/flow/flow_block.h"
 #include "solver/flow/residual.h"
 #include "solver/time/dual_time_stepper.h"
+#include "solver/time/lu_sgs.h"
 #include "tests/solver/flow/flow_test_grids.h"
 
 namespace dynderiv::flow {

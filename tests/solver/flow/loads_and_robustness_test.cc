@@ -12,6 +12,7 @@
 #include "solver/run/steady_run.h"
 #include "solver/spec/flow_setup.h"
 #include "solver/time/dual_time_stepper.h"
+#include "solver/time/lu_sgs.h"
 #include "tests/solver/flow/flow_test_grids.h"
 #include "tests/support/resolve_for_test.h"
 

@@ -6,6 +6,7 @@
 
 #include "solver/flow/flow_block.h"
 #include "solver/flow/residual.h"
+#include "solver/time/lu_sgs.h"
 #include "solver/time/pseudo_time.h"
 #include "tests/solver/flow/flow_test_grids.h"
 

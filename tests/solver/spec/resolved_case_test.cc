@@ -50,6 +50,38 @@ TEST(ResolvedCaseTest, ThreeBadFieldsAreNamedTogether) {
   EXPECT_THAT(r.status().message(), HasSubstr("flow.mach = -2"));
 }
 
+TEST(ResolvedCaseTest, InnerSolverFieldsAreCheckedAndDefaulted) {
+  auto bad =
+      ResolveCase(Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2},
+          "numerics": {"inner_solver": "gmres", "line_sweeps": 0,
+                       "operator_refresh": 1000}})")),
+                  NoGrid());
+  ASSERT_FALSE(bad.ok());
+  std::set<std::string> paths;
+  for (const auto& x : FieldViolationsOf(bad.status())) paths.insert(x.path);
+  EXPECT_EQ(paths, (std::set<std::string>{"numerics.inner_solver",
+                                          "numerics.line_sweeps",
+                                          "numerics.operator_refresh"}));
+  EXPECT_THAT(bad.status().message(),
+              HasSubstr("one of \"line_implicit\", \"lu_sgs\""));
+  auto omitted = ResolveCase(
+      Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2}})")),
+      NoGrid());
+  ASSERT_TRUE(omitted.ok()) << omitted.status();
+  EXPECT_EQ(omitted->flow.inner_solver.method,
+            time::InnerSolverOptions::Method::kLineImplicit);
+  EXPECT_EQ(omitted->flow.inner_solver.line.sweeps, 2);
+  EXPECT_EQ(omitted->flow.inner_solver.line.refresh_interval, 10);
+  auto lusgs =
+      ResolveCase(Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2},
+          "numerics": {"inner_solver": "lu_sgs"}})")),
+                  NoGrid());
+  ASSERT_TRUE(lusgs.ok()) << lusgs.status();
+  EXPECT_EQ(lusgs->flow.inner_solver.method,
+            time::InnerSolverOptions::Method::kLuSgs);
+  EXPECT_NE(lusgs->fingerprint, omitted->fingerprint);
+}
+
 TEST(ResolvedCaseTest, ExplicitEntropyFixZeroRunsWithoutOne) {
   auto zero =
       ResolveCase(Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2},

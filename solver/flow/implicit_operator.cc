@@ -1,0 +1,183 @@
+#include "solver/flow/implicit_operator.h"
+
+#include <cmath>
+
+#include "solver/flow/boundary_conditions.h"
+#include "solver/flow/face_flux.h"
+
+namespace dynderiv::flow {
+namespace {
+
+using Vector5 = Eigen::Matrix<double, 5, 1>;
+
+Primitive PrimitiveAt(const double* w) {
+  return {w[0], w[1], w[2], w[3], w[4]};
+}
+
+}  // namespace
+
+ImplicitOperator::ImplicitOperator(const ResidualEvaluator& residual)
+    : residual_(residual), block_(residual.block()) {
+  for (int d = 0; d < 3; ++d) {
+    const size_t faces = block_.Faces(d).area.size();
+    left_[d].assign(faces, FluxJacobian::Zero());
+    right_[d].assign(faces, FluxJacobian::Zero());
+  }
+  const auto& kinds = residual.boundary_kinds();
+  const auto& patches = block_.patches();
+  for (int d = 0; d < 3; ++d) {
+    bool low = false, high = false;
+    for (size_t p = 0; p < kinds.size(); ++p) {
+      if (kinds[p] != grid::BoundaryKind::kPeriodic) continue;
+      const int face = static_cast<int>(patches[p].face);
+      if (face / 2 != d) continue;
+      (face % 2 == 0 ? low : high) = true;
+    }
+    periodic_[d] = low && high;
+  }
+}
+
+void ImplicitOperator::LinearizeInteriorFaces(int d) {
+  const FaceSet& faces = block_.Faces(d);
+  const int64_t s = block_.Stride(d);
+  const double* w = residual_.primitive().data();
+  const IdealGas gas = residual_.gas();
+  const SchemeOptions& scheme = residual_.scheme();
+  const bool roe = scheme.flux == SchemeOptions::Flux::kRoe;
+  std::vector<FluxJacobian>& left = left_[d];
+  std::vector<FluxJacobian>& right = right_[d];
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < faces.nk; ++k) {
+    for (int j = 0; j < faces.nj; ++j) {
+      for (int i = 0; i < faces.ni; ++i) {
+        const int64_t e = faces.Index(i, j, k);
+        const double area = faces.area[e];
+        if (area == 0.0) {
+          left[e].setZero();
+          right[e].setZero();
+          continue;
+        }
+        const int64_t c1 = block_.Cell(i, j, k);
+        const Primitive wl = PrimitiveAt(w + kVars * (c1 - s));
+        const Primitive wr = PrimitiveAt(w + kVars * c1);
+        const Eigen::Vector3d& n = faces.normal[e];
+        const FaceFrame frame{n.x(), n.y(), n.z(), faces.grid_speed[e]};
+        if (roe) {
+          const WaveState a = RoeAverage(gas, wl, wr, frame);
+          const Primitive average{a.rho, a.u, a.v, a.w,
+                                  a.rho * a.c2 / gas.gamma};
+          const FluxJacobian abs =
+              AbsoluteFluxJacobian(gas, average, frame, scheme.entropy_fix);
+          left[e] = (0.5 * area) * (EulerFluxJacobian(gas, wl, frame) + abs);
+          right[e] = (0.5 * area) * (EulerFluxJacobian(gas, wr, frame) - abs);
+        } else {
+          left[e] = area * StegerWarmingJacobian(gas, wl, frame, 1.0);
+          right[e] = area * StegerWarmingJacobian(gas, wr, frame, -1.0);
+        }
+      }
+    }
+  }
+}
+
+void ImplicitOperator::LinearizeBoundaryFaces(const std::vector<double>& u) {
+  const IdealGas gas = residual_.gas();
+  const SchemeOptions& scheme = residual_.scheme();
+  const Primitive& freestream = residual_.freestream();
+  const auto& kinds = residual_.boundary_kinds();
+  const auto& rows = residual_.boundary_rows();
+  const double* q = u.data();
+  for (size_t p = 0; p < kinds.size(); ++p) {
+    const grid::BoundaryKind kind = kinds[p];
+    // A periodic face is an interior face whose outside cell is the ghost
+    // copy of the cell at the other end: LinearizeInteriorFaces has it.
+    if (kind == grid::BoundaryKind::kPeriodic) continue;
+    const std::vector<BoundaryRow>& patch_rows = rows[p];
+#pragma omp parallel for schedule(static)
+    for (size_t r = 0; r < patch_rows.size(); ++r) {
+      const BoundaryRow& row = patch_rows[r];
+      const FaceSet& faces = block_.Faces(row.d);
+      const double area = faces.area[row.face];
+      FluxJacobian& inside_block =
+          row.outward > 0.0 ? left_[row.d][row.face] : right_[row.d][row.face];
+      FluxJacobian& outside_block =
+          row.outward > 0.0 ? right_[row.d][row.face] : left_[row.d][row.face];
+      outside_block.setZero();
+      inside_block.setZero();
+      if (area == 0.0) continue;
+      const Eigen::Vector3d& n = faces.normal[row.face];
+      const FaceFrame frame{n.x(), n.y(), n.z(), faces.grid_speed[row.face]};
+      const double* i1 = q + kVars * row.inside[1];
+      // The whole first-order flux of the face as a function of the cell
+      // inside.
+      auto flux = [&](const double* i0, double* f) {
+        double g0[kVars], g1[kVars];
+        GhostStates(block_, gas, freestream, kind, row, i0, i1, i0, i1, g0, g1);
+        const Primitive inside = gas.ToPrimitive(i0);
+        const Primitive ghost = gas.ToPrimitive(g0);
+        if (row.outward > 0.0) {
+          SchemeFlux(gas, scheme, inside, ghost, frame, area, f);
+        } else {
+          SchemeFlux(gas, scheme, ghost, inside, frame, area, f);
+        }
+        if (kind == grid::BoundaryKind::kWall) {
+          ImpermeableWallFlux(n, frame.grid_speed, area, f);
+        }
+      };
+      inside_block =
+          CentralDifferenceJacobian(gas, q + kVars * row.inside[0], flux);
+    }
+  }
+}
+
+void ImplicitOperator::Linearize(const std::vector<double>& u) {
+  for (int d = 0; d < 3; ++d) LinearizeInteriorFaces(d);
+  LinearizeBoundaryFaces(u);
+}
+
+void ImplicitOperator::Apply(const std::vector<double>& v,
+                             std::vector<double>& out) const {
+  const int n[3] = {block_.ci(), block_.cj(), block_.ck()};
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < n[2]; ++k) {
+    for (int j = 0; j < n[1]; ++j) {
+      for (int i = 0; i < n[0]; ++i) {
+        const int ijk[3] = {i, j, k};
+        const int64_t c = block_.Cell(i, j, k);
+        const Eigen::Map<const Vector5> vc(v.data() + kVars * c);
+        Vector5 sum = Vector5::Zero();
+        for (int d = 0; d < 3; ++d) {
+          const FaceSet& faces = block_.Faces(d);
+          const int64_t s = block_.Stride(d);
+          int hi[3] = {i, j, k};
+          hi[d] += 1;
+          const int64_t up = faces.Index(hi[0], hi[1], hi[2]);
+          const int64_t down = faces.Index(i, j, k);
+          sum += (left_[d][up] - right_[d][down]) * vc;
+          const bool last = ijk[d] == n[d] - 1, first = ijk[d] == 0;
+          if (!last || periodic_[d]) {
+            const int64_t nb = last ? c - (n[d] - 1) * s : c + s;
+            sum += right_[d][up] *
+                   Eigen::Map<const Vector5>(v.data() + kVars * nb);
+          }
+          if (!first || periodic_[d]) {
+            const int64_t nb = first ? c + (n[d] - 1) * s : c - s;
+            sum -= left_[d][down] *
+                   Eigen::Map<const Vector5>(v.data() + kVars * nb);
+          }
+        }
+        Eigen::Map<Vector5>(out.data() + kVars * c) = sum;
+      }
+    }
+  }
+}
+
+size_t ImplicitOperator::MemoryBytes() const {
+  size_t bytes = 0;
+  for (int d = 0; d < 3; ++d) {
+    bytes +=
+        (left_[d].capacity() + right_[d].capacity()) * sizeof(FluxJacobian);
+  }
+  return bytes;
+}
+
+}  // namespace dynderiv::flow

@@ -1,0 +1,18 @@
+#include "solver/time/solver_registry.h"
+
+#include "solver/time/lu_sgs.h"
+
+namespace dynderiv::time {
+
+std::unique_ptr<PseudoTimeSolver> MakePseudoTimeSolver(
+    const InnerSolverOptions& options, flow::ResidualEvaluator& residual) {
+  switch (options.method) {
+    case InnerSolverOptions::Method::kLuSgs:
+      return std::make_unique<LuSgsSolver>(residual);
+    case InnerSolverOptions::Method::kLineImplicit:
+      break;
+  }
+  return std::make_unique<LineImplicitSolver>(residual, options.line);
+}
+
+}  // namespace dynderiv::time

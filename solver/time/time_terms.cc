@@ -1,0 +1,74 @@
+#include "solver/time/time_terms.h"
+
+#include <cmath>
+
+#include "absl/strings/str_format.h"
+
+namespace dynderiv::time {
+
+using flow::kVars;
+
+absl::Status CheckPositivity(const flow::FlowBlock& block,
+                             const flow::IdealGas& gas,
+                             const std::vector<double>& u) {
+  const int ci = block.ci(), cj = block.cj(), ck = block.ck();
+  // The first bad cell of each k-plane, then the first plane with one: the
+  // same cell is named whatever the number of threads.
+  std::vector<int64_t> first_bad(ck, -1);
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < ck; ++k) {
+    for (int n = 0; n < cj * ci && first_bad[k] < 0; ++n) {
+      const double* q = u.data() + kVars * block.Cell(n % ci, n / ci, k);
+      const double p = gas.Pressure(q);
+      if (!(q[0] > 0.0) || !(p > 0.0) || !std::isfinite(q[4])) {
+        first_bad[k] = n;
+      }
+    }
+  }
+  for (int k = 0; k < ck; ++k) {
+    if (first_bad[k] < 0) continue;
+    const int i = int(first_bad[k] % ci), j = int(first_bad[k] / ci);
+    const double* q = u.data() + kVars * block.Cell(i, j, k);
+    return absl::FailedPreconditionError(absl::StrFormat(
+        "the solution lost positivity at cell i=%d j=%d k=%d (density %g, "
+        "pressure %g)",
+        i, j, k, q[0], gas.Pressure(q)));
+  }
+  return absl::OkStatus();
+}
+
+double AddPhysicalTimeTerms(const flow::FlowBlock& block,
+                            const PhysicalTimeTerms* physical,
+                            const std::vector<double>& u,
+                            std::vector<double>& r) {
+  const int ci = block.ci(), cj = block.cj(), ck = block.ck();
+  std::vector<double> plane_squares(ck, 0.0);
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < ck; ++k) {
+    for (int j = 0; j < cj; ++j) {
+      for (int i = 0; i < ci; ++i) {
+        const int64_t c = block.Cell(i, j, k);
+        const double volume = block.Volume(i, j, k);
+        if (physical != nullptr) {
+          const double* un = physical->u_n->data() + kVars * c;
+          const double* unm1 =
+              physical->a2 != 0.0 ? physical->u_nm1->data() + kVars * c : un;
+          const double* uc = u.data() + kVars * c;
+          for (int v = 0; v < kVars; ++v) {
+            r[kVars * c + v] += volume *
+                                (physical->a0 * uc[v] + physical->a1 * un[v] +
+                                 physical->a2 * unm1[v]) /
+                                physical->dt;
+          }
+        }
+        const double rho = r[kVars * c] / volume;
+        plane_squares[k] += rho * rho;
+      }
+    }
+  }
+  double sum_squares = 0.0;
+  for (double s : plane_squares) sum_squares += s;
+  return std::sqrt(sum_squares / double(block.CellCount()));
+}
+
+}  // namespace dynderiv::time
