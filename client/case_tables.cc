@@ -57,18 +57,38 @@ void PrintCase(const v1::Case& c, std::ostream& out) {
   out << "  spec hash  " << c.spec_hash() << "\n";
 }
 
+namespace {
+
+// "!" marks a result whose iterations did not converge (see the legend).
+const char* QualityMark(const v1::Derivative& d) {
+  return d.provenance().quality() == v1::ITERATIONS_UNCONVERGED ? "!" : " ";
+}
+
+void PrintQualityLegend(bool any_unconverged, std::ostream& out) {
+  if (any_unconverged) {
+    out << "! iterations unconverged: more than 1 % of the physical steps "
+           "stopped short of numerics.inner_residual_drop\n";
+  }
+}
+
+}  // namespace
+
 void PrintDerivatives(const v1::GetDerivativesResponse& d, std::ostream& out) {
   if (d.derivatives().empty()) {
     out << "no derivatives stored (the case has not succeeded)\n";
     return;
   }
-  out << absl::StrFormat("%-22s %-14s %14s %11s  %s\n", "derivative", "method",
+  out << absl::StrFormat("%-22s %-14s %14s  %11s  %s\n", "derivative", "method",
                          "value", "std_error", "per");
+  bool unconverged = false;
   for (const v1::Derivative& x : d.derivatives()) {
     out << absl::StrFormat(
-        "%-22s %-14s %14.6f %11.2e  %s\n", x.name(), x.method(), x.value(),
-        x.std_error(), x.normalization() == v1::L_OVER_2V ? "q*L/2V" : "q*L/V");
+        "%-22s %-14s %14.6f%s %11.2e  %s\n", x.name(), x.method(), x.value(),
+        QualityMark(x), x.std_error(),
+        x.normalization() == v1::L_OVER_2V ? "q*L/2V" : "q*L/V");
+    unconverged = unconverged || *QualityMark(x) == '!';
   }
+  PrintQualityLegend(unconverged, out);
   out << absl::StrFormat("frequency %.6g, cycles used %d\n", d.frequency(),
                          d.cycles_used());
   for (const std::string& w : d.warnings()) out << "warning: " << w << "\n";
@@ -80,17 +100,20 @@ void PrintQueryRows(const v1::QueryDerivativesResponse& rows,
     out << "no derivatives match\n";
     return;
   }
-  out << absl::StrFormat("%-10s %-22s %-13s %12s %10s %6s %6s %6s %7s  %s\n",
+  out << absl::StrFormat("%-10s %-22s %-13s %12s  %10s %6s %6s %6s %7s  %s\n",
                          "case", "derivative", "method", "value", "std_error",
                          "mach", "k", "amp", "cg_x/L", "name");
+  bool unconverged = false;
   for (const auto& r : rows.rows()) {
     const v1::Derivative& d = r.derivative();
     out << absl::StrFormat(
-        "%-10s %-22s %-13s %12.6f %10.2e %6.3g %6.3g %6.3g %7.4f  %s\n",
+        "%-10s %-22s %-13s %12.6f%s %10.2e %6.3g %6.3g %6.3g %7.4f  %s\n",
         d.provenance().case_id(), d.name(), d.method(), d.value(),
-        d.std_error(), r.mach(), r.reduced_frequency(), r.amplitude_deg(),
-        r.cg_x_fraction(), r.case_name());
+        QualityMark(d), d.std_error(), r.mach(), r.reduced_frequency(),
+        r.amplitude_deg(), r.cg_x_fraction(), r.case_name());
+    unconverged = unconverged || *QualityMark(d) == '!';
   }
+  PrintQualityLegend(unconverged, out);
   if (!rows.next_page_token().empty()) {
     out << "(more rows: narrow the query, or --json for the page token)\n";
   }

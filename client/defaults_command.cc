@@ -31,6 +31,10 @@ const char* ScopeName(spec::DefaultScope scope) {
       return "free motion";
     case spec::DefaultScope::kViscous:
       return "viscous models";
+    case spec::DefaultScope::kLineImplicit:
+      return "inner solver line_implicit";
+    case spec::DefaultScope::kLuSgs:
+      return "inner solver lu_sgs";
   }
   return "";
 }

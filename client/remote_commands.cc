@@ -144,6 +144,9 @@ RemoteCommands::RemoteCommands(CLI::App& app) {
                      "ogive_cylinder.total_length_calibers=9 (repeatable)");
   query_->add_option("--name", names_, "Derivative name (repeatable)");
   query_->add_option("--method", methods_, "Method key (repeatable)");
+  query_->add_flag("--converged-only", converged_only_,
+                   "Only results whose iterations converged (quality "
+                   "ITERATIONS_CONVERGED)");
   query_->add_option("--normalization", normalization_, "L/V or L/2V");
   query_->add_option("--limit", limit_, "At most this many rows (default 50)");
 
@@ -354,6 +357,7 @@ int RemoteCommands::RunParsed(std::ostream& out, std::ostream& err) {
     }
     for (const std::string& n : names_) request.add_names(n);
     for (const std::string& m : methods_) request.add_methods(m);
+    if (converged_only_) request.add_qualities(v1::ITERATIONS_CONVERGED);
     request.set_normalization(normalization);
     request.set_page_size(limit_);
     v1::QueryDerivativesResponse response;

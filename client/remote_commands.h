@@ -46,6 +46,7 @@ class RemoteCommands {
   std::string mach_, alpha_, k_, amplitude_, cg_;
   std::vector<std::string> parameters_;
   std::vector<std::string> names_, methods_;
+  bool converged_only_ = false;
 
   CLI::App* submit_ = nullptr;
   CLI::App* list_ = nullptr;

@@ -121,6 +121,10 @@ nlohmann::json ResultJson(const v1::CaseSpec& spec, const spec::RunPlan& plan,
       {"converged", r.converged},
       {"cancelled", r.cancelled},
       {"warnings", r.warnings},
+      {"solves", r.solves},
+      {"unconverged_solves", r.unconverged_solves},
+      {"quality", run::IterationsConverged(r) ? "ITERATIONS_CONVERGED"
+                                              : "ITERATIONS_UNCONVERGED"},
       {"cells", setup.grid.grid.CellCount()}};
   if (plan.kind == spec::MotionKind::kSteady ||
       plan.kind == spec::MotionKind::kRotary) {

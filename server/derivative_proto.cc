@@ -40,6 +40,12 @@ v1::GetDerivativesResponse DerivativesResponse(
     for (auto d : e.derivatives) {
       d.method = e.theory;
       Add(d, context, response);
+      // A theory has no iterations to converge.
+      v1::Provenance* p =
+          response.mutable_derivatives()->rbegin()->mutable_provenance();
+      p->clear_quality();
+      p->clear_solves();
+      p->clear_unconverged_solves();
     }
   }
   // The runner repeats the identification's warnings among its own.

@@ -21,8 +21,9 @@ constexpr const char* kDerivativeColumns =
     "d.id, d.name, d.method, d.value, d.std_error, d.is_rate, "
     "d.reference_length, d.reference_area, d.moment_center_x, "
     "d.moment_center_y, d.moment_center_z, d.spec_hash, d.solver_version, "
-    "d.grid_cells, d.cycles_used, d.time, d.case_id";
-constexpr int kDerivativeColumnCount = 17;
+    "d.grid_cells, d.cycles_used, d.time, d.case_id, d.quality, d.solves, "
+    "d.unconverged_solves";
+constexpr int kDerivativeColumnCount = 20;
 
 ident::Normalization ToIdent(v1::Normalization n) {
   return n == v1::L_OVER_2V ? ident::Normalization::kLOver2V
@@ -66,6 +67,12 @@ v1::Derivative ReadDerivative(const Statement& stmt, v1::Normalization to) {
   p->set_cycles_used(static_cast<uint32_t>(stmt.Int(14)));
   *p->mutable_time() = TimeUtil::NanosecondsToTimestamp(
       static_cast<int64_t>(stmt.Double(15) * 1e9));
+  const int64_t quality = stmt.Int(17);
+  p->set_quality(v1::ResultQuality_IsValid(static_cast<int>(quality))
+                     ? static_cast<v1::ResultQuality>(quality)
+                     : v1::RESULT_QUALITY_UNSPECIFIED);
+  p->set_solves(static_cast<uint32_t>(stmt.Int(18)));
+  p->set_unconverged_solves(static_cast<uint32_t>(stmt.Int(19)));
   return d;
 }
 
@@ -101,8 +108,8 @@ absl::Status WriteDerivatives(Database& db, int64_t case_id,
         "INSERT INTO derivatives (case_id, name, method, value, std_error, "
         "is_rate, reference_length, reference_area, moment_center_x, "
         "moment_center_y, moment_center_z, spec_hash, solver_version, "
-        "grid_cells, cycles_used, time) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
-        "?, ?, ?, ?, ?, ?)");
+        "grid_cells, cycles_used, time, quality, solves, unconverged_solves) "
+        "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     if (!insert.ok()) return insert.status();
     const v1::Provenance& p = d.provenance();
     (*insert)
@@ -121,7 +128,10 @@ absl::Status WriteDerivatives(Database& db, int64_t case_id,
         .Bind(13, p.solver_version())
         .Bind(14, static_cast<int64_t>(p.grid_cells()))
         .Bind(15, int64_t{p.cycles_used()})
-        .Bind(16, TimeUtil::TimestampToNanoseconds(p.time()) * 1e-9);
+        .Bind(16, TimeUtil::TimestampToNanoseconds(p.time()) * 1e-9)
+        .Bind(17, int64_t{p.quality()})
+        .Bind(18, int64_t{p.solves()})
+        .Bind(19, int64_t{p.unconverged_solves()});
     RETURN_IF_ERROR((*insert)->Run());
   }
   v1::GetDerivativesResponse summary = response;
@@ -222,6 +232,7 @@ absl::StatusOr<v1::QueryDerivativesResponse> DerivativeStore::Query(
   AddRange(r.amplitude_deg(), "c.amplitude_deg", sql, numbers);
   AddRange(r.cg_x_fraction(), "c.cg_x_fraction", sql, numbers);
   std::vector<std::string> texts;
+  std::vector<int64_t> numbers_after;  // bound after the texts
   // Geometry parameters: each an EXISTS over the case's parameter rows.
   // Their names and bounds bind in order: name first, then the bounds.
   std::vector<std::pair<std::string, std::vector<double>>> parameters;
@@ -243,6 +254,14 @@ absl::StatusOr<v1::QueryDerivativesResponse> DerivativeStore::Query(
   };
   add_in(r.names(), "d.name");
   add_in(r.methods(), "d.method");
+  if (!r.qualities().empty()) {
+    sql += " AND d.quality IN (";
+    for (int i = 0; i < r.qualities_size(); ++i) {
+      sql += i ? ", ?" : "?";
+      numbers_after.push_back(r.qualities(i));
+    }
+    sql += ")";
+  }
   sql += " ORDER BY d.id LIMIT ?";
 
   v1::QueryDerivativesResponse response;
@@ -257,6 +276,7 @@ absl::StatusOr<v1::QueryDerivativesResponse> DerivativeStore::Query(
       for (double v : bounds) st.Bind(n++, v);
     }
     for (const std::string& v : texts) st.Bind(n++, v);
+    for (int64_t v : numbers_after) st.Bind(n++, v);
     st.Bind(n++, int64_t{page_size} + 1);
     int64_t last_id = 0;
     for (;;) {

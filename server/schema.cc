@@ -164,6 +164,15 @@ CREATE TABLE events (
     {nullptr, &RehashSpecs},
     // 3: numerics.inner_solver (issue 14): stored cases ran LU-SGS.
     {nullptr, &PinLuSgsOnStoredSpecs},
+    // 4: the result quality of each derivative (issue 14); 0 = not
+    // recorded, as for every result stored before.
+    {R"sql(
+ALTER TABLE derivatives ADD COLUMN quality INTEGER NOT NULL DEFAULT 0;
+ALTER TABLE derivatives ADD COLUMN solves INTEGER NOT NULL DEFAULT 0;
+ALTER TABLE derivatives ADD COLUMN unconverged_solves INTEGER NOT NULL
+  DEFAULT 0;
+)sql",
+     nullptr},
 };
 
 constexpr int kMigrationCount = sizeof(kMigrations) / sizeof(kMigrations[0]);

@@ -283,10 +283,10 @@ WebReply WebApi::Query(const Params& q) {
     is_min ? range.set_min(x) : range.set_max(x);
   }
   const std::set<std::string> known = {
-      "family",        "mach_min",      "mach_max",  "alpha_min",
-      "alpha_max",     "k_min",         "k_max",     "amplitude_min",
-      "amplitude_max", "cg_min",        "cg_max",    "name",
-      "method",        "normalization", "page_size", "page_token"};
+      "family",     "mach_min", "mach_max",      "alpha_min",     "alpha_max",
+      "k_min",      "k_max",    "amplitude_min", "amplitude_max", "cg_min",
+      "cg_max",     "name",     "method",        "normalization", "page_size",
+      "page_token", "quality"};
   for (const auto& [key, value] : q) {
     if (!known.count(key) && key.rfind("param.", 0) != 0) {
       return ErrorReply(absl::InvalidArgumentError(
@@ -295,6 +295,16 @@ WebReply WebApi::Query(const Params& q) {
   }
   for (const std::string& n : All(q, "name")) r.add_names(n);
   for (const std::string& m : All(q, "method")) r.add_methods(m);
+  for (const std::string& name : All(q, "quality")) {
+    v1::ResultQuality quality;
+    if (!v1::ResultQuality_Parse(name, &quality) ||
+        quality == v1::RESULT_QUALITY_UNSPECIFIED) {
+      return ErrorReply(Invalid("quality", name,
+                                "ITERATIONS_CONVERGED or "
+                                "ITERATIONS_UNCONVERGED"));
+    }
+    r.add_qualities(quality);
+  }
   auto normalization = NormalizationOf(q);
   if (!normalization.ok()) return ErrorReply(normalization.status());
   r.set_normalization(*normalization);

@@ -218,6 +218,11 @@ void WorkerPool::RunOne(int64_t id) {
     if (result->cancelled) return absl::CancelledError("");
     *context.provenance.mutable_time() =
         google::protobuf::util::TimeUtil::GetCurrentTime();
+    context.provenance.set_solves(result->solves);
+    context.provenance.set_unconverged_solves(result->unconverged_solves);
+    context.provenance.set_quality(run::IterationsConverged(*result)
+                                       ? v1::ITERATIONS_CONVERGED
+                                       : v1::ITERATIONS_UNCONVERGED);
     return DerivativesResponse(result->identification, resolved->estimates,
                                result->warnings, context);
   };

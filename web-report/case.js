@@ -136,10 +136,17 @@ function drawDerivatives(d) {
   const cell = (name, method) => {
     const x = d.derivatives.find((v) => v.name === name && v.method === method);
     if (!x) return el("td", { class: "num", text: "–" });
+    const unconverged = x.provenance.quality === "ITERATIONS_UNCONVERGED";
     const text = THEORIES.has(method) ? fmt(x.value)
-                                      : fmt(x.value) + " ± " + fmt(x.std_error, 2);
-    return el("td", { class: "num", "data-name": name, "data-method": method,
-                      "data-value": String(x.value), text });
+                                      : fmt(x.value) + " ± " + fmt(x.std_error, 2) +
+                                        (unconverged ? " !" : "");
+    return el("td", { class: unconverged ? "num unconverged" : "num",
+                      "data-name": name, "data-method": method,
+                      "data-quality": x.provenance.quality,
+                      "data-value": String(x.value), text,
+                      title: unconverged ? "iterations unconverged: " +
+                        x.provenance.unconverged_solves + " of " +
+                        x.provenance.solves + " steps stopped short of the inner residual drop" : "" });
   };
   const head = el("tr", {}, el("th", { text: "derivative" }),
     ...cfd.map((m) => el("th", { text: m })),

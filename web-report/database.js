@@ -89,7 +89,8 @@ async function refresh() {
     el("td", {}, el("a", { href: "case.html?id=" + r.derivative.provenance.case_id,
                            text: r.derivative.provenance.case_id })),
     el("td", { text: r.case_name }), el("td", { text: r.derivative.method }),
-    el("td", { class: "num", text: fmt(r.derivative.value) }),
+    el("td", { class: "num", text: fmt(r.derivative.value) +
+      (r.derivative.provenance.quality === "ITERATIONS_UNCONVERGED" ? " !" : "") }),
     el("td", { class: "num", text: fmt(r.derivative.std_error, 2) }),
     el("td", { class: "num", text: fmt(r.mach, 3) }),
     el("td", { class: "num", text: fmt(r.reduced_frequency, 3) }),
@@ -100,14 +101,15 @@ function csv() {
   const header = ["case_id", "case_name", "derivative", "method", "value",
                   "std_error", "normalization", "mach", "alpha_deg",
                   "reduced_frequency", "amplitude_deg", "cg_x_fraction",
-                  "spec_hash", "solver_version", "grid_cells", "cycles_used"];
+                  "spec_hash", "solver_version", "grid_cells", "cycles_used",
+                  "quality"];
   const quote = (s) => /[",\n]/.test(String(s)) ? '"' + String(s).replace(/"/g, '""') + '"' : String(s);
   const lines = [header.join(",")].concat(rows.map((r) => {
     const d = r.derivative, p = d.provenance;
     return [p.case_id, r.case_name, d.name, d.method, d.value, d.std_error,
             d.normalization, r.mach, r.alpha_deg, r.reduced_frequency,
             r.amplitude_deg, r.cg_x_fraction, p.spec_hash, p.solver_version,
-            p.grid_cells, p.cycles_used].map(quote).join(",");
+            p.grid_cells, p.cycles_used, p.quality].map(quote).join(",");
   }));
   const blob = new Blob([lines.join("\n") + "\n"], { type: "text/csv" });
   const a = el("a", { href: URL.createObjectURL(blob), download: "derivatives.csv" });

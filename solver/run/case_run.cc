@@ -56,7 +56,9 @@ double ConvergenceSpread(const std::vector<double>& v) {
 }
 
 void AddSteadyWarnings(const SteadyResult& r, CaseResult& out) {
+  ++out.solves;
   if (!r.convergence.converged) {
+    ++out.unconverged_solves;
     out.warnings.push_back(absl::StrFormat(
         "steady solution not converged: residual dropped %.2f orders in %d "
         "iterations (numerics.steady_residual_drop, "

@@ -45,10 +45,25 @@ struct CaseResult {
   // checkpointed half-converged: a resume would continue from it).
   int checkpoint_step = -1;
   std::vector<std::string> warnings;
+  // The iterative solves behind the result — unsteady: the physical steps;
+  // steady and rotary: the steady solves (1 or 2) — and how many of them
+  // stopped short of their residual drop.
+  int solves = 0;
+  int unconverged_solves = 0;
   ident::TimeHistory history;  // unsteady: every physical step
   // Steady and rotary: the (last) steady solution, fields for output.
   SteadyResult steady;
 };
+
+// The largest fraction of a result's solves that may stop short of their
+// residual drop for it to count as converged (IterationsConverged).
+inline constexpr double kMaxUnconvergedFraction = 0.01;
+
+// True when at most kMaxUnconvergedFraction of the solves fell short (none
+// of the one or two of a steady or rotary case).
+inline bool IterationsConverged(const CaseResult& r) {
+  return r.unconverged_solves <= kMaxUnconvergedFraction * r.solves;
+}
 
 // Runs a validated case: steady and rotary cases by pseudo-time
 // convergence, forced motions with auto-termination on the per-cycle

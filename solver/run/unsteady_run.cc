@@ -329,6 +329,8 @@ void UnsteadyRun::Finish(CaseResult& result) {
   // is then that of a partly converged implicit step.
   const RunHistory::CappedSteps capped =
       history_.StepsShortOf(setup_.inner_residual_drop);
+  result.solves = capped.steps;
+  result.unconverged_solves = capped.count;
   if (capped.count > 0) {
     result.warnings.push_back(absl::StrFormat(
         "%d of %d physical steps stopped at numerics.max_inner_iterations = "

@@ -45,6 +45,10 @@ bool Applies(DefaultScope scope, const v1::CaseSpec& s) {
     case S::kViscous:
       return s.flow().model() == v1::FlowSpec::LAMINAR ||
              s.flow().model() == v1::FlowSpec::RANS_SA;
+    case S::kLineImplicit:
+      return s.numerics().inner_solver() == "line_implicit";
+    case S::kLuSgs:
+      return s.numerics().inner_solver() == "lu_sgs";
   }
   return false;
 }
@@ -141,7 +145,11 @@ const std::vector<FieldDefault>& CaseDefaults() {
       {"numerics.inner_solver", S::kAlways, 0, "line_implicit", ""},
       {"numerics.line_sweeps", S::kAlways, 2, "", ""},
       {"numerics.operator_refresh", S::kAlways, 10, "", ""},
-      {"numerics.cfl", S::kAlways, 5, "", ""},
+      // The line-implicit solver's pseudo-time term limits its rate: on the
+      // 0.5 % biconvex at Mach 3, k = 0.05, every step stopped at the cap
+      // with CFL 5 and 179 of 180 converged with 20.
+      {"numerics.cfl", S::kLineImplicit, 20, "", ""},
+      {"numerics.cfl", S::kLuSgs, 5, "", ""},
       {"numerics.cfl_start", S::kAlways, 1, "", ""},
       {"numerics.cfl_ramp_iterations", S::kAlways, 50, "", ""},
       {"numerics.steps_per_cycle", S::kHarmonic, 60, "", ""},

@@ -21,6 +21,8 @@ enum class DefaultScope {
   kHarmonic,          // pitch, plunge, flap
   kFree,              // free vibration
   kViscous,           // flow.model LAMINAR or RANS_SA
+  kLineImplicit,      // numerics.inner_solver "line_implicit"
+  kLuSgs,             // numerics.inner_solver "lu_sgs"
 };
 
 // One row of the defaults table: the value a field takes when the spec

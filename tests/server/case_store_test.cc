@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <thread>
 
+#include "server/case_id.h"
 #include "server/connection_pool.h"
 #include "server/derivative_store.h"
 #include "server/history_store.h"
@@ -150,7 +151,7 @@ TEST(SchemaMigrationTest, VersionThreePinsLuSgsOnStoredSpecs) {
       .Bind(2, int64_t{v1::SUCCEEDED});
   ASSERT_TRUE((*insert)->Run().ok());
   ASSERT_TRUE(MigrateSchema(**db).ok());
-  EXPECT_EQ(*SchemaVersion(**db), 3);
+  EXPECT_EQ(*SchemaVersion(**db), kSchemaVersion);
   db->reset();
 
   spec::ResolveOptions cheap;
@@ -335,6 +336,48 @@ TEST_F(CaseStoreTest, DerivativesStorePerLOverVAndQueryByCondition) {
   auto rest = derivatives_->Query(all, 4);
   EXPECT_EQ(rest->rows_size(), 2);
   EXPECT_TRUE(rest->next_page_token().empty());
+}
+
+// The quality of a result goes into the store with each derivative, comes
+// back on Get and Query, and filters a query: a design team can keep
+// results whose inner iterations did not converge out of a sweep.
+TEST_F(CaseStoreTest, ResultQualityIsStoredAndFiltersQueries) {
+  std::vector<int64_t> ids;
+  for (v1::ResultQuality quality :
+       {v1::ITERATIONS_CONVERGED, v1::ITERATIONS_UNCONVERGED}) {
+    const int64_t id =
+        Id(*cases_->Insert(Case(v1::ResultQuality_Name(quality))));
+    v1::GetDerivativesResponse r;
+    auto* d = r.add_derivatives();
+    d->set_name("Cm_q_plus_alphadot");
+    d->set_method("integral");
+    d->set_value(-10.0);
+    d->set_is_rate(true);
+    d->set_normalization(v1::L_OVER_V);
+    d->mutable_provenance()->set_quality(quality);
+    d->mutable_provenance()->set_solves(96);
+    d->mutable_provenance()->set_unconverged_solves(
+        quality == v1::ITERATIONS_CONVERGED ? 0 : 93);
+    ASSERT_TRUE(cases_->Succeed(id, r).ok());
+    ids.push_back(id);
+  }
+  auto stored = derivatives_->Get(ids[1], v1::NORMALIZATION_UNSPECIFIED);
+  ASSERT_TRUE(stored.ok()) << stored.status();
+  const v1::Provenance& p = stored->derivatives(0).provenance();
+  EXPECT_EQ(p.quality(), v1::ITERATIONS_UNCONVERGED);
+  EXPECT_EQ(p.solves(), 96u);
+  EXPECT_EQ(p.unconverged_solves(), 93u);
+  v1::QueryDerivativesRequest q;
+  q.add_names("Cm_q_plus_alphadot");
+  EXPECT_EQ(derivatives_->Query(q, 100)->rows_size(), 2);
+  q.add_qualities(v1::ITERATIONS_CONVERGED);
+  auto converged = derivatives_->Query(q, 100);
+  ASSERT_TRUE(converged.ok()) << converged.status();
+  ASSERT_EQ(converged->rows_size(), 1);
+  EXPECT_EQ(converged->rows(0).derivative().provenance().case_id(),
+            FormatCaseId(ids[0]));
+  q.add_qualities(v1::ITERATIONS_UNCONVERGED);
+  EXPECT_EQ(derivatives_->Query(q, 100)->rows_size(), 2);
 }
 
 TEST_F(CaseStoreTest, ConcurrentWritersAndReadersNeverSeeBusy) {

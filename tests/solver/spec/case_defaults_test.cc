@@ -75,7 +75,7 @@ TEST(CaseDefaultsTest, EveryRowNamesARealFieldAndReadsInItsText) {
     EXPECT_EQ(m, nullptr) << d.path << " is a message, not a value";
     EXPECT_FALSE(DefaultText(d.path).empty()) << d.path;
   }
-  EXPECT_EQ(DefaultText("numerics.cfl"), "5");
+  EXPECT_EQ(DefaultText("numerics.cfl"), "20 or 5");
   EXPECT_EQ(DefaultText("grid.axial"), "64 or 128");
   EXPECT_EQ(DefaultText("numerics.scheme"), "\"nnd\"");
   EXPECT_EQ(DefaultText("flow.mach"), "");
