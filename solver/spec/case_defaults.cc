@@ -46,7 +46,9 @@ bool Applies(DefaultScope scope, const v1::CaseSpec& s) {
       return s.flow().model() == v1::FlowSpec::LAMINAR ||
              s.flow().model() == v1::FlowSpec::RANS_SA;
     case S::kLineImplicit:
-      return s.numerics().inner_solver() == "line_implicit";
+      // An unknown key too: its error should stand alone, not bring a
+      // missing CFL with it.
+      return s.numerics().inner_solver() != "lu_sgs";
     case S::kLuSgs:
       return s.numerics().inner_solver() == "lu_sgs";
   }

@@ -21,7 +21,7 @@ enum class DefaultScope {
   kHarmonic,          // pitch, plunge, flap
   kFree,              // free vibration
   kViscous,           // flow.model LAMINAR or RANS_SA
-  kLineImplicit,      // numerics.inner_solver "line_implicit"
+  kLineImplicit,      // numerics.inner_solver "line_implicit" (not "lu_sgs")
   kLuSgs,             // numerics.inner_solver "lu_sgs"
 };
 

@@ -83,7 +83,7 @@ TEST(CaseDefaultsTest, EveryRowNamesARealFieldAndReadsInItsText) {
   // always-scoped row.
   v1::CaseSpec empty;
   ApplyDefaults(&empty);
-  EXPECT_EQ(empty.numerics().cfl(), 5.0);
+  EXPECT_EQ(empty.numerics().cfl(), 20.0);  // line_implicit
   EXPECT_EQ(empty.numerics().steady_residual_drop(), 6.0);
   EXPECT_EQ(empty.identification().harmonic_warning_ratio(), 0.05);
   EXPECT_EQ(empty.identification().normalization(), v1::L_OVER_V);

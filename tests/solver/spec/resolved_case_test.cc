@@ -110,7 +110,7 @@ TEST(ResolvedCaseTest, AnExplicitDefaultAndAnOmittedFieldAreTheSameCase) {
   auto spelled = ResolveCase(Parse(absl::StrCat("{", kSection, flow, R"(,
           "name": "another label", "tags": ["x"],
           "reference": {"length": 1, "area": 1},
-          "numerics": {"cfl": 5, "scheme": "nnd", "limiter": "minmod",
+          "numerics": {"cfl": 20, "scheme": "nnd", "limiter": "minmod",
                        "steps_per_cycle": 60, "threads": 2,
                        "checkpoint_interval": 7},
           "identification": {"min_cycles": 2, "max_cycles": 8,
