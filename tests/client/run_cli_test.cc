@@ -128,8 +128,8 @@ TEST(RunCliTest, DefaultsCommandPrintsTheTable) {
   ASSERT_GT(doc["defaults"].size(), 20u);
   bool cfl = false;
   for (const auto& row : doc["defaults"]) {
-    cfl = cfl || (row["field"] == "numerics.cfl" && row["default"] == "5" &&
-                  row["applies_to"] == "every case");
+    cfl = cfl || (row["field"] == "numerics.cfl" && row["default"] == "20" &&
+                  row["applies_to"] == "inner solver line_implicit");
   }
   EXPECT_TRUE(cfl) << json.out;
 }
