@@ -96,7 +96,7 @@ async function main() {
       identification: { min_cycles: 2, max_cycles: 150, convergence_tolerance: 1e-9 } });
     const running = submit(daemon.grpc, long);
     await waitFor(daemon.http, running,
-                  (c) => c.state === "RUNNING" && (c.progress.step || 0) > 40,
+                  (c) => c.state === "RUNNING" && ((c.progress || {}).step || 0) > 40,
                   "RUNNING past step 40");
     const derivatives = await getJson(daemon.http, "/api/cases/" + done + "/derivatives");
     const damping = derivatives.derivatives.find(
