@@ -1,5 +1,6 @@
 #include "server/schema.h"
 
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -48,17 +49,17 @@ absl::Status RehashSpecs(Database& db) {
   return absl::OkStatus();
 }
 
-// Cases stored before numerics.inner_solver existed were run by LU-SGS:
-// their specs say so from now on, so that their results stay described by
-// their spec and a new submission, which defaults to the line-implicit
-// solver, is a new case. Then every hash is made again.
-absl::Status PinLuSgsOnStoredSpecs(Database& db) {
+// Writes what a stored case was run with into its spec where the spec
+// leaves it out (`pin` returns whether it changed the spec), so that its
+// results stay described by their spec and a new submission, which gets a
+// newer default, is a new case. Then every hash is made again.
+absl::Status PinOnStoredSpecs(Database& db,
+                              const std::function<bool(v1::CaseSpec&)>& pin) {
   ASSIGN_OR_RETURN(auto rows, StoredSpecs(db));
   for (const auto& [id, bytes] : rows) {
     v1::CaseSpec spec;
     if (!spec.ParseFromString(bytes)) continue;
-    if (!spec.numerics().inner_solver().empty()) continue;
-    spec.mutable_numerics()->set_inner_solver("lu_sgs");
+    if (!pin(spec)) continue;
     ASSIGN_OR_RETURN(auto update,
                      db.Prepare("UPDATE cases SET spec = ? WHERE id = ?"));
     const std::string pinned = spec.SerializeAsString();
@@ -66,6 +67,33 @@ absl::Status PinLuSgsOnStoredSpecs(Database& db) {
     RETURN_IF_ERROR(update->Run());
   }
   return RehashSpecs(db);
+}
+
+// Cases stored before numerics.inner_solver existed were run by LU-SGS.
+absl::Status PinLuSgsOnStoredSpecs(Database& db) {
+  return PinOnStoredSpecs(db, [](v1::CaseSpec& spec) {
+    if (!spec.numerics().inner_solver().empty()) return false;
+    spec.mutable_numerics()->set_inner_solver("lu_sgs");
+    return true;
+  });
+}
+
+// Cases stored before numerics.step_start and inner_load_tolerance existed
+// started each step from Uⁿ and judged it by the residual alone.
+absl::Status PinRoundOneDualTimeOnStoredSpecs(Database& db) {
+  return PinOnStoredSpecs(db, [](v1::CaseSpec& spec) {
+    v1::NumericsSpec* n = spec.mutable_numerics();
+    bool changed = false;
+    if (n->step_start().empty()) {
+      n->set_step_start("previous");
+      changed = true;
+    }
+    if (!n->has_inner_load_tolerance()) {
+      n->set_inner_load_tolerance(0.0);
+      changed = true;
+    }
+    return changed;
+  });
 }
 
 // Migration N takes user_version N-1 to N: its SQL, then its code. Append
@@ -173,6 +201,9 @@ ALTER TABLE derivatives ADD COLUMN unconverged_solves INTEGER NOT NULL
   DEFAULT 0;
 )sql",
      nullptr},
+    // 5: numerics.step_start and inner_load_tolerance (issue 14): stored
+    // cases started from Uⁿ, judged by the residual.
+    {nullptr, &PinRoundOneDualTimeOnStoredSpecs},
 };
 
 constexpr int kMigrationCount = sizeof(kMigrations) / sizeof(kMigrations[0]);

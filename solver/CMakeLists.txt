@@ -46,7 +46,7 @@ dynderiv_module(flow
 dynderiv_module(time
   SOURCES time/dual_time_stepper.cc time/line_implicit_solver.cc
     time/lu_sgs.cc time/pseudo_time.cc time/solver_registry.cc
-    time/time_terms.cc
+    time/time_terms.cc time/cauchy_test.cc
   DEPENDS dynderiv_flow)
 dynderiv_module(motion
   SOURCES motion/free_coupling.cc motion/free_pitch_oscillator.cc

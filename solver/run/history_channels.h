@@ -21,6 +21,15 @@ inline constexpr char kCD[] = "CD";
 inline constexpr char kInnerIterations[] = "inner_iterations";
 inline constexpr char kResidual[] = "residual";
 inline constexpr char kResidualDrop[] = "residual_drop";  // orders
+// 1 when the step's inner iterations met every test (the residual drop and
+// the loads' Cauchy test), 0 when they stopped at the cap.
+inline constexpr char kInnerConverged[] = "inner_converged";
+// The loads' change over the last inner iterations, a fraction of their
+// amplitude (the Cauchy test's measure; 0 when the test is off).
+inline constexpr char kLoadChange[] = "load_change";
+// R*(Uⁿ) of the step, the residual its drop is measured from (or from the
+// largest of these over the last cycle).
+inline constexpr char kInitialResidual[] = "initial_residual";
 
 }  // namespace dynderiv::run::channel
 

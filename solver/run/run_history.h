@@ -30,13 +30,32 @@ class RunHistory {
   double Mean(absl::string_view name, double lo, double hi) const;
 
   // The physical steps (step 0, the steady start, excluded) whose inner
-  // residual dropped fewer than `target` orders, and the worst drop.
+  // iterations did not converge (by the inner_converged channel; in a
+  // history without it, those whose residual dropped fewer than `target`
+  // orders), and the worst drop among them.
   struct CappedSteps {
     int count = 0;
     int steps = 0;
     double worst_drop = 0.0;
+    double worst_load_change = 0.0;  // kLoadChange, where recorded
   };
   CappedSteps StepsShortOf(double target) const;
+
+  // The amplitude a channel's inner iterations are judged against (the
+  // Cauchy test's scale): half its range over the last `steps_per_cycle`
+  // + 1 samples, and at least the last step's change times
+  // steps_per_cycle/2π (what a sinusoid changing that fast has; it
+  // counts from the first step, before the range has grown). A free motion
+  // (steps_per_cycle 0) has no cycle: half the range of the whole record,
+  // and at least |value at step 0| (the load of the initial displacement).
+  // 0 for a channel with fewer than two samples.
+  double AmplitudeOf(absl::string_view name, int steps_per_cycle) const;
+
+  // The largest initial_residual of the last `steps_per_cycle` steps (of
+  // every step for a free motion, 0), leaving out the steady start and
+  // step 1, whose start from the steady flow is no measure of the cycle:
+  // the floor of the next step's reference (DualTimeStepper).
+  double ResidualFloor(int steps_per_cycle) const;
 
  private:
   ident::TimeHistory history_;

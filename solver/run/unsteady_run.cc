@@ -19,6 +19,7 @@
 #include "solver/run/run_history.h"
 #include "solver/run/step_plugin.h"
 #include "solver/status/status_macros.h"
+#include "solver/time/cauchy_test.h"
 #include "solver/time/dual_time_stepper.h"
 #include "solver/time/solver_registry.h"
 
@@ -30,6 +31,8 @@ namespace dynderiv::run {
 namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+// Inner iterations the loads' Cauchy test looks back over.
+constexpr int kLoadTestWindow = 5;
 
 // The time loop: moves the grid, steps the flow, records each step and
 // identifies each cycle. Checkpoints and the non-finite guard are plugins;
@@ -48,8 +51,9 @@ class UnsteadyRun {
                   flow::FreestreamState(setup.mach, setup.gas.gamma, 0.0,
                                         setup.beta)),
         solver_(time::MakePseudoTimeSolver(setup.inner_solver, residual_)),
-        stepper_(*solver_, InnerControls(setup)),
+        stepper_(*solver_, InnerControls(setup), setup.extrapolate_start),
         free_(plan.kind == spec::MotionKind::kFree),
+        load_test_(kLoadTestWindow, setup.inner_load_tolerance),
         convergence_(plan.convergence_tolerance) {
     if (free_) {
       oscillator_.emplace(plan.inertia, plan.damping, plan.initial_theta,
@@ -94,6 +98,7 @@ class UnsteadyRun {
   absl::Status Start();
   absl::Status Resume();
   absl::StatusOr<time::StepReport> Advance(int step);
+  bool LoadsSettled(const loads::Coefficients& c);
   absl::Status Record(int step, const motion::MotionState& s,
                       const time::StepReport& report);
   void IdentifyCycle(int cycle, CaseResult& result);
@@ -111,6 +116,7 @@ class UnsteadyRun {
   const bool free_;
   std::optional<motion::FreePitchOscillator> oscillator_;
   std::optional<motion::FreeCoupling> coupling_;
+  time::CauchyTest load_test_;
   CycleConvergence convergence_;
   RunHistory history_;
   NonFiniteLoadGuard guard_;
@@ -152,6 +158,7 @@ absl::Status UnsteadyRun::Start() {
   report.inner_iterations = steady->iterations;
   report.final_residual = steady->final_residual;
   report.orders_dropped = steady->orders_dropped;
+  report.converged = steady->converged;
   RETURN_IF_ERROR(Record(0, s0, report));
   if (free_) {
     oscillator_->SetInitialMoment(history_.view().Channel(channel::kCm).back());
@@ -182,29 +189,51 @@ absl::Status UnsteadyRun::Resume() {
   return absl::OkStatus();
 }
 
+// The loads of the iterate are those of the state the last inner iteration
+// started from (its residual's wall pressures); a cheap sum over the wall
+// faces, so the test costs nothing next to the iteration.
+bool UnsteadyRun::LoadsSettled(const loads::Coefficients& c) {
+  return setup_.inner_load_tolerance <= 0.0 || load_test_.Add({c.CN, c.Cm});
+}
+
 absl::StatusOr<time::StepReport> UnsteadyRun::Advance(int step) {
   const double dt = plan_.time_step;
+  const int spc = free_ ? 0 : plan_.steps_per_cycle;
+  load_test_.Begin({history_.AmplitudeOf(channel::kCN, spc),
+                    history_.AmplitudeOf(channel::kCm, spc)});
+  stepper_.set_reference_floor(history_.ResidualFloor(spc));
+  absl::StatusOr<time::StepReport> report;
   if (!free_) {
-    MoveTo(PrescribedState(step * dt));
-    return stepper_.Step(u_, dt);
+    const motion::MotionState s = PrescribedState(step * dt);
+    MoveTo(s);
+    time::CoupledUpdate loads_settled;
+    if (setup_.inner_load_tolerance > 0.0) {
+      loads_settled = [&]() {
+        return LoadsSettled(
+            loads::IntegrateLoads(residual_, setup_.reference, s.alpha, 0.0));
+      };
+    }
+    report = stepper_.Step(u_, dt, loads_settled);
+  } else {
+    MoveTo(coupling_->Begin(dt));
+    report = stepper_.Step(u_, dt, [&]() {
+      const loads::Coefficients c = loads::IntegrateLoads(
+          residual_, setup_.reference, coupling_->state().alpha, 0.0);
+      const bool settled = coupling_->Update(c.Cm);
+      MoveTo(coupling_->state());
+      // Both run every iteration: the load test keeps its window.
+      return LoadsSettled(c) && settled;
+    });
+    if (!report.ok()) {
+      return absl::Status(
+          report.status().code(),
+          absl::StrCat(report.status().message(),
+                       " (free motion: with a small motion.free.inertia a "
+                       "large numerics.time_step can make the coupling "
+                       "unstable; try a smaller time step)"));
+    }
   }
-  MoveTo(coupling_->Begin(dt));
-  auto report = stepper_.Step(u_, dt, [&]() {
-    const double measured = loads::IntegrateLoads(residual_, setup_.reference,
-                                                  coupling_->state().alpha, 0.0)
-                                .Cm;
-    const bool settled = coupling_->Update(measured);
-    MoveTo(coupling_->state());
-    return settled;
-  });
-  if (!report.ok()) {
-    return absl::Status(
-        report.status().code(),
-        absl::StrCat(report.status().message(),
-                     " (free motion: with a small motion.free.inertia a "
-                     "large numerics.time_step can make the coupling "
-                     "unstable; try a smaller time step)"));
-  }
+  if (report.ok()) report->load_change = load_test_.relative_change();
   return report;
 }
 
@@ -234,7 +263,10 @@ absl::Status UnsteadyRun::Record(int step, const motion::MotionState& s,
       {channel::kCD, c.CD},
       {channel::kInnerIterations, double(report.inner_iterations)},
       {channel::kResidual, report.final_residual},
-      {channel::kResidualDrop, report.orders_dropped}};
+      {channel::kResidualDrop, report.orders_dropped},
+      {channel::kInnerConverged, report.converged ? 1.0 : 0.0},
+      {channel::kInitialResidual, report.initial_residual},
+      {channel::kLoadChange, report.load_change}};
   for (StepPlugin* p : plugins_) RETURN_IF_ERROR(p->CheckSample(sample));
   history_.Append(sample);
   for (RunObserver* o : controls_.observers) o->OnStep(sample);
@@ -335,9 +367,11 @@ void UnsteadyRun::Finish(CaseResult& result) {
     result.warnings.push_back(absl::StrFormat(
         "%d of %d physical steps stopped at numerics.max_inner_iterations = "
         "%d before the inner residual dropped numerics.inner_residual_drop "
-        "= %g orders (worst %.2f orders)",
+        "= %g orders and the loads settled to numerics.inner_load_tolerance "
+        "= %g of their amplitude (worst %.2f orders, load change %.2g)",
         capped.count, capped.steps, setup_.max_inner_iterations,
-        setup_.inner_residual_drop, capped.worst_drop));
+        setup_.inner_residual_drop, setup_.inner_load_tolerance,
+        capped.worst_drop, capped.worst_load_change));
   }
   // Mean coefficients over the analysed window (free: the whole record).
   const double lo = free_ ? -INFINITY : result.identification.window_start;

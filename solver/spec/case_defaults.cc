@@ -156,8 +156,15 @@ const std::vector<FieldDefault>& CaseDefaults() {
       {"numerics.cfl_ramp_iterations", S::kAlways, 50, "", ""},
       {"numerics.steps_per_cycle", S::kHarmonic, 60, "", ""},
       {kTimeStep, S::kFree, 1e-3, "", "× motion.free.duration"},
-      {"numerics.max_inner_iterations", S::kAlways, 30, "", ""},
-      {"numerics.inner_residual_drop", S::kAlways, 3, "", ""},
+      // With the extrapolated start, the cycle-wide reference and the load
+      // test, the 0.5 % biconvex at Mach 3, k = 0.05 gives Cm_q + Cm_α̇ and
+      // CN_q + CN_α̇ within 0.25 % and 0.43 % of 300 iterations / 6 orders
+      // (3 orders: 0.52 % and 1.07 %), 179 of 180 steps converged, 16
+      // iterations a step (docs/inner_solver.md).
+      {"numerics.max_inner_iterations", S::kAlways, 40, "", ""},
+      {"numerics.inner_residual_drop", S::kAlways, 3.5, "", ""},
+      {"numerics.inner_load_tolerance", S::kAlways, 1e-3, "", ""},
+      {"numerics.step_start", S::kAlways, 0, "extrapolate", ""},
       {"numerics.steady_max_iterations", S::kAlways, 2000, "", ""},
       {"numerics.steady_residual_drop", S::kAlways, 6, "", ""},
       {kCheckpointInterval, S::kHarmonic, 1, "", "× numerics.steps_per_cycle"},

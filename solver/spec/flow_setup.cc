@@ -67,6 +67,24 @@ void CheckInnerSolver(const v1::NumericsSpec& n, FlowSetup* s,
   o.line.max_relative_change = 0.2;
 }
 
+// How each physical step starts and when its inner iterations stop, beyond
+// the residual.
+void CheckDualTime(const v1::NumericsSpec& n, FlowSetup* s,
+                   FieldViolationList& violations) {
+  CheckRange(violations, "numerics.inner_load_tolerance",
+             n.inner_load_tolerance(), Closed(0, 1));
+  s->inner_load_tolerance = n.inner_load_tolerance();
+  if (n.step_start() == "extrapolate") {
+    s->extrapolate_start = true;
+  } else if (n.step_start() == "previous") {
+    s->extrapolate_start = false;
+  } else {
+    violations.Add("numerics.step_start",
+                   absl::StrCat("\"", n.step_start(), "\""),
+                   "one of \"extrapolate\", \"previous\"");
+  }
+}
+
 void CheckNumerics(const v1::NumericsSpec& n, FlowSetup* s,
                    FieldViolationList& violations) {
   CheckScheme(n, s, violations);
@@ -85,6 +103,7 @@ void CheckNumerics(const v1::NumericsSpec& n, FlowSetup* s,
              n.max_inner_iterations(), 1, 10000);
   CheckCount(violations, "numerics.threads", n.threads(), 0, 256);
   CheckInnerSolver(n, s, violations);
+  CheckDualTime(n, s, violations);
   s->steady.cfl = n.cfl();
   s->steady.cfl_start = std::min(n.cfl_start(), n.cfl());
   s->steady.cfl_ramp_iterations = int(n.cfl_ramp_iterations());

@@ -31,6 +31,9 @@ struct FlowSetup {
   time::PseudoTimeControls steady;
   int max_inner_iterations = 0;
   double inner_residual_drop = 0.0;
+  // The Cauchy test on the loads (0: off), a fraction of their amplitude.
+  double inner_load_tolerance = 0.0;
+  bool extrapolate_start = true;
   time::InnerSolverOptions inner_solver;
   int threads = 0;
 };

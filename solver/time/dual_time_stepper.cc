@@ -1,12 +1,38 @@
 #include "solver/time/dual_time_stepper.h"
 
+#include <algorithm>
+
 #include "absl/strings/str_cat.h"
+#include "solver/flow/flow_block.h"
 
 namespace dynderiv::time {
+namespace {
+
+// u = Uⁿ + r·(Uⁿ − Uⁿ⁻¹), r = Δt/Δtⁿ⁻¹, the linear extrapolation in time,
+// cell by cell where it keeps density and internal energy positive (Uⁿ
+// elsewhere): with the start O(Δt²) from the solution instead of O(Δt), the
+// inner iterations have less to remove.
+void ExtrapolateStart(const std::vector<double>& u_n,
+                      const std::vector<double>& u_nm1, double r,
+                      std::vector<double>& u) {
+  constexpr int n = flow::kVars;
+  for (size_t c = 0; c + n <= u.size(); c += n) {
+    double q[n];
+    for (int m = 0; m < n; ++m) {
+      q[m] = u_n[c + m] + r * (u_n[c + m] - u_nm1[c + m]);
+    }
+    const double kinetic = 0.5 * (q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if (!(q[0] > 0.0) || !(q[4] * q[0] > kinetic)) continue;
+    for (int m = 0; m < n; ++m) u[c + m] = q[m];
+  }
+}
+
+}  // namespace
 
 DualTimeStepper::DualTimeStepper(PseudoTimeSolver& solver,
-                                 const PseudoTimeControls& inner)
-    : solver_(solver), inner_(inner) {}
+                                 const PseudoTimeControls& inner,
+                                 bool extrapolate_start)
+    : solver_(solver), inner_(inner), extrapolate_start_(extrapolate_start) {}
 
 absl::StatusOr<StepReport> DualTimeStepper::Step(std::vector<double>& u,
                                                  double dt,
@@ -14,6 +40,9 @@ absl::StatusOr<StepReport> DualTimeStepper::Step(std::vector<double>& u,
   const bool bdf2 = steps_ > 0 && dt == last_dt_;
   u_nm1_.swap(u_n_);
   u_n_ = u;
+  const bool extrapolate = extrapolate_start_ && steps_ > 0 && last_dt_ > 0.0 &&
+                           u_nm1_.size() == u.size();
+  if (extrapolate) ExtrapolateStart(u_n_, u_nm1_, dt / last_dt_, u);
   PhysicalTimeTerms terms;
   terms.dt = dt;
   terms.u_n = &u_n_;
@@ -29,6 +58,21 @@ absl::StatusOr<StepReport> DualTimeStepper::Step(std::vector<double>& u,
   }
   PseudoTimeControls controls = inner_;
   if (steps_ > 0) controls.cfl_ramp_iterations = 0;
+  controls.reference_residual = reference_floor_;
+  double own_reference = 0.0;  // R*(Uⁿ); the first residual without
+  if (extrapolate) {
+    // The drop is measured from the residual of Uⁿ, the start without
+    // the extrapolation: a better start must not make the target harder,
+    // and inner_residual_drop keeps one meaning for either start.
+    auto from = solver_.ResidualNorm(u_n_, &terms);
+    if (!from.ok()) {
+      return absl::Status(from.status().code(),
+                          absl::StrCat("physical step ", steps_ + 1, ", ",
+                                       from.status().message()));
+    }
+    own_reference = *from;
+    controls.reference_residual = std::max(controls.reference_residual, *from);
+  }
   solver_.BeginStep();
   auto inner =
       IterateToConvergence(solver_, u, controls, &terms, nullptr, coupled);
@@ -42,7 +86,8 @@ absl::StatusOr<StepReport> DualTimeStepper::Step(std::vector<double>& u,
   StepReport report;
   report.step = steps_;
   report.inner_iterations = inner->iterations;
-  report.initial_residual = inner->initial_residual;
+  report.initial_residual = extrapolate ? own_reference : inner->first_residual;
+  report.start_residual = inner->first_residual;
   report.final_residual = inner->final_residual;
   report.orders_dropped = inner->orders_dropped;
   report.converged = inner->converged;

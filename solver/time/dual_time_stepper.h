@@ -15,26 +15,36 @@ namespace dynderiv::time {
 struct StepReport {
   int step = 0;
   int inner_iterations = 0;
+  // R*(Uⁿ): the step's own reference (the drop is measured from it or
+  // the floor, whichever is larger).
   double initial_residual = 0.0;
+  double start_residual = 0.0;  // the first iteration's, R*(start)
   double final_residual = 0.0;
   double orders_dropped = 0.0;
   bool converged = false;
   bool bdf2 = false;
+  // The Cauchy measure of the loads at the last iteration (set by the
+  // caller that runs the test; 0 without one).
+  double load_change = 0.0;
 };
 
 // Implicit dual time stepping (Jameson, AIAA 91-1596, 1991): BDF2 in
 // physical time (BDF1 on the first step and after a change of Δt), the
 // nonlinear system of each step solved in pseudo time (LU-SGS or line-implicit)
 // until the inner residual has dropped `inner.residual_drop` orders or
-// `inner.max_iterations` iterations. The CFL ramp applies to the first
-// step only.
+// `inner.max_iterations` iterations. Each step after the first may start
+// from the extrapolation 2Uⁿ − Uⁿ⁻¹ (for a constant Δt). The CFL ramp applies
+// to the first step only.
 //
 // The caller moves the grid (FlowBlock::SetPose) to the new time level
 // before each Step; on rigidly moving grids the volumes are constant, so
 // the scheme keeps the geometric conservation law.
 class DualTimeStepper {
  public:
-  DualTimeStepper(PseudoTimeSolver& solver, const PseudoTimeControls& inner);
+  // `extrapolate_start` false starts each step from Uⁿ (numerics.step_start
+  // "previous").
+  DualTimeStepper(PseudoTimeSolver& solver, const PseudoTimeControls& inner,
+                  bool extrapolate_start);
 
   // Advances `u` by dt. A positivity failure names the step too.
   // `coupled` (optional) runs after every inner iteration (strong coupling
@@ -46,6 +56,13 @@ class DualTimeStepper {
   const std::vector<double>& previous() const { return u_n_; }
   const std::vector<double>& before_previous() const { return u_nm1_; }
   int steps_taken() const { return steps_; }
+  // The next step's drop is measured from at least this residual (0: from
+  // its own start). A step's own reference is small where the flow
+  // changes little (at the turning points of an oscillation); the caller
+  // passes the largest reference of the last cycle, so that the target is
+  // one accuracy for the whole cycle. Not checkpointed: the caller derives
+  // it from what is (the run's history).
+  void set_reference_floor(double floor) { reference_floor_ = floor; }
   double last_dt() const { return last_dt_; }
   // Continues from a checkpoint of the accessors above.
   void Restore(std::vector<double> previous, std::vector<double> before,
@@ -59,6 +76,8 @@ class DualTimeStepper {
  private:
   PseudoTimeSolver& solver_;
   PseudoTimeControls inner_;
+  bool extrapolate_start_;
+  double reference_floor_ = 0.0;
   std::vector<double> u_n_, u_nm1_;
   double last_dt_ = 0.0;
   int steps_ = 0;

@@ -217,10 +217,8 @@ int64_t LineImplicitSolver::LimitAndApply(std::vector<double>& u) {
 
 absl::StatusOr<IterationReport> LineImplicitSolver::Iterate(
     std::vector<double>& u, double cfl, const PhysicalTimeTerms* physical) {
-  RETURN_IF_ERROR(CheckPositivity(block_, residual_.gas(), u));
-  residual_.Evaluate(u, r_);
   IterationReport report;
-  report.residual = AddPhysicalTimeTerms(block_, physical, u, r_);
+  ASSIGN_OR_RETURN(report.residual, ResidualNorm(u, physical));
   // A new physical step, a new CFL or the interval: the operator and the
   // factored lines are rebuilt; in between they are reused (chord
   // iterations), which costs almost no convergence in dual time, where

@@ -8,6 +8,7 @@
 #include "solver/flow/implicit_operator.h"
 #include "solver/flow/residual.h"
 #include "solver/time/pseudo_time_solver.h"
+#include "solver/time/time_terms.h"
 
 namespace dynderiv::time {
 
@@ -54,6 +55,10 @@ class LineImplicitSolver : public PseudoTimeSolver {
       std::vector<double>& u, double cfl,
       const PhysicalTimeTerms* physical) override;
   void BeginStep() override { since_refresh_ = -1; }
+  absl::StatusOr<double> ResidualNorm(
+      std::vector<double>& u, const PhysicalTimeTerms* physical) override {
+    return EvaluateDualTimeResidual(residual_, physical, u, r_);
+  }
   const std::vector<double>& residual() const override { return r_; }
 
   int line_direction() const { return d_; }

@@ -88,12 +88,8 @@ void LuSgsSolver::UpdateCell(int i, int j, int k, const std::vector<double>& u,
 
 absl::StatusOr<IterationReport> LuSgsSolver::Iterate(
     std::vector<double>& u, double cfl, const PhysicalTimeTerms* physical) {
-  // A state handed in broken is reported where it is broken, before the
-  // fluxes spread it to the neighbours.
-  RETURN_IF_ERROR(CheckPositivity(block_, residual_.gas(), u));
-  residual_.Evaluate(u, r_);
   IterationReport report;
-  report.residual = AddPhysicalTimeTerms(block_, physical, u, r_);
+  ASSIGN_OR_RETURN(report.residual, ResidualNorm(u, physical));
   const int ci = block_.ci(), cj = block_.cj(), ck = block_.ck();
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < ck; ++k) {

@@ -7,6 +7,7 @@
 #include "absl/status/statusor.h"
 #include "solver/flow/residual.h"
 #include "solver/time/pseudo_time_solver.h"
+#include "solver/time/time_terms.h"
 
 namespace dynderiv::time {
 
@@ -28,6 +29,10 @@ class LuSgsSolver : public PseudoTimeSolver {
   absl::StatusOr<IterationReport> Iterate(
       std::vector<double>& u, double cfl,
       const PhysicalTimeTerms* physical) override;
+  absl::StatusOr<double> ResidualNorm(
+      std::vector<double>& u, const PhysicalTimeTerms* physical) override {
+    return EvaluateDualTimeResidual(residual_, physical, u, r_);
+  }
   const std::vector<double>& residual() const override { return r_; }
 
  private:

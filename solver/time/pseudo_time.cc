@@ -36,7 +36,11 @@ absl::StatusOr<ConvergenceReport> IterateToConvergence(
           absl::StrCat("iteration ", it, ": ", step.status().message()));
     }
     report.iterations = it;
-    if (it == 1) report.initial_residual = step->residual;
+    if (it == 1) {
+      report.first_residual = step->residual;
+      report.initial_residual =
+          std::max(controls.reference_residual, step->residual);
+    }
     report.final_residual = step->residual;
     report.orders_dropped =
         report.final_residual > 0.0 && report.initial_residual > 0.0

@@ -22,13 +22,19 @@ struct PseudoTimeControls {
   int cfl_ramp_iterations = 0;
   int max_iterations = 0;
   // Stop when the residual has fallen this many orders below the first
-  // iteration's.
+  // iteration's or `reference_residual`, whichever is larger (a dual-time
+  // step measures from the residual of Uⁿ, whatever state it starts from,
+  // and from at least the largest of those over the last cycle).
   double residual_drop = 0.0;
+  double reference_residual = 0.0;
 };
 
 struct ConvergenceReport {
   int iterations = 0;
+  // The residual the drop is measured from (the first iteration's, or the
+  // controls' reference where larger).
   double initial_residual = 0.0;
+  double first_residual = 0.0;  // the first iteration's
   double final_residual = 0.0;
   // log10(initial / final).
   double orders_dropped = 0.0;

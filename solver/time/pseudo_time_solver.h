@@ -40,7 +40,13 @@ class PseudoTimeSolver {
       std::vector<double>& u, double cfl,
       const PhysicalTimeTerms* physical) = 0;
 
-  // R* of the last Iterate (interior cells, FlowBlock::Cell indexing).
+  // The residual Iterate would report for `u`, without an update (it fills
+  // u's ghost cells); a positivity failure as Iterate's.
+  virtual absl::StatusOr<double> ResidualNorm(
+      std::vector<double>& u, const PhysicalTimeTerms* physical) = 0;
+
+  // R* of the last Iterate or ResidualNorm (interior cells, FlowBlock::Cell
+  // indexing).
   virtual const std::vector<double>& residual() const = 0;
 
   // A new physical step begins (the grid has moved): a solver that keeps

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "absl/strings/str_format.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::time {
 
@@ -69,6 +70,16 @@ double AddPhysicalTimeTerms(const flow::FlowBlock& block,
   double sum_squares = 0.0;
   for (double s : plane_squares) sum_squares += s;
   return std::sqrt(sum_squares / double(block.CellCount()));
+}
+
+absl::StatusOr<double> EvaluateDualTimeResidual(
+    flow::ResidualEvaluator& residual, const PhysicalTimeTerms* physical,
+    std::vector<double>& u, std::vector<double>& r) {
+  // A state handed in broken is reported where it is broken, before the
+  // fluxes spread it to the neighbours.
+  RETURN_IF_ERROR(CheckPositivity(residual.block(), residual.gas(), u));
+  residual.Evaluate(u, r);
+  return AddPhysicalTimeTerms(residual.block(), physical, u, r);
 }
 
 }  // namespace dynderiv::time

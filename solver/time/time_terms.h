@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "absl/status/status.h"
+#include "absl/status/statusor.h"
 #include "solver/flow/flow_block.h"
 #include "solver/flow/ideal_gas.h"
 #include "solver/flow/residual.h"
@@ -27,6 +28,13 @@ double AddPhysicalTimeTerms(const flow::FlowBlock& block,
                             const PhysicalTimeTerms* physical,
                             const std::vector<double>& u,
                             std::vector<double>& r);
+
+// R*(u) into `r` (R(u) and, when `physical` is not null, the physical-time
+// terms) after the positivity check of `u`; returns its RMS as above. The
+// first thing every pseudo-time iteration does.
+absl::StatusOr<double> EvaluateDualTimeResidual(
+    flow::ResidualEvaluator& residual, const PhysicalTimeTerms* physical,
+    std::vector<double>& u, std::vector<double>& r);
 
 // Σλ over the six faces of cell (i, j, k), from the last Evaluate: the
 // cell's local pseudo-time step is Δτ = CFL·V/Σλ.

@@ -76,6 +76,31 @@ TEST_F(CaseStoreTest, MigratesOnceAndRefusesANewerSchema) {
 // A store written by round 1 hashed the spec as submitted; migration 2
 // rehashes it in the canonical form, so the same case submitted now (its
 // defaults applied) finds the stored one.
+// Inserts a succeeded case row with `bytes` as its spec, as an older
+// daemon stored it (hash "old").
+void InsertStoredCase(Database& db, const std::string& bytes) {
+  auto insert = db.Prepare(
+      "INSERT INTO cases (name, spec, spec_hash, state, priority, owner, "
+      "submit_time, geometry_family, motion, mach, alpha_deg, "
+      "reduced_frequency, amplitude_deg, cg_x_fraction, grid_cells) VALUES "
+      "('stored', ?, 'old', ?, 0, 'x', 0, 0, 'pitch', 2.5, 0, 0.1, 1, 0.6, "
+      "20480)");
+  ASSERT_TRUE(insert.ok()) << insert.status();
+  (*insert)
+      ->BindBlob(1, bytes.data(), bytes.size())
+      .Bind(2, int64_t{v1::SUCCEEDED});
+  ASSERT_TRUE((*insert)->Run().ok());
+}
+
+// What a case stored in round 1 ran with, as the migrations write it.
+v1::CaseSpec RunByRoundOne(v1::CaseSpec spec) {
+  v1::NumericsSpec* n = spec.mutable_numerics();
+  n->set_inner_solver("lu_sgs");
+  n->set_step_start("previous");
+  n->set_inner_load_tolerance(0.0);
+  return spec;
+}
+
 TEST(SchemaMigrationTest, VersionTwoRehashesStoredSpecs) {
   const auto path = test::FreshDatabasePath("dynderiv_rehash_");
   auto db = Database::Open(path.string());
@@ -85,17 +110,7 @@ TEST(SchemaMigrationTest, VersionTwoRehashesStoredSpecs) {
   const std::string good = spec.SerializeAsString();
   const std::string bad = "not a spec";
   for (const std::string* bytes : {&good, &bad}) {
-    auto insert = (*db)->Prepare(
-        "INSERT INTO cases (name, spec, spec_hash, state, priority, owner, "
-        "submit_time, geometry_family, motion, mach, alpha_deg, "
-        "reduced_frequency, amplitude_deg, cg_x_fraction, grid_cells) VALUES "
-        "('round 1', ?, 'old', ?, 0, 'x', 0, 0, 'pitch', 2.5, 0, 0.1, 1, 0.6, "
-        "20480)");
-    ASSERT_TRUE(insert.ok()) << insert.status();
-    (*insert)
-        ->BindBlob(1, bytes->data(), bytes->size())
-        .Bind(2, int64_t{v1::SUCCEEDED});
-    ASSERT_TRUE((*insert)->Run().ok());
+    InsertStoredCase(**db, *bytes);
   }
   ASSERT_TRUE(MigrateSchema(**db, 2).ok());
   EXPECT_EQ(*SchemaVersion(**db), 2);
@@ -103,10 +118,9 @@ TEST(SchemaMigrationTest, VersionTwoRehashesStoredSpecs) {
 
   spec::ResolveOptions cheap;
   cheap.build_grid = false;
-  // Opening the store completes the migrations: the third says the stored
-  // case ran LU-SGS (VersionThreePinsLuSgsOnStoredSpecs).
-  v1::CaseSpec run_by = spec;
-  run_by.mutable_numerics()->set_inner_solver("lu_sgs");
+  // Opening the store completes the migrations: the later ones write what
+  // the stored case ran with into its spec.
+  const v1::CaseSpec run_by = RunByRoundOne(spec);
   auto resolved = spec::ResolveCase(run_by, cheap);
   ASSERT_TRUE(resolved.ok()) << resolved.status();
   const std::string now = CanonicalSpecHash(resolved->canonical_bytes);
@@ -132,24 +146,14 @@ TEST(SchemaMigrationTest, VersionTwoRehashesStoredSpecs) {
 // line-implicit solver by default) is a new case, and one that asks for
 // lu_sgs finds the stored one.
 TEST(SchemaMigrationTest, VersionThreePinsLuSgsOnStoredSpecs) {
+  // (Migration 5 pins the round-1 step start too: RunByRoundOne.)
   const auto path = test::FreshDatabasePath("dynderiv_pin_lusgs_");
   auto db = Database::Open(path.string());
   ASSERT_TRUE(db.ok()) << db.status();
   ASSERT_TRUE(MigrateSchema(**db, 2).ok());
   const v1::CaseSpec spec = test::DemoSpec();
   ASSERT_TRUE(spec.numerics().inner_solver().empty());
-  const std::string bytes = spec.SerializeAsString();
-  auto insert = (*db)->Prepare(
-      "INSERT INTO cases (name, spec, spec_hash, state, priority, owner, "
-      "submit_time, geometry_family, motion, mach, alpha_deg, "
-      "reduced_frequency, amplitude_deg, cg_x_fraction, grid_cells) VALUES "
-      "('round 2', ?, 'old', ?, 0, 'x', 0, 0, 'pitch', 2.5, 0, 0.1, 1, 0.6, "
-      "20480)");
-  ASSERT_TRUE(insert.ok()) << insert.status();
-  (*insert)
-      ->BindBlob(1, bytes.data(), bytes.size())
-      .Bind(2, int64_t{v1::SUCCEEDED});
-  ASSERT_TRUE((*insert)->Run().ok());
+  InsertStoredCase(**db, spec.SerializeAsString());
   ASSERT_TRUE(MigrateSchema(**db).ok());
   EXPECT_EQ(*SchemaVersion(**db), kSchemaVersion);
   db->reset();
@@ -161,8 +165,7 @@ TEST(SchemaMigrationTest, VersionThreePinsLuSgsOnStoredSpecs) {
     EXPECT_TRUE(resolved.ok()) << resolved.status();
     return CanonicalSpecHash(resolved->canonical_bytes);
   };
-  v1::CaseSpec lusgs = spec;
-  lusgs.mutable_numerics()->set_inner_solver("lu_sgs");
+  const v1::CaseSpec lusgs = RunByRoundOne(spec);
   auto pool = ConnectionPool::Open(path.string());
   ASSERT_TRUE(pool.ok()) << pool.status();
   CaseStore cases(**pool);
@@ -173,6 +176,45 @@ TEST(SchemaMigrationTest, VersionThreePinsLuSgsOnStoredSpecs) {
   auto fresh = cases.FindExisting("", hash_of(spec), false);
   ASSERT_TRUE(fresh.ok()) << fresh.status();
   EXPECT_FALSE(fresh->has_value());
+  // Only LU-SGS pinned is not what the case ran with either.
+  v1::CaseSpec only_lusgs = spec;
+  only_lusgs.mutable_numerics()->set_inner_solver("lu_sgs");
+  auto partial = cases.FindExisting("", hash_of(only_lusgs), false);
+  ASSERT_TRUE(partial.ok()) << partial.status();
+  EXPECT_FALSE(partial->has_value());
+}
+
+// Migration 5: stored cases started each step from Uⁿ and judged it by the
+// residual alone; what a spec states already is kept.
+TEST(SchemaMigrationTest, VersionFivePinsTheRoundOneStepStart) {
+  const auto path = test::FreshDatabasePath("dynderiv_pin_step_start_");
+  auto db = Database::Open(path.string());
+  ASSERT_TRUE(db.ok()) << db.status();
+  ASSERT_TRUE(MigrateSchema(**db, 4).ok());
+  v1::CaseSpec stated = test::DemoSpec();
+  stated.mutable_numerics()->set_inner_load_tolerance(0.01);
+  for (const v1::CaseSpec& s : {test::DemoSpec(), stated}) {
+    InsertStoredCase(**db, s.SerializeAsString());
+  }
+  ASSERT_TRUE(MigrateSchema(**db).ok());
+  auto select = (*db)->Prepare("SELECT spec FROM cases ORDER BY id");
+  ASSERT_TRUE(select.ok());
+  std::vector<v1::NumericsSpec> numerics;
+  for (;;) {
+    auto row = (*select)->Step();
+    ASSERT_TRUE(row.ok());
+    if (!*row) break;
+    v1::CaseSpec s;
+    ASSERT_TRUE(s.ParseFromString((*select)->Blob(0)));
+    numerics.push_back(s.numerics());
+  }
+  ASSERT_EQ(numerics.size(), 2u);
+  for (const v1::NumericsSpec& n : numerics) {
+    EXPECT_EQ(n.step_start(), "previous");
+    EXPECT_TRUE(n.has_inner_load_tolerance());
+  }
+  EXPECT_EQ(numerics[0].inner_load_tolerance(), 0.0);
+  EXPECT_EQ(numerics[1].inner_load_tolerance(), 0.01);
 }
 
 TEST_F(CaseStoreTest, RequestIdAndSpecHashReturnTheExistingCase) {

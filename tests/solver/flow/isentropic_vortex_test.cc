@@ -75,7 +75,7 @@ double DensityError(int n, bool moving, SchemeOptions::Flux flux) {
   inner.cfl_ramp_iterations = 0;
   inner.max_iterations = 40;
   inner.residual_drop = 5.0;
-  time::DualTimeStepper stepper(lusgs, inner);
+  time::DualTimeStepper stepper(lusgs, inner, /*extrapolate_start=*/true);
   const int steps = n / 2;  // Δt = 0.4·h
   const double dt = kEndTime / steps;
   for (int s = 1; s <= steps; ++s) {

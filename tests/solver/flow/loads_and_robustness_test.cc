@@ -92,7 +92,7 @@ TEST(RobustnessTest, NonPhysicalStateNamesStepIterationAndCell) {
   inner.cfl_ramp_iterations = 50;
   inner.max_iterations = 5;
   inner.residual_drop = 6.0;
-  time::DualTimeStepper stepper(lusgs, inner);
+  time::DualTimeStepper stepper(lusgs, inner, /*extrapolate_start=*/false);
   auto step = stepper.Step(u, 0.1);
   ASSERT_FALSE(step.ok());
   EXPECT_EQ(step.status().code(), absl::StatusCode::kFailedPrecondition);

@@ -82,6 +82,36 @@ TEST(ResolvedCaseTest, InnerSolverFieldsAreCheckedAndDefaulted) {
   EXPECT_NE(lusgs->fingerprint, omitted->fingerprint);
 }
 
+TEST(ResolvedCaseTest, DualTimeControlsAreCheckedAndDefaulted) {
+  auto bad =
+      ResolveCase(Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2},
+          "numerics": {"inner_load_tolerance": -0.1,
+                       "step_start": "zero"}})")),
+                  NoGrid());
+  ASSERT_FALSE(bad.ok());
+  std::set<std::string> paths;
+  for (const auto& x : FieldViolationsOf(bad.status())) paths.insert(x.path);
+  EXPECT_EQ(paths, (std::set<std::string>{"numerics.inner_load_tolerance",
+                                          "numerics.step_start"}));
+  EXPECT_THAT(bad.status().message(),
+              HasSubstr("one of \"extrapolate\", \"previous\""));
+  auto omitted = ResolveCase(
+      Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2}})")),
+      NoGrid());
+  ASSERT_TRUE(omitted.ok()) << omitted.status();
+  EXPECT_TRUE(omitted->flow.extrapolate_start);
+  EXPECT_EQ(omitted->flow.inner_load_tolerance, 1e-3);
+  auto round_one =
+      ResolveCase(Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2},
+          "numerics": {"step_start": "previous",
+                       "inner_load_tolerance": 0}})")),
+                  NoGrid());
+  ASSERT_TRUE(round_one.ok()) << round_one.status();
+  EXPECT_FALSE(round_one->flow.extrapolate_start);
+  EXPECT_EQ(round_one->flow.inner_load_tolerance, 0.0);
+  EXPECT_NE(round_one->fingerprint, omitted->fingerprint);
+}
+
 TEST(ResolvedCaseTest, ExplicitEntropyFixZeroRunsWithoutOne) {
   auto zero =
       ResolveCase(Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2},
