@@ -152,7 +152,7 @@ void ApplyBoundaryConditions(const FlowBlock& block, const IdealGas& gas,
   for (size_t p = 0; p < kinds.size(); ++p) {
     const grid::BoundaryKind kind = kinds[p];
     const std::vector<BoundaryRow>& patch_rows = rows[p];
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 16)
     for (size_t r = 0; r < patch_rows.size(); ++r) {
       const BoundaryRow& row = patch_rows[r];
       GhostStates(block, gas, freestream, kind, row, q + kVars * row.inside[0],

@@ -46,7 +46,7 @@ void ImplicitOperator::LinearizeInteriorFaces(int d) {
   const bool roe = scheme.flux == SchemeOptions::Flux::kRoe;
   std::vector<FluxJacobian>& left = left_[d];
   std::vector<FluxJacobian>& right = right_[d];
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic)
   for (int k = 0; k < faces.nk; ++k) {
     for (int j = 0; j < faces.nj; ++j) {
       for (int i = 0; i < faces.ni; ++i) {
@@ -92,7 +92,7 @@ void ImplicitOperator::LinearizeBoundaryFaces(const std::vector<double>& u) {
     // copy of the cell at the other end: LinearizeInteriorFaces has it.
     if (kind == grid::BoundaryKind::kPeriodic) continue;
     const std::vector<BoundaryRow>& patch_rows = rows[p];
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 16)
     for (size_t r = 0; r < patch_rows.size(); ++r) {
       const BoundaryRow& row = patch_rows[r];
       const FaceSet& faces = block_.Faces(row.d);
@@ -137,7 +137,7 @@ void ImplicitOperator::Linearize(const std::vector<double>& u) {
 void ImplicitOperator::Apply(const std::vector<double>& v,
                              std::vector<double>& out) const {
   const int n[3] = {block_.ci(), block_.cj(), block_.ck()};
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic)
   for (int k = 0; k < n[2]; ++k) {
     for (int j = 0; j < n[1]; ++j) {
       for (int i = 0; i < n[0]; ++i) {

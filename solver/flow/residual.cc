@@ -53,7 +53,7 @@ void ResidualEvaluator::ComputeFaceFluxes(int d) {
   double* lambda = lambda_[d].data();
   const SchemeOptions scheme = scheme_;
   const IdealGas gas = gas_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic)
   for (int k = 0; k < faces.nk; ++k) {
     for (int j = 0; j < faces.nj; ++j) {
       for (int i = 0; i < faces.ni; ++i) {
@@ -116,7 +116,7 @@ void ResidualEvaluator::Evaluate(std::vector<double>& u,
   const double* q = u.data();
   double* w = w_.data();
   const IdealGas gas = gas_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 2048)
   for (int64_t c = 0; c < stored; ++c) {
     const Primitive p = gas.ToPrimitive(q + kVars * c);
     for (int m = 0; m < kVars; ++m) w[kVars * c + m] = p[m];
@@ -145,7 +145,7 @@ void ResidualEvaluator::Evaluate(std::vector<double>& u,
   const double *xi = flux_[0].data(), *xj = flux_[1].data(),
                *xk = flux_[2].data();
   double* res = r.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic)
   for (int k = 0; k < ck; ++k) {
     for (int j = 0; j < cj; ++j) {
       for (int i = 0; i < ci; ++i) {

@@ -185,7 +185,7 @@ int64_t LineImplicitSolver::LimitAndApply(std::vector<double>& u) {
   const int ci = block_.ci(), cj = block_.cj(), ck = block_.ck();
   const double limit = options_.max_relative_change;
   int64_t limited = 0;
-#pragma omp parallel for schedule(static) reduction(+ : limited)
+#pragma omp parallel for schedule(dynamic) reduction(+ : limited)
   for (int k = 0; k < ck; ++k) {
     for (int j = 0; j < cj; ++j) {
       for (int i = 0; i < ci; ++i) {
@@ -242,15 +242,20 @@ absl::StatusOr<IterationReport> LineImplicitSolver::Iterate(
   }
   passes.erase(std::unique(passes.begin(), passes.end()), passes.end());
   std::fill(du_.begin(), du_.end(), 0.0);
+  // Dynamic schedules here and in the residual: on a shared machine a
+  // thread whose core another process holds takes fewer lines instead of
+  // holding up every barrier (2 threads with one core busy ran 1.6× slower
+  // than 1 thread with static ones). Lines and planes are independent, so
+  // who computes one changes no bit.
 #pragma omp parallel
   {
     if (fresh) {
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 4)
       for (int line = 0; line < lines; ++line) FactorLine(line, cfl, physical);
     }
     for (int c : passes) {
       const std::vector<int>& colour = colour_lines_[c];
-#pragma omp for schedule(static)
+#pragma omp for schedule(dynamic, 4)
       for (size_t l = 0; l < colour.size(); ++l) SolveLine(colour[l]);
     }
   }

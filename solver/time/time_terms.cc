@@ -16,7 +16,7 @@ absl::Status CheckPositivity(const flow::FlowBlock& block,
   // The first bad cell of each k-plane, then the first plane with one: the
   // same cell is named whatever the number of threads.
   std::vector<int64_t> first_bad(ck, -1);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic)
   for (int k = 0; k < ck; ++k) {
     for (int n = 0; n < cj * ci && first_bad[k] < 0; ++n) {
       const double* q = u.data() + kVars * block.Cell(n % ci, n / ci, k);
@@ -44,7 +44,7 @@ double AddPhysicalTimeTerms(const flow::FlowBlock& block,
                             std::vector<double>& r) {
   const int ci = block.ci(), cj = block.cj(), ck = block.ck();
   std::vector<double> plane_squares(ck, 0.0);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic)
   for (int k = 0; k < ck; ++k) {
     for (int j = 0; j < cj; ++j) {
       for (int i = 0; i < ci; ++i) {

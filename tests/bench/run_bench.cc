@@ -6,7 +6,11 @@
 // on the cap, not on the drop). Cost per cycle = steps_per_cycle × the time
 // per step. Argument: threads. Read the numbers; tests never assert them.
 #include <benchmark/benchmark.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <optional>
 #include <string>
 
 #include "solver/run/case_run.h"
@@ -54,6 +58,76 @@ void BM_ForcedPitchSteps(benchmark::State& state) {
 BENCHMARK(BM_ForcedPitchSteps)
     ->Arg(1)
     ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
+
+// A process that keeps one core busy until destroyed (a shared machine:
+// another user's job). A child process, not a thread, so that the solver's
+// OpenMP runtime cannot know about it.
+class BusyCore {
+ public:
+  BusyCore() : pid_(fork()) {
+    if (pid_ == 0) {
+      unsigned long spin = 0;
+      for (;;) benchmark::DoNotOptimize(++spin);
+    }
+  }
+  ~BusyCore() {
+    if (pid_ > 0) {
+      kill(pid_, SIGKILL);
+      waitpid(pid_, nullptr, 0);
+    }
+  }
+  BusyCore(const BusyCore&) = delete;
+  BusyCore& operator=(const BusyCore&) = delete;
+
+ private:
+  pid_t pid_;
+};
+
+// Physical steps of the demo case (cases/demo.json: the ANSR at 20 480
+// cells, the default line-implicit solver) on a quiet machine and with one
+// core kept busy by another process. Arguments: threads, busy (0/1). On
+// the 2-core machine, 2 threads with a busy core must be no slower than 1
+// (issue 14): the line solves synchronize twice per colour, not per plane.
+void BM_DemoStepsOnASharedMachine(benchmark::State& state) {
+  auto spec =
+      spec::ReadCaseFile(std::string(DYNDERIV_SOURCE_DIR) + "/cases/demo.json");
+  if (!spec.ok()) {
+    state.SkipWithError(std::string(spec.status().message()).c_str());
+    return;
+  }
+  spec->mutable_numerics()->set_steady_max_iterations(1);
+  auto setup = test::ResolvedFlow(*spec);
+  auto plan = test::ResolvedPlan(*spec);
+  if (!setup.ok() || !plan.ok()) {
+    state.SkipWithError("case setup failed");
+    return;
+  }
+  setup->threads = static_cast<int>(state.range(0));
+  constexpr int kSteps = 6;
+  plan->max_steps = kSteps;
+  std::optional<BusyCore> busy;
+  if (state.range(1) != 0) busy.emplace();
+  for (auto _ : state) {
+    auto result = run::RunCase(*setup, *plan, run::RunControls());
+    if (!result.ok()) {
+      state.SkipWithError(std::string(result.status().message()).c_str());
+      return;
+    }
+  }
+  state.SetItemsProcessed(state.iterations() * kSteps);
+  state.counters["s_per_step"] = benchmark::Counter(
+      double(state.iterations() * kSteps),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_DemoStepsOnASharedMachine)
+    ->ArgNames({"threads", "busy"})
+    ->Args({1, 0})
+    ->Args({2, 0})
+    ->Args({1, 1})
+    ->Args({2, 1})
     ->Unit(benchmark::kSecond)
     ->UseRealTime()
     ->Iterations(1);
