@@ -58,7 +58,9 @@ absl::StatusOr<StepReport> DualTimeStepper::Step(std::vector<double>& u,
   }
   PseudoTimeControls controls = inner_;
   if (steps_ > 0) controls.cfl_ramp_iterations = 0;
-  controls.reference_residual = reference_floor_;
+  // "previous" keeps round 1's rule whole: the drop from the step's own
+  // first residual, so a stored case resumed repeats what it ran.
+  controls.reference_residual = extrapolate_start_ ? reference_floor_ : 0.0;
   double own_reference = 0.0;  // R*(Uⁿ); the first residual without
   if (extrapolate) {
     // The drop is measured from the residual of Uⁿ, the start without

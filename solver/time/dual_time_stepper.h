@@ -61,7 +61,8 @@ class DualTimeStepper {
   // changes little (at the turning points of an oscillation); the caller
   // passes the largest reference of the last cycle, so that the target is
   // one accuracy for the whole cycle. Not checkpointed: the caller derives
-  // it from what is (the run's history).
+  // it from what is (the run's history). Ignored without the extrapolated
+  // start, which keeps round 1's rule.
   void set_reference_floor(double floor) { reference_floor_ = floor; }
   double last_dt() const { return last_dt_; }
   // Continues from a checkpoint of the accessors above.

@@ -20,26 +20,42 @@
 namespace dynderiv {
 namespace {
 
-void BM_ForcedPitchSteps(benchmark::State& state) {
-  auto spec = spec::ReadCaseFile(std::string(DYNDERIV_SOURCE_DIR) +
-                                 "/cases/ansr/ansr_5cal_cg3_pitch.json");
+// A case file's setup and plan without its steady start (from a nearly
+// uniform start every step runs its inner iterations in full), on
+// state.range(0) threads for `steps` physical steps; false, with the
+// benchmark marked skipped, when the case does not resolve.
+bool LoadCase(benchmark::State& state, const char* path, int steps,
+              spec::FlowSetup* setup, spec::RunPlan* plan) {
+  auto spec = spec::ReadCaseFile(std::string(DYNDERIV_SOURCE_DIR) + path);
   if (!spec.ok()) {
     state.SkipWithError(std::string(spec.status().message()).c_str());
-    return;
+    return false;
   }
   spec->mutable_numerics()->set_steady_max_iterations(1);
-  auto setup = test::ResolvedFlow(*spec);
-  auto plan = test::ResolvedPlan(*spec);
-  if (!setup.ok() || !plan.ok()) {
+  auto resolved_setup = test::ResolvedFlow(*spec);
+  auto resolved_plan = test::ResolvedPlan(*spec);
+  if (!resolved_setup.ok() || !resolved_plan.ok()) {
     state.SkipWithError("case setup failed");
+    return false;
+  }
+  *setup = *std::move(resolved_setup);
+  *plan = *std::move(resolved_plan);
+  setup->threads = static_cast<int>(state.range(0));
+  plan->max_steps = steps;
+  return true;
+}
+
+void BM_ForcedPitchSteps(benchmark::State& state) {
+  constexpr int kSteps = 3;
+  spec::FlowSetup setup;
+  spec::RunPlan plan;
+  if (!LoadCase(state, "/cases/ansr/ansr_5cal_cg3_pitch.json", kSteps, &setup,
+                &plan)) {
     return;
   }
-  setup->threads = static_cast<int>(state.range(0));
-  constexpr int kSteps = 3;
-  plan->max_steps = kSteps;
   int inner = 0;
   for (auto _ : state) {
-    auto result = run::RunCase(*setup, *plan, run::RunControls());
+    auto result = run::RunCase(setup, plan, run::RunControls());
     if (!result.ok()) {
       state.SkipWithError(std::string(result.status().message()).c_str());
       return;
@@ -48,11 +64,11 @@ void BM_ForcedPitchSteps(benchmark::State& state) {
     for (size_t n = 1; n < its.size(); ++n) inner += int(its[n]);
   }
   state.SetItemsProcessed(state.iterations() * kSteps);
-  state.counters["cells"] = double(setup->grid.grid.CellCount());
+  state.counters["cells"] = double(setup.grid.grid.CellCount());
   state.counters["inner_per_step"] =
       double(inner) / double(state.iterations() * kSteps);
   state.counters["s_per_cycle"] = benchmark::Counter(
-      double(state.iterations() * kSteps) / plan->steps_per_cycle,
+      double(state.iterations() * kSteps) / plan.steps_per_cycle,
       benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_ForcedPitchSteps)
@@ -92,26 +108,16 @@ class BusyCore {
 // the 2-core machine, 2 threads with a busy core must be no slower than 1
 // (issue 14): the line solves synchronize twice per colour, not per plane.
 void BM_DemoStepsOnASharedMachine(benchmark::State& state) {
-  auto spec =
-      spec::ReadCaseFile(std::string(DYNDERIV_SOURCE_DIR) + "/cases/demo.json");
-  if (!spec.ok()) {
-    state.SkipWithError(std::string(spec.status().message()).c_str());
-    return;
-  }
-  spec->mutable_numerics()->set_steady_max_iterations(1);
-  auto setup = test::ResolvedFlow(*spec);
-  auto plan = test::ResolvedPlan(*spec);
-  if (!setup.ok() || !plan.ok()) {
-    state.SkipWithError("case setup failed");
-    return;
-  }
-  setup->threads = static_cast<int>(state.range(0));
   constexpr int kSteps = 6;
-  plan->max_steps = kSteps;
+  spec::FlowSetup setup;
+  spec::RunPlan plan;
+  if (!LoadCase(state, "/cases/demo.json", kSteps, &setup, &plan)) {
+    return;
+  }
   std::optional<BusyCore> busy;
   if (state.range(1) != 0) busy.emplace();
   for (auto _ : state) {
-    auto result = run::RunCase(*setup, *plan, run::RunControls());
+    auto result = run::RunCase(setup, plan, run::RunControls());
     if (!result.ok()) {
       state.SkipWithError(std::string(result.status().message()).c_str());
       return;

@@ -21,7 +21,7 @@ using flow::kVars;
 
 // The third step (the second BDF2 step) of the wave ρ = 1 + 0.2·sin(2πx/10),
 // u = 1, p = 1 on a 24² grid.
-StepReport ThirdStep(double dt, bool extrapolate) {
+StepReport ThirdStep(double dt, bool extrapolate, double floor = 0.0) {
   const grid::StructuredGrid grid = flow::testing::PeriodicSquare(24);
   flow::FlowBlock block(grid.blocks[0], grid.patches, Eigen::Vector3d::Zero());
   const flow::IdealGas gas{1.4};
@@ -49,6 +49,7 @@ StepReport ThirdStep(double dt, bool extrapolate) {
   inner.residual_drop = 8.0;
   DualTimeStepper stepper(solver, inner, extrapolate);
   StepReport third;
+  stepper.set_reference_floor(floor);
   for (int s = 1; s <= 3; ++s) {
     auto report = stepper.Step(u, dt);
     EXPECT_TRUE(report.ok()) << report.status();
@@ -85,6 +86,23 @@ TEST(DualTimeStepperTest, DropIsMeasuredFromTheResidualOfThePreviousLevel) {
   const double dt = 0.2;
   EXPECT_NEAR(ThirdStepReference(dt, true) / ThirdStepReference(dt, false), 1.0,
               1e-6);
+}
+
+// The cycle-wide floor raises the reference of an extrapolated step; the
+// "previous" start keeps round 1's rule and measures from its own first
+// residual whatever the floor.
+TEST(DualTimeStepperTest, TheFloorRaisesTheReferenceOnlyWithTheExtrapolation) {
+  const double dt = 0.2, floor = 10.0;
+  const StepReport plain = ThirdStep(dt, true);
+  const StepReport floored = ThirdStep(dt, true, floor);
+  ASSERT_LT(plain.initial_residual, floor);
+  EXPECT_NEAR(floored.orders_dropped,
+              std::log10(floor / floored.final_residual), 1e-9);
+  EXPECT_LT(floored.inner_iterations, plain.inner_iterations);
+  const StepReport previous = ThirdStep(dt, false, floor);
+  EXPECT_NEAR(previous.orders_dropped,
+              std::log10(previous.start_residual / previous.final_residual),
+              1e-9);
 }
 
 }  // namespace
