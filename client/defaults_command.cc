@@ -32,9 +32,11 @@ const char* ScopeName(spec::DefaultScope scope) {
     case spec::DefaultScope::kViscous:
       return "viscous models";
     case spec::DefaultScope::kLineImplicit:
-      return "inner solver line_implicit";
+      return "inner solvers line_implicit, newton_krylov";
     case spec::DefaultScope::kLuSgs:
       return "inner solver lu_sgs";
+    case spec::DefaultScope::kNewtonKrylov:
+      return "inner solver newton_krylov";
   }
   return "";
 }

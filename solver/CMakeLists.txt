@@ -44,8 +44,9 @@ dynderiv_module(flow
     flow/residual.cc
   DEPENDS dynderiv_grid OpenMP::OpenMP_CXX)
 dynderiv_module(time
-  SOURCES time/dual_time_stepper.cc time/line_implicit_solver.cc
-    time/lu_sgs.cc time/pseudo_time.cc time/solver_registry.cc
+  SOURCES time/dual_time_stepper.cc time/fgmres.cc time/line_implicit_solver.cc
+    time/newton_krylov_solver.cc
+    time/line_relaxation.cc time/lu_sgs.cc time/pseudo_time.cc time/solver_registry.cc
     time/time_terms.cc time/cauchy_test.cc
   DEPENDS dynderiv_flow)
 dynderiv_module(motion

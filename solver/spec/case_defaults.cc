@@ -51,6 +51,8 @@ bool Applies(DefaultScope scope, const v1::CaseSpec& s) {
       return s.numerics().inner_solver() != "lu_sgs";
     case S::kLuSgs:
       return s.numerics().inner_solver() == "lu_sgs";
+    case S::kNewtonKrylov:
+      return s.numerics().inner_solver() == "newton_krylov";
   }
   return false;
 }
@@ -147,6 +149,9 @@ const std::vector<FieldDefault>& CaseDefaults() {
       {"numerics.inner_solver", S::kAlways, 0, "line_implicit", ""},
       {"numerics.line_sweeps", S::kAlways, 2, "", ""},
       {"numerics.operator_refresh", S::kAlways, 10, "", ""},
+      {"numerics.krylov_dimension", S::kNewtonKrylov, 10, "", ""},
+      {"numerics.cfl_growth", S::kNewtonKrylov, 1, "", ""},
+      {"numerics.cfl_max", S::kNewtonKrylov, 1000, "", ""},
       // The line-implicit solver's pseudo-time term limits its rate: on the
       // 0.5 % biconvex at Mach 3, k = 0.05, every step stopped at the cap
       // with CFL 5 and 179 of 180 converged with 20.

@@ -23,6 +23,7 @@ enum class DefaultScope {
   kViscous,           // flow.model LAMINAR or RANS_SA
   kLineImplicit,      // numerics.inner_solver "line_implicit" (not "lu_sgs")
   kLuSgs,             // numerics.inner_solver "lu_sgs"
+  kNewtonKrylov,      // numerics.inner_solver "newton_krylov"
 };
 
 // One row of the defaults table: the value a field takes when the spec

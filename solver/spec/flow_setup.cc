@@ -51,10 +51,26 @@ void CheckInnerSolver(const v1::NumericsSpec& n, FlowSetup* s,
     o.method = time::InnerSolverOptions::Method::kLineImplicit;
   } else if (n.inner_solver() == "lu_sgs") {
     o.method = time::InnerSolverOptions::Method::kLuSgs;
+  } else if (n.inner_solver() == "newton_krylov") {
+    o.method = time::InnerSolverOptions::Method::kNewtonKrylov;
+    time::NewtonKrylovOptions& nk = o.newton_krylov;
+    CheckCount(violations, "numerics.krylov_dimension", n.krylov_dimension(), 1,
+               200);
+    nk.krylov_dimension = int(n.krylov_dimension());
+    CheckRange(violations, "numerics.cfl_growth", n.cfl_growth(), Closed(0, 4));
+    nk.cfl_growth = n.cfl_growth();
+    CheckRange(violations, "numerics.cfl_max", n.cfl_max(),
+               Closed(std::max(n.cfl(), 1e-300), 1e8));
+    nk.cfl_max = n.cfl_max();
+    // A solver constant: each Newton iteration's linear solve stops at a
+    // tenth of its residual (Eisenstat–Walker's η ≤ 0.1 regime); tighter
+    // solves cost Krylov vectors without making the Newton iterations
+    // fewer while the pseudo-time term is still large.
+    nk.linear_tolerance = 0.1;
   } else {
     violations.Add("numerics.inner_solver",
                    absl::StrCat("\"", n.inner_solver(), "\""),
-                   "one of \"line_implicit\", \"lu_sgs\"");
+                   "one of \"line_implicit\", \"newton_krylov\", \"lu_sgs\"");
   }
   CheckCount(violations, "numerics.line_sweeps", n.line_sweeps(), 1, 20);
   o.line.sweeps = int(n.line_sweeps());

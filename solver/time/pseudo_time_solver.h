@@ -23,12 +23,15 @@ struct IterationReport {
   // Cells whose update was scaled down to keep density and pressure
   // positive (0 for solvers that do not limit their update).
   int64_t limited_cells = 0;
+  // Krylov iterations of the linear solve (Newton–Krylov only).
+  int linear_iterations = 0;
 };
 
 // One pseudo-time iteration of R*(U) = R(U) + V·dU/dt = 0 (dual time), or
 // of R(U) = 0 (`physical` null, steady): the relaxation scheme behind
 // numerics.inner_solver. Implementations: LuSgsSolver (lu_sgs.h),
-// LineImplicitSolver (line_implicit_solver.h).
+// LineImplicitSolver (line_implicit_solver.h), NewtonKrylovSolver
+// (newton_krylov_solver.h).
 class PseudoTimeSolver {
  public:
   virtual ~PseudoTimeSolver() = default;

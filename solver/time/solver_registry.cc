@@ -9,6 +9,11 @@ std::unique_ptr<PseudoTimeSolver> MakePseudoTimeSolver(
   switch (options.method) {
     case InnerSolverOptions::Method::kLuSgs:
       return std::make_unique<LuSgsSolver>(residual);
+    case InnerSolverOptions::Method::kNewtonKrylov: {
+      NewtonKrylovOptions nk = options.newton_krylov;
+      nk.line = options.line;
+      return std::make_unique<NewtonKrylovSolver>(residual, nk);
+    }
     case InnerSolverOptions::Method::kLineImplicit:
       break;
   }

@@ -5,15 +5,19 @@
 
 #include "solver/flow/residual.h"
 #include "solver/time/line_implicit_solver.h"
+#include "solver/time/newton_krylov_solver.h"
 #include "solver/time/pseudo_time_solver.h"
 
 namespace dynderiv::time {
 
 // numerics.inner_solver: which PseudoTimeSolver runs the iterations.
 struct InnerSolverOptions {
-  enum class Method { kLineImplicit, kLuSgs };
+  enum class Method { kLineImplicit, kLuSgs, kNewtonKrylov };
   Method method = Method::kLineImplicit;
-  LineRelaxationOptions line;  // kLineImplicit only
+  // kLineImplicit, and kNewtonKrylov's preconditioner (newton_krylov.line
+  // is ignored: `line` is used).
+  LineRelaxationOptions line;
+  NewtonKrylovOptions newton_krylov;  // kNewtonKrylov only
 };
 
 // REQUIRES: `residual` outlives the solver; options as each solver needs.

@@ -1,5 +1,6 @@
 #include "solver/time/time_terms.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "absl/strings/str_format.h"
@@ -70,6 +71,42 @@ double AddPhysicalTimeTerms(const flow::FlowBlock& block,
   double sum_squares = 0.0;
   for (double s : plane_squares) sum_squares += s;
   return std::sqrt(sum_squares / double(block.CellCount()));
+}
+
+int64_t ApplyLimitedUpdate(const flow::FlowBlock& block,
+                           const flow::IdealGas& gas,
+                           const std::vector<double>& du, double limit,
+                           std::vector<double>& u) {
+  const int ci = block.ci(), cj = block.cj(), ck = block.ck();
+  int64_t limited = 0;
+#pragma omp parallel for schedule(dynamic) reduction(+ : limited)
+  for (int k = 0; k < ck; ++k) {
+    for (int j = 0; j < cj; ++j) {
+      for (int i = 0; i < ci; ++i) {
+        const int64_t c = block.Cell(i, j, k);
+        double* q = u.data() + kVars * c;
+        const double* dq = du.data() + kVars * c;
+        double next[kVars];
+        for (int v = 0; v < kVars; ++v) next[v] = q[v] + dq[v];
+        const double p = gas.Pressure(q), p_next = gas.Pressure(next);
+        double change =
+            std::max(std::abs(dq[0]) / q[0], std::abs(p_next - p) / p);
+        if (!std::isfinite(change) || !(next[0] > 0.0) || !(p_next > 0.0)) {
+          change = std::max(change, 1.0);
+          if (!std::isfinite(change)) change = 1e300;
+        }
+        // Along U + α·ΔU the pressure is concave, so α = limit/change
+        // keeps it above (1 − limit)·p, and the density likewise.
+        double alpha = 1.0;
+        if (change > limit) {
+          alpha = limit / change;
+          ++limited;
+        }
+        for (int v = 0; v < kVars; ++v) q[v] += alpha * dq[v];
+      }
+    }
+  }
+  return limited;
 }
 
 absl::StatusOr<double> EvaluateDualTimeResidual(

@@ -36,6 +36,16 @@ absl::StatusOr<double> EvaluateDualTimeResidual(
     flow::ResidualEvaluator& residual, const PhysicalTimeTerms* physical,
     std::vector<double>& u, std::vector<double>& r);
 
+// u += α·Δu cell by cell with the largest α ≤ 1 that changes the cell's
+// density and pressure by at most `limit` (relative); returns the number of
+// cells whose update was scaled down. The guard of the implicit solvers'
+// first iterations from a uniform start.
+// REQUIRES: 0 < limit <= 1; u and du in FlowBlock::Cell indexing.
+int64_t ApplyLimitedUpdate(const flow::FlowBlock& block,
+                           const flow::IdealGas& gas,
+                           const std::vector<double>& du, double limit,
+                           std::vector<double>& u);
+
 // Σλ over the six faces of cell (i, j, k), from the last Evaluate: the
 // cell's local pseudo-time step is Δτ = CFL·V/Σλ.
 inline double SpectralRadiusSum(const flow::ResidualEvaluator& residual, int i,

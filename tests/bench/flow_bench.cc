@@ -5,12 +5,16 @@
 // 1 = roe), threads, and the inner solver: 0 = LU-SGS, 1 = line-implicit
 // with the operator rebuilt every iteration, 2 = line-implicit with the
 // default numerics.operator_refresh of 10 (the cost of a typical inner
-// iteration). bytes_per_cell is the resident memory of the grid, the
+// iteration), 3 = Newton–Krylov on the defaults of its fields (one Newton
+// iteration: its FGMRES solve of up to 10 Jacobian-vector products, each a
+// residual evaluation and a preconditioning; krylov_per_iteration says how
+// many it took). bytes_per_cell is the resident memory of the grid, the
 // residual and the solver together. Read the numbers; tests never assert
 // them.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -66,9 +70,14 @@ std::unique_ptr<Solver> MakeSolver(const std::string& scheme, int method) {
     for (int it = 0; it < 20; ++it) (void)warm_up.Iterate(s->u, 2.0, nullptr);
   }
   time::InnerSolverOptions options;
-  options.method = method == 0
-                       ? time::InnerSolverOptions::Method::kLuSgs
+  options.method = method == 0 ? time::InnerSolverOptions::Method::kLuSgs
+                   : method == 3
+                       ? time::InnerSolverOptions::Method::kNewtonKrylov
                        : time::InnerSolverOptions::Method::kLineImplicit;
+  options.newton_krylov.krylov_dimension = 10;
+  options.newton_krylov.cfl_growth = 1.0;
+  options.newton_krylov.cfl_max = 1000.0;
+  options.newton_krylov.linear_tolerance = 0.1;
   options.line.sweeps = 2;
   options.line.refresh_interval = method == 1 ? 1 : 10;
   options.line.max_relative_change = 0.2;
@@ -92,10 +101,14 @@ void BM_InnerIteration(benchmark::State& state) {
   const double after = ResidentBytes();
   omp_set_num_threads(int(state.range(1)));
   const int64_t cells = solver->block->CellCount();
+  double krylov = 0.0;
   for (auto _ : state) {
     auto report = solver->relaxation->Iterate(solver->u, 5.0, nullptr);
+    if (report.ok()) krylov += report->linear_iterations;
     benchmark::DoNotOptimize(report);
   }
+  state.counters["krylov_per_iteration"] =
+      krylov / double(std::max<int64_t>(1, state.iterations()));
   state.counters["cells"] = double(cells);
   state.counters["us_per_cell"] = benchmark::Counter(
       double(cells) * 1e-6, benchmark::Counter::kIsIterationInvariantRate |
@@ -111,6 +124,8 @@ BENCHMARK(BM_InnerIteration)
     ->Args({0, 1, 2})
     ->Args({0, 2, 2})
     ->Args({1, 1, 2})
+    ->Args({0, 1, 3})
+    ->Args({0, 2, 3})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -129,7 +129,7 @@ TEST(RunCliTest, DefaultsCommandPrintsTheTable) {
   bool cfl = false;
   for (const auto& row : doc["defaults"]) {
     cfl = cfl || (row["field"] == "numerics.cfl" && row["default"] == "20" &&
-                  row["applies_to"] == "inner solver line_implicit");
+                  row["applies_to"] == "inner solvers line_implicit, newton_krylov");
   }
   EXPECT_TRUE(cfl) << json.out;
 }

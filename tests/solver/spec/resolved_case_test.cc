@@ -63,7 +63,8 @@ TEST(ResolvedCaseTest, InnerSolverFieldsAreCheckedAndDefaulted) {
                                           "numerics.line_sweeps",
                                           "numerics.operator_refresh"}));
   EXPECT_THAT(bad.status().message(),
-              HasSubstr("one of \"line_implicit\", \"lu_sgs\""));
+              HasSubstr("one of \"line_implicit\", \"newton_krylov\", "
+                        "\"lu_sgs\""));
   auto omitted = ResolveCase(
       Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2}})")),
       NoGrid());
@@ -80,6 +81,49 @@ TEST(ResolvedCaseTest, InnerSolverFieldsAreCheckedAndDefaulted) {
   EXPECT_EQ(lusgs->flow.inner_solver.method,
             time::InnerSolverOptions::Method::kLuSgs);
   EXPECT_NE(lusgs->fingerprint, omitted->fingerprint);
+}
+
+// The issue's bad inputs: a Krylov dimension of 0 or 1000, a negative CFL
+// growth (and a cap below the CFL), each refused naming the field.
+TEST(ResolvedCaseTest, NewtonKrylovFieldsAreCheckedAndDefaulted) {
+  for (const char* dimension : {"0", "1000"}) {
+    auto bad = ResolveCase(
+        Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2},
+          "numerics": {"inner_solver": "newton_krylov", "krylov_dimension": )",
+                           dimension, R"(, "cfl_growth": -1, "cfl": 50,
+                       "cfl_max": 10}})")),
+        NoGrid());
+    ASSERT_FALSE(bad.ok());
+    std::set<std::string> paths;
+    for (const auto& x : FieldViolationsOf(bad.status())) paths.insert(x.path);
+    EXPECT_EQ(paths, (std::set<std::string>{"numerics.krylov_dimension",
+                                            "numerics.cfl_growth",
+                                            "numerics.cfl_max"}))
+        << bad.status();
+    EXPECT_THAT(
+        bad.status().message(),
+        HasSubstr(absl::StrCat("numerics.krylov_dimension = ", dimension)));
+    EXPECT_THAT(bad.status().message(), HasSubstr("numerics.cfl_growth = -1"));
+  }
+  auto omitted =
+      ResolveCase(Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2},
+          "numerics": {"inner_solver": "newton_krylov"}})")),
+                  NoGrid());
+  ASSERT_TRUE(omitted.ok()) << omitted.status();
+  const time::InnerSolverOptions& o = omitted->flow.inner_solver;
+  EXPECT_EQ(o.method, time::InnerSolverOptions::Method::kNewtonKrylov);
+  EXPECT_EQ(o.newton_krylov.krylov_dimension, 10);
+  EXPECT_EQ(o.newton_krylov.cfl_growth, 1.0);
+  EXPECT_EQ(o.newton_krylov.cfl_max, 1000.0);
+  EXPECT_EQ(o.line.sweeps, 2);  // the preconditioner's
+  // The Krylov fields belong to newton_krylov cases alone: a line-implicit
+  // case's stored spec (and so its fingerprint) does not gain them.
+  auto line = ResolveCase(
+      Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2}})")),
+      NoGrid());
+  ASSERT_TRUE(line.ok());
+  EXPECT_FALSE(line->spec.numerics().has_krylov_dimension());
+  EXPECT_FALSE(line->spec.numerics().has_cfl_growth());
 }
 
 TEST(ResolvedCaseTest, DualTimeControlsAreCheckedAndDefaulted) {

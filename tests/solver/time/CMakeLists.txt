@@ -1,4 +1,5 @@
-add_executable(time_unit_test line_implicit_solver_test.cc
+add_executable(time_unit_test line_implicit_solver_test.cc fgmres_test.cc
+  newton_krylov_solver_test.cc
   dual_time_stepper_test.cc cauchy_test_test.cc)
 target_link_libraries(time_unit_test PRIVATE flow_test_grids
   GTest::gmock_main dynderiv_options)

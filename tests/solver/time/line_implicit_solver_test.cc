@@ -7,76 +7,19 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-#include <random>
+#include <memory>
 
 #include "solver/flow/implicit_operator.h"
 #include "solver/time/time_terms.h"
-#include "tests/solver/flow/flow_test_grids.h"
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
+#include "tests/solver/time/time_test_problem.h"
 
 namespace dynderiv::time {
 namespace {
 
 using flow::kVars;
 using grid::BlockFace;
-using grid::BoundaryKind;
-using grid::BoundaryPatch;
-
-struct Problem {
-  explicit Problem(const std::vector<BoundaryPatch>& patches)
-      : block(flow::testing::DistortedBox(6, 5, 4), patches,
-              Eigen::Vector3d(0.6, 0.5, 0.4)),
-        residual(block, gas, Scheme(),
-                 flow::FreestreamState(0.7, 1.4, 0.1, 0.05)) {
-    flow::RigidPose pose;
-    pose.velocity = Eigen::Vector3d(0.1, -0.2, 0.3);
-    pose.angular_velocity = Eigen::Vector3d(0.2, 0.4, -0.1);
-    block.SetPose(pose);
-    std::mt19937 random(3);
-    std::uniform_real_distribution<double> unit(-1.0, 1.0);
-    u.resize(size_t(kVars * block.StoredCells()));
-    const flow::Primitive state{1.1, 0.5, -0.2, 0.3, 0.8};
-    for (int64_t c = 0; c < block.StoredCells(); ++c) {
-      flow::Primitive w = state;
-      for (int m = 0; m < kVars; ++m) w[m] *= 1.0 + 1e-3 * unit(random);
-      const flow::Conservative q = gas.ToConservative(w);
-      for (int m = 0; m < kVars; ++m) u[kVars * c + m] = q[m];
-    }
-  }
-  static flow::SchemeOptions Scheme() {
-    flow::SchemeOptions s;
-    s.flux = flow::SchemeOptions::Flux::kRoe;
-    s.limiter = flow::SchemeOptions::Limiter::kVanAlbada;
-    s.entropy_fix = 0.1;
-    return s;
-  }
-  // Row of interior cell (i, j, k), component m, in the dense system.
-  int Row(int i, int j, int k, int m) const {
-    return kVars * (i + block.ci() * (j + block.cj() * k)) + m;
-  }
-
-  flow::IdealGas gas{1.4};
-  flow::FlowBlock block;
-  flow::ResidualEvaluator residual;
-  std::vector<double> u;
-};
-
-std::vector<BoundaryPatch> Patches(BlockFace wall) {
-  std::vector<BoundaryPatch> p = {
-      {0, BlockFace::kIMin, BoundaryKind::kSupersonicOutflow},
-      {0, BlockFace::kIMax, BoundaryKind::kFarField},
-      {0, BlockFace::kJMin, BoundaryKind::kPeriodic},
-      {0, BlockFace::kJMax, BoundaryKind::kPeriodic},
-      {0, BlockFace::kKMin, BoundaryKind::kSymmetry},
-      {0, BlockFace::kKMax, BoundaryKind::kFarField}};
-  for (BoundaryPatch& patch : p) {
-    if (patch.face == wall) patch.kind = BoundaryKind::kWall;
-  }
-  return p;
-}
+using testing::Patches;
+using testing::Problem;
 
 // max |ΔU − ΔU_direct| / max |ΔU_direct| after one iteration.
 double DistanceToDirectSolve(BlockFace wall, int sweeps, double cfl,
@@ -163,26 +106,14 @@ TEST(LineImplicitSolverTest, ConvergesToTheDirectSolveAlongEitherDirection) {
 
 TEST(LineImplicitSolverTest, SameBitsForAnyNumberOfThreads) {
 #ifdef _OPENMP
-  std::vector<std::vector<double>> results;
-  for (int threads : {1, 2, 3}) {
-    omp_set_num_threads(threads);
-    Problem a(Patches(BlockFace::kKMin));
-    LineImplicitSolver solver(a.residual, {2, 2, 0.2});
-    PhysicalTimeTerms terms;
-    std::vector<double> un = a.u;
-    terms.dt = 0.3;
-    terms.a0 = 1.0;
-    terms.a1 = -1.0;
-    terms.a2 = 0.0;
-    terms.u_n = &un;
-    for (int it = 0; it < 3; ++it) {
-      ASSERT_TRUE(solver.Iterate(a.u, 50.0, &terms).ok());
-    }
-    results.push_back(a.u);
-  }
-  omp_set_num_threads(1);
-  EXPECT_EQ(results[0], results[1]);
-  EXPECT_EQ(results[0], results[2]);
+  const auto states = testing::StatesByThreadCount(
+      [](flow::ResidualEvaluator& r) {
+        return std::make_unique<LineImplicitSolver>(
+            r, LineRelaxationOptions{2, 2, 0.2});
+      },
+      50.0);
+  EXPECT_EQ(states[0], states[1]);
+  EXPECT_EQ(states[0], states[2]);
 #else
   GTEST_SKIP() << "built without OpenMP";
 #endif

@@ -1,0 +1,180 @@
+#include "solver/time/newton_krylov_solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "solver/status/status_macros.h"
+
+namespace dynderiv::time {
+
+using flow::kVars;
+
+NewtonKrylovSolver::NewtonKrylovSolver(flow::ResidualEvaluator& residual,
+                                       const NewtonKrylovOptions& options)
+    : residual_(residual),
+      block_(residual.block()),
+      options_(options),
+      relaxation_(residual, options.line.sweeps),
+      fgmres_(kVars * residual.block().CellCount(), options.krylov_dimension) {
+  const int ci = block_.ci(), cj = block_.cj(), ck = block_.ck();
+  stored_of_.reserve(block_.CellCount());
+  volume_.reserve(block_.CellCount());
+  for (int k = 0; k < ck; ++k) {
+    for (int j = 0; j < cj; ++j) {
+      for (int i = 0; i < ci; ++i) {
+        stored_of_.push_back(block_.Cell(i, j, k));
+        volume_.push_back(block_.Volume(i, j, k));
+      }
+    }
+  }
+  diagonal_.assign(volume_.size(), 0.0);
+  const size_t stored = size_t(kVars * block_.StoredCells());
+  for (auto* v :
+       {&r_, &u_perturbed_, &r_perturbed_, &stored_in_, &stored_out_}) {
+    v->assign(stored, 0.0);
+  }
+  b_.assign(size_t(kVars * block_.CellCount()), 0.0);
+  x_.assign(b_.size(), 0.0);
+}
+
+void NewtonKrylovSolver::Gather(const std::vector<double>& stored,
+                                std::vector<double>& compact,
+                                bool per_volume) const {
+  const int64_t cells = static_cast<int64_t>(stored_of_.size());
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (int64_t c = 0; c < cells; ++c) {
+    const double w = per_volume ? 1.0 / volume_[c] : 1.0;
+    for (int v = 0; v < kVars; ++v) {
+      compact[kVars * c + v] = w * stored[kVars * stored_of_[c] + v];
+    }
+  }
+}
+
+void NewtonKrylovSolver::Scatter(const std::vector<double>& compact,
+                                 std::vector<double>& stored,
+                                 bool times_volume) const {
+  const int64_t cells = static_cast<int64_t>(stored_of_.size());
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (int64_t c = 0; c < cells; ++c) {
+    const double w = times_volume ? volume_[c] : 1.0;
+    for (int v = 0; v < kVars; ++v) {
+      stored[kVars * stored_of_[c] + v] = w * compact[kVars * c + v];
+    }
+  }
+}
+
+void NewtonKrylovSolver::ApplyJacobian(const std::vector<double>& v,
+                                       std::vector<double>& out) {
+  const double v_rms = std::sqrt(ChunkedDot(v, v) / double(v.size()));
+  if (!(v_rms > 0.0)) {
+    std::fill(out.begin(), out.end(), 0.0);
+    return;
+  }
+  // The step of Knoll & Keyes (2004, eq. 14 in RMS form): a relative
+  // perturbation of √ε_machine, balancing truncation against round-off.
+  const double eps = std::sqrt(std::numeric_limits<double>::epsilon()) *
+                     std::max(1.0, u_rms_) / v_rms;
+  const std::vector<double>& u = *u_;
+  const int64_t cells = static_cast<int64_t>(stored_of_.size());
+  u_perturbed_ = u;
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (int64_t c = 0; c < cells; ++c) {
+    for (int m = 0; m < kVars; ++m) {
+      u_perturbed_[kVars * stored_of_[c] + m] += eps * v[kVars * c + m];
+    }
+  }
+  // The perturbation is 1e-8 of the state: no positivity check. The
+  // evaluator's wall pressures are this state's until the next Evaluate;
+  // the load test reads them, 1e-8 off the iteration's own.
+  residual_.Evaluate(u_perturbed_, r_perturbed_);
+  AddPhysicalTimeTerms(block_, physical_, u_perturbed_, r_perturbed_);
+#pragma omp parallel for schedule(dynamic, 1024)
+  for (int64_t c = 0; c < cells; ++c) {
+    const int64_t s = stored_of_[c];
+    for (int m = 0; m < kVars; ++m) {
+      out[kVars * c + m] = (r_perturbed_[kVars * s + m] - r_[kVars * s + m]) /
+                               (eps * volume_[c]) +
+                           diagonal_[c] * v[kVars * c + m];
+    }
+  }
+}
+
+absl::StatusOr<IterationReport> NewtonKrylovSolver::Iterate(
+    std::vector<double>& u, double cfl, const PhysicalTimeTerms* physical) {
+  IterationReport report;
+  ASSIGN_OR_RETURN(report.residual, ResidualNorm(u, physical));
+  if (first_residual_ <= 0.0) {
+    first_residual_ = report.residual;
+    cfl_penalty_ = 1.0;
+  } else if (report.residual > last_residual_) {
+    // A residual that rose: the Newton step overshot (a limiter switching
+    // between two stencils makes a cycle of two states at a large CFL),
+    // so the CFL halves and the pseudo-time term damps it.
+    cfl_penalty_ *= 0.5;
+  }
+  last_residual_ = report.residual;
+  double grown = cfl;
+  if (options_.cfl_growth > 0.0 && report.residual > 0.0) {
+    grown =
+        cfl * std::pow(first_residual_ / report.residual, options_.cfl_growth);
+    grown = std::clamp(grown, cfl, std::max(cfl, options_.cfl_max));
+    grown = std::max(0.1 * cfl, grown * cfl_penalty_);
+  }
+  last_cfl_ = grown;
+  // V/Δτ = Σλ/CFL, per unit volume like the Krylov vectors, from the
+  // spectral radii of u (the perturbed evaluations replace them).
+  const int64_t cells = static_cast<int64_t>(stored_of_.size());
+  const int ci = block_.ci(), cj = block_.cj();
+  for (int64_t c = 0; c < cells; ++c) {
+    const int i = int(c % ci), j = int((c / ci) % cj), k = int(c / ci / cj);
+    diagonal_[c] = SpectralRadiusSum(residual_, i, j, k) / (grown * volume_[c]);
+  }
+  // The preconditioner is rebuilt at each physical step, at the interval,
+  // and when the CFL has moved by more than a factor of 2 from the one it
+  // was factored with; in between it is a good enough approximation.
+  if (since_refresh_ < 0 || since_refresh_ >= options_.line.refresh_interval ||
+      grown > 2.0 * factored_cfl_ || grown < 0.5 * factored_cfl_) {
+    relaxation_.Factor(u, grown, physical);
+    since_refresh_ = 0;
+    factored_cfl_ = grown;
+  }
+  ++since_refresh_;
+  u_ = &u;
+  physical_ = physical;
+  Gather(u, b_, false);
+  u_rms_ = std::sqrt(ChunkedDot(b_, b_) / double(b_.size()));
+  Gather(r_, b_, true);
+  for (double& b : b_) b = -b;
+  const KrylovReport krylov = fgmres_.Solve(
+      [this](const std::vector<double>& v, std::vector<double>& out) {
+        ApplyJacobian(v, out);
+      },
+      [this](const std::vector<double>& v, std::vector<double>& out) {
+        // M⁻¹ acts on integrated residuals: back from per unit volume.
+        Scatter(v, stored_in_, true);
+        relaxation_.Solve(stored_in_, stored_out_);
+        Gather(stored_out_, out, false);
+      },
+      b_, options_.linear_tolerance, x_);
+  report.linear_iterations = krylov.iterations;
+  std::fill(stored_out_.begin(), stored_out_.end(), 0.0);
+  Scatter(x_, stored_out_, false);
+  report.limited_cells =
+      ApplyLimitedUpdate(block_, residual_.gas(), stored_out_,
+                         options_.line.max_relative_change, u);
+  RETURN_IF_ERROR(CheckPositivity(block_, residual_.gas(), u));
+  return report;
+}
+
+size_t NewtonKrylovSolver::MemoryBytes() const {
+  size_t doubles = 0;
+  for (const auto* v : {&r_, &u_perturbed_, &r_perturbed_, &stored_in_,
+                        &stored_out_, &b_, &x_, &volume_, &diagonal_}) {
+    doubles += v->capacity();
+  }
+  return relaxation_.MemoryBytes() + fgmres_.MemoryBytes() +
+         doubles * sizeof(double) + stored_of_.capacity() * sizeof(int64_t);
+}
+
+}  // namespace dynderiv::time

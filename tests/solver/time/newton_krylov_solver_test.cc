@@ -1,0 +1,145 @@
+// Newton–Krylov against the theory of Newton's method: with a tight linear
+// solve and an unbounded CFL, the residual falls quadratically (each
+// iteration at least squares the relative residual, up to a constant),
+// where the line-implicit defect correction falls linearly; results do not
+// depend on the number of threads.
+#include "solver/time/newton_krylov_solver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+
+#include "solver/time/line_implicit_solver.h"
+#include "tests/solver/time/time_test_problem.h"
+
+namespace dynderiv::time {
+namespace {
+
+using grid::BlockFace;
+using testing::DualTimeStep;
+using testing::Patches;
+using testing::Problem;
+constexpr auto kSmooth = flow::SchemeOptions::Limiter::kNone;
+
+NewtonKrylovOptions Exact() {
+  NewtonKrylovOptions o;
+  o.krylov_dimension = 120;
+  o.cfl_growth = 2.0;
+  o.cfl_max = 1e12;
+  o.linear_tolerance = 1e-8;
+  o.line = {2, 1, 1.0};
+  return o;
+}
+
+std::vector<double> Residuals(PseudoTimeSolver& solver, Problem& a,
+                              int iterations, double cfl,
+                              std::vector<double>* cfls = nullptr) {
+  DualTimeStep step(a, 0.2);
+  std::vector<double> r;
+  for (int it = 0; it < iterations; ++it) {
+    auto report = solver.Iterate(a.u, cfl, &step.terms);
+    EXPECT_TRUE(report.ok()) << report.status();
+    if (!report.ok()) break;
+    r.push_back(report->residual);
+    if (cfls != nullptr) {
+      cfls->push_back(static_cast<NewtonKrylovSolver&>(solver).last_cfl());
+    }
+  }
+  return r;
+}
+
+TEST(NewtonKrylovSolverTest,
+     ConvergesQuadraticallyWhereDefectCorrectionIsLinear) {
+  Problem a(Patches(BlockFace::kKMin), kSmooth);
+  NewtonKrylovSolver newton(a.residual, Exact());
+  const std::vector<double> r = Residuals(newton, a, 6, 1e4);
+  ASSERT_EQ(r.size(), 6u);
+  // Quadratic: e[n+1] <= C·e[n]² with e = r/r[0] once in the basin (the
+  // first iterations cross the jumps the far field makes at the boundary).
+  int quadratic = 0;
+  for (size_t n = 1; n + 1 < r.size(); ++n) {
+    const double e = r[n] / r[0], next = r[n + 1] / r[0];
+    if (next <= 10.0 * e * e) ++quadratic;
+    EXPECT_LT(r[n + 1], 0.2 * r[n]) << "iteration " << n + 1;
+  }
+  EXPECT_LT(r.back(), 1e-9 * r.front());
+  EXPECT_GE(quadratic, 2);
+
+  // The line-implicit iteration at the same CFL, with its first-order
+  // operator: linear convergence, no iteration squares the error.
+  Problem b(Patches(BlockFace::kKMin), kSmooth);
+  LineImplicitSolver line(b.residual, {20, 1, 1.0});
+  const std::vector<double> s = Residuals(line, b, 6, 1e4);
+  ASSERT_EQ(s.size(), 6u);
+  EXPECT_GT(s.back(), 1e3 * r.back());
+}
+
+TEST(NewtonKrylovSolverTest, DualTimeStepMeetsItsOwnEquation) {
+  // With the BDF terms, the converged state solves R(U) + V·(U − Uⁿ)/Δt = 0:
+  // the physical-time part of R* cancels R(U) cell by cell.
+  Problem a(Patches(BlockFace::kIMin), kSmooth);
+  NewtonKrylovSolver newton(a.residual, Exact());
+  DualTimeStep step(a, 0.2);
+  const PhysicalTimeTerms& terms = step.terms;
+  const std::vector<double>& un = step.un;
+  double first = 0.0, last = 0.0;
+  for (int it = 0; it < 5; ++it) {
+    auto report = newton.Iterate(a.u, 1e4, &terms);
+    ASSERT_TRUE(report.ok()) << report.status();
+    if (it == 0) first = report->residual;
+    EXPECT_GT(report->linear_iterations, 0);
+  }
+  auto final_residual = newton.ResidualNorm(a.u, &terms);
+  ASSERT_TRUE(final_residual.ok());
+  last = *final_residual;
+  EXPECT_LT(last, 1e-10 * first);
+  // And the state moved: Uⁿ is not a solution of the step.
+  double moved = 0.0;
+  for (size_t n = 0; n < un.size(); ++n) {
+    moved = std::max(moved, std::abs(a.u[n] - un[n]));
+  }
+  EXPECT_GT(moved, 1e-6);
+}
+
+TEST(NewtonKrylovSolverTest, SameBitsForAnyNumberOfThreads) {
+#ifdef _OPENMP
+  NewtonKrylovOptions o;
+  o.krylov_dimension = 6;
+  o.cfl_growth = 1.0;
+  o.cfl_max = 1000.0;
+  o.linear_tolerance = 0.1;
+  o.line = {2, 10, 0.2};
+  const auto states = testing::StatesByThreadCount(
+      [&o](flow::ResidualEvaluator& r) {
+        return std::make_unique<NewtonKrylovSolver>(r, o);
+      },
+      20.0);
+  EXPECT_EQ(states[0], states[1]);
+  EXPECT_EQ(states[0], states[2]);
+#else
+  GTEST_SKIP() << "built without OpenMP";
+#endif
+}
+
+TEST(NewtonKrylovSolverTest, CflGrowsAsTheResidualFalls) {
+  Problem a(Patches(BlockFace::kKMin), kSmooth);
+  NewtonKrylovOptions o = Exact();
+  o.cfl_growth = 1.0;
+  o.cfl_max = 100.0;
+  o.linear_tolerance = 0.1;
+  NewtonKrylovSolver solver(a.residual, o);
+  std::vector<double> cfl;
+  const std::vector<double> r = Residuals(solver, a, 4, 5.0, &cfl);
+  ASSERT_EQ(r.size(), 4u);
+  EXPECT_DOUBLE_EQ(cfl[0], 5.0);
+  for (int it = 1; it < 4; ++it) {
+    ASSERT_LT(r[it], r[it - 1]);
+    EXPECT_DOUBLE_EQ(cfl[it], std::min(100.0, 5.0 * r[0] / r[it]))
+        << "iteration " << it;
+  }
+  EXPECT_DOUBLE_EQ(cfl[3], 100.0);  // the cap
+}
+
+}  // namespace
+}  // namespace dynderiv::time
