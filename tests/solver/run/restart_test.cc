@@ -105,6 +105,17 @@ TEST(RestartTest, ForcedPitchContinuesBitForBit) {
       22);
 }
 
+// Newton–Krylov keeps state across iterations (the CFL growth, its
+// preconditioner): each physical step starts it afresh, so a resume at a
+// checkpoint repeats the same iterations.
+TEST(RestartTest, NewtonKrylovContinuesBitForBit) {
+  v1::CaseSpec spec =
+      TinyCase(R"({"pitch": {"amplitude_deg": 1, "reduced_frequency": 0.3}})");
+  spec.mutable_numerics()->set_inner_solver("newton_krylov");
+  spec.mutable_numerics()->set_max_inner_iterations(4);
+  CheckRestart(spec, 22);
+}
+
 TEST(RestartTest, FreeVibrationContinuesBitForBit) {
   CheckRestart(TinyCase(R"({"free": {"initial_deg": 2, "inertia": 2,
                    "damping": 0.1, "duration": 20}})",
