@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -25,13 +26,15 @@ namespace {
 // state.range(0) threads for `steps` physical steps; false, with the
 // benchmark marked skipped, when the case does not resolve.
 bool LoadCase(benchmark::State& state, const char* path, int steps,
-              spec::FlowSetup* setup, spec::RunPlan* plan) {
+              spec::FlowSetup* setup, spec::RunPlan* plan,
+              const std::function<void(v1::CaseSpec&)>& edit = nullptr) {
   auto spec = spec::ReadCaseFile(std::string(DYNDERIV_SOURCE_DIR) + path);
   if (!spec.ok()) {
     state.SkipWithError(std::string(spec.status().message()).c_str());
     return false;
   }
   spec->mutable_numerics()->set_steady_max_iterations(1);
+  if (edit) edit(*spec);
   auto resolved_setup = test::ResolvedFlow(*spec);
   auto resolved_plan = test::ResolvedPlan(*spec);
   if (!resolved_setup.ok() || !resolved_plan.ok()) {
@@ -74,6 +77,55 @@ void BM_ForcedPitchSteps(benchmark::State& state) {
 BENCHMARK(BM_ForcedPitchSteps)
     ->Arg(1)
     ->Arg(2)
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
+
+// The convergence rate: how many inner iterations a physical step
+// of the ANSR 5-caliber case (172 032 cells, wall spacing 0.001 d) takes to
+// drop 4 orders (from R*(Uⁿ), the residual test alone), after a steady
+// start converged 3 orders. Arguments: the inner solver (0 = line_implicit,
+// 1 = newton_krylov), threads. Counters: the iterations of steps 1–3
+// (step 1 starts from Uⁿ, the others from the extrapolation) and the
+// orders each dropped (a step at the cap of 60 dropped less than 4).
+void BM_AnsrStepToFourOrders(benchmark::State& state) {
+  constexpr int kSteps = 3;
+  spec::FlowSetup setup;
+  spec::RunPlan plan;
+  const bool newton = state.range(0) == 1;
+  auto edit = [newton](v1::CaseSpec& spec) {
+    v1::NumericsSpec* n = spec.mutable_numerics();
+    n->set_inner_solver(newton ? "newton_krylov" : "line_implicit");
+    n->set_steady_max_iterations(400);
+    n->set_steady_residual_drop(3);
+    n->set_inner_residual_drop(4);
+    n->set_max_inner_iterations(60);
+    n->set_inner_load_tolerance(0);
+  };
+  // LoadCase reads the thread count from range(0): here it is range(1).
+  if (!LoadCase(state, "/cases/ansr/ansr_5cal_cg3_pitch.json", kSteps, &setup,
+                &plan, edit)) {
+    return;
+  }
+  setup.threads = static_cast<int>(state.range(1));
+  for (auto _ : state) {
+    auto result = run::RunCase(setup, plan, run::RunControls());
+    if (!result.ok()) {
+      state.SkipWithError(std::string(result.status().message()).c_str());
+      return;
+    }
+    const auto& its = result->history.Channel("inner_iterations");
+    const auto& drop = result->history.Channel("residual_drop");
+    for (size_t n = 1; n < its.size() && n <= size_t(kSteps); ++n) {
+      state.counters["its_step" + std::to_string(n)] = its[n];
+      state.counters["orders_step" + std::to_string(n)] = drop[n];
+    }
+  }
+}
+BENCHMARK(BM_AnsrStepToFourOrders)
+    ->ArgNames({"newton_krylov", "threads"})
+    ->Args({0, 2})
+    ->Args({1, 2})
     ->Unit(benchmark::kSecond)
     ->UseRealTime()
     ->Iterations(1);
