@@ -2,12 +2,18 @@
 # bench); timings are read by people, never asserted. A benchmark that
 # skips with an error (state.SkipWithError: the program still exits 0)
 # fails its smoke test.
+# run_bench's studies on the 172k-cell ANSR grid (grid:1) take minutes
+# each: the smoke run takes their coarse twins (grid:0) only.
 foreach(name ident_bench grid_bench flow_bench run_bench)
   add_executable(${name} ${name}.cc)
   target_link_libraries(${name} PRIVATE dynderiv_test_support
     benchmark::benchmark dynderiv_options)
+  set(filter .)
+  if(name STREQUAL run_bench)
+    set(filter -grid:1)
+  endif()
   add_test(NAME ${name}_smoke
-    COMMAND ${name} --benchmark_min_time=0.000001 --benchmark_filter=.)
+    COMMAND ${name} --benchmark_min_time=0.000001 --benchmark_filter=${filter})
   set_tests_properties(${name}_smoke PROPERTIES LABELS bench
     FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
 endforeach()

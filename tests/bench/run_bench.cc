@@ -82,17 +82,20 @@ BENCHMARK(BM_ForcedPitchSteps)
     ->Iterations(1);
 
 // The convergence rate: how many inner iterations a physical step
-// of the ANSR 5-caliber case (172 032 cells, wall spacing 0.001 d) takes to
-// drop 4 orders (from R*(Uⁿ), the residual test alone), after a steady
-// start converged 3 orders. Arguments: the inner solver (0 = line_implicit,
-// 1 = newton_krylov), threads. Counters: the iterations of steps 1–3
-// (step 1 starts from Uⁿ, the others from the extrapolation) and the
-// orders each dropped (a step at the cap of 60 dropped less than 4).
-void BM_AnsrStepToFourOrders(benchmark::State& state) {
+// takes to drop 4 orders (from R*(Uⁿ), the residual test alone), after a
+// steady start converged 3 orders, on the ANSR 5-caliber case (grid 1:
+// cases/ansr/ansr_5cal_cg3_pitch.json, 172 032 cells, wall spacing
+// 0.001 d; run by hand, minutes) or its coarse twin (grid 0:
+// cases/demo.json, 20 480 cells, 0.004 d; the CI smoke run). Arguments:
+// grid, the inner solver (0 = line_implicit, 1 = newton_krylov), threads.
+// Counters: the iterations of steps 1–3 (step 1 starts from Uⁿ, the others
+// from the extrapolation) and the orders each dropped (a step at the cap
+// of 60 dropped less than 4).
+void BM_StepToFourOrders(benchmark::State& state) {
   constexpr int kSteps = 3;
   spec::FlowSetup setup;
   spec::RunPlan plan;
-  const bool newton = state.range(0) == 1;
+  const bool newton = state.range(1) == 1;
   auto edit = [newton](v1::CaseSpec& spec) {
     v1::NumericsSpec* n = spec.mutable_numerics();
     n->set_inner_solver(newton ? "newton_krylov" : "line_implicit");
@@ -102,12 +105,11 @@ void BM_AnsrStepToFourOrders(benchmark::State& state) {
     n->set_max_inner_iterations(60);
     n->set_inner_load_tolerance(0);
   };
-  // LoadCase reads the thread count from range(0): here it is range(1).
-  if (!LoadCase(state, "/cases/ansr/ansr_5cal_cg3_pitch.json", kSteps, &setup,
-                &plan, edit)) {
-    return;
-  }
-  setup.threads = static_cast<int>(state.range(1));
+  const char* path = state.range(0) == 1
+                         ? "/cases/ansr/ansr_5cal_cg3_pitch.json"
+                         : "/cases/demo.json";
+  if (!LoadCase(state, path, kSteps, &setup, &plan, edit)) return;
+  setup.threads = static_cast<int>(state.range(2));
   for (auto _ : state) {
     auto result = run::RunCase(setup, plan, run::RunControls());
     if (!result.ok()) {
@@ -122,10 +124,12 @@ void BM_AnsrStepToFourOrders(benchmark::State& state) {
     }
   }
 }
-BENCHMARK(BM_AnsrStepToFourOrders)
-    ->ArgNames({"newton_krylov", "threads"})
-    ->Args({0, 2})
-    ->Args({1, 2})
+BENCHMARK(BM_StepToFourOrders)
+    ->ArgNames({"grid", "newton_krylov", "threads"})
+    ->Args({0, 0, 2})
+    ->Args({0, 1, 2})
+    ->Args({1, 0, 2})
+    ->Args({1, 1, 2})
     ->Unit(benchmark::kSecond)
     ->UseRealTime()
     ->Iterations(1);
