@@ -152,6 +152,10 @@ const std::vector<FieldDefault>& CaseDefaults() {
       {"numerics.krylov_dimension", S::kNewtonKrylov, 10, "", ""},
       {"numerics.cfl_growth", S::kNewtonKrylov, 1, "", ""},
       {"numerics.cfl_max", S::kNewtonKrylov, 1000, "", ""},
+      // A tenth of an order an iteration: the line-implicit steps of the
+      // diamond and the demo never fall below it, the 172k-cell ANSR's
+      // and the stretched cone's do (docs/inner_solver.md).
+      {"numerics.newton_switch", S::kNewtonKrylov, 0.8, "", ""},
       // The line-implicit solver's pseudo-time term limits its rate: on the
       // 0.5 % biconvex at Mach 3, k = 0.05, every step stopped at the cap
       // with CFL 5 and 179 of 180 converged with 20.

@@ -62,6 +62,9 @@ void CheckInnerSolver(const v1::NumericsSpec& n, FlowSetup* s,
     CheckRange(violations, "numerics.cfl_max", n.cfl_max(),
                Closed(std::max(n.cfl(), 1e-300), 1e8));
     nk.cfl_max = n.cfl_max();
+    CheckRange(violations, "numerics.newton_switch", n.newton_switch(),
+               Closed(0, 0.99));
+    nk.newton_switch = n.newton_switch();
     // A solver constant: each Newton iteration's linear solve stops at a
     // tenth of its residual (Eisenstat–Walker's η ≤ 0.1 regime); tighter
     // solves cost Krylov vectors without making the Newton iterations

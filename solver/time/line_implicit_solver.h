@@ -50,6 +50,8 @@ class LineImplicitSolver : public PseudoTimeSolver {
   const std::vector<double>& residual() const override { return r_; }
 
   int line_direction() const { return relaxation_.line_direction(); }
+  // Its relaxation, factored by the last Iterate that refreshed it.
+  LineRelaxation& relaxation() { return relaxation_; }
   int colours() const { return relaxation_.colours(); }
   // Bytes held for the operator, the factored lines and the vectors.
   size_t MemoryBytes() const;

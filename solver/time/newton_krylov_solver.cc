@@ -15,8 +15,9 @@ NewtonKrylovSolver::NewtonKrylovSolver(flow::ResidualEvaluator& residual,
     : residual_(residual),
       block_(residual.block()),
       options_(options),
-      relaxation_(residual, options.line.sweeps),
-      fgmres_(kVars * residual.block().CellCount(), options.krylov_dimension) {
+      line_(residual, options.line),
+      fgmres_(kVars * residual.block().CellCount(), options.krylov_dimension),
+      newton_(options.newton_switch <= 0.0) {
   const int ci = block_.ci(), cj = block_.cj(), ck = block_.ck();
   stored_of_.reserve(block_.CellCount());
   volume_.reserve(block_.CellCount());
@@ -102,8 +103,28 @@ void NewtonKrylovSolver::ApplyJacobian(const std::vector<double>& v,
 
 absl::StatusOr<IterationReport> NewtonKrylovSolver::Iterate(
     std::vector<double>& u, double cfl, const PhysicalTimeTerms* physical) {
+  last_was_newton_ = newton_;
+  if (newton_) return NewtonIterate(u, cfl, physical);
+  ASSIGN_OR_RETURN(IterationReport report, line_.Iterate(u, cfl, physical));
+  last_cfl_ = cfl;
+  recent_.push_back(report.residual);
+  const size_t n = recent_.size();
+  // Stalled: less than the switch's factor per iteration over the last
+  // three; Newton from the next iteration on, with a fresh preconditioner
+  // at its own CFL.
+  if (n >= 4 && report.residual > 0.0 &&
+      report.residual > std::pow(options_.newton_switch, 3) * recent_[n - 4]) {
+    newton_ = true;
+    since_refresh_ = -1;
+  }
+  return report;
+}
+
+absl::StatusOr<IterationReport> NewtonKrylovSolver::NewtonIterate(
+    std::vector<double>& u, double cfl, const PhysicalTimeTerms* physical) {
   IterationReport report;
-  ASSIGN_OR_RETURN(report.residual, ResidualNorm(u, physical));
+  ASSIGN_OR_RETURN(report.residual,
+                   EvaluateDualTimeResidual(residual_, physical, u, r_));
   if (first_residual_ <= 0.0) {
     first_residual_ = report.residual;
     cfl_penalty_ = 1.0;
@@ -135,7 +156,7 @@ absl::StatusOr<IterationReport> NewtonKrylovSolver::Iterate(
   // was factored with; in between it is a good enough approximation.
   if (since_refresh_ < 0 || since_refresh_ >= options_.line.refresh_interval ||
       grown > 2.0 * factored_cfl_ || grown < 0.5 * factored_cfl_) {
-    relaxation_.Factor(u, grown, physical);
+    line_.relaxation().Factor(u, grown, physical);
     since_refresh_ = 0;
     factored_cfl_ = grown;
   }
@@ -153,7 +174,7 @@ absl::StatusOr<IterationReport> NewtonKrylovSolver::Iterate(
       [this](const std::vector<double>& v, std::vector<double>& out) {
         // M⁻¹ acts on integrated residuals: back from per unit volume.
         Scatter(v, stored_in_, true);
-        relaxation_.Solve(stored_in_, stored_out_);
+        line_.relaxation().Solve(stored_in_, stored_out_);
         Gather(stored_out_, out, false);
       },
       b_, options_.linear_tolerance, x_);
@@ -173,7 +194,7 @@ size_t NewtonKrylovSolver::MemoryBytes() const {
                         &stored_out_, &b_, &x_, &volume_, &diagonal_}) {
     doubles += v->capacity();
   }
-  return relaxation_.MemoryBytes() + fgmres_.MemoryBytes() +
+  return line_.MemoryBytes() + fgmres_.MemoryBytes() +
          doubles * sizeof(double) + stored_of_.capacity() * sizeof(int64_t);
 }
 

@@ -29,11 +29,20 @@ struct NewtonKrylovOptions {
   // The Newton iteration's linear solve stops at this fraction of the
   // residual (an inexact Newton method).
   double linear_tolerance = 0.0;
+  // numerics.newton_switch: each physical step (and a steady solve) runs
+  // line-implicit iterations while they reduce the residual by at least
+  // this factor per iteration over the last three, then Newton–Krylov for
+  // the rest of the step; 0 runs Newton–Krylov from the first iteration.
+  // REQUIRES: 0 <= newton_switch < 1.
+  double newton_switch = 0.0;
   LineRelaxationOptions line;
 };
 
 // Jacobian-free Newton–Krylov (Knoll & Keyes, J. Comput. Phys. 193, 2004)
-// in pseudo time: each iteration solves
+// in pseudo time, after line-implicit iterations while those converge well
+// (SU2's Newton–Krylov also starts from its approximate-Jacobian iterations:
+// far from the solution they are cheaper and as good). Each Newton
+// iteration solves
 //   [V/Δτ·I + ∂R*/∂U]·ΔU = −R*(U)
 // by FGMRES, where ∂R*/∂U·v is the difference quotient of the full
 // second-order residual — limiter, boundary conditions and the BDF2 term
@@ -56,17 +65,26 @@ class NewtonKrylovSolver : public PseudoTimeSolver {
       std::vector<double>& u, double cfl,
       const PhysicalTimeTerms* physical) override;
   void BeginStep() override {
+    line_.BeginStep();
     since_refresh_ = -1;
     first_residual_ = 0.0;
+    newton_ = options_.newton_switch <= 0.0;
+    recent_.clear();
   }
   absl::StatusOr<double> ResidualNorm(
       std::vector<double>& u, const PhysicalTimeTerms* physical) override {
+    if (!newton_) return line_.ResidualNorm(u, physical);
     return EvaluateDualTimeResidual(residual_, physical, u, r_);
   }
-  const std::vector<double>& residual() const override { return r_; }
+  const std::vector<double>& residual() const override {
+    return newton_ ? r_ : line_.residual();
+  }
 
   // The CFL of the last iteration, after the growth.
   double last_cfl() const { return last_cfl_; }
+  // Whether the last iteration was a Newton iteration (not a line-implicit
+  // one).
+  bool last_was_newton() const { return last_was_newton_; }
   // Bytes held: the preconditioner, the Krylov vectors and the scratch.
   size_t MemoryBytes() const;
 
@@ -77,11 +95,15 @@ class NewtonKrylovSolver : public PseudoTimeSolver {
   void Scatter(const std::vector<double>& compact, std::vector<double>& stored,
                bool times_volume) const;
   void ApplyJacobian(const std::vector<double>& v, std::vector<double>& out);
+  absl::StatusOr<IterationReport> NewtonIterate(
+      std::vector<double>& u, double cfl, const PhysicalTimeTerms* physical);
 
   flow::ResidualEvaluator& residual_;
   const flow::FlowBlock& block_;
   NewtonKrylovOptions options_;
-  LineRelaxation relaxation_;
+  // The iterations before the switch, and its relaxation the
+  // preconditioner after it.
+  LineImplicitSolver line_;
   Fgmres fgmres_;
   std::vector<int64_t> stored_of_;  // stored cell of each compact cell
   std::vector<double> volume_;      // of each compact cell
@@ -100,6 +122,9 @@ class NewtonKrylovSolver : public PseudoTimeSolver {
   double last_cfl_ = 0.0;
   int since_refresh_ = -1;
   double factored_cfl_ = 0.0;
+  bool newton_ = false;  // this step has switched to Newton
+  bool last_was_newton_ = false;
+  std::vector<double> recent_;  // the step's line-implicit residuals
 };
 
 }  // namespace dynderiv::time

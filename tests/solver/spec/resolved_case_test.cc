@@ -91,14 +91,14 @@ TEST(ResolvedCaseTest, NewtonKrylovFieldsAreCheckedAndDefaulted) {
         Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2},
           "numerics": {"inner_solver": "newton_krylov", "krylov_dimension": )",
                            dimension, R"(, "cfl_growth": -1, "cfl": 50,
-                       "cfl_max": 10}})")),
+                       "cfl_max": 10, "newton_switch": 1}})")),
         NoGrid());
     ASSERT_FALSE(bad.ok());
     std::set<std::string> paths;
     for (const auto& x : FieldViolationsOf(bad.status())) paths.insert(x.path);
-    EXPECT_EQ(paths, (std::set<std::string>{"numerics.krylov_dimension",
-                                            "numerics.cfl_growth",
-                                            "numerics.cfl_max"}))
+    EXPECT_EQ(paths, (std::set<std::string>{
+                         "numerics.krylov_dimension", "numerics.cfl_growth",
+                         "numerics.cfl_max", "numerics.newton_switch"}))
         << bad.status();
     EXPECT_THAT(
         bad.status().message(),
@@ -115,6 +115,7 @@ TEST(ResolvedCaseTest, NewtonKrylovFieldsAreCheckedAndDefaulted) {
   EXPECT_EQ(o.newton_krylov.krylov_dimension, 10);
   EXPECT_EQ(o.newton_krylov.cfl_growth, 1.0);
   EXPECT_EQ(o.newton_krylov.cfl_max, 1000.0);
+  EXPECT_EQ(o.newton_krylov.newton_switch, 0.8);
   EXPECT_EQ(o.line.sweeps, 2);  // the preconditioner's
   // The Krylov fields belong to newton_krylov cases alone: a line-implicit
   // case's stored spec (and so its fingerprint) does not gain them.

@@ -122,6 +122,41 @@ TEST(NewtonKrylovSolverTest, SameBitsForAnyNumberOfThreads) {
 #endif
 }
 
+// With the switch, the first iterations are the line-implicit solver's, bit
+// for bit; Newton takes over where their rate falls below the switch's
+// factor, and from then on the residual falls faster than theirs.
+TEST(NewtonKrylovSolverTest, SwitchesFromLineIterationsWhenTheyStall) {
+  NewtonKrylovOptions o = Exact();
+  o.newton_switch = 0.5;
+  Problem a(Patches(BlockFace::kKMin), kSmooth);
+  NewtonKrylovSolver hybrid(a.residual, o);
+  Problem b(Patches(BlockFace::kKMin), kSmooth);
+  LineImplicitSolver line(b.residual, o.line);
+  DualTimeStep step_a(a, 0.2), step_b(b, 0.2);
+  std::vector<double> r_hybrid, r_line;
+  int switched_at = -1;
+  for (int it = 0; it < 12; ++it) {
+    auto x = hybrid.Iterate(a.u, 1e4, &step_a.terms);
+    auto y = line.Iterate(b.u, 1e4, &step_b.terms);
+    ASSERT_TRUE(x.ok() && y.ok());
+    r_hybrid.push_back(x->residual);
+    r_line.push_back(y->residual);
+    if (switched_at < 0 && hybrid.last_was_newton()) switched_at = it;
+    if (switched_at < 0) {
+      ASSERT_EQ(a.u, b.u) << "iteration " << it;
+      EXPECT_EQ(x->linear_iterations, 0);
+    } else {
+      EXPECT_TRUE(hybrid.last_was_newton());
+      EXPECT_GT(x->linear_iterations, 0);
+    }
+  }
+  ASSERT_GE(switched_at, 4);  // three rates are needed first
+  // The line rate that triggered it: below a factor 0.5 per iteration.
+  const int s = switched_at;
+  EXPECT_GT(r_line[s - 1], 0.125 * r_line[s - 4]);
+  EXPECT_LT(r_hybrid.back(), 1e-3 * r_line.back());
+}
+
 TEST(NewtonKrylovSolverTest, CflGrowsAsTheResidualFalls) {
   Problem a(Patches(BlockFace::kKMin), kSmooth);
   NewtonKrylovOptions o = Exact();
