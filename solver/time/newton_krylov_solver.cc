@@ -179,7 +179,8 @@ absl::StatusOr<IterationReport> NewtonKrylovSolver::NewtonIterate(
       },
       b_, options_.linear_tolerance, x_);
   report.linear_iterations = krylov.iterations;
-  std::fill(stored_out_.begin(), stored_out_.end(), 0.0);
+  // stored_out_'s ghosts are zero: Solve zeroes it whole, Scatter writes
+  // the interior only.
   Scatter(x_, stored_out_, false);
   report.limited_cells =
       ApplyLimitedUpdate(block_, residual_.gas(), stored_out_,

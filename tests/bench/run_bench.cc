@@ -48,6 +48,18 @@ bool LoadCase(benchmark::State& state, const char* path, int steps,
   return true;
 }
 
+// The whole run, or nothing with the benchmark marked skipped.
+std::optional<run::CaseResult> RunOrSkip(benchmark::State& state,
+                                         const spec::FlowSetup& setup,
+                                         const spec::RunPlan& plan) {
+  auto result = run::RunCase(setup, plan, run::RunControls());
+  if (!result.ok()) {
+    state.SkipWithError(std::string(result.status().message()).c_str());
+    return std::nullopt;
+  }
+  return *std::move(result);
+}
+
 void BM_ForcedPitchSteps(benchmark::State& state) {
   constexpr int kSteps = 3;
   spec::FlowSetup setup;
@@ -58,11 +70,8 @@ void BM_ForcedPitchSteps(benchmark::State& state) {
   }
   int inner = 0;
   for (auto _ : state) {
-    auto result = run::RunCase(setup, plan, run::RunControls());
-    if (!result.ok()) {
-      state.SkipWithError(std::string(result.status().message()).c_str());
-      return;
-    }
+    auto result = RunOrSkip(state, setup, plan);
+    if (!result) return;
     const auto& its = result->history.Channel("inner_iterations");
     for (size_t n = 1; n < its.size(); ++n) inner += int(its[n]);
   }
@@ -111,11 +120,8 @@ void BM_StepToFourOrders(benchmark::State& state) {
   if (!LoadCase(state, path, kSteps, &setup, &plan, edit)) return;
   setup.threads = static_cast<int>(state.range(2));
   for (auto _ : state) {
-    auto result = run::RunCase(setup, plan, run::RunControls());
-    if (!result.ok()) {
-      state.SkipWithError(std::string(result.status().message()).c_str());
-      return;
-    }
+    auto result = RunOrSkip(state, setup, plan);
+    if (!result) return;
     const auto& its = result->history.Channel("inner_iterations");
     const auto& drop = result->history.Channel("residual_drop");
     for (size_t n = 1; n < its.size() && n <= size_t(kSteps); ++n) {
@@ -173,11 +179,8 @@ void BM_DemoStepsOnASharedMachine(benchmark::State& state) {
   std::optional<BusyCore> busy;
   if (state.range(1) != 0) busy.emplace();
   for (auto _ : state) {
-    auto result = run::RunCase(setup, plan, run::RunControls());
-    if (!result.ok()) {
-      state.SkipWithError(std::string(result.status().message()).c_str());
-      return;
-    }
+    auto result = RunOrSkip(state, setup, plan);
+    if (!result) return;
   }
   state.SetItemsProcessed(state.iterations() * kSteps);
   state.counters["s_per_step"] = benchmark::Counter(

@@ -128,8 +128,9 @@ TEST(RunCliTest, DefaultsCommandPrintsTheTable) {
   ASSERT_GT(doc["defaults"].size(), 20u);
   bool cfl = false;
   for (const auto& row : doc["defaults"]) {
-    cfl = cfl || (row["field"] == "numerics.cfl" && row["default"] == "20" &&
-                  row["applies_to"] == "inner solvers line_implicit, newton_krylov");
+    cfl = cfl ||
+          (row["field"] == "numerics.cfl" && row["default"] == "20" &&
+           row["applies_to"] == "inner solvers line_implicit, newton_krylov");
   }
   EXPECT_TRUE(cfl) << json.out;
 }
