@@ -18,6 +18,7 @@ import sys
 import grpc
 
 from daemon_harness import (Daemon, DynderivError, check, fail, tiny_case)
+import dynderiv_client as dc  # noqa: E402 (on the path the harness set)
 
 DAEMON, CLI, SCRATCH = sys.argv[1], sys.argv[2], sys.argv[3] + "/bad_input_e2e"
 TOKENS = {"root": ("admin-token-0123456789", "admin"),
@@ -26,11 +27,23 @@ TOKENS = {"root": ("admin-token-0123456789", "admin"),
           "carol": ("carol-token-0123456789", "read")}
 
 
+# The client's error class for each status code the daemon answers with.
+ERROR_CLASS = {"UNAUTHENTICATED": dc.AuthenticationError,
+               "PERMISSION_DENIED": dc.PermissionDeniedError,
+               "INVALID_ARGUMENT": dc.InvalidArgumentError,
+               "NOT_FOUND": dc.NotFoundError,
+               "FAILED_PRECONDITION": dc.FailedPreconditionError,
+               "RESOURCE_EXHAUSTED": dc.ResourceExhaustedError,
+               "UNAVAILABLE": dc.UnavailableError}
+
+
 def expect(code, words, call, *args, field=None, **kwargs):
     try:
         call(*args, **kwargs)
     except DynderivError as e:
         check(e.code == code, f"expected {code}, got {e.code}: {e.message}")
+        check(type(e) is ERROR_CLASS[code],
+              f"{code} raised {type(e).__name__}")
         for w in words:
             check(w in e.message, f"{code} message lacks {w!r}: {e.message}")
         if field is not None:
@@ -117,16 +130,16 @@ def main():
     expect("PERMISSION_DENIED", ["carol", "read", "SubmitCase", "submit"],
            carol.submit, tiny_case())
     case = alice.submit(tiny_case(name="alice case"))
-    check(case["owner"] == "alice", f"owner {case['owner']}")
-    expect("PERMISSION_DENIED", ["alice", "admin"], bob.cancel, case["id"])
-    check(carol.get(case["id"])["id"] == case["id"], "a reader cannot read")
-    final = alice.wait(case["id"], timeout=120)
-    check(final["state"] == "SUCCEEDED", f"case {final['state']}")
+    check(case.owner == "alice", f"owner {case.owner}")
+    expect("PERMISSION_DENIED", ["alice", "admin"], bob.cancel, case.id)
+    check(carol.get(case.id).id == case.id, "a reader cannot read")
+    final = alice.wait(case.id, timeout=120)
+    check(final.state == "SUCCEEDED", f"case {final.state}")
     expect("FAILED_PRECONDITION", ["already finished", "SUCCEEDED"],
-           alice.cancel, case["id"])
+           alice.cancel, case.id)
     queued = bob.submit(tiny_case(name="bob case", flow={"mach": 2.2}))
-    root.cancel(queued["id"])  # admin may cancel anyone's
-    check(root.wait(queued["id"], timeout=60)["state"] == "CANCELLED",
+    root.cancel(queued.id)  # admin may cancel anyone's
+    check(root.wait(queued.id, timeout=60).state == "CANCELLED",
           "admin cancel")
     log = "".join(d.log)
     for name, (token, _) in TOKENS.items():
@@ -186,7 +199,7 @@ def main():
     bad_file.write_text('{"name": ')
     cli(d.address, TOKENS["alice"][0], "submit", str(bad_file), expect_code=2)
     cli(d.address, "not-a-known-token-xyz", "list", expect_code=5)
-    cli(d.address, TOKENS["carol"][0], "cancel", case["id"], expect_code=5)
+    cli(d.address, TOKENS["carol"][0], "cancel", case.id, expect_code=5)
     # A garbage request body and a huge request.
     raw = grpc.insecure_channel(d.address).unary_unary(
         "/dynderiv.v1.DerivativeService/SubmitCase")
@@ -211,7 +224,7 @@ def main():
            field="id")
     expect("NOT_FOUND", ["c-424242"], lambda: list(carol.watch("c-424242")))
     expect("NOT_FOUND", [], carol.history, "c-424242")
-    expect("INVALID_ARGUMENT", ["nope", "known"], carol.history, case["id"],
+    expect("INVALID_ARGUMENT", ["nope", "known"], carol.history, case.id,
            channels=["nope"])
     expect("NOT_FOUND", [], carol.derivatives, "c-424242")
     expect("INVALID_ARGUMENT", ["mach.min", "mach.max"], carol.query,
@@ -223,7 +236,7 @@ def main():
 
     # Still up and serving; the stored case is intact.
     check(anonymous.health() == "SERVING", "health after the bad input")
-    check(carol.derivatives(case["id"])["derivatives"], "stored data lost")
+    check(len(carol.derivatives(case.id)) > 0, "stored data lost")
     check(d.terminate() == 0, "SIGTERM")
 
     bad_configs(d.scratch)

@@ -49,11 +49,11 @@ def main():
             try:
                 case = c.submit(steady(i, j), request_id=f"load-{i}-{j}")
                 with lock:
-                    accepted.append(case["id"])
-                for n, _ in enumerate(c.watch(case["id"])):
+                    accepted.append(case.id)
+                for n, _ in enumerate(c.watch(case.id)):
                     if n >= 2:
                         break
-                c.get(case["id"])
+                c.get(case.id)
                 list(c.list(page_size=20, tags=["nothing-has-this"]))
                 c.query(mach=(2.0, 2.1), names=["Cm_alpha"], page_size=50)
             except DynderivError as e:
@@ -76,13 +76,13 @@ def main():
           f"{unexpected[:3]}")
     check(len(accepted) >= CLIENTS, f"only {len(accepted)} cases accepted")
     c = d.client()
-    stored = {x["id"]: x for x in c.list(page_size=1000)}
+    stored = {x.id: x for x in c.list(page_size=1000)}
     check(len(set(accepted)) == len(accepted), "an id was handed out twice")
     missing = [x for x in accepted if x not in stored]
     check(not missing, f"{len(missing)} accepted cases are not in the store")
     check(len(stored) == len(accepted),
           f"the store holds {len(stored)} cases, {len(accepted)} accepted")
-    states = collections.Counter(x["state"] for x in stored.values())
+    states = collections.Counter(x.state for x in stored.values())
     check(set(states) <= {"QUEUED", "RUNNING", "SUCCEEDED"},
           f"states {dict(states)}")
     check(d.terminate() == 0, "SIGTERM after the load")

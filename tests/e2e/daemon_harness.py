@@ -148,12 +148,11 @@ def wait_for(predicate, timeout, what):
 
 
 def derivative_map(response):
-    return {(d["name"], d["method"]): d["value"]
-            for d in response.get("derivatives", [])}
+    return {(d.name, d.method): d.value for d in response}
 
 
 def check_contiguous(history, what):
-    steps = history["step"]
+    steps = list(history.steps)
     check(steps == list(range(len(steps))),
           f"{what}: steps are not 0..{len(steps) - 1} without gaps or "
           f"duplicates: {steps[:5]}...")

@@ -22,21 +22,21 @@ DAEMON, SCRATCH = sys.argv[1], sys.argv[2] + "/durability_e2e"
 
 def step_of(client, cid):
     c = client.get(cid)
-    return int(c.get("progress", {}).get("step", 0)), c["state"]
+    return (c.progress.step if c.progress else 0), c.state
 
 
 def compare(reference, client, cid, what):
     final = client.wait(cid, timeout=300)
-    check(final["state"] == "SUCCEEDED", f"{what}: ended {final['state']}: "
-          f"{final.get('error')}")
+    check(final.state == "SUCCEEDED", f"{what}: ended {final.state}: "
+          f"{final.error}")
     history = client.history(cid)
     check_contiguous(history, what)
     ref_history, ref_values = reference
-    check(len(history["step"]) == len(ref_history["step"]),
-          f"{what}: {len(history['step'])} samples, the reference has "
-          f"{len(ref_history['step'])}")
+    check(len(history) == len(ref_history),
+          f"{what}: {len(history)} samples, the reference has "
+          f"{len(ref_history)}")
     worst = 0.0
-    for name, values in ref_history.items():
+    for name, values in ref_history.channels.items():
         for a, b in zip(values, history[name]):
             worst = max(worst, abs(a - b))
     check(worst <= 1e-10, f"{what}: history differs by {worst}")
@@ -45,12 +45,12 @@ def compare(reference, client, cid, what):
     diff = max(abs(values[k] - ref_values[k]) for k in values)
     check(diff <= 1e-10, f"{what}: derivatives differ by {diff}")
     events = list(client.watch(cid))
-    seqs = [int(e["sequence"]) for e in events]
+    seqs = [e.sequence for e in events]
     check(seqs == list(range(1, len(seqs) + 1)),
           f"{what}: event sequences not contiguous across the restart")
-    check(any("resuming from the checkpoint" in e.get("message", "")
+    check(any("resuming from the checkpoint" in (e.message or "")
               for e in events), f"{what}: no resume notice in the event log")
-    print(f"{what}: {len(history['step'])} contiguous samples, history and "
+    print(f"{what}: {len(history)} contiguous samples, history and "
           f"{len(values)} derivatives within {max(worst, diff):.1e} of the "
           f"uninterrupted run")
 
@@ -61,12 +61,12 @@ def main():
     d = Daemon(DAEMON, SCRATCH).start()
     c = d.client()
     ref = c.submit(spec)
-    c.wait(ref["id"], timeout=300)
-    reference = (c.history(ref["id"]), derivative_map(c.derivatives(ref["id"])))
+    c.wait(ref.id, timeout=300)
+    reference = (c.history(ref.id), derivative_map(c.derivatives(ref.id)))
     check(reference[1], "the reference run has no derivatives")
 
     # kill -9 mid-run.
-    crashed = c.submit(spec, force=True)["id"]
+    crashed = c.submit(spec, force=True).id
     wait_for(lambda: step_of(c, crashed)[0] >= 44, 120, "step 44")
     d.kill()
     db = sqlite3.connect(str(d.scratch / "dynderiv.db"))
@@ -83,7 +83,7 @@ def main():
 
     # SIGTERM drain mid-run.
     c = d.client()
-    drained = c.submit(spec, force=True)["id"]
+    drained = c.submit(spec, force=True).id
     wait_for(lambda: step_of(c, drained)[0] >= 50, 120, "step 50")
     status = d.terminate()
     check(status == 0, f"dynderivd exited {status} after SIGTERM")

@@ -35,51 +35,51 @@ def main():
         check(c.health() == "SERVING", "health is not SERVING")
         spec = tiny_case(name="e2e service case", tags=["e2e", "service"])
         case = c.submit(spec, request_id="e2e-request-1")
-        check(not case["existing"], "a first submission came back existing")
-        cid = case["id"]
-        check(case["state"] == "QUEUED", f"new case is {case['state']}")
+        check(not case.existing, "a first submission came back existing")
+        cid = case.id
+        check(case.state == "QUEUED", f"new case is {case.state}")
 
         # A watcher that drops after a few events, then resumes.
         first, cursor = [], 0
         for event in c.watch(cid):
             first.append(event)
-            cursor = int(event["sequence"])
+            cursor = event.sequence
             if len(first) == 4:
                 break
         resumed = list(c.watch(cid, after_sequence=cursor))
         full = list(c.watch(cid))
-        seqs = [int(e["sequence"]) for e in first + resumed]
+        seqs = [e.sequence for e in first + resumed]
         check(seqs == list(range(1, len(seqs) + 1)),
               f"resumed watch is not contiguous: {seqs}")
-        check(seqs == [int(e["sequence"]) for e in full],
+        check(seqs == [e.sequence for e in full],
               "resumed watch differs from a full replay")
-        states = [e["state"] for e in full if "state" in e]
+        states = [e.state for e in full if e.kind == "state"]
         check(states == ["QUEUED", "RUNNING", "SUCCEEDED"],
               f"state events {states}")
-        progress = [e["progress"] for e in full if "progress" in e]
+        progress = [e.progress for e in full if e.kind == "progress"]
         check(len(progress) >= 3, f"only {len(progress)} progress events")
-        check(any(int(p.get("cycle", 0)) >= 1 for p in progress),
+        check(any(p.cycle >= 1 for p in progress),
               "no progress event reports a completed cycle")
-        check(any("Cm" in p.get("coefficients", {}) for p in progress),
+        check(any("Cm" in p.coefficients for p in progress),
               "progress events carry no coefficients")
-        check(any("derivatives" in e for e in full),
+        check(any(e.kind == "derivatives" for e in full),
               "no per-cycle derivative event")
-        check(float(progress[-1]["percent"]) == 100.0,
-              f"last progress is {progress[-1].get('percent')} %")
+        check(progress[-1].percent == 100.0,
+              f"last progress is {progress[-1].percent} %")
 
         # Results, with provenance, in both normalizations.
         got = c.get(cid)
-        check(got["state"] == "SUCCEEDED", f"case ended {got['state']}")
+        check(got.state == "SUCCEEDED", f"case ended {got.state}")
         res = c.derivatives(cid)
         values = derivative_map(res)
         damping = values[("Cm_q_plus_alphadot", "integral")]
         check(-0.2 < damping < -0.05, f"Cm_q+alphadot = {damping}")
         check(("Cm_q_plus_alphadot", "linear_supersonic") in values,
               "the engineering estimates are not stored beside the CFD")
-        prov = res["derivatives"][0]["provenance"]
-        check(prov["case_id"] == cid and prov["spec_hash"] == got["spec_hash"]
-              and int(prov["grid_cells"]) == 960
-              and int(prov["cycles_used"]) >= 1 and prov["solver_version"],
+        prov = res[0].provenance
+        check(prov.case_id == cid and prov.spec_hash == got.spec_hash
+              and prov.grid_cells == 960
+              and prov.cycles_used >= 1 and prov.solver_version,
               f"provenance incomplete: {prov}")
         half = derivative_map(c.derivatives(cid, normalization="L_OVER_2V"))
         check(abs(half[("Cm_q_plus_alphadot", "integral")] - 2 * damping)
@@ -90,19 +90,19 @@ def main():
         # The time history: one sample per step, 4 cycles of 32 steps.
         h = c.history(cid, channels=["t", "alpha_deg", "Cm"])
         check_contiguous(h, "history")
-        check(len(h["step"]) == 129, f"{len(h['step'])} samples, expected 129")
+        check(len(h) == 129, f"{len(h)} samples, expected 129")
         check(max(h["alpha_deg"]) > 0.99 and min(h["alpha_deg"]) < -0.99,
               "alpha history does not swing +-1 degree")
         strided = c.history(cid, channels=["Cm"], stride=32)
-        check(strided["step"] == [0, 32, 64, 96, 128],
-              f"stride 32 gave steps {strided['step']}")
+        check(strided.steps == (0, 32, 64, 96, 128),
+              f"stride 32 gave steps {strided.steps}")
 
         # The database finds it, by condition and by geometry parameter.
         rows = c.query(geometry_family="SECTION", mach=(1.9, 2.1),
                        reduced_frequency=0.2, cg_x_fraction=(0.3, 0.4),
                        names=["Cm_q_plus_alphadot"], methods=["integral"],
                        geometry_parameters={"section.thickness_ratio": 0.03})
-        check(len(rows) == 1 and rows[0]["derivative"]["value"] == damping,
+        check(len(rows) == 1 and rows[0].derivative.value == damping,
               f"query rows {rows}")
         check(not c.query(mach=(3, 4)), "a Mach 3..4 query found the case")
         check(not c.query(geometry_parameters={"section.thickness_ratio":
@@ -111,14 +111,14 @@ def main():
 
         # Same request id, then the same spec under another name: one case.
         again = c.submit(spec, request_id="e2e-request-1")
-        check(again["existing"] and again["id"] == cid, "request id not idempotent")
+        check(again.existing and again.id == cid, "request id not idempotent")
         renamed = c.submit(tiny_case(name="another label", tags=["x"]))
-        check(renamed["existing"] and renamed["id"] == cid,
+        check(renamed.existing and renamed.id == cid,
               "an identical canonical spec made a second case")
         forced = c.submit(spec, force=True)
-        check(not forced["existing"] and forced["id"] != cid,
+        check(not forced.existing and forced.id != cid,
               "force did not queue a new case")
-        c.cancel(forced["id"])
+        c.cancel(forced.id)
         # The grid is built once per case: at submission (never for a
         # repeat), and the worker runs on that grid.
         log = "".join(d.log)
@@ -145,7 +145,7 @@ def main():
         check(cid in r.stdout and "e2e service case" in r.stdout,
               "CLI list does not show the case")
         r = cli(addr, "show", cid)
-        check("SUCCEEDED" in r.stdout and got["spec_hash"] in r.stdout,
+        check("SUCCEEDED" in r.stdout and got.spec_hash in r.stdout,
               "CLI show")
         spec_file = d.scratch / "second.json"
         spec_file.write_text(json.dumps(tiny_case(

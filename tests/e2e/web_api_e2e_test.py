@@ -56,7 +56,7 @@ def main():
                extra={"http": "127.0.0.1:0"}).start()
     base = http_base(d)
     c = d.client(tokens["ops"][0])
-    cid = c.submit(tiny_case(name="web api case"))["id"]
+    cid = c.submit(tiny_case(name="web api case")).id
     c.wait(cid, timeout=120)
 
     # Tokens: 401 without or with a wrong one; any role reads.

@@ -20,16 +20,18 @@ import argparse
 import pathlib
 import sys
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
+try:
+    from dynderiv_client import Client, DynderivError
+except ImportError:  # not installed: the package in this source tree
+    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
+    from dynderiv_client import Client, DynderivError
 
-from dynderiv_client import Client, DynderivError  # noqa: E402
 
-
-def pick(response, name, method):
-    for d in response["derivatives"]:
-        if d["name"] == name and d["method"] == method:
-            return d
-    return None
+def pick(derivatives, name, method):
+    try:
+        return derivatives.get(name, method)
+    except KeyError:
+        return None
 
 
 def main():
@@ -50,11 +52,11 @@ def main():
     try:
         client = Client(args.server, token=args.token)
         case = client.submit(args.case, tags=["ci-check"])
-        final = client.wait(case["id"], timeout=args.timeout)
-        if final["state"] != "SUCCEEDED":
-            print(f"{case['id']}: {final['state']}: {final.get('error', '')}")
+        final = client.wait(case.id, timeout=args.timeout)
+        if final.state != "SUCCEEDED":
+            print(f"{case.id}: {final.state}: {final.error}")
             return 2
-        got = pick(client.derivatives(case["id"]), args.derivative, args.method)
+        got = pick(client.derivatives(case.id), args.derivative, args.method)
         if args.baseline_case:
             ref = pick(client.derivatives(args.baseline_case), args.derivative,
                        args.method)
@@ -62,23 +64,23 @@ def main():
                 print(f"{args.baseline_case} has no {args.derivative} "
                       f"({args.method})")
                 return 2
-            expected = ref["value"]
+            expected = ref.value
         else:
             expected = args.expected
     except DynderivError as e:
         print(f"dynderiv: {e}")
         return 3
     if got is None:
-        print(f"{case['id']} has no {args.derivative} ({args.method})")
+        print(f"{case.id} has no {args.derivative} ({args.method})")
         return 2
     allowed = max(args.tolerance * abs(expected), args.absolute_tolerance)
-    moved = abs(got["value"] - expected)
+    moved = abs(got.value - expected)
     verdict = "OK" if moved <= allowed else "MOVED"
-    print(f"{verdict}: {args.derivative} ({args.method}) of {case['id']} = "
-          f"{got['value']:.6g} +- {got['std_error']:.2g}, reference "
+    print(f"{verdict}: {args.derivative} ({args.method}) of {case.id} = "
+          f"{got.value:.6g} +- {got.std_error:.2g}, reference "
           f"{expected:.6g}, difference {moved:.3g} (allowed {allowed:.3g}); "
-          f"spec {final['spec_hash'][:12]}, "
-          f"{'from the database' if case['existing'] else 'computed now'}")
+          f"spec {final.spec_hash[:12]}, "
+          f"{'from the database' if case.existing else 'computed now'}")
     return 0 if moved <= allowed else 1
 
 
