@@ -15,8 +15,13 @@ packages=(
   libssl-dev zlib1g-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
-  # Python script client
-  python3 python3-grpcio python3-protobuf
+  # the Python package (client/python): its venv install, to_dataframe(),
+  # and the example notebook run headless
+  python3 python3-grpcio python3-protobuf python3-venv
+  python3-pandas python3-matplotlib python3-tqdm
+  python3-nbclient python3-nbformat python3-ipykernel
+  # shell completion tests
+  zsh
   # TLS certificates for the daemon tests
   openssl
   # the web report: Chart.js, and Chromium for its browser tests

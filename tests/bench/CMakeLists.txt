@@ -28,3 +28,10 @@ add_test(NAME service_bench_smoke
   COMMAND service_bench --benchmark_min_time=0.000001 --benchmark_filter=.)
 set_tests_properties(service_bench_smoke PROPERTIES LABELS bench TIMEOUT 600
   FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
+
+# The Python client's tables: a 10 000-row query into a DataFrame.
+add_test(NAME python_client_bench_smoke
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_client_bench.py
+          --rows 200 --samples 1000 --repeats 1)
+set_tests_properties(python_client_bench_smoke PROPERTIES LABELS bench
+  ENVIRONMENT "DYNDERIV_PYTHON_STUBS=${CMAKE_BINARY_DIR}/python")

@@ -22,3 +22,17 @@ add_test(NAME restart_cli_test
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/restart_cli_test.py
           $<TARGET_FILE:dynderiv> ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(restart_cli_test PROPERTIES LABELS e2e TIMEOUT 600)
+
+# The Python package (client/python): pip install into fresh virtual
+# environments with no package index, the README's quick start against a
+# daemon, typed errors, the sdist and an editable install; and the example
+# notebook executed headless. Debian's python3, which sees python3-grpcio.
+add_test(NAME python_package_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/package_test.py
+          $<TARGET_FILE:dynderivd> ${PROJECT_VERSION}
+          ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+add_test(NAME python_notebook_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/notebook_test.py
+          $<TARGET_FILE:dynderivd> ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+set_tests_properties(python_package_test python_notebook_test PROPERTIES
+  LABELS e2e TIMEOUT 900)

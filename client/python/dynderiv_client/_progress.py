@@ -43,4 +43,9 @@ def progress_bar(description):
         from tqdm.auto import tqdm
     except ImportError:
         return _TextBar(description)
-    return _TqdmBar(tqdm, description)
+    try:
+        return _TqdmBar(tqdm, description)
+    except ImportError:
+        # tqdm.auto picks the notebook widget, which needs ipywidgets.
+        from tqdm.std import tqdm as text_tqdm
+        return _TqdmBar(text_tqdm, description)
