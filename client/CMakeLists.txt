@@ -1,4 +1,5 @@
-add_library(dynderiv_client case_tables.cc case_watch.cc defaults_command.cc
+add_library(dynderiv_client case_tables.cc case_watch.cc completion_command.cc
+  defaults_command.cc
   estimate_command.cc
   grid_command.cc identify_command.cc remote_commands.cc result_json.cc
   run_command.cc server_connection.cc)
@@ -9,3 +10,4 @@ target_link_libraries(dynderiv_client
 
 add_executable(dynderiv main.cc)
 target_link_libraries(dynderiv PRIVATE dynderiv_client dynderiv_options)
+target_compile_definitions(dynderiv PRIVATE DYNDERIV_VERSION="${PROJECT_VERSION}")

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "absl/strings/str_format.h"
+#include "client/option_hints.h"
 #include "solver/spec/case_defaults.h"
 
 namespace dynderiv::client {
@@ -48,6 +49,10 @@ CLI::App* AddDefaultsCommand(CLI::App& app, DefaultsFlags& flags) {
       "defaults",
       "Print the case defaults: the value each left-out field takes");
   cmd->add_flag("--json", flags.json, "JSON output");
+  cmd->footer(
+      "Examples:\n"
+      "  dynderiv defaults\n"
+      "  dynderiv defaults --json");
   return cmd;
 }
 

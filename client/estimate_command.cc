@@ -4,6 +4,7 @@
 
 #include "client/error_output.h"
 #include "client/exit_code.h"
+#include "client/option_hints.h"
 #include "client/result_json.h"
 #include "solver/spec/case_file.h"
 #include "solver/spec/resolved_case.h"
@@ -17,8 +18,14 @@ CLI::App* AddEstimateCommand(CLI::App& app, EstimateFlags& flags) {
       "Newtonian theory for bodies, linear supersonic and piston theory for "
       "thin sections)");
   cmd->add_option("case", flags.case_file, "Case file (JSON CaseSpec)")
-      ->required();
+      ->required()
+      ->type_name(kFileValue);
   cmd->add_flag("--json", flags.json, "machine-readable output");
+  cmd->footer(
+      "Examples:\n"
+      "  dynderiv estimate cases/demo.json\n"
+      "  dynderiv estimate cases/sections/biconvex2_m2_h0.25_pitch.json "
+      "--json");
   return cmd;
 }
 

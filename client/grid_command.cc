@@ -12,6 +12,7 @@
 #include "absl/strings/str_format.h"
 #include "client/error_output.h"
 #include "client/exit_code.h"
+#include "client/option_hints.h"
 #include "client/output_directory.h"
 #include "solver/grid/block_metrics.h"
 #include "solver/grid/grid_quality.h"
@@ -182,14 +183,22 @@ CLI::App* AddGridCommand(CLI::App& app, GridFlags& flags) {
   CLI::App* cmd = app.add_subcommand(
       "grid", "Generate (or load) a case's grid, write it and report quality");
   cmd->add_option("case", flags.case_file, "Case file (JSON CaseSpec)")
-      ->required();
-  cmd->add_option("--out", flags.out_dir, "Output directory")->required();
+      ->required()
+      ->type_name(kFileValue);
+  cmd->add_option("--out", flags.out_dir, "Output directory")
+      ->required()
+      ->type_name(kDirectoryValue);
   cmd->add_option("--format", flags.format,
-                  "plot3d-binary (default), plot3d-ascii or vtk");
+                  "plot3d-binary (default), plot3d-ascii or vtk")
+      ->type_name(ChoiceValue({"plot3d-binary", "plot3d-ascii", "vtk"}));
   cmd->add_flag("--quality", flags.quality, "Print the grid quality report");
   cmd->add_flag("--json", flags.json, "Machine-readable output");
   cmd->add_option("--max-cells", flags.max_cells,
                   "Refuse grids with more cells (default 10000000)");
+  cmd->footer(
+      "Examples:\n"
+      "  dynderiv grid cases/demo.json --out out/grid --quality\n"
+      "  dynderiv grid cases/demo.json --out out/grid --format vtk --json");
   return cmd;
 }
 

@@ -8,6 +8,7 @@
 #include "absl/strings/str_split.h"
 #include "absl/strings/string_view.h"
 #include "client/exit_code.h"
+#include "client/option_hints.h"
 #include "client/result_json.h"
 #include "solver/ident/forced_identification.h"
 #include "solver/ident/free_identification.h"
@@ -126,9 +127,12 @@ CLI::App* AddIdentifyCommand(CLI::App& app, IdentifyFlags& flags) {
       "identify",
       "Identify stability derivatives from a time history (CSV with columns "
       "t, alpha_deg, theta_deg, q, CN, CA, Cm; others ignored)");
-  cmd->add_option("--history", flags.history, "CSV time history")->required();
+  cmd->add_option("--history", flags.history, "CSV time history")
+      ->required()
+      ->type_name(kFileValue);
   cmd->add_option("--motion", flags.motion, "pitch, plunge, flap or free")
-      ->required();
+      ->required()
+      ->type_name(ChoiceValue({"pitch", "plunge", "flap", "free"}));
   flags.k_option = cmd->add_option(
       "--k", flags.k, "reduced frequency k = w L/V (default: estimated)");
   flags.amplitude_option =
@@ -147,8 +151,16 @@ CLI::App* AddIdentifyCommand(CLI::App& app, IdentifyFlags& flags) {
                   "comma-separated: integral,fft,czt,phase,regression (forced) "
                   "or fit,logdec,regression (free); default all");
   cmd->add_option("--normalization", flags.normalization,
-                  "rate derivatives per L/V (default) or L/2V");
+                  "rate derivatives per L/V (default) or L/2V")
+      ->type_name(ChoiceValue({"L/V", "L/2V"}));
   cmd->add_flag("--json", flags.json, "machine-readable output");
+  cmd->footer(
+      "Examples:\n"
+      "  dynderiv identify --history out/demo/history.csv --motion pitch\n"
+      "  dynderiv identify --history out/demo/history.csv --motion pitch "
+      "--skip-cycles 1 --methods integral,fft --normalization L/2V --json\n"
+      "  dynderiv identify --history free.csv --motion free --inertia 40 "
+      "--damping 0");
   return cmd;
 }
 

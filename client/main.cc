@@ -3,6 +3,7 @@
 #include <exception>
 #include <iostream>
 
+#include "client/completion_command.h"
 #include "client/defaults_command.h"
 #include "client/estimate_command.h"
 #include "client/grid_command.h"
@@ -10,12 +11,23 @@
 #include "client/remote_commands.h"
 #include "client/run_command.h"
 
+#ifndef DYNDERIV_VERSION
+#define DYNDERIV_VERSION "0.0.0"
+#endif
+
 namespace {
 
 int Run(int argc, char** argv) {
   CLI::App app{"dynderiv - dynamic stability derivatives"};
-  app.set_version_flag("--version", "dynderiv 0.1.0");
+  app.set_version_flag("--version", "dynderiv " DYNDERIV_VERSION);
   app.require_subcommand(1);
+  app.footer(
+      "Examples:\n"
+      "  dynderiv run cases/demo.json --out out/demo\n"
+      "  dynderiv submit cases/demo.json --wait --server cfd1:50051\n"
+      "  dynderiv query --family SECTION --mach 2 --name Cm_q_plus_alphadot\n"
+      "  source <(dynderiv completion bash)\n"
+      "`dynderiv COMMAND --help` has each command's options and examples.");
   dynderiv::client::IdentifyFlags identify;
   CLI::App* identify_cmd = dynderiv::client::AddIdentifyCommand(app, identify);
   dynderiv::client::GridFlags grid;
@@ -27,11 +39,17 @@ int Run(int argc, char** argv) {
   dynderiv::client::DefaultsFlags defaults;
   CLI::App* defaults_cmd = dynderiv::client::AddDefaultsCommand(app, defaults);
   dynderiv::client::RemoteCommands remote(app);
+  dynderiv::client::CompletionFlags completion;
+  CLI::App* completion_cmd =
+      dynderiv::client::AddCompletionCommand(app, completion);
   CLI11_PARSE(app, argc, argv);
   // A global --json (`dynderiv --json grid …`) applies to the local
   // commands too.
   if (remote.json()) {
     grid.json = estimate.json = identify.json = defaults.json = true;
+  }
+  if (completion_cmd->parsed()) {
+    return dynderiv::client::RunCompletion(app, completion, std::cout);
   }
   if (defaults_cmd->parsed()) {
     return dynderiv::client::RunDefaults(defaults, std::cout);

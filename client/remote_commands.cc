@@ -12,6 +12,7 @@
 #include "absl/strings/str_split.h"
 #include "client/case_tables.h"
 #include "client/case_watch.h"
+#include "client/option_hints.h"
 #include "dynderiv/v1/wire_compat.pb.h"
 #include "solver/spec/case_file.h"
 
@@ -95,31 +96,58 @@ RemoteCommands::RemoteCommands(CLI::App& app) {
   submit_->add_flag("--wait", wait_, "Watch each case to its end");
   submit_->add_flag("--force", force_,
                     "Queue even if an identical spec was submitted before");
+  submit_->footer(
+      "Examples:\n"
+      "  dynderiv submit cases/demo.json --wait\n"
+      "  dynderiv submit cases/sections/*.json --tag sweep --priority 10\n"
+      "  dynderiv submit case.json --server cfd1:50051 --token \"$TOKEN\" "
+      "--tls-ca ca.pem");
 
   list_ = add("list", "List cases");
-  list_->add_option("--state", states_,
-                    "QUEUED, RUNNING, SUCCEEDED, FAILED or CANCELLED "
-                    "(repeatable)");
+  list_
+      ->add_option("--state", states_,
+                   "QUEUED, RUNNING, SUCCEEDED, FAILED or CANCELLED "
+                   "(repeatable)")
+      ->type_name(ChoiceValue(EnumWords(v1::CaseState_descriptor())));
   list_->add_option("--tag", tags_, "Only cases with this tag (repeatable)");
   list_->add_option("--name", name_contains_, "Name contains this text");
   list_->add_option("--limit", limit_,
                     "At most this many (1..1000, default 50)");
+  list_->footer(
+      "Examples:\n"
+      "  dynderiv list --state RUNNING --state QUEUED\n"
+      "  dynderiv list --tag sweep --name cone --limit 200 --json");
 
   show_ = add("show", "Show one case: state, times, progress, spec");
   show_->add_option("id", id_, "Case id (c-NNNNNN)")->required();
+  show_->footer(
+      "Examples:\n"
+      "  dynderiv show c-000012\n"
+      "  dynderiv show c-000012 --json");
 
   watch_ = add("watch", "Follow a case's progress to its end, then results");
   watch_->add_option("id", id_, "Case id")->required();
   watch_->add_option("--after", after_,
                      "Resume after this event sequence number");
+  watch_->footer(
+      "Examples:\n"
+      "  dynderiv watch c-000012\n"
+      "  dynderiv watch c-000012 --after 40 --json");
 
   cancel_ = add("cancel", "Cancel a queued or running case");
   cancel_->add_option("id", id_, "Case id")->required();
+  cancel_->footer("Examples:\n  dynderiv cancel c-000012");
 
   results_ = add("results", "The derivatives of a finished case");
   results_->add_option("id", id_, "Case id")->required();
-  results_->add_option("--normalization", normalization_,
-                       "Rate derivatives per q*L/V (L/V) or q*L/2V (L/2V)");
+  results_
+      ->add_option("--normalization", normalization_,
+                   "Rate derivatives per q*L/V (L/V) or q*L/2V (L/2V)")
+      ->type_name(ChoiceValue({"L/V", "L/2V"}));
+  results_->footer(
+      "Examples:\n"
+      "  dynderiv results c-000012\n"
+      "  dynderiv results c-000012 --normalization L/2V --json");
 
   history_ = add("history", "The time history of a case");
   history_->add_option("id", id_, "Case id")->required();
@@ -129,11 +157,17 @@ RemoteCommands::RemoteCommands(CLI::App& app) {
       ->delimiter(',');
   history_->add_option("--stride", stride_, "Every N-th step");
   history_->add_flag("--csv", csv_, "CSV (default: aligned columns)");
+  history_->footer(
+      "Examples:\n"
+      "  dynderiv history c-000012 --channels t,alpha_deg,Cm --csv > h.csv\n"
+      "  dynderiv history c-000012 --stride 8");
 
   query_ = add("query", "Search the derivative database");
-  query_->add_option("--family", family_,
-                     "SHARP_CONE, BLUNT_CONE, OGIVE_CYLINDER, PROFILE or "
-                     "SECTION");
+  query_
+      ->add_option("--family", family_,
+                   "SHARP_CONE, BLUNT_CONE, OGIVE_CYLINDER, PROFILE or "
+                   "SECTION")
+      ->type_name(ChoiceValue(EnumWords(v1::GeometryFamily_descriptor())));
   query_->add_option("--mach", mach_, "Range lo:hi (either end may be open)");
   query_->add_option("--alpha", alpha_, "Mean incidence range, degrees");
   query_->add_option("--k", k_, "Reduced frequency range");
@@ -147,10 +181,23 @@ RemoteCommands::RemoteCommands(CLI::App& app) {
   query_->add_flag("--converged-only", converged_only_,
                    "Only results whose iterations converged (quality "
                    "ITERATIONS_CONVERGED)");
-  query_->add_option("--normalization", normalization_, "L/V or L/2V");
+  query_->add_option("--normalization", normalization_, "L/V or L/2V")
+      ->type_name(ChoiceValue({"L/V", "L/2V"}));
   query_->add_option("--limit", limit_, "At most this many rows (default 50)");
+  query_->footer(
+      "Examples:\n"
+      "  dynderiv query --family OGIVE_CYLINDER --mach 2.4:2.6 --name "
+      "Cm_q_plus_alphadot\n"
+      "  dynderiv query --family SECTION --cg 0.3:0.4 --k 0.2 --method "
+      "integral --converged-only --json\n"
+      "  dynderiv query --param ogive_cylinder.total_length_calibers=9 --mach "
+      "2: --normalization L/2V --limit 500");
 
   health_ = add("health", "Ask the daemon whether it is serving");
+  health_->footer(
+      "Examples:\n"
+      "  dynderiv health\n"
+      "  dynderiv health --server cfd1:50051 --tls-ca ca.pem --json");
 }
 
 int RemoteCommands::RunParsed(std::ostream& out, std::ostream& err) {

@@ -12,6 +12,7 @@
 #include "absl/strings/str_format.h"
 #include "client/error_output.h"
 #include "client/exit_code.h"
+#include "client/option_hints.h"
 #include "client/output_directory.h"
 #include "client/result_json.h"
 #include "solver/grid/vtk_writer.h"
@@ -181,10 +182,12 @@ CLI::App* AddRunCommand(CLI::App& app, RunFlags& flags) {
   CLI::App* cmd = app.add_subcommand(
       "run", "Run a case locally: steady, rotary, pitch, plunge, flap or free");
   cmd->add_option("case", flags.case_file, "Case file (JSON CaseSpec)")
-      ->required();
+      ->required()
+      ->type_name(kFileValue);
   cmd->add_option("--out", flags.out_dir,
                   "Write history.csv, checkpoint.bin, result.json (and "
-                  "residuals.csv, flow.vts for steady cases) here");
+                  "residuals.csv, flow.vts for steady cases) here")
+      ->type_name(kDirectoryValue);
   cmd->add_flag("--resume", flags.resume,
                 "Continue an unsteady run from --out DIR/checkpoint.bin");
   cmd->add_option("--threads", flags.threads,
@@ -197,6 +200,14 @@ CLI::App* AddRunCommand(CLI::App& app, RunFlags& flags) {
                   "Unsteady runs: write the flow every N steps as --out "
                   "DIR/flow_NNNNNN.vts with a flow.pvd index (0: never)");
   cmd->add_flag("--quiet", flags.quiet, "No progress on stderr");
+  cmd->footer(
+      "Examples:\n"
+      "  dynderiv run cases/demo.json --out out/demo\n"
+      "  dynderiv run cases/demo.json --out out/demo --resume\n"
+      "  dynderiv run cases/sharp_cone_10deg_m2.5_steady.json --out out/cone "
+      "--threads 2 --progress-every 50\n"
+      "  dynderiv run cases/sections/biconvex2_m2_h0.25_pitch.json --out "
+      "out/pitch --vtk-every 8 --quiet");
   return cmd;
 }
 

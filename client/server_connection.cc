@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "client/option_hints.h"
 #include "dynderiv/v1/wire_compat.pb.h"
 
 namespace dynderiv::client {
@@ -27,7 +28,8 @@ void AddConnectionFlags(CLI::App& cmd, ConnectionFlags& flags) {
                  "Bearer token (default $DYNDERIV_TOKEN)");
   cmd.add_option("--tls-ca", flags.tls_ca,
                  "PEM file of the CA that signed the daemon's certificate: "
-                 "connect with TLS");
+                 "connect with TLS")
+      ->type_name(kFileValue);
   cmd.add_option("--timeout", flags.timeout_s,
                  "Seconds a call may take (default 60)");
   cmd.add_flag("--json", flags.json, "JSON output (proto field names)");

@@ -36,3 +36,10 @@ add_test(NAME python_notebook_test
           $<TARGET_FILE:dynderivd> ${CMAKE_CURRENT_BINARY_DIR}/scratch)
 set_tests_properties(python_package_test python_notebook_test PROPERTIES
   LABELS e2e TIMEOUT 900)
+
+# Shell completion (bash, zsh) driven in the real shells, and the examples
+# in every subcommand's --help.
+add_test(NAME completion_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.py
+          $<TARGET_FILE:dynderiv> ${CMAKE_CURRENT_BINARY_DIR}/scratch)
+set_tests_properties(completion_test PROPERTIES LABELS e2e TIMEOUT 120)
