@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(DYNDERIV_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(DYNDERIV_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(DYNDERIV_FUZZ "Build the fuzz targets with libFuzzer (clang)" OFF)
 option(DYNDERIV_BUILD_TESTS "Build tests and benchmarks" ON)
 
 include(cmake/DynderivOptions.cmake)

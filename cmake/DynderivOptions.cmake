@@ -13,3 +13,11 @@ if(DYNDERIV_SANITIZE)
     -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   target_link_options(dynderiv_options INTERFACE -fsanitize=address,undefined)
 endif()
+if(DYNDERIV_FUZZ)
+  # Coverage for libFuzzer in every library; the fuzz targets themselves
+  # link -fsanitize=fuzzer (tests/fuzz/CMakeLists.txt).
+  target_compile_options(dynderiv_options INTERFACE
+    -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+    -fno-sanitize-recover=undefined)
+  target_link_options(dynderiv_options INTERFACE -fsanitize=address,undefined)
+endif()

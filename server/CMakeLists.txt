@@ -21,6 +21,7 @@ add_library(dynderiv_server
   event_hub.cc
   grpc_status.cc
   history_store.cc
+  instance_lock.cc
   prepared_cases.cc
   request_checks.cc
   schema.cc

@@ -1,6 +1,7 @@
 #include "server/connection_pool.h"
 
 #include "server/schema.h"
+#include "server/server_log.h"
 #include "solver/status/status_macros.h"
 
 namespace dynderiv::server {
@@ -52,7 +53,14 @@ absl::Status ConnectionPool::Write(
   absl::Status s;
   {
     std::lock_guard<std::mutex> lock(write_mu_);
-    s = db->WriteTransaction([&] { return body(*db); });
+    // Each try waits out the busy timeout; the transaction was rolled back,
+    // so `body` runs again from the start. A write is delayed, never lost.
+    for (int attempt = 1;; ++attempt) {
+      s = db->WriteTransaction([&] { return body(*db); });
+      if (!absl::IsUnavailable(s)) break;
+      LogWarning("another process holds the write lock of ", path_, " (try ",
+                 attempt, "): ", s.message(), "; waiting");
+    }
   }
   Return(std::move(db));
   return s;

@@ -52,6 +52,9 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(
     return absl::InternalError(absl::StrCat("data_dir ", config.data_dir,
                                             ": cannot create: ", ec.message()));
   }
+  ASSIGN_OR_RETURN(InstanceLock lock,
+                   InstanceLock::Acquire(config.db, config.data_dir));
+  d->lock_ = std::make_unique<InstanceLock>(std::move(lock));
   ASSIGN_OR_RETURN(auto pool, ConnectionPool::Open(config.db));
   d->pool_ = std::move(pool);
   d->cases_ = std::make_unique<CaseStore>(*d->pool_);

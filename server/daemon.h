@@ -16,6 +16,7 @@
 #include "server/derivative_store.h"
 #include "server/event_hub.h"
 #include "server/history_store.h"
+#include "server/instance_lock.h"
 #include "server/token_auth.h"
 #include "server/web_api.h"
 #include "server/web_report_server.h"
@@ -48,6 +49,8 @@ class Daemon {
   Daemon() = default;
 
   DaemonConfig config_;
+  // Declared first of the resources, so released after all of them.
+  std::unique_ptr<InstanceLock> lock_;
   std::string address_;
   std::unique_ptr<ConnectionPool> pool_;
   std::unique_ptr<CaseStore> cases_;

@@ -13,6 +13,10 @@ absl::Status SqliteError(sqlite3* db, absl::string_view what) {
   // A constraint is the caller's conflict; anything else is the store's.
   if ((code & 0xff) == SQLITE_CONSTRAINT) return absl::AlreadyExistsError(text);
   if ((code & 0xff) == SQLITE_FULL) return absl::ResourceExhaustedError(text);
+  // Another process holds the write lock past the busy timeout: try again.
+  if ((code & 0xff) == SQLITE_BUSY || (code & 0xff) == SQLITE_LOCKED) {
+    return absl::UnavailableError(text);
+  }
   return absl::InternalError(text);
 }
 

@@ -87,6 +87,11 @@ absl::Status RangeOf(const Params& q, const std::string& key, v1::Range* r) {
 
 }  // namespace
 
+std::string ReplyText(const WebReply& reply) {
+  return reply.body.dump(-1, ' ', false,
+                         nlohmann::json::error_handler_t::replace);
+}
+
 WebReply ErrorReply(const absl::Status& status) {
   int code = 500;
   switch (status.code()) {

@@ -54,6 +54,10 @@ class WebApi {
 // 200 for OK, else the HTTP status of `status`'s code with its message.
 WebReply ErrorReply(const absl::Status& status);
 
+// The reply's body as sent. Bytes that are not UTF-8 (a message quoting a
+// bad parameter) become U+FFFD instead of failing the reply.
+std::string ReplyText(const WebReply& reply);
+
 }  // namespace dynderiv::server
 
 #endif  // DYNDERIV_SERVER_WEB_API_H_

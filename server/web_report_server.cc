@@ -14,7 +14,7 @@ using Params = std::multimap<std::string, std::string>;
 
 void Send(httplib::Response& res, const WebReply& reply) {
   res.status = reply.status;
-  res.set_content(reply.body.dump(), "application/json");
+  res.set_content(ReplyText(reply), "application/json");
 }
 
 }  // namespace
