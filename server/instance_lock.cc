@@ -31,8 +31,8 @@ std::string HolderOf(int fd) {
 absl::StatusOr<int> LockFile(const std::string& path, const std::string& what) {
   const int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0) {
-    return absl::InternalError(absl::StrCat("cannot create the lock file ",
-                                            path, ": ", std::strerror(errno)));
+    return absl::InternalError(absl::StrCat("cannot open the lock file ", path,
+                                            ": ", std::strerror(errno)));
   }
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     const int error = errno;

@@ -4,7 +4,9 @@
 #include <sched.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
+#include <functional>
 #include <thread>
 
 #include "absl/strings/str_cat.h"
@@ -20,6 +22,14 @@
 
 namespace dynderiv::server {
 namespace {
+
+// Whether a failed store write may succeed later: space freed, the
+// filesystem writable again, a lock released. A refused transition (the
+// case gone, or in another state) will not.
+bool StoreMayRecover(const absl::Status& s) {
+  return absl::IsResourceExhausted(s) || absl::IsInternal(s) ||
+         absl::IsUnavailable(s);
+}
 
 namespace fs = std::filesystem;
 
@@ -111,6 +121,11 @@ void WorkerPool::Join() {
 size_t WorkerPool::running() const {
   std::lock_guard<std::mutex> lock(mu_);
   return running_.size();
+}
+
+bool WorkerPool::Draining() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return draining_;
 }
 
 void WorkerPool::Work() {
@@ -228,25 +243,44 @@ void WorkerPool::RunOne(int64_t id) {
   };
 
   auto response = execute();
-  absl::StatusOr<v1::CaseEvent> event = absl::UnknownError("");
   bool finished = true;
+  std::function<absl::StatusOr<v1::CaseEvent>()> record;
   if (response.ok()) {
-    event = cases_.Succeed(id, *response);
+    record = [&] { return cases_.Succeed(id, *response); };
     LogInfo(name, ": succeeded");
   } else if (absl::IsCancelled(response.status()) && running->drain) {
-    event = cases_.Transition(id, v1::QUEUED);
+    record = [&] { return cases_.Transition(id, v1::QUEUED); };
     finished = false;
     LogInfo(name, ": checkpointed and requeued for the next start");
   } else if (absl::IsCancelled(response.status())) {
-    event = cases_.Transition(id, v1::CANCELLED, running->reason);
+    record = [&] {
+      return cases_.Transition(id, v1::CANCELLED, running->reason);
+    };
     LogInfo(name, ": cancelled (", running->reason, ")");
   } else {
-    event = cases_.Transition(id, v1::FAILED,
-                              std::string(response.status().message()));
+    record = [&] {
+      return cases_.Transition(id, v1::FAILED,
+                               std::string(response.status().message()));
+    };
     LogWarning(name, ": failed: ", response.status());
   }
-  if (!event.ok())
-    LogError(name, ": cannot record the outcome: ", event.status());
+  // The outcome must land, or the store would show the case RUNNING with
+  // no worker until the next start. A full disk (or a read-only store)
+  // that failed the run fails this write too: try again until there is
+  // room. A drain stops trying; the next start requeues the case.
+  absl::StatusOr<v1::CaseEvent> event = record();
+  for (auto wait = std::chrono::milliseconds(500);
+       !event.ok() && StoreMayRecover(event.status()) && !Draining();
+       wait = std::min(2 * wait, std::chrono::milliseconds(10000))) {
+    LogError(name, ": cannot record the outcome (", event.status(),
+             "); trying again in ", wait.count(), " ms");
+    std::this_thread::sleep_for(wait);
+    event = record();
+  }
+  if (!event.ok()) {
+    LogError(name, ": cannot record the outcome: ", event.status(),
+             "; the next start requeues it");
+  }
   if (finished) {
     std::error_code ec;
     fs::remove_all(dir, ec);

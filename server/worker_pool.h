@@ -71,6 +71,7 @@ class WorkerPool {
   };
   void Work();
   void RunOne(int64_t id);
+  bool Draining() const;
 
   CaseQueue& queue_;
   CaseStore& cases_;

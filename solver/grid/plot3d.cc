@@ -90,13 +90,15 @@ absl::StatusOr<std::vector<StructuredBlock>> AllocateBlocks(
           "grid)",
           path, b, ni, nj, nk));
     }
-    points += ni * nj * nk;
-    if (points > max_points || points < 0) {
+    // Each dimension fits 31 bits, so ni·nj cannot overflow; ni·nj·nk can.
+    const int64_t plane = ni * nj;
+    if (plane > max_points - points || nk > (max_points - points) / plane) {
       return absl::InvalidArgumentError(absl::StrFormat(
           "%s: the grid has more than the configured maximum of %d points "
           "(at block %d)",
           path, max_points, b));
     }
+    points += plane * nk;
   }
   for (int64_t b = 0; b < count; ++b) {
     blocks.emplace_back(int(dims[3 * b]), int(dims[3 * b + 1]),

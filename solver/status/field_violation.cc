@@ -1,5 +1,7 @@
 #include "solver/status/field_violation.h"
 
+#include <cstdint>
+
 #include "absl/strings/cord.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
@@ -12,6 +14,48 @@ namespace {
 constexpr char kPayloadUrl[] =
     "type.googleapis.com/dynderiv.v1.FieldViolations";
 
+// `text` with every byte that does not start a well-formed UTF-8 sequence
+// (RFC 3629: no overlongs, surrogates or code points past U+10FFFF)
+// replaced by U+FFFD. A violation quotes what the user sent, and protobuf
+// refuses to parse a string field that is not UTF-8: the violations would
+// be lost on the way to the client.
+std::string ValidUtf8(absl::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  size_t i = 0;
+  while (i < text.size()) {
+    const auto c = static_cast<unsigned char>(text[i]);
+    size_t length = 0;
+    uint32_t low = 0;
+    if (c < 0x80) {
+      length = 1;
+    } else if (c >= 0xC2 && c <= 0xDF) {
+      length = 2, low = 0x80;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      length = 3, low = 0x800;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      length = 4, low = 0x10000;
+    }
+    bool ok = length > 0 && i + length <= text.size();
+    uint32_t code = length == 1 ? c : c & (0x7F >> length);
+    for (size_t k = 1; ok && k < length; ++k) {
+      const auto next = static_cast<unsigned char>(text[i + k]);
+      ok = (next & 0xC0) == 0x80;
+      code = (code << 6) | (next & 0x3F);
+    }
+    ok = ok && code >= low && code <= 0x10FFFF &&
+         !(code >= 0xD800 && code <= 0xDFFF);
+    if (ok) {
+      out.append(text.data() + i, length);
+      i += length;
+    } else {
+      out.append("\xEF\xBF\xBD");
+      ++i;
+    }
+  }
+  return out;
+}
+
 std::string Describe(const FieldViolation& v) {
   if (v.value.empty()) return absl::StrCat(v.path, ": ", v.allowed);
   return absl::StrCat(v.path, " = ", v.value, ": ", v.allowed);
@@ -20,7 +64,9 @@ std::string Describe(const FieldViolation& v) {
 absl::Status WithPayload(const std::vector<FieldViolation>& list) {
   v1::FieldViolations payload;
   std::vector<std::string> lines;
-  for (const FieldViolation& v : list) {
+  for (const FieldViolation& given : list) {
+    const FieldViolation v{ValidUtf8(given.path), ValidUtf8(given.value),
+                           ValidUtf8(given.allowed)};
     auto* p = payload.add_violations();
     p->set_path(v.path);
     p->set_value(v.value);

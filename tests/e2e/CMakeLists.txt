@@ -13,6 +13,10 @@ add_test(NAME durability_e2e_test
 add_test(NAME store_safety_e2e_test
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/store_safety_e2e_test.py
           $<TARGET_FILE:dynderivd> ${DYNDERIV_E2E_SCRATCH})
+# Needs root: it mounts a small tmpfs to fill up and remount read-only.
+add_test(NAME disk_full_e2e_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_e2e_test.py
+          $<TARGET_FILE:dynderivd> ${DYNDERIV_E2E_SCRATCH})
 add_test(NAME web_api_e2e_test
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/web_api_e2e_test.py
           $<TARGET_FILE:dynderivd> ${DYNDERIV_E2E_SCRATCH})
@@ -20,6 +24,6 @@ add_test(NAME concurrency_e2e_test
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/concurrency_e2e_test.py
           $<TARGET_FILE:dynderivd> ${DYNDERIV_E2E_SCRATCH} 20)
 set_tests_properties(service_e2e_test bad_input_e2e_test durability_e2e_test
-  store_safety_e2e_test
+  store_safety_e2e_test disk_full_e2e_test
   web_api_e2e_test concurrency_e2e_test PROPERTIES LABELS e2e TIMEOUT 600
   ENVIRONMENT "DYNDERIV_PYTHON_STUBS=${CMAKE_BINARY_DIR}/python")

@@ -3,6 +3,7 @@ add_library(dynderiv_test_support ../support/cli_run.cc
 target_link_libraries(dynderiv_test_support PUBLIC dynderiv_solver GTest::gtest
   PRIVATE dynderiv_options)
 
+add_subdirectory(status)
 add_subdirectory(numerics)
 add_subdirectory(ident)
 add_subdirectory(geometry)
