@@ -13,10 +13,12 @@ add_test(NAME durability_e2e_test
 add_test(NAME store_safety_e2e_test
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/store_safety_e2e_test.py
           $<TARGET_FILE:dynderivd> ${DYNDERIV_E2E_SCRATCH})
-# Needs root: it mounts a small tmpfs to fill up and remount read-only.
+# Needs root: it mounts a small tmpfs to fill up and remount read-only
+# (reported as skipped where it cannot).
 add_test(NAME disk_full_e2e_test
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/disk_full_e2e_test.py
           $<TARGET_FILE:dynderivd> ${DYNDERIV_E2E_SCRATCH})
+set_tests_properties(disk_full_e2e_test PROPERTIES SKIP_RETURN_CODE 77)
 add_test(NAME web_api_e2e_test
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/web_api_e2e_test.py
           $<TARGET_FILE:dynderivd> ${DYNDERIV_E2E_SCRATCH})

@@ -14,7 +14,6 @@ Needs root (mount -t tmpfs), as CI's machine has.
 
     disk_full_e2e_test.py DYNDERIVD SCRATCH
 """
-import os
 import pathlib
 import shutil
 import sqlite3
@@ -22,7 +21,7 @@ import subprocess
 import sys
 
 from daemon_harness import (Daemon, DynderivError, check, derivative_map,
-                            fail, tiny_case, wait_for)
+                            tiny_case, wait_for)
 
 DAEMON, SCRATCH = sys.argv[1], pathlib.Path(sys.argv[2]) / "disk_full_e2e"
 FS_MB = 16
@@ -33,8 +32,10 @@ def mount(fs, *options):
                         ",".join((f"size={FS_MB}m",) + options), "tmpfs",
                         str(fs)], capture_output=True, text=True)
     if r.returncode != 0:
-        fail(f"cannot mount a {FS_MB} MB tmpfs at {fs} (this test needs "
-             f"root): {r.stderr.strip()}")
+        # ctest reports exit 77 as "Skipped" (SKIP_RETURN_CODE), not passed.
+        print(f"SKIPPED: cannot mount a {FS_MB} MB tmpfs at {fs} (this test "
+              f"needs root): {r.stderr.strip()}", flush=True)
+        sys.exit(77)
 
 
 def remount(fs, mode):

@@ -32,7 +32,7 @@ import time
 sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1] / "e2e"))
 
 from daemon_harness import (Daemon, check, check_contiguous,  # noqa: E402
-                            derivative_map, fail, tiny_case)
+                            derivative_map, tiny_case)
 import dynderiv_client as dc  # noqa: E402
 
 # Four distinct specs (the moment centre changes every number), each small.
