@@ -1,5 +1,7 @@
 #include "server/sqlite_db.h"
 
+#include <algorithm>
+
 #include "absl/strings/str_cat.h"
 #include "solver/status/status_macros.h"
 
@@ -133,6 +135,12 @@ absl::Status Database::Exec(const char* sql) {
 absl::StatusOr<Statement*> Database::Prepare(const std::string& sql) {
   auto it = statements_.find(sql);
   if (it == statements_.end()) {
+    if (statements_.size() >= kMaxCachedStatements) {
+      std::erase_if(statements_, [this](const auto& entry) {
+        return std::find(in_use_.begin(), in_use_.end(), entry.second.get()) ==
+               in_use_.end();
+      });
+    }
     sqlite3_stmt* stmt = nullptr;
     if (sqlite3_prepare_v3(db_, sql.c_str(), int(sql.size()),
                            SQLITE_PREPARE_PERSISTENT, &stmt,

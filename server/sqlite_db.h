@@ -67,8 +67,13 @@ class Database {
 
   absl::Status Exec(const char* sql);
   // The cached statement for `sql`, reset. REQUIRES: the previous use of
-  // the same statement has finished.
+  // the same statement has finished. The queries build their SQL from the
+  // filters given (an IN list per repeated filter), so the shapes a client
+  // can ask for are many: past kMaxCachedStatements the statements not in
+  // use are dropped, and the cache cannot grow without bound.
   absl::StatusOr<Statement*> Prepare(const std::string& sql);
+  static constexpr size_t kMaxCachedStatements = 256;
+  size_t cached_statements() const { return statements_.size(); }
 
   // Runs `body` inside BEGIN IMMEDIATE … COMMIT; a failing body (or
   // commit) rolls back. The write lock is taken up front, so two writers
