@@ -85,7 +85,9 @@ def _range(value, field):
 def _spec_message(spec):
     """A CaseSpec from a dict, a JSON text or a path to a case file."""
     if isinstance(spec, case_pb2.CaseSpec):
-        return spec
+        copy = case_pb2.CaseSpec()
+        copy.CopyFrom(spec)  # submit adds tags: never to the caller's message
+        return copy
     if isinstance(spec, os.PathLike) or (
             isinstance(spec, str) and not spec.lstrip().startswith("{")):
         path = pathlib.Path(spec)

@@ -10,6 +10,8 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 import datetime
 
+from google.protobuf import json_format
+
 from ._stubs import case_pb2, service_pb2
 
 FINISHED_STATES = ("SUCCEEDED", "FAILED", "CANCELLED")
@@ -106,7 +108,6 @@ class Case:
 
     @classmethod
     def from_proto(cls, c, existing=False):
-        from google.protobuf import json_format
         spec = json_format.MessageToDict(c.spec,
                                          preserving_proto_field_name=True)
         return cls(c.id, c.spec.name, _STATE_NAME(c.state), spec, c.spec_hash,
