@@ -4,6 +4,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "solver/numerics/gauss_legendre.h"
 
@@ -14,10 +15,37 @@ struct Loads {
   double cn = 0.0, cm = 0.0;
 };
 
+// The quadrature nodes along the meridian: three-point Gauss–Legendre on
+// each of 200 equal arcs. They are the same for every azimuth and every
+// perturbed flow, so they are found once (AtArc searches the contour, and
+// calling it per azimuth made this a fifth of a submission's resolve time).
+struct ArcNode {
+  geometry::MeridianPoint point;
+  double weight = 0.0;
+};
+
+std::vector<ArcNode> ArcNodes(const geometry::BodyOfRevolution& body) {
+  constexpr int kPieces = 200;
+  static constexpr double kNodes[3] = {-0.7745966692414834, 0.0,
+                                       0.7745966692414834};
+  static constexpr double kWeights[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
+  const double h = body.ArcLength() / kPieces;
+  std::vector<ArcNode> nodes;
+  nodes.reserve(3 * kPieces);
+  for (int piece = 0; piece < kPieces; ++piece) {
+    const double mid = (piece + 0.5) * h;
+    for (int g = 0; g < 3; ++g) {
+      nodes.push_back(
+          {body.AtArc(mid + 0.5 * h * kNodes[g]), 0.5 * h * kWeights[g]});
+    }
+  }
+  return nodes;
+}
+
 // CN and Cm (per Sref, Lref) in body axes for a freestream of unit speed at
 // angle of attack `alpha` and a pitch rate q (nondimensional by Lref, V∞).
-Loads Integrate(const geometry::BodyOfRevolution& body, double cp_max,
-                double alpha, double q, const ReferenceFrame& f) {
+Loads Integrate(const std::vector<ArcNode>& nodes, double cp_max, double alpha,
+                double q, const ReferenceFrame& f) {
   constexpr int kAround = 256;
   const double lref = f.length;
   const Eigen::Vector3d wind(std::cos(alpha), 0.0, std::sin(alpha));
@@ -30,31 +58,17 @@ Loads Integrate(const geometry::BodyOfRevolution& body, double cp_max,
   for (int m = 0; m < kAround; ++m) {
     const double phi = (m + 0.5) * dphi;
     const double sn = std::sin(phi), cs = std::cos(phi);
-    // The integrand of the arc integral: force and moment per unit arc.
-    auto element = [&](double s, Eigen::Vector3d* df, Eigen::Vector3d* dm) {
-      const geometry::MeridianPoint p = body.AtArc(s);
+    for (const ArcNode& node : nodes) {
+      const geometry::MeridianPoint& p = node.point;
       const Eigen::Vector3d x(p.x, p.r * sn, p.r * cs);
       const Eigen::Vector3d n(p.normal_x, p.normal_r * sn, p.normal_r * cs);
       const Eigen::Vector3d relative = wind - omega.cross(x - centre);
       const double impact = -relative.dot(n);
       const double cp = impact > 0.0 ? cp_max * impact * impact : 0.0;
-      *df = -cp * n * p.r * dphi;
-      *dm = (x - centre).cross(*df);
-    };
-    const double length = body.ArcLength();
-    constexpr int kPieces = 200;
-    const double h = length / kPieces;
-    static constexpr double kNodes[3] = {-0.7745966692414834, 0.0,
-                                         0.7745966692414834};
-    static constexpr double kWeights[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
-    for (int piece = 0; piece < kPieces; ++piece) {
-      const double mid = (piece + 0.5) * h;
-      for (int g = 0; g < 3; ++g) {
-        Eigen::Vector3d df, dm;
-        element(mid + 0.5 * h * kNodes[g], &df, &dm);
-        force += 0.5 * h * kWeights[g] * df;
-        moment += 0.5 * h * kWeights[g] * dm;
-      }
+      const Eigen::Vector3d df = -cp * n * p.r * dphi;
+      const Eigen::Vector3d dm = (x - centre).cross(df);
+      force += node.weight * df;
+      moment += node.weight * dm;
     }
   }
   return {force.z() / f.area, moment.y() / (f.area * lref)};
@@ -78,10 +92,11 @@ TheoryEstimate NewtonianEstimate(const geometry::BodyOfRevolution& body,
   const double cp_max = StagnationPressureCoefficient(mach, gamma);
   constexpr double kAlpha = 1e-3;  // radians
   constexpr double kRate = 1e-3;   // q·Lref/V∞
-  const Loads ap = Integrate(body, cp_max, kAlpha, 0.0, frame);
-  const Loads am = Integrate(body, cp_max, -kAlpha, 0.0, frame);
-  const Loads qp = Integrate(body, cp_max, 0.0, kRate, frame);
-  const Loads qm = Integrate(body, cp_max, 0.0, -kRate, frame);
+  const std::vector<ArcNode> nodes = ArcNodes(body);
+  const Loads ap = Integrate(nodes, cp_max, kAlpha, 0.0, frame);
+  const Loads am = Integrate(nodes, cp_max, -kAlpha, 0.0, frame);
+  const Loads qp = Integrate(nodes, cp_max, 0.0, kRate, frame);
+  const Loads qm = Integrate(nodes, cp_max, 0.0, -kRate, frame);
   TheoryEstimate e;
   e.theory = "newtonian";
   AddDerivative(e, "CN_alpha", (ap.cn - am.cn) / (2 * kAlpha), false);
