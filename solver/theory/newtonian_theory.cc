@@ -1,12 +1,8 @@
 #include "solver/theory/newtonian_theory.h"
 
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 #include <vector>
-
-#include "solver/numerics/gauss_legendre.h"
 
 namespace dynderiv::theory {
 namespace {
@@ -18,7 +14,7 @@ struct Loads {
 // The quadrature nodes along the meridian: three-point Gauss–Legendre on
 // each of 200 equal arcs. They are the same for every azimuth and every
 // perturbed flow, so they are found once (AtArc searches the contour, and
-// calling it per azimuth made this a fifth of a submission's resolve time).
+// calling it per azimuth doubled the time to resolve a body case).
 struct ArcNode {
   geometry::MeridianPoint point;
   double weight = 0.0;
@@ -44,34 +40,39 @@ std::vector<ArcNode> ArcNodes(const geometry::BodyOfRevolution& body) {
 
 // CN and Cm (per Sref, Lref) in body axes for a freestream of unit speed at
 // angle of attack `alpha` and a pitch rate q (nondimensional by Lref, V∞).
+// The flow is symmetric about the pitch plane, so the azimuths φ and 2π − φ
+// carry the same normal force and pitching moment: half the circle, doubled.
+// Written in scalars for the two components wanted: every submission
+// resolves this, and sanitized or unoptimized builds (the fuzzer) pay for
+// each small-vector temporary.
 Loads Integrate(const std::vector<ArcNode>& nodes, double cp_max, double alpha,
                 double q, const ReferenceFrame& f) {
   constexpr int kAround = 256;
   const double lref = f.length;
-  const Eigen::Vector3d wind(std::cos(alpha), 0.0, std::sin(alpha));
-  // ω in body axes: nose-up is +y (ŷ × (−x̂) = +ẑ), per unit time Lref/V∞.
-  const Eigen::Vector3d omega(0.0, q / lref, 0.0);
-  const Eigen::Vector3d centre(f.moment_x, 0.0, 0.0);
-  Eigen::Vector3d force = Eigen::Vector3d::Zero();
-  Eigen::Vector3d moment = Eigen::Vector3d::Zero();
+  const double wind_x = std::cos(alpha), wind_z = std::sin(alpha);
+  // ω = (0, q/Lref, 0) in body axes: nose-up is +y (ŷ × (−x̂) = +ẑ).
+  const double omega = q / lref;
+  double force_z = 0.0, moment_y = 0.0;
   const double dphi = 2.0 * std::numbers::pi / kAround;
-  for (int m = 0; m < kAround; ++m) {
-    const double phi = (m + 0.5) * dphi;
-    const double sn = std::sin(phi), cs = std::cos(phi);
+  for (int m = 0; m < kAround / 2; ++m) {
+    const double cs = std::cos((m + 0.5) * dphi);
     for (const ArcNode& node : nodes) {
       const geometry::MeridianPoint& p = node.point;
-      const Eigen::Vector3d x(p.x, p.r * sn, p.r * cs);
-      const Eigen::Vector3d n(p.normal_x, p.normal_r * sn, p.normal_r * cs);
-      const Eigen::Vector3d relative = wind - omega.cross(x - centre);
-      const double impact = -relative.dot(n);
-      const double cp = impact > 0.0 ? cp_max * impact * impact : 0.0;
-      const Eigen::Vector3d df = -cp * n * p.r * dphi;
-      const Eigen::Vector3d dm = (x - centre).cross(df);
-      force += node.weight * df;
-      moment += node.weight * dm;
+      // Arm from the moment centre and the outward normal; their y parts
+      // drop out of both wanted components.
+      const double dx = p.x - f.moment_x, dz = p.r * cs;
+      const double nx = p.normal_x, nz = p.normal_r * cs;
+      // Flow relative to the surface: wind − ω × arm.
+      const double rel_x = wind_x - omega * dz, rel_z = wind_z + omega * dx;
+      const double impact = -(rel_x * nx + rel_z * nz);
+      if (impact <= 0.0) continue;  // shadowed: Newtonian cp = 0
+      const double scale = -cp_max * impact * impact * p.r * dphi;
+      const double df_x = scale * nx, df_z = scale * nz;
+      force_z += node.weight * df_z;
+      moment_y += node.weight * (dz * df_x - dx * df_z);
     }
   }
-  return {force.z() / f.area, moment.y() / (f.area * lref)};
+  return {2.0 * force_z / f.area, 2.0 * moment_y / (f.area * lref)};
 }
 
 }  // namespace

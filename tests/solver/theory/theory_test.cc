@@ -70,6 +70,16 @@ TEST(NewtonianTest, ConeLoadsAndCentreOfPressure) {
   // the apex the whole body lies aft, so the rate damps (Cmq < 0).
   EXPECT_EQ(n.at("Cm_q_plus_alphadot"), n.at("Cm_q"));
   EXPECT_LT(n.at("Cm_q"), 0.0);
+  // On the cone a pitch rate q about the apex makes the impact angle
+  // sinδ − (q/Lref)·x·cosφ/cosδ, a local incidence q·x/(Lref cos²δ): the
+  // α integrals weighted by x once more give CNq = CNα·2L/(3 cos²δ Lref)
+  // and Cmq = Cmα·3L/(4 cos²δ Lref).
+  EXPECT_NEAR(n.at("CN_q"),
+              n.at("CN_alpha") * 2.0 * length / (3.0 * c2 * f.length),
+              2e-4 * std::abs(n.at("CN_q")));
+  EXPECT_NEAR(n.at("Cm_q"),
+              n.at("Cm_alpha") * 3.0 * length / (4.0 * c2 * f.length),
+              2e-4 * std::abs(n.at("Cm_q")));
 }
 
 TEST(NewtonianTest, PitotPressureLimits) {
