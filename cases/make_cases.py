@@ -18,9 +18,10 @@ import pathlib
 
 HERE = pathlib.Path(__file__).resolve().parent
 
-ANSR_NUMERICS = {"scheme": "nnd", "cfl": 20, "steps_per_cycle": 48,
-                 "max_inner_iterations": 60, "inner_residual_drop": 2.5,
-                 "steady_residual_drop": 5, "steady_max_iterations": 3000}
+# Only the temporal resolution is the case's own: the inner iterations run
+# on the defaults (round 1 loosened them here to 2.5 orders, which the
+# defaults' converged inner iterations no longer need; docs/inner_solver.md).
+ANSR_NUMERICS = {"steps_per_cycle": 48}
 ANSR_CG = {5: [2.5, 3.0, 3.5], 9: [5.0, 5.32, 6.0]}
 
 
@@ -62,9 +63,7 @@ def section_cases():
                                  "thickness_ratio": 0.02, "chord": 1.0}},
         "grid": {"axial": 96, "normal": 48, "wall_spacing": 0.004},
         "flow": {"mach": 2.0},
-        "numerics": {"steps_per_cycle": 32, "cfl": 20,
-                     "max_inner_iterations": 100, "inner_residual_drop": 3,
-                     "steady_residual_drop": 8, "steady_max_iterations": 4000},
+        "numerics": {"steps_per_cycle": 32},
         "identification": {"min_cycles": 2, "max_cycles": 4},
     }
     harmonic = {"amplitude_deg": 1.0, "reduced_frequency": 0.1}
@@ -87,6 +86,26 @@ def section_cases():
                 case["numerics"] = dict(base["numerics"], time_step=0.5)
                 case["identification"] = {"methods": ["fit", "regression"]}
             write(HERE / "sections" / f"biconvex2_m2_h{h:g}_{key}.json", case)
+    # The inner-solver issue's two sections, on every default: a thin one at
+    # a low frequency (the out-of-phase loads are smallest there) and a
+    # diamond, whose converged damping OpenFOAM's rhoCentralDyMFoam also
+    # gives (docs/inner_solver.md).
+    for name, shape, ratio, amplitude, k in (
+            ("biconvex0.5_m3_h0.3_k0.05_pitch", "BICONVEX", 0.005, 0.5, 0.05),
+            ("diamond2_m3_h0.3_k0.2_pitch", "DIAMOND", 0.02, 1.0, 0.2)):
+        case = {
+            "name": f"{ratio * 100:g}% {shape.lower()}, M 3, pitch "
+                    f"{amplitude:g} deg about 0.3 c, k = {k:g}",
+            "tags": ["section", "verification", "linear-theory", "pitch",
+                     "inner-solver"],
+            "geometry": {"section": {"shape": shape,
+                                     "thickness_ratio": ratio, "chord": 1.0}},
+            "flow": {"mach": 3.0},
+            "reference": {"moment_center": {"x": 0.3}},
+            "motion": {"pitch": {"amplitude_deg": amplitude,
+                                 "reduced_frequency": k}},
+        }
+        write(HERE / "sections" / f"{name}.json", case)
 
 
 if __name__ == "__main__":

@@ -96,6 +96,24 @@ absl::Status PinRoundOneDualTimeOnStoredSpecs(Database& db) {
   });
 }
 
+// Cases stored before newton_krylov (with its switch from line-implicit
+// iterations) became the default inner solver ran the line-implicit one;
+// newton_krylov cases that left the switch out ran it at 0.8.
+absl::Status PinLineImplicitOnStoredSpecs(Database& db) {
+  return PinOnStoredSpecs(db, [](v1::CaseSpec& spec) {
+    v1::NumericsSpec* n = spec.mutable_numerics();
+    if (n->inner_solver().empty()) {
+      n->set_inner_solver("line_implicit");
+      return true;
+    }
+    if (n->inner_solver() == "newton_krylov" && !n->has_newton_switch()) {
+      n->set_newton_switch(0.8);
+      return true;
+    }
+    return false;
+  });
+}
+
 // Migration N takes user_version N-1 to N: its SQL, then its code. Append
 // only: a released migration is never edited.
 struct Migration {
@@ -204,6 +222,10 @@ ALTER TABLE derivatives ADD COLUMN unconverged_solves INTEGER NOT NULL
     // 5: numerics.step_start and inner_load_tolerance (issue 14): stored
     // cases started from Uⁿ, judged by the residual.
     {nullptr, &PinRoundOneDualTimeOnStoredSpecs},
+    // 6: newton_krylov became the default inner solver, its switch 0.9
+    // (issue 14): stored cases that left them out ran line_implicit, or
+    // newton_krylov at 0.8.
+    {nullptr, &PinLineImplicitOnStoredSpecs},
 };
 
 constexpr int kMigrationCount = sizeof(kMigrations) / sizeof(kMigrations[0]);

@@ -146,16 +146,24 @@ const std::vector<FieldDefault>& CaseDefaults() {
       {"numerics.limiter", S::kNnd, 0, "minmod", ""},
       {"numerics.limiter", S::kRoe, 0, "van_albada", ""},
       {"numerics.entropy_fix", S::kRoe, 0.1, "", ""},
-      {"numerics.inner_solver", S::kAlways, 0, "line_implicit", ""},
+      // Line-implicit iterations while they converge well, Newton–Krylov
+      // once they stall or would miss the cap: on the ANSR demo all 96 steps
+      // converge in 114 s against 95 of 96 in 138 s for line_implicit alone
+      // (its steady start too: 30 iterations against 122), and the
+      // 172k-cell ANSR grid, where line_implicit stalls below 3 orders,
+      // converges (docs/inner_solver.md).
+      {"numerics.inner_solver", S::kAlways, 0, "newton_krylov", ""},
       {"numerics.line_sweeps", S::kAlways, 2, "", ""},
       {"numerics.operator_refresh", S::kAlways, 10, "", ""},
       {"numerics.krylov_dimension", S::kNewtonKrylov, 10, "", ""},
       {"numerics.cfl_growth", S::kNewtonKrylov, 1, "", ""},
       {"numerics.cfl_max", S::kNewtonKrylov, 1000, "", ""},
-      // A tenth of an order an iteration: the line-implicit steps of the
-      // diamond and the demo never fall below it, the 172k-cell ANSR's
-      // and the stretched cone's do (docs/inner_solver.md).
-      {"numerics.newton_switch", S::kNewtonKrylov, 0.8, "", ""},
+      // A switch at 0.8 (a tenth of an order an iteration) took the demo's
+      // steps to Newton as they neared the target, where a Newton
+      // iteration's 3–4 Krylov vectors cost more than the line iterations
+      // left: 212 s against 114 s at 0.9. The goal (the rate would miss
+      // the cap) catches the slow steps either way (docs/inner_solver.md).
+      {"numerics.newton_switch", S::kNewtonKrylov, 0.9, "", ""},
       // The line-implicit solver's pseudo-time term limits its rate: on the
       // 0.5 % biconvex at Mach 3, k = 0.05, every step stopped at the cap
       // with CFL 5 and 179 of 180 converged with 20.

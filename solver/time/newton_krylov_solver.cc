@@ -32,7 +32,7 @@ NewtonKrylovSolver::NewtonKrylovSolver(flow::ResidualEvaluator& residual,
   diagonal_.assign(volume_.size(), 0.0);
   const size_t stored = size_t(kVars * block_.StoredCells());
   for (auto* v :
-       {&r_, &u_perturbed_, &r_perturbed_, &stored_in_, &stored_out_}) {
+       {&r_, &u0_, &u_perturbed_, &r_perturbed_, &stored_in_, &stored_out_}) {
     v->assign(stored, 0.0);
   }
   b_.assign(size_t(kVars * block_.CellCount()), 0.0);
@@ -103,28 +103,63 @@ void NewtonKrylovSolver::ApplyJacobian(const std::vector<double>& v,
 
 absl::StatusOr<IterationReport> NewtonKrylovSolver::Iterate(
     std::vector<double>& u, double cfl, const PhysicalTimeTerms* physical) {
-  last_was_newton_ = newton_;
-  if (newton_) return NewtonIterate(u, cfl, physical);
+  if (newton_) {
+    ASSIGN_OR_RETURN(const double residual,
+                     EvaluateDualTimeResidual(residual_, physical, u, r_));
+    // Newton slower than the line iterations it replaced, twice running
+    // (the minmod limiter's kinks can hold a difference-quotient Newton
+    // step at a floor the relaxation gets below): back to them for the
+    // rest of the step. Judged per iteration, not per unit of work: Newton
+    // speeds up as it converges, and where the switch came from the goal
+    // the line iterations could not make the cap anyway.
+    slow_newton_ = line_rate_ > 0.0 && newton_iterations_ >= 2 &&
+                           residual > line_rate_ * last_residual_
+                       ? slow_newton_ + 1
+                       : 0;
+    if (slow_newton_ < 2) {
+      last_was_newton_ = true;
+      return NewtonIterate(u, cfl, physical, residual);
+    }
+    RevertToLineIterations();
+  }
+  last_was_newton_ = false;
   ASSIGN_OR_RETURN(IterationReport report, line_.Iterate(u, cfl, physical));
   last_cfl_ = cfl;
+  if (reverted_) return report;
   recent_.push_back(report.residual);
   const size_t n = recent_.size();
-  // Stalled: less than the switch's factor per iteration over the last
-  // three; Newton from the next iteration on, with a fresh preconditioner
-  // at its own CFL.
-  if (n >= 4 && report.residual > 0.0 &&
-      report.residual > std::pow(options_.newton_switch, 3) * recent_[n - 4]) {
-    newton_ = true;
-    since_refresh_ = -1;
+  // Stalled — less than the switch's factor per iteration over the last
+  // three — or too slow to reach the goal by the cap at that rate: Newton
+  // from the next iteration on, with a fresh preconditioner at its own
+  // CFL. (The first step after a steady start is the usual slow one: no
+  // extrapolated start, and a drop measured from its own first residual.)
+  if (n >= 4 && report.residual > 0.0) {
+    const double rate3 = report.residual / recent_[n - 4];
+    bool too_slow = rate3 > std::pow(options_.newton_switch, 3);
+    if (!too_slow && target_residual_ > 0.0 &&
+        report.residual > target_residual_) {
+      const double needed =
+          3.0 * std::log(report.residual / target_residual_) / -std::log(rate3);
+      too_slow = needed > double(iterations_left_ - 1);
+    }
+    if (too_slow) {
+      newton_ = true;
+      since_refresh_ = -1;
+      // The bar Newton must clear: the line iterations' mean rate over the
+      // step (not the last three, which a passing rise can put above 1).
+      line_rate_ = std::min(1.0, std::pow(report.residual / recent_.front(),
+                                          1.0 / double(n - 1)));
+    }
   }
   return report;
 }
 
 absl::StatusOr<IterationReport> NewtonKrylovSolver::NewtonIterate(
-    std::vector<double>& u, double cfl, const PhysicalTimeTerms* physical) {
+    std::vector<double>& u, double cfl, const PhysicalTimeTerms* physical,
+    double residual) {
   IterationReport report;
-  ASSIGN_OR_RETURN(report.residual,
-                   EvaluateDualTimeResidual(residual_, physical, u, r_));
+  report.residual = residual;
+  ++newton_iterations_;
   if (first_residual_ <= 0.0) {
     first_residual_ = report.residual;
     cfl_penalty_ = 1.0;
@@ -182,16 +217,32 @@ absl::StatusOr<IterationReport> NewtonKrylovSolver::NewtonIterate(
   // stored_out_'s ghosts are zero: Solve zeroes it whole, Scatter writes
   // the interior only.
   Scatter(x_, stored_out_, false);
+  if (line_rate_ > 0.0) u0_ = u;
   report.limited_cells =
       ApplyLimitedUpdate(block_, residual_.gas(), stored_out_,
                          options_.line.max_relative_change, u);
-  RETURN_IF_ERROR(CheckPositivity(block_, residual_.gas(), u));
+  absl::Status positive = CheckPositivity(block_, residual_.gas(), u);
+  if (!positive.ok() && line_rate_ > 0.0) {
+    // A Newton step at a large CFL that leaves a cell with a negative
+    // pressure (a blunt nose's first iterations from a uniform start):
+    // undone, and the line iterations, which got this far, go on.
+    u = u0_;
+    RevertToLineIterations();
+    return report;
+  }
+  RETURN_IF_ERROR(positive);
   return report;
+}
+
+void NewtonKrylovSolver::RevertToLineIterations() {
+  newton_ = false;
+  reverted_ = true;
+  line_.BeginStep();  // its operator, at its own CFL
 }
 
 size_t NewtonKrylovSolver::MemoryBytes() const {
   size_t doubles = 0;
-  for (const auto* v : {&r_, &u_perturbed_, &r_perturbed_, &stored_in_,
+  for (const auto* v : {&r_, &u0_, &u_perturbed_, &r_perturbed_, &stored_in_,
                         &stored_out_, &b_, &x_, &volume_, &diagonal_}) {
     doubles += v->capacity();
   }

@@ -31,8 +31,12 @@ struct NewtonKrylovOptions {
   double linear_tolerance = 0.0;
   // numerics.newton_switch: each physical step (and a steady solve) runs
   // line-implicit iterations while they reduce the residual by at least
-  // this factor per iteration over the last three, then Newton–Krylov for
-  // the rest of the step; 0 runs Newton–Krylov from the first iteration.
+  // this factor per iteration over the last three, and at that rate would
+  // reach the goal (SetGoal) in the iterations left, then Newton–Krylov;
+  // should two Newton iterations running be slower than the line
+  // iterations' mean rate over the step, or one leave a cell without
+  // positive pressure, line iterations finish the step. 0 runs
+  // Newton–Krylov from the first iteration, with no way back.
   // REQUIRES: 0 <= newton_switch < 1.
   double newton_switch = 0.0;
   LineRelaxationOptions line;
@@ -70,6 +74,17 @@ class NewtonKrylovSolver : public PseudoTimeSolver {
     first_residual_ = 0.0;
     newton_ = options_.newton_switch <= 0.0;
     recent_.clear();
+    target_residual_ = 0.0;
+    line_rate_ = 0.0;
+    newton_iterations_ = 0;
+    slow_newton_ = 0;
+    reverted_ = false;
+  }
+  // The switch also comes when the line-implicit iterations, at their rate
+  // over the last three, would not reach the target in the iterations left.
+  void SetGoal(double target_residual, int iterations_left) override {
+    target_residual_ = target_residual;
+    iterations_left_ = iterations_left;
   }
   absl::StatusOr<double> ResidualNorm(
       std::vector<double>& u, const PhysicalTimeTerms* physical) override {
@@ -95,8 +110,13 @@ class NewtonKrylovSolver : public PseudoTimeSolver {
   void Scatter(const std::vector<double>& compact, std::vector<double>& stored,
                bool times_volume) const;
   void ApplyJacobian(const std::vector<double>& v, std::vector<double>& out);
+  // The rest of the step (of a steady solve: the rest of it) in line
+  // iterations.
+  void RevertToLineIterations();
+  // `residual`: R*(u), just evaluated into r_.
   absl::StatusOr<IterationReport> NewtonIterate(
-      std::vector<double>& u, double cfl, const PhysicalTimeTerms* physical);
+      std::vector<double>& u, double cfl, const PhysicalTimeTerms* physical,
+      double residual);
 
   flow::ResidualEvaluator& residual_;
   const flow::FlowBlock& block_;
@@ -124,7 +144,17 @@ class NewtonKrylovSolver : public PseudoTimeSolver {
   double factored_cfl_ = 0.0;
   bool newton_ = false;  // this step has switched to Newton
   bool last_was_newton_ = false;
-  std::vector<double> recent_;  // the step's line-implicit residuals
+  std::vector<double> recent_;    // the step's line-implicit residuals
+  double target_residual_ = 0.0;  // 0: no goal told
+  int iterations_left_ = 0;
+  // The line iterations' rate per iteration when the step switched (0:
+  // Newton from the start, nothing to fall back to), the step's Newton
+  // iterations, how many running were slower than that rate, and whether
+  // the step went back to line iterations for good.
+  double line_rate_ = 0.0;
+  int newton_iterations_ = 0;
+  int slow_newton_ = 0;
+  bool reverted_ = false;
 };
 
 }  // namespace dynderiv::time

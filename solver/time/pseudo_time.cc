@@ -29,6 +29,11 @@ absl::StatusOr<ConvergenceReport> IterateToConvergence(
   }
   ConvergenceReport report;
   for (int it = 1; it <= controls.max_iterations; ++it) {
+    if (it > 1) {
+      solver.SetGoal(
+          report.initial_residual * std::pow(10.0, -controls.residual_drop),
+          controls.max_iterations - it + 1);
+    }
     auto step = solver.Iterate(u, RampedCfl(controls, it - 1), physical);
     if (!step.ok()) {
       return absl::Status(

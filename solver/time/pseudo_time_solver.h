@@ -55,6 +55,15 @@ class PseudoTimeSolver {
   // A new physical step begins (the grid has moved): a solver that keeps
   // an operator across iterations rebuilds it at the next one.
   virtual void BeginStep() {}
+
+  // What the iteration is asked for, told before each Iterate once it is
+  // known: the residual at which it converges and the iterations left,
+  // this one included. A solver that can choose between a cheap and a
+  // strong method uses it to choose; the others ignore it.
+  virtual void SetGoal(double target_residual, int iterations_left) {
+    (void)target_residual;
+    (void)iterations_left;
+  }
 };
 
 }  // namespace dynderiv::time

@@ -1,10 +1,9 @@
 // The cost of a forced-pitch case: physical steps of the ANSR 5-caliber
 // case on its default grid (cases/ansr/ansr_5cal_cg3_pitch.json, 64 × 48 ×
-// 56 = 172 032 cells, 48 steps per cycle, up to 60 inner iterations a
-// step) through the runner, from a nearly uniform start, so every step runs
-// its full inner iterations (as the steps of a developed run do: they stop
-// on the cap, not on the drop). Cost per cycle = steps_per_cycle × the time
-// per step. Argument: threads. Read the numbers; tests never assert them.
+// 56 = 172 032 cells, 48 steps per cycle, up to the default 40 line
+// iterations a step) through the runner, from a nearly uniform start, so
+// every step runs to the cap: the cost of a capped step. Argument:
+// threads. Read the numbers; tests never assert them.
 #include <benchmark/benchmark.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -48,6 +47,15 @@ bool LoadCase(benchmark::State& state, const char* path, int steps,
   return true;
 }
 
+// The relaxation every default step runs first (newton_krylov begins each
+// step with it). From a nearly uniform start no step can meet its target,
+// so the default would hand each to Newton at once, which real steps
+// rarely need: these benchmarks time the line iterations, and
+// BM_StepToFourOrders and flow_bench the Newton ones.
+void LineIterationsOnly(v1::CaseSpec& spec) {
+  spec.mutable_numerics()->set_inner_solver("line_implicit");
+}
+
 // The whole run, or nothing with the benchmark marked skipped.
 std::optional<run::CaseResult> RunOrSkip(benchmark::State& state,
                                          const spec::FlowSetup& setup,
@@ -65,7 +73,7 @@ void BM_ForcedPitchSteps(benchmark::State& state) {
   spec::FlowSetup setup;
   spec::RunPlan plan;
   if (!LoadCase(state, "/cases/ansr/ansr_5cal_cg3_pitch.json", kSteps, &setup,
-                &plan)) {
+                &plan, LineIterationsOnly)) {
     return;
   }
   int inner = 0;
@@ -165,7 +173,7 @@ class BusyCore {
 };
 
 // Physical steps of the demo case (cases/demo.json: the ANSR at 20 480
-// cells, the default line-implicit solver) on a quiet machine and with one
+// cells, line iterations) on a quiet machine and with one
 // core kept busy by another process. Arguments: threads, busy (0/1). On
 // the 2-core machine, 2 threads with a busy core must be no slower than 1
 // (issue 14): the line solves synchronize twice per colour, not per plane.
@@ -173,7 +181,8 @@ void BM_DemoStepsOnASharedMachine(benchmark::State& state) {
   constexpr int kSteps = 6;
   spec::FlowSetup setup;
   spec::RunPlan plan;
-  if (!LoadCase(state, "/cases/demo.json", kSteps, &setup, &plan)) {
+  if (!LoadCase(state, "/cases/demo.json", kSteps, &setup, &plan,
+                LineIterationsOnly)) {
     return;
   }
   std::optional<BusyCore> busy;

@@ -92,6 +92,15 @@ void InsertStoredCase(Database& db, const std::string& bytes) {
   ASSERT_TRUE((*insert)->Run().ok());
 }
 
+// The spec hash a submission of `s` looks its case up by.
+std::string HashOf(const v1::CaseSpec& s) {
+  spec::ResolveOptions cheap;
+  cheap.build_grid = false;
+  auto resolved = spec::ResolveCase(s, cheap);
+  EXPECT_TRUE(resolved.ok()) << resolved.status();
+  return resolved.ok() ? CanonicalSpecHash(resolved->canonical_bytes) : "";
+}
+
 // What a case stored in round 1 ran with, as the migrations write it.
 v1::CaseSpec RunByRoundOne(v1::CaseSpec spec) {
   v1::NumericsSpec* n = spec.mutable_numerics();
@@ -116,14 +125,10 @@ TEST(SchemaMigrationTest, VersionTwoRehashesStoredSpecs) {
   EXPECT_EQ(*SchemaVersion(**db), 2);
   db->reset();
 
-  spec::ResolveOptions cheap;
-  cheap.build_grid = false;
   // Opening the store completes the migrations: the later ones write what
   // the stored case ran with into its spec.
-  const v1::CaseSpec run_by = RunByRoundOne(spec);
-  auto resolved = spec::ResolveCase(run_by, cheap);
-  ASSERT_TRUE(resolved.ok()) << resolved.status();
-  const std::string now = CanonicalSpecHash(resolved->canonical_bytes);
+  const std::string now = HashOf(RunByRoundOne(spec));
+  ASSERT_FALSE(now.empty());
   auto pool = ConnectionPool::Open(path.string());
   ASSERT_TRUE(pool.ok()) << pool.status();
   CaseStore cases(**pool);
@@ -158,28 +163,21 @@ TEST(SchemaMigrationTest, VersionThreePinsLuSgsOnStoredSpecs) {
   EXPECT_EQ(*SchemaVersion(**db), kSchemaVersion);
   db->reset();
 
-  spec::ResolveOptions cheap;
-  cheap.build_grid = false;
-  auto hash_of = [&](const v1::CaseSpec& s) {
-    auto resolved = spec::ResolveCase(s, cheap);
-    EXPECT_TRUE(resolved.ok()) << resolved.status();
-    return CanonicalSpecHash(resolved->canonical_bytes);
-  };
   const v1::CaseSpec lusgs = RunByRoundOne(spec);
   auto pool = ConnectionPool::Open(path.string());
   ASSERT_TRUE(pool.ok()) << pool.status();
   CaseStore cases(**pool);
-  auto found = cases.FindExisting("", hash_of(lusgs), false);
+  auto found = cases.FindExisting("", HashOf(lusgs), false);
   ASSERT_TRUE(found.ok()) << found.status();
   ASSERT_TRUE(found->has_value());
   EXPECT_EQ((*found)->spec().numerics().inner_solver(), "lu_sgs");
-  auto fresh = cases.FindExisting("", hash_of(spec), false);
+  auto fresh = cases.FindExisting("", HashOf(spec), false);
   ASSERT_TRUE(fresh.ok()) << fresh.status();
   EXPECT_FALSE(fresh->has_value());
   // Only LU-SGS pinned is not what the case ran with either.
   v1::CaseSpec only_lusgs = spec;
   only_lusgs.mutable_numerics()->set_inner_solver("lu_sgs");
-  auto partial = cases.FindExisting("", hash_of(only_lusgs), false);
+  auto partial = cases.FindExisting("", HashOf(only_lusgs), false);
   ASSERT_TRUE(partial.ok()) << partial.status();
   EXPECT_FALSE(partial->has_value());
 }
@@ -215,6 +213,58 @@ TEST(SchemaMigrationTest, VersionFivePinsTheRoundOneStepStart) {
   }
   EXPECT_EQ(numerics[0].inner_load_tolerance(), 0.0);
   EXPECT_EQ(numerics[1].inner_load_tolerance(), 0.01);
+}
+
+// Migration 6: cases stored while line_implicit was the default, leaving
+// inner_solver out, ran it; the same spec submitted now (newton_krylov with
+// its switch) is a new case, and one naming line_implicit finds the stored
+// one. A solver a spec names is kept, and newton_krylov's switch pinned at
+// the 0.8 it ran with.
+TEST(SchemaMigrationTest, VersionSixPinsLineImplicitOnStoredSpecs) {
+  const auto path = test::FreshDatabasePath("dynderiv_pin_line_");
+  auto db = Database::Open(path.string());
+  ASSERT_TRUE(db.ok()) << db.status();
+  ASSERT_TRUE(MigrateSchema(**db, 5).ok());
+  const v1::CaseSpec spec = test::DemoSpec();
+  ASSERT_TRUE(spec.numerics().inner_solver().empty());
+  v1::CaseSpec named = spec;
+  named.mutable_numerics()->set_inner_solver("lu_sgs");
+  v1::CaseSpec newton = spec;
+  newton.mutable_numerics()->set_inner_solver("newton_krylov");
+  for (const v1::CaseSpec& s : {spec, named, newton}) {
+    InsertStoredCase(**db, s.SerializeAsString());
+  }
+  ASSERT_TRUE(MigrateSchema(**db).ok());
+  EXPECT_EQ(*SchemaVersion(**db), 6);
+  db->reset();
+
+  v1::CaseSpec line = spec;
+  line.mutable_numerics()->set_inner_solver("line_implicit");
+  auto pool = ConnectionPool::Open(path.string());
+  ASSERT_TRUE(pool.ok()) << pool.status();
+  CaseStore cases(**pool);
+  auto found = cases.FindExisting("", HashOf(line), false);
+  ASSERT_TRUE(found.ok()) << found.status();
+  ASSERT_TRUE(found->has_value());
+  EXPECT_EQ((*found)->id(), "c-000001");
+  EXPECT_EQ((*found)->spec().numerics().inner_solver(), "line_implicit");
+  auto fresh = cases.FindExisting("", HashOf(spec), false);
+  ASSERT_TRUE(fresh.ok()) << fresh.status();
+  EXPECT_FALSE(fresh->has_value());
+  auto kept = cases.FindExisting("", HashOf(named), false);
+  ASSERT_TRUE(kept.ok()) << kept.status();
+  ASSERT_TRUE(kept->has_value());
+  EXPECT_EQ((*kept)->id(), "c-000002");
+  // A newton_krylov case ran the switch of its day, 0.8.
+  v1::CaseSpec switch_then = newton;
+  switch_then.mutable_numerics()->set_newton_switch(0.8);
+  auto pinned = cases.FindExisting("", HashOf(switch_then), false);
+  ASSERT_TRUE(pinned.ok()) << pinned.status();
+  ASSERT_TRUE(pinned->has_value());
+  EXPECT_EQ((*pinned)->id(), "c-000003");
+  auto now = cases.FindExisting("", HashOf(newton), false);
+  ASSERT_TRUE(now.ok()) << now.status();
+  EXPECT_FALSE(now->has_value());
 }
 
 TEST_F(CaseStoreTest, RequestIdAndSpecHashReturnTheExistingCase) {

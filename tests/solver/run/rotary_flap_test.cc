@@ -22,10 +22,15 @@ namespace {
 
 using Derivatives = std::map<std::string, double>;
 
+// Line iterations, as for the measured values in the comments: at these
+// tight targets (4 orders a step, 8 steady) they are cheaper than the
+// default's switch to Newton (2–3.5× as long with it;
+// docs/inner_solver.md).
 Derivatives Run(const std::string& body, const std::string& motion) {
   auto result = test::RunCaseJson(absl::StrFormat(
       R"({"name": "rotary vs flap", %s, "motion": %s,
-          "numerics": {"cfl": 20, "steps_per_cycle": 32,
+          "numerics": {"inner_solver": "line_implicit",
+                       "cfl": 20, "steps_per_cycle": 32,
                        "max_inner_iterations": 300, "inner_residual_drop": 4,
                        "steady_residual_drop": 8,
                        "steady_max_iterations": 6000},

@@ -56,6 +56,11 @@ double TheoryCNAlphaDot(double beta = kBeta) {
 // own method).
 using Derivatives = std::map<std::string, double>;
 
+// The inner iterations are line_implicit's, which the measured values in
+// the comments came from: at these tight targets (8 orders steady, a cap of
+// 100) they are also cheaper than the default's switch to Newton, which
+// spends Newton iterations near the limiter's floor (the suite took 2–3×
+// as long with it; docs/inner_solver.md).
 absl::StatusOr<CaseResult> RunSectionCase(const std::string& motion,
                                           double thickness, double pivot,
                                           double mach = 2.0) {
@@ -67,7 +72,8 @@ absl::StatusOr<CaseResult> RunSectionCase(const std::string& motion,
           "flow": {"mach": %g},
           "reference": {"moment_center": {"x": %g}},
           "motion": %s,
-          "numerics": {"steps_per_cycle": 32, "cfl": 20,
+          "numerics": {"inner_solver": "line_implicit",
+                       "steps_per_cycle": 32, "cfl": 20,
                        "max_inner_iterations": 100, "inner_residual_drop": 3,
                        "steady_residual_drop": 8,
                        "steady_max_iterations": 4000, "time_step": 0.5},

@@ -70,7 +70,7 @@ TEST(ResolvedCaseTest, InnerSolverFieldsAreCheckedAndDefaulted) {
       NoGrid());
   ASSERT_TRUE(omitted.ok()) << omitted.status();
   EXPECT_EQ(omitted->flow.inner_solver.method,
-            time::InnerSolverOptions::Method::kLineImplicit);
+            time::InnerSolverOptions::Method::kNewtonKrylov);
   EXPECT_EQ(omitted->flow.inner_solver.line.sweeps, 2);
   EXPECT_EQ(omitted->flow.inner_solver.line.refresh_interval, 10);
   auto lusgs =
@@ -115,13 +115,20 @@ TEST(ResolvedCaseTest, NewtonKrylovFieldsAreCheckedAndDefaulted) {
   EXPECT_EQ(o.newton_krylov.krylov_dimension, 10);
   EXPECT_EQ(o.newton_krylov.cfl_growth, 1.0);
   EXPECT_EQ(o.newton_krylov.cfl_max, 1000.0);
-  EXPECT_EQ(o.newton_krylov.newton_switch, 0.8);
+  EXPECT_EQ(o.newton_krylov.newton_switch, 0.9);
   EXPECT_EQ(o.line.sweeps, 2);  // the preconditioner's
-  // The Krylov fields belong to newton_krylov cases alone: a line-implicit
-  // case's stored spec (and so its fingerprint) does not gain them.
-  auto line = ResolveCase(
+  // newton_krylov is the default: the same case as one naming it.
+  auto by_default = ResolveCase(
       Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2}})")),
       NoGrid());
+  ASSERT_TRUE(by_default.ok());
+  EXPECT_EQ(by_default->fingerprint, omitted->fingerprint);
+  // The Krylov fields belong to newton_krylov cases alone: a line-implicit
+  // case's stored spec (and so its fingerprint) does not gain them.
+  auto line =
+      ResolveCase(Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2},
+          "numerics": {"inner_solver": "line_implicit"}})")),
+                  NoGrid());
   ASSERT_TRUE(line.ok());
   EXPECT_FALSE(line->spec.numerics().has_krylov_dimension());
   EXPECT_FALSE(line->spec.numerics().has_cfl_growth());

@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "solver/time/line_implicit_solver.h"
+#include "solver/time/pseudo_time.h"
 #include "tests/solver/time/time_test_problem.h"
 
 namespace dynderiv::time {
@@ -124,7 +125,9 @@ TEST(NewtonKrylovSolverTest, SameBitsForAnyNumberOfThreads) {
 
 // With the switch, the first iterations are the line-implicit solver's, bit
 // for bit; Newton takes over where their rate falls below the switch's
-// factor, and from then on the residual falls faster than theirs.
+// factor, and from then on the residual falls faster than theirs. Once
+// Newton gains less than the line rate twice running (here at round-off,
+// where nothing gains), line iterations finish the step.
 TEST(NewtonKrylovSolverTest, SwitchesFromLineIterationsWhenTheyStall) {
   NewtonKrylovOptions o = Exact();
   o.newton_switch = 0.5;
@@ -134,27 +137,85 @@ TEST(NewtonKrylovSolverTest, SwitchesFromLineIterationsWhenTheyStall) {
   LineImplicitSolver line(b.residual, o.line);
   DualTimeStep step_a(a, 0.2), step_b(b, 0.2);
   std::vector<double> r_hybrid, r_line;
-  int switched_at = -1;
-  for (int it = 0; it < 12; ++it) {
+  int switched_at = -1, reverted_at = -1;
+  for (int it = 0; it < 16; ++it) {
     auto x = hybrid.Iterate(a.u, 1e4, &step_a.terms);
     auto y = line.Iterate(b.u, 1e4, &step_b.terms);
     ASSERT_TRUE(x.ok() && y.ok());
     r_hybrid.push_back(x->residual);
     r_line.push_back(y->residual);
     if (switched_at < 0 && hybrid.last_was_newton()) switched_at = it;
+    if (switched_at >= 0 && reverted_at < 0 && !hybrid.last_was_newton()) {
+      reverted_at = it;
+    }
     if (switched_at < 0) {
       ASSERT_EQ(a.u, b.u) << "iteration " << it;
       EXPECT_EQ(x->linear_iterations, 0);
-    } else {
-      EXPECT_TRUE(hybrid.last_was_newton());
+    } else if (reverted_at < 0) {
       EXPECT_GT(x->linear_iterations, 0);
+    } else {
+      EXPECT_FALSE(hybrid.last_was_newton()) << "iteration " << it;
+      EXPECT_EQ(x->linear_iterations, 0);
     }
   }
   ASSERT_GE(switched_at, 4);  // three rates are needed first
   // The line rate that triggered it: below a factor 0.5 per iteration.
   const int s = switched_at;
   EXPECT_GT(r_line[s - 1], 0.125 * r_line[s - 4]);
+  // Newton to round-off, and only there back to the line iterations.
+  ASSERT_GT(reverted_at, s + 2);
+  EXPECT_LT(r_hybrid[reverted_at - 2], 1e-12 * r_hybrid[0]);
+  EXPECT_GT(r_hybrid[s + 1], 1e-12 * r_hybrid[0]);
   EXPECT_LT(r_hybrid.back(), 1e-3 * r_line.back());
+}
+
+// The goal: a rate the switch's factor accepts (0.99 per iteration) still
+// hands over to Newton when, at that rate, the target would not be met by
+// the cap; with a goal the line iterations can meet, they keep the step.
+TEST(NewtonKrylovSolverTest, SwitchesWhenTheLineRateWouldMissTheCap) {
+  NewtonKrylovOptions o = Exact();
+  o.newton_switch = 0.99;
+  auto first_newton = [&](double drop, int cap) {
+    Problem a(Patches(BlockFace::kKMin), kSmooth);
+    NewtonKrylovSolver hybrid(a.residual, o);
+    DualTimeStep step(a, 0.2);
+    double r0 = 0.0;
+    for (int it = 1; it <= cap; ++it) {
+      if (it > 1) hybrid.SetGoal(r0 * std::pow(10.0, -drop), cap - it + 1);
+      auto x = hybrid.Iterate(a.u, 1e4, &step.terms);
+      EXPECT_TRUE(x.ok()) << x.status();
+      if (!x.ok()) return -1;
+      if (it == 1) r0 = x->residual;
+      if (hybrid.last_was_newton()) return it;
+      if (x->residual <= r0 * std::pow(10.0, -drop)) return 0;  // converged
+    }
+    return 0;
+  };
+  // Ten orders in twelve iterations: out of reach of the line rate, so
+  // Newton from the fifth iteration (the first with three rates).
+  EXPECT_EQ(first_newton(10.0, 12), 5);
+  // One order in a hundred: the line iterations meet it.
+  EXPECT_EQ(first_newton(1.0, 100), 0);
+
+  // Through IterateToConvergence, which tells the goal: converged within a
+  // cap the line-implicit solver alone does not meet.
+  PseudoTimeControls c;
+  c.cfl = 1e4;
+  c.max_iterations = 12;
+  c.residual_drop = 10.0;
+  Problem a(Patches(BlockFace::kKMin), kSmooth);
+  NewtonKrylovSolver hybrid(a.residual, o);
+  DualTimeStep step_a(a, 0.2);
+  auto with_goal = IterateToConvergence(hybrid, a.u, c, &step_a.terms);
+  ASSERT_TRUE(with_goal.ok()) << with_goal.status();
+  EXPECT_TRUE(with_goal->converged);
+  EXPECT_TRUE(hybrid.last_was_newton());
+  Problem b(Patches(BlockFace::kKMin), kSmooth);
+  LineImplicitSolver line(b.residual, o.line);
+  DualTimeStep step_b(b, 0.2);
+  auto alone = IterateToConvergence(line, b.u, c, &step_b.terms);
+  ASSERT_TRUE(alone.ok()) << alone.status();
+  EXPECT_FALSE(alone->converged);
 }
 
 TEST(NewtonKrylovSolverTest, CflGrowsAsTheResidualFalls) {
