@@ -32,7 +32,7 @@ NewtonKrylovSolver::NewtonKrylovSolver(flow::ResidualEvaluator& residual,
   diagonal_.assign(volume_.size(), 0.0);
   const size_t stored = size_t(kVars * block_.StoredCells());
   for (auto* v :
-       {&r_, &u0_, &u_perturbed_, &r_perturbed_, &stored_in_, &stored_out_}) {
+       {&r_, &u_perturbed_, &r_perturbed_, &stored_in_, &stored_out_}) {
     v->assign(stored, 0.0);
   }
   b_.assign(size_t(kVars * block_.CellCount()), 0.0);
@@ -217,20 +217,10 @@ absl::StatusOr<IterationReport> NewtonKrylovSolver::NewtonIterate(
   // stored_out_'s ghosts are zero: Solve zeroes it whole, Scatter writes
   // the interior only.
   Scatter(x_, stored_out_, false);
-  if (line_rate_ > 0.0) u0_ = u;
   report.limited_cells =
       ApplyLimitedUpdate(block_, residual_.gas(), stored_out_,
                          options_.line.max_relative_change, u);
-  absl::Status positive = CheckPositivity(block_, residual_.gas(), u);
-  if (!positive.ok() && line_rate_ > 0.0) {
-    // A Newton step at a large CFL that leaves a cell with a negative
-    // pressure (a blunt nose's first iterations from a uniform start):
-    // undone, and the line iterations, which got this far, go on.
-    u = u0_;
-    RevertToLineIterations();
-    return report;
-  }
-  RETURN_IF_ERROR(positive);
+  RETURN_IF_ERROR(CheckPositivity(block_, residual_.gas(), u));
   return report;
 }
 
@@ -242,7 +232,7 @@ void NewtonKrylovSolver::RevertToLineIterations() {
 
 size_t NewtonKrylovSolver::MemoryBytes() const {
   size_t doubles = 0;
-  for (const auto* v : {&r_, &u0_, &u_perturbed_, &r_perturbed_, &stored_in_,
+  for (const auto* v : {&r_, &u_perturbed_, &r_perturbed_, &stored_in_,
                         &stored_out_, &b_, &x_, &volume_, &diagonal_}) {
     doubles += v->capacity();
   }

@@ -34,8 +34,7 @@ struct NewtonKrylovOptions {
   // this factor per iteration over the last three, and at that rate would
   // reach the goal (SetGoal) in the iterations left, then Newton–Krylov;
   // should two Newton iterations running be slower than the line
-  // iterations' mean rate over the step, or one leave a cell without
-  // positive pressure, line iterations finish the step. 0 runs
+  // iterations' mean rate over the step, line iterations finish it. 0 runs
   // Newton–Krylov from the first iteration, with no way back.
   // REQUIRES: 0 <= newton_switch < 1.
   double newton_switch = 0.0;
@@ -130,8 +129,7 @@ class NewtonKrylovSolver : public PseudoTimeSolver {
   std::vector<double> diagonal_;    // V/Δτ = Σλ/CFL of each compact cell
   // State and residual of the Newton iteration, the perturbed ones, and
   // stored-layout scratch for the maps.
-  std::vector<double> r_, u0_, u_perturbed_, r_perturbed_, stored_in_,
-      stored_out_;
+  std::vector<double> r_, u_perturbed_, r_perturbed_, stored_in_, stored_out_;
   std::vector<double> b_, x_;  // compact
   const std::vector<double>* u_ = nullptr;
   const PhysicalTimeTerms* physical_ = nullptr;
