@@ -24,8 +24,8 @@ using Derivatives = std::map<std::string, double>;
 
 // Line iterations, as for the measured values in the comments: at these
 // tight targets (4 orders a step, 8 steady) they are cheaper than the
-// default's switch to Newton (2–3.5× as long with it;
-// docs/inner_solver.md).
+// default's switch to Newton (the blunt cone took about 1.9× as long with
+// it, 3.6× on a loaded machine; docs/inner_solver.md).
 Derivatives Run(const std::string& body, const std::string& motion) {
   auto result = test::RunCaseJson(absl::StrFormat(
       R"({"name": "rotary vs flap", %s, "motion": %s,

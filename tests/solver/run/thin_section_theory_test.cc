@@ -59,8 +59,8 @@ using Derivatives = std::map<std::string, double>;
 // The inner iterations are line_implicit's, which the measured values in
 // the comments came from: at these tight targets (8 orders steady, a cap of
 // 100) they are also cheaper than the default's switch to Newton, which
-// spends Newton iterations near the limiter's floor (the suite took 2–3×
-// as long with it; docs/inner_solver.md).
+// spends Newton iterations near the limiter's floor (the longest test took
+// 1.5× as long with it, 2.8× on a loaded machine; docs/inner_solver.md).
 absl::StatusOr<CaseResult> RunSectionCase(const std::string& motion,
                                           double thickness, double pivot,
                                           double mach = 2.0) {
