@@ -86,22 +86,30 @@ int64_t ApplyLimitedUpdate(const flow::FlowBlock& block,
         const int64_t c = block.Cell(i, j, k);
         double* q = u.data() + kVars * c;
         const double* dq = du.data() + kVars * c;
+        // Along U + α·ΔU the pressure is concave wherever the density stays
+        // positive, so over [0, α_end] with ρ > 0 it lies above the chord:
+        // α = α_end·limit/change keeps it above (1 − limit)·p, and the
+        // density likewise. Where the full update empties the cell, α_end
+        // is where the density has changed by `limit`: the pressure of a
+        // negative density says nothing about the segment before it.
+        const double p = gas.Pressure(q);
+        const double density_change = std::abs(dq[0]) / q[0];
+        double end = 1.0;
+        if (!(q[0] + dq[0] > 0.0) && density_change > limit) {
+          end = limit / density_change;
+        }
         double next[kVars];
-        for (int v = 0; v < kVars; ++v) next[v] = q[v] + dq[v];
-        const double p = gas.Pressure(q), p_next = gas.Pressure(next);
+        for (int v = 0; v < kVars; ++v) next[v] = q[v] + end * dq[v];
+        const double p_next = gas.Pressure(next);
         double change =
-            std::max(std::abs(dq[0]) / q[0], std::abs(p_next - p) / p);
-        if (!std::isfinite(change) || !(next[0] > 0.0) || !(p_next > 0.0)) {
+            std::max(end * density_change, std::abs(p_next - p) / p);
+        if (!std::isfinite(change) || !(p_next > 0.0)) {
           change = std::max(change, 1.0);
           if (!std::isfinite(change)) change = 1e300;
         }
-        // Along U + α·ΔU the pressure is concave, so α = limit/change
-        // keeps it above (1 − limit)·p, and the density likewise.
-        double alpha = 1.0;
-        if (change > limit) {
-          alpha = limit / change;
-          ++limited;
-        }
+        double alpha = end;
+        if (change > limit) alpha = end * (limit / change);
+        if (alpha < 1.0) ++limited;
         for (int v = 0; v < kVars; ++v) q[v] += alpha * dq[v];
       }
     }
