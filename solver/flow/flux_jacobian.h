@@ -11,6 +11,13 @@ namespace dynderiv::flow {
 // 5×5 blocks for the implicit operator: derivatives of face fluxes with
 // respect to the conservative state (ρ, ρu, ρv, ρw, ρE).
 using FluxJacobian = Eigen::Matrix<double, 5, 5>;
+// A block as the implicit operator and the factored lines hold it: single
+// precision, computed in double and rounded once (the mixed-precision
+// linear solvers of SU2). The operator approximates the Jacobian of the
+// second-order residual to O(1) already; rounding it to 6e-8 changes no
+// convergence rate and halves the memory and bandwidth of the blocks,
+// most of both in a line-implicit iteration.
+using StoredJacobian = Eigen::Matrix<float, 5, 5>;
 
 // A = ∂(F·n̂)/∂U of the Euler flux through a moving face (ALE form: the
 // static Jacobian minus the grid's normal speed on the diagonal). Exact.

@@ -20,8 +20,8 @@ ImplicitOperator::ImplicitOperator(const ResidualEvaluator& residual)
     : residual_(residual), block_(residual.block()) {
   for (int d = 0; d < 3; ++d) {
     const size_t faces = block_.Faces(d).area.size();
-    left_[d].assign(faces, FluxJacobian::Zero());
-    right_[d].assign(faces, FluxJacobian::Zero());
+    left_[d].assign(faces, StoredJacobian::Zero());
+    right_[d].assign(faces, StoredJacobian::Zero());
   }
   const auto& kinds = residual.boundary_kinds();
   const auto& patches = block_.patches();
@@ -44,8 +44,8 @@ void ImplicitOperator::LinearizeInteriorFaces(int d) {
   const IdealGas gas = residual_.gas();
   const SchemeOptions& scheme = residual_.scheme();
   const bool roe = scheme.flux == SchemeOptions::Flux::kRoe;
-  std::vector<FluxJacobian>& left = left_[d];
-  std::vector<FluxJacobian>& right = right_[d];
+  std::vector<StoredJacobian>& left = left_[d];
+  std::vector<StoredJacobian>& right = right_[d];
 #pragma omp parallel for schedule(dynamic)
   for (int k = 0; k < faces.nk; ++k) {
     for (int j = 0; j < faces.nj; ++j) {
@@ -68,11 +68,15 @@ void ImplicitOperator::LinearizeInteriorFaces(int d) {
                                   a.rho * a.c2 / gas.gamma};
           const FluxJacobian abs =
               AbsoluteFluxJacobian(gas, average, frame, scheme.entropy_fix);
-          left[e] = (0.5 * area) * (EulerFluxJacobian(gas, wl, frame) + abs);
-          right[e] = (0.5 * area) * (EulerFluxJacobian(gas, wr, frame) - abs);
+          left[e] = ((0.5 * area) * (EulerFluxJacobian(gas, wl, frame) + abs))
+                        .cast<float>();
+          right[e] = ((0.5 * area) * (EulerFluxJacobian(gas, wr, frame) - abs))
+                         .cast<float>();
         } else {
-          left[e] = area * StegerWarmingJacobian(gas, wl, frame, 1.0);
-          right[e] = area * StegerWarmingJacobian(gas, wr, frame, -1.0);
+          left[e] =
+              (area * StegerWarmingJacobian(gas, wl, frame, 1.0)).cast<float>();
+          right[e] = (area * StegerWarmingJacobian(gas, wr, frame, -1.0))
+                         .cast<float>();
         }
       }
     }
@@ -97,9 +101,9 @@ void ImplicitOperator::LinearizeBoundaryFaces(const std::vector<double>& u) {
       const BoundaryRow& row = patch_rows[r];
       const FaceSet& faces = block_.Faces(row.d);
       const double area = faces.area[row.face];
-      FluxJacobian& inside_block =
+      StoredJacobian& inside_block =
           row.outward > 0.0 ? left_[row.d][row.face] : right_[row.d][row.face];
-      FluxJacobian& outside_block =
+      StoredJacobian& outside_block =
           row.outward > 0.0 ? right_[row.d][row.face] : left_[row.d][row.face];
       outside_block.setZero();
       inside_block.setZero();
@@ -124,7 +128,8 @@ void ImplicitOperator::LinearizeBoundaryFaces(const std::vector<double>& u) {
         }
       };
       inside_block =
-          CentralDifferenceJacobian(gas, q + kVars * row.inside[0], flux);
+          CentralDifferenceJacobian(gas, q + kVars * row.inside[0], flux)
+              .cast<float>();
     }
   }
 }
@@ -152,16 +157,16 @@ void ImplicitOperator::Apply(const std::vector<double>& v,
           hi[d] += 1;
           const int64_t up = faces.Index(hi[0], hi[1], hi[2]);
           const int64_t down = faces.Index(i, j, k);
-          sum += (left_[d][up] - right_[d][down]) * vc;
+          sum += (Left(d, up) - Right(d, down)) * vc;
           const bool last = ijk[d] == n[d] - 1, first = ijk[d] == 0;
           if (!last || periodic_[d]) {
             const int64_t nb = last ? c - (n[d] - 1) * s : c + s;
-            sum += right_[d][up] *
-                   Eigen::Map<const Vector5>(v.data() + kVars * nb);
+            sum +=
+                Right(d, up) * Eigen::Map<const Vector5>(v.data() + kVars * nb);
           }
           if (!first || periodic_[d]) {
             const int64_t nb = first ? c + (n[d] - 1) * s : c - s;
-            sum -= left_[d][down] *
+            sum -= Left(d, down) *
                    Eigen::Map<const Vector5>(v.data() + kVars * nb);
           }
         }
@@ -175,7 +180,7 @@ size_t ImplicitOperator::MemoryBytes() const {
   size_t bytes = 0;
   for (int d = 0; d < 3; ++d) {
     bytes +=
-        (left_[d].capacity() + right_[d].capacity()) * sizeof(FluxJacobian);
+        (left_[d].capacity() + right_[d].capacity()) * sizeof(StoredJacobian);
   }
   return bytes;
 }

@@ -9,7 +9,8 @@
 
 namespace dynderiv::flow {
 
-// ∂R/∂U of the first-order residual, face by face: for every face of every
+// ∂R/∂U of the first-order residual, face by face (held in single
+// precision: StoredJacobian): for every face of every
 // direction the 5×5 blocks ∂(F·n̂·A)/∂U of its flux with respect to the
 // state on its low-index side (`Left`) and its high-index side (`Right`).
 // The blocks of the cells' rows follow: a cell gains Left of its high face
@@ -40,9 +41,12 @@ class ImplicitOperator {
   // filled (the primitive state of that Evaluate is used).
   void Linearize(const std::vector<double>& u);
 
-  const FluxJacobian& Left(int d, int64_t face) const { return left_[d][face]; }
-  const FluxJacobian& Right(int d, int64_t face) const {
-    return right_[d][face];
+  // The blocks in double, from their single-precision store.
+  FluxJacobian Left(int d, int64_t face) const {
+    return left_[d][face].cast<double>();
+  }
+  FluxJacobian Right(int d, int64_t face) const {
+    return right_[d][face].cast<double>();
   }
   // True when both ends of direction d are periodic: the neighbour of the
   // last cell is the first.
@@ -61,7 +65,7 @@ class ImplicitOperator {
 
   const ResidualEvaluator& residual_;
   const FlowBlock& block_;
-  std::array<std::vector<FluxJacobian>, 3> left_, right_;
+  std::array<std::vector<StoredJacobian>, 3> left_, right_;
   std::array<bool, 3> periodic_{false, false, false};
 };
 

@@ -9,6 +9,7 @@ namespace {
 
 using flow::FluxJacobian;
 using flow::kVars;
+using flow::StoredJacobian;
 using Vector5 = Eigen::Matrix<double, 5, 1>;
 
 Eigen::Map<Vector5> At(std::vector<double>& v, int64_t c) {
@@ -85,7 +86,7 @@ LineRelaxation::LineRelaxation(const flow::ResidualEvaluator& residual,
       colour_lines_.resize(c + 1);
     colour_lines_[c].push_back(line);
   }
-  inverse_.assign(size_t(lines) * n_, FluxJacobian::Zero());
+  inverse_.assign(size_t(lines) * n_, StoredJacobian::Zero());
   // Forward and back, a colour never twice in a row (its second solve
   // would change nothing).
   const int colours = static_cast<int>(colour_lines_.size());
@@ -115,16 +116,16 @@ void LineRelaxation::FactorLine(int line, double cfl,
       d += operator_.Left(dir, faces.Index(up[0], up[1], up[2])) -
            operator_.Right(dir, faces.Index(i, j, k));
     }
-    FluxJacobian& inverse = inverse_[size_t(line) * n_ + m];
     if (m > 0) {
       // Eliminating the cell before: D' = D − L·D'⁻¹·U with the coupling
       // to the cell before L = −Left and the one after U = Right of the
       // face between them.
       const int64_t f = block_.Faces(d_).Index(i, j, k);
       d += operator_.Left(d_, f) *
-           (inverse_[size_t(line) * n_ + m - 1] * operator_.Right(d_, f));
+           (inverse_[size_t(line) * n_ + m - 1].cast<double>() *
+            operator_.Right(d_, f));
     }
-    inverse = d.inverse();
+    inverse_[size_t(line) * n_ + m] = d.inverse().cast<float>();
   }
 }
 
@@ -172,7 +173,7 @@ void LineRelaxation::SolveLine(int line, const std::vector<double>& b,
       y += operator_.Left(d_, along.Index(ijk[0], ijk[1], ijk[2])) * previous;
     }
     At(x, c) = y;  // y' until the back substitution
-    previous = inverse_[size_t(line) * n_ + m] * y;
+    previous = inverse_[size_t(line) * n_ + m].cast<double>() * y;
   }
   // Back substitution: x = D'⁻¹·(y' − U·x_next).
   At(x, CellOf(line, n_ - 1)) = previous;
@@ -183,7 +184,7 @@ void LineRelaxation::SolveLine(int line, const std::vector<double>& b,
     const Vector5 y =
         At(x, c) -
         operator_.Right(d_, along.Index(up[0], up[1], up[2])) * At(x, c + step);
-    At(x, c) = inverse_[size_t(line) * n_ + m] * y;
+    At(x, c) = inverse_[size_t(line) * n_ + m].cast<double>() * y;
   }
 }
 
@@ -214,7 +215,7 @@ void LineRelaxation::Solve(const std::vector<double>& b,
 }
 
 size_t LineRelaxation::MemoryBytes() const {
-  return operator_.MemoryBytes() + inverse_.capacity() * sizeof(FluxJacobian);
+  return operator_.MemoryBytes() + inverse_.capacity() * sizeof(StoredJacobian);
 }
 
 }  // namespace dynderiv::time

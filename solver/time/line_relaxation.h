@@ -68,8 +68,8 @@ class LineRelaxation {
   std::vector<std::vector<int>> colour_lines_;
   // The order the colours are solved in within one Solve.
   std::vector<int> passes_;
-  // (D − L·D⁻¹·U)⁻¹ of every cell, line by line.
-  std::vector<flow::FluxJacobian> inverse_;
+  // (D − L·D⁻¹·U)⁻¹ of every cell, line by line, in single precision.
+  std::vector<flow::StoredJacobian> inverse_;
 };
 
 }  // namespace dynderiv::time

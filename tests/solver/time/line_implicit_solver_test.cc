@@ -98,8 +98,11 @@ TEST(LineImplicitSolverTest, ConvergesToTheDirectSolveAlongEitherDirection) {
     // greedy colouring takes a fourth).
     EXPECT_GE(colours, 3);
     EXPECT_LE(colours, 4);
-    EXPECT_LT(many, 1e-10) << "wall " << grid::BlockFaceName(wall);
-    EXPECT_GT(few, 1e-6);  // one sweep is not a direct solve
+    // The factored line blocks are held in single precision: the sweeps
+    // converge to the solve of the system with its line blocks rounded to
+    // 6e-8 (they reached 1e-10 in double).
+    EXPECT_LT(many, 1e-6) << "wall " << grid::BlockFaceName(wall);
+    EXPECT_GT(few, 1e-4) << few;  // one sweep is not a direct solve
     EXPECT_LT(few, 0.5);
   }
 }
