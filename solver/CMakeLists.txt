@@ -85,7 +85,7 @@ dynderiv_module(run
   SOURCES run/case_run.cc run/checkpoint.cc run/checkpoint_plugin.cc
     run/cycle_convergence.cc run/flow_fields.cc run/non_finite_load_guard.cc
     run/progress_printer.cc run/run_history.cc run/steady_run.cc
-    run/unsteady_run.cc run/vtk_snapshot_writer.cc
+    run/thread_governor.cc run/unsteady_run.cc run/vtk_snapshot_writer.cc
   DEPENDS dynderiv_spec OpenMP::OpenMP_CXX)
 
 # The whole core, for the server, the clients and the tests.

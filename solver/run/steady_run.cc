@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "solver/flow/residual.h"
+#include "solver/run/thread_governor.h"
 #include "solver/time/solver_registry.h"
 
 #ifdef _OPENMP
@@ -57,8 +58,10 @@ absl::StatusOr<SteadyResult> Solve(const spec::FlowSetup& setup,
     for (int m = 0; m < flow::kVars; ++m) u[flow::kVars * c + m] = q[m];
   }
   SteadyResult result;
+  ThreadGovernor governor(setup.threads);
   auto report = time::IterateToConvergence(
       *solver, u, setup.steady, nullptr, [&](int it, double res) {
+        governor.Update();
         result.residual_history.push_back(res);
         if (!observer) return true;
         // The wall pressures are those of the state the residual was taken

@@ -18,6 +18,7 @@
 #include "solver/run/non_finite_load_guard.h"
 #include "solver/run/run_history.h"
 #include "solver/run/step_plugin.h"
+#include "solver/run/thread_governor.h"
 #include "solver/status/status_macros.h"
 #include "solver/time/cauchy_test.h"
 #include "solver/time/dual_time_stepper.h"
@@ -54,7 +55,8 @@ class UnsteadyRun {
         stepper_(*solver_, InnerControls(setup), setup.extrapolate_start),
         free_(plan.kind == spec::MotionKind::kFree),
         load_test_(kLoadTestWindow, setup.inner_load_tolerance),
-        convergence_(plan.convergence_tolerance) {
+        convergence_(plan.convergence_tolerance),
+        governor_(setup.threads) {
     if (free_) {
       oscillator_.emplace(plan.inertia, plan.damping, plan.initial_theta,
                           plan.initial_rate);
@@ -75,6 +77,11 @@ class UnsteadyRun {
     time::PseudoTimeControls c = s.steady;
     c.max_iterations = s.max_inner_iterations;
     c.residual_drop = s.inner_residual_drop;
+    // The ramp guards the steady start from a uniform flow. The physical
+    // steps start from that converged flow: ramped again, the first step
+    // spent its iterations at CFL 1–16 and stopped at the cap 1.6–1.9
+    // orders down (the blunt cone, the quarter-chord flap).
+    c.cfl_ramp_iterations = 0;
     return c;
   }
 
@@ -122,6 +129,7 @@ class UnsteadyRun {
   NonFiniteLoadGuard guard_;
   std::optional<CheckpointPlugin> checkpoint_;
   std::vector<StepPlugin*> plugins_;
+  ThreadGovernor governor_;
   std::vector<double> u_;
   std::vector<double> scratch_;
   int start_step_ = 0;
@@ -142,6 +150,7 @@ absl::Status UnsteadyRun::Start() {
   // pose (with the grid velocities of that instant).
   auto steady = time::IterateToConvergence(
       *solver_, u_, setup_.steady, nullptr, [&](int it, double res) {
+        governor_.Update();
         if (!controls_.observers.empty()) {
           const loads::Coefficients c =
               loads::IntegrateLoads(residual_, setup_.reference, s0.alpha, 0.0);
@@ -418,6 +427,7 @@ absl::StatusOr<CaseResult> UnsteadyRun::Run() {
       for (StepPlugin* p : plugins_) RETURN_IF_ERROR(p->OnStop(State(step)));
       break;
     }
+    governor_.Update();
     ASSIGN_OR_RETURN(auto report, Advance(step + 1));
     ++step;
     if (free_) oscillator_->Accept();

@@ -35,11 +35,11 @@ const CASE = {
   flow: { mach: 2 },
   reference: { moment_center: { x: 0.35 } },
   motion: { pitch: { amplitude_deg: 1, reduced_frequency: 0.2 } },
-  // Line iterations at CFL 10 with a cap of 25 leave some steps short of
+  // Line iterations at CFL 10 with a cap of 20 leave some steps short of
   // the target: the page must show that warning (the default solver
   // converges them all).
   numerics: { inner_solver: "line_implicit", steps_per_cycle: 32, cfl: 10,
-              max_inner_iterations: 25, steady_residual_drop: 3,
+              max_inner_iterations: 20, steady_residual_drop: 3,
               checkpoint_interval: 8, threads: 1 },
   identification: { min_cycles: 2, max_cycles: 4, convergence_tolerance: 1e-9 },
 };

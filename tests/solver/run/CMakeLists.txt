@@ -1,5 +1,5 @@
 add_executable(run_unit_test checkpoint_test.cc cycle_convergence_test.cc
-  run_history_test.cc)
+  run_history_test.cc thread_governor_test.cc unsteady_run_test.cc)
 target_link_libraries(run_unit_test PRIVATE dynderiv_test_support
   GTest::gmock_main dynderiv_options)
 target_compile_definitions(run_unit_test PRIVATE
