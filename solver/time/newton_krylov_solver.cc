@@ -106,14 +106,19 @@ absl::StatusOr<IterationReport> NewtonKrylovSolver::Iterate(
   if (newton_) {
     ASSIGN_OR_RETURN(const double residual,
                      EvaluateDualTimeResidual(residual_, physical, u, r_));
-    // Newton slower than the line iterations it replaced, twice running
-    // (the minmod limiter's kinks can hold a difference-quotient Newton
-    // step at a floor the relaxation gets below): back to them for the
-    // rest of the step. Judged per iteration, not per unit of work: Newton
-    // speeds up as it converges, and where the switch came from the goal
-    // the line iterations could not make the cap anyway.
+    // Newton slower than the line iterations it replaced, and stalled as
+    // they were when it took over (above the switch's factor), twice
+    // running (the minmod limiter's kinks can hold a difference-quotient
+    // Newton step at a floor the relaxation gets below): back to them for
+    // the rest of the step. Judged per iteration, not per unit of work:
+    // Newton speeds up as it converges, and where the switch came from the
+    // goal the line iterations could not make the cap anyway. The line
+    // iterations' mean rate alone was too strict a bar: their first
+    // iterations are the fast ones, and on the blunt cone Newton at 0.72–0.8
+    // an iteration went back to line iterations at 0.88, 5 steps capped.
+    const double bar = std::max(line_rate_, options_.newton_switch);
     slow_newton_ = line_rate_ > 0.0 && newton_iterations_ >= 2 &&
-                           residual > line_rate_ * last_residual_
+                           residual > bar * last_residual_
                        ? slow_newton_ + 1
                        : 0;
     if (slow_newton_ < 2) {
@@ -161,7 +166,12 @@ absl::StatusOr<IterationReport> NewtonKrylovSolver::NewtonIterate(
   report.residual = residual;
   ++newton_iterations_;
   if (first_residual_ <= 0.0) {
-    first_residual_ = report.residual;
+    // The evolution is measured from the step's first residual, the line
+    // iterations' too: from its own first, Newton took over at the line
+    // iterations' CFL, where a Newton step is one more pseudo-time step
+    // (the demo's first step: 1.0 and 0.93 an iteration at CFL 20, back to
+    // line iterations, the cap at 3.47 of 3.5 orders).
+    first_residual_ = recent_.empty() ? report.residual : recent_.front();
     cfl_penalty_ = 1.0;
   } else if (report.residual > last_residual_) {
     // A residual that rose: the Newton step overshot (a limiter switching
