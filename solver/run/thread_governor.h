@@ -33,7 +33,7 @@ class ThreadGovernor {
   // `requested` threads at most (numerics.threads); 0 is OpenMP's default.
   explicit ThreadGovernor(
       int requested,
-      std::chrono::duration<double> interval = std::chrono::milliseconds(500));
+      std::chrono::duration<double> interval = std::chrono::milliseconds(300));
 
   // Gives the calling thread back the team size it had before.
   ~ThreadGovernor();

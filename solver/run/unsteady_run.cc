@@ -62,6 +62,11 @@ class UnsteadyRun {
                           plan.initial_rate);
       coupling_.emplace(*oscillator_);
     }
+    // Within a step too: one step of a large grid is seconds.
+    stepper_.set_iteration_observer([this](int, double) {
+      governor_.Update();
+      return true;
+    });
     plugins_.push_back(&guard_);
     if (!controls.checkpoint_path.empty()) {
       checkpoint_.emplace(controls.checkpoint_path, controls.spec_fingerprint,
@@ -427,7 +432,6 @@ absl::StatusOr<CaseResult> UnsteadyRun::Run() {
       for (StepPlugin* p : plugins_) RETURN_IF_ERROR(p->OnStop(State(step)));
       break;
     }
-    governor_.Update();
     ASSIGN_OR_RETURN(auto report, Advance(step + 1));
     ++step;
     if (free_) oscillator_->Accept();

@@ -77,7 +77,7 @@ absl::StatusOr<StepReport> DualTimeStepper::Step(std::vector<double>& u,
   }
   solver_.BeginStep();
   auto inner =
-      IterateToConvergence(solver_, u, controls, &terms, nullptr, coupled);
+      IterateToConvergence(solver_, u, controls, &terms, observer_, coupled);
   ++steps_;
   last_dt_ = dt;
   if (!inner.ok()) {

@@ -64,6 +64,11 @@ class DualTimeStepper {
   // it from what is (the run's history). Ignored without the extrapolated
   // start, which keeps round 1's rule.
   void set_reference_floor(double floor) { reference_floor_ = floor; }
+  // Runs after every inner iteration of every step (IterateToConvergence's
+  // observer: returning false ends the step's iterations there).
+  void set_iteration_observer(IterationObserver observer) {
+    observer_ = std::move(observer);
+  }
   double last_dt() const { return last_dt_; }
   // Continues from a checkpoint of the accessors above.
   void Restore(std::vector<double> previous, std::vector<double> before,
@@ -79,6 +84,7 @@ class DualTimeStepper {
   PseudoTimeControls inner_;
   bool extrapolate_start_;
   double reference_floor_ = 0.0;
+  IterationObserver observer_;
   std::vector<double> u_n_, u_nm1_;
   double last_dt_ = 0.0;
   int steps_ = 0;
