@@ -133,19 +133,34 @@ absl::StatusOr<IterationReport> NewtonKrylovSolver::Iterate(
   if (reverted_) return report;
   recent_.push_back(report.residual);
   const size_t n = recent_.size();
-  // Stalled — less than the switch's factor per iteration over the last
-  // three — or too slow to reach the goal by the cap at that rate: Newton
+  // Too slow to reach the goal by the cap at the rate of the last three,
+  // or stalled (less than the switch's factor per iteration) with more
+  // line iterations to the goal than one Newton iteration costs: Newton
   // from the next iteration on, with a fresh preconditioner at its own
   // CFL. (The first step after a steady start is the usual slow one: no
   // extrapolated start, and a drop measured from its own first residual.)
   if (n >= 4 && report.residual > 0.0) {
     const double rate3 = report.residual / recent_[n - 4];
-    bool too_slow = rate3 > std::pow(options_.newton_switch, 3);
-    if (!too_slow && target_residual_ > 0.0 &&
-        report.residual > target_residual_) {
+    const bool stalled = rate3 > std::pow(options_.newton_switch, 3);
+    bool too_slow = stalled;
+    if (target_residual_ > 0.0) {
+      // Line iterations to the goal at that rate (none once it is met,
+      // unbounded where the residual does not fall).
       const double needed =
-          3.0 * std::log(report.residual / target_residual_) / -std::log(rate3);
-      too_slow = needed > double(iterations_left_ - 1);
+          report.residual <= target_residual_ ? 0.0
+          : rate3 >= 1.0
+              ? INFINITY
+              : 3.0 * std::log(report.residual / target_residual_) /
+                    -std::log(rate3);
+      // A Newton iteration costs about 1 + krylov_dimension line
+      // iterations (each Krylov vector a residual and a line solve): on the
+      // 172k-cell ANSR grid 1.5 s against 0.14 s. Stalled at 0.9 but 9
+      // line iterations from the goal, Newton took the step 1.4 orders
+      // past it in 7 iterations (10 s where the line iterations needed
+      // 1.3 s).
+      const double newton_cost = 1.0 + options_.krylov_dimension;
+      too_slow = needed > double(iterations_left_ - 1) ||
+                 (stalled && needed > newton_cost);
     }
     if (too_slow) {
       newton_ = true;

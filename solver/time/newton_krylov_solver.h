@@ -30,9 +30,10 @@ struct NewtonKrylovOptions {
   // residual (an inexact Newton method).
   double linear_tolerance = 0.0;
   // numerics.newton_switch: each physical step (and a steady solve) runs
-  // line-implicit iterations while they reduce the residual by at least
-  // this factor per iteration over the last three, and at that rate would
-  // reach the goal (SetGoal) in the iterations left, then Newton–Krylov;
+  // line-implicit iterations while at their rate over the last three they
+  // would reach the goal (SetGoal) in the iterations left, and while they
+  // reduce the residual by at least this factor per iteration or are
+  // within one Newton iteration's cost of the goal, then Newton–Krylov;
   // should two Newton iterations running be slower than the line
   // iterations' mean rate over the step, line iterations finish it. 0 runs
   // Newton–Krylov from the first iteration, with no way back.
