@@ -127,6 +127,9 @@ nlohmann::json ResultJson(const v1::CaseSpec& spec, const spec::RunPlan& plan,
       {"quality", run::IterationsConverged(r) ? "ITERATIONS_CONVERGED"
                                               : "ITERATIONS_UNCONVERGED"},
       {"cells", setup.grid.grid.CellCount()}};
+  if (r.viscous_coefficients) {
+    doc["viscous_coefficients"] = CoefficientsJson(*r.viscous_coefficients);
+  }
   if (plan.kind == spec::MotionKind::kSteady ||
       plan.kind == spec::MotionKind::kRotary) {
     doc["iterations"] = r.steady.convergence.iterations;

@@ -41,7 +41,7 @@ dynderiv_module(grid
 dynderiv_module(flow
   SOURCES flow/boundary_conditions.cc flow/flow_block.cc
     flow/flux_jacobian.cc flow/implicit_operator.cc flow/looping_flight.cc
-    flow/residual.cc
+    flow/residual.cc flow/viscous_flux.cc
   DEPENDS dynderiv_grid OpenMP::OpenMP_CXX)
 dynderiv_module(time
   SOURCES time/dual_time_stepper.cc time/fgmres.cc time/line_implicit_solver.cc

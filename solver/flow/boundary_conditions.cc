@@ -1,5 +1,6 @@
 #include "solver/flow/boundary_conditions.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "absl/status/status.h"
@@ -19,6 +20,21 @@ Primitive Mirror(const Primitive& w, const Eigen::Vector3d& n,
   const Eigen::Vector3d rel = Eigen::Vector3d(w[1], w[2], w[3]) - face_velocity;
   const Eigen::Vector3d mirrored = rel - 2.0 * rel.dot(n) * n + face_velocity;
   return {w[0], mirrored.x(), mirrored.y(), mirrored.z(), w[4]};
+}
+
+// The no-slip ghost of inside state `w`: velocity 2·v_w − v, temperature
+// kept (θ_w = 0, adiabatic) or 2θ_w − θ (isothermal; floored at θ_w/2
+// where the inside cell is more than 1.5 θ_w, so the ghost stays a gas),
+// pressure `p` (the inside one with the wall's normal momentum balance).
+Primitive NoSlip(const Primitive& w, const Eigen::Vector3d& wall_velocity,
+                 double theta_wall, double p) {
+  const Eigen::Vector3d v =
+      2.0 * wall_velocity - Eigen::Vector3d(w[1], w[2], w[3]);
+  const double theta = w[4] / w[0];
+  const double ghost_theta =
+      theta_wall > 0.0 ? std::max(2.0 * theta_wall - theta, 0.5 * theta_wall)
+                       : theta;
+  return {p / ghost_theta, v.x(), v.y(), v.z(), p};
 }
 
 // Riemann-invariant state at a far-field face; n points out of the domain.
@@ -55,9 +71,12 @@ std::vector<BoundaryRow> BoundaryRows(const FlowBlock& block,
   const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
   const FaceSet& faces = block.Faces(d);
   std::vector<BoundaryRow> rows;
-  rows.reserve(size_t(cells[t1]) * cells[t2]);
-  for (int b = 0; b < cells[t2]; ++b) {
-    for (int a = 0; a < cells[t1]; ++a) {
+  const int a0 = patch.begin[0], b0 = patch.begin[1];
+  const int a1 = patch.end[0] < 0 ? cells[t1] : patch.end[0];
+  const int b1 = patch.end[1] < 0 ? cells[t2] : patch.end[1];
+  rows.reserve(size_t(std::max(0, a1 - a0)) * std::max(0, b1 - b0));
+  for (int b = b0; b < b1; ++b) {
+    for (int a = a0; a < a1; ++a) {
       auto at = [&](int along) {
         int ijk[3];
         ijk[d] = along;
@@ -97,7 +116,8 @@ std::vector<BoundaryRow> BoundaryRows(const FlowBlock& block,
 void GhostStates(const FlowBlock& block, const IdealGas& gas,
                  const Primitive& freestream, grid::BoundaryKind kind,
                  const BoundaryRow& row, const double* i0, const double* i1,
-                 const double* o0, const double* o1, double* g0, double* g1) {
+                 const double* o0, const double* o1, double* g0, double* g1,
+                 const WallCondition& wall) {
   const FaceSet& faces = block.Faces(row.d);
   switch (kind) {
     case grid::BoundaryKind::kPeriodic:
@@ -128,13 +148,28 @@ void GhostStates(const FlowBlock& block, const IdealGas& gas,
       const Eigen::Vector3d n = faces.normal[row.face];
       const Eigen::Vector3d& x0 = faces.centre0[row.face];
       const Eigen::Vector3d v = block.GridVelocity(x0);
-      Primitive w0 = Mirror(gas.ToPrimitive(i0), n, v);
-      Primitive w1 = Mirror(gas.ToPrimitive(i1), n, v);
+      const bool no_slip = kind == grid::BoundaryKind::kWall && wall.no_slip;
+      Primitive w0 = gas.ToPrimitive(i0);
+      Primitive w1 = gas.ToPrimitive(i1);
       if (kind == grid::BoundaryKind::kWall) {
         // p_ghost = p_inside + ∂p/∂n_out · 2·depth, ∂p/∂n_out = −ρ a·n_out.
         const double an = row.outward * block.GridAcceleration(x0).dot(n);
-        w0[4] -= 2.0 * row.depth[0] * w0[0] * an;
-        w1[4] -= 2.0 * row.depth[1] * w1[0] * an;
+        const double p0 = w0[4] - 2.0 * row.depth[0] * w0[0] * an;
+        const double p1 = w1[4] - 2.0 * row.depth[1] * w1[0] * an;
+        if (no_slip) {
+          const Eigen::Vector3d vw =
+              v + block.pose().rotation * wall.surface_velocity;
+          w0 = NoSlip(w0, vw, wall.theta, p0);
+          w1 = NoSlip(w1, vw, wall.theta, p1);
+        } else {
+          w0 = Mirror(w0, n, v);
+          w1 = Mirror(w1, n, v);
+          w0[4] = p0;
+          w1[4] = p1;
+        }
+      } else {
+        w0 = Mirror(w0, n, v);
+        w1 = Mirror(w1, n, v);
       }
       Store(gas, w0, g0);
       Store(gas, w1, g1);
@@ -147,18 +182,21 @@ void ApplyBoundaryConditions(const FlowBlock& block, const IdealGas& gas,
                              const Primitive& freestream,
                              const std::vector<grid::BoundaryKind>& kinds,
                              const std::vector<std::vector<BoundaryRow>>& rows,
-                             std::vector<double>& u) {
+                             std::vector<double>& u,
+                             const std::vector<WallCondition>* walls) {
   double* q = u.data();
+  const WallCondition slip;
   for (size_t p = 0; p < kinds.size(); ++p) {
     const grid::BoundaryKind kind = kinds[p];
     const std::vector<BoundaryRow>& patch_rows = rows[p];
+    const WallCondition& wall = walls != nullptr ? (*walls)[p] : slip;
 #pragma omp parallel for schedule(dynamic, 16)
     for (size_t r = 0; r < patch_rows.size(); ++r) {
       const BoundaryRow& row = patch_rows[r];
       GhostStates(block, gas, freestream, kind, row, q + kVars * row.inside[0],
                   q + kVars * row.inside[1], q + kVars * row.opposite[0],
                   q + kVars * row.opposite[1], q + kVars * row.ghost[0],
-                  q + kVars * row.ghost[1]);
+                  q + kVars * row.ghost[1], wall);
     }
   }
 }

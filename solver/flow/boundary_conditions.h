@@ -27,6 +27,22 @@ struct BoundaryRow {
   double depth[2] = {0.0, 0.0};
 };
 
+// What a wall patch imposes beyond impermeability. Euler walls slip; a
+// viscous model makes them no-slip: the ghost velocity 2·v_w − v mirrors
+// the inside one through the wall's velocity v_w (the grid's, plus the
+// surface's own), and the ghost temperature keeps the inside one
+// (adiabatic) or mirrors it through θ_w (isothermal), so the face
+// averages are the wall's values.
+struct WallCondition {
+  bool no_slip = false;
+  // θ_w = p/ρ of an isothermal wall; 0: adiabatic.
+  double theta = 0.0;
+  // The velocity of the wall's surface relative to its grid, reference
+  // axes, tangential to the wall (a belt, a wall sliding along itself):
+  // rotated with the grid and added to its velocity.
+  Eigen::Vector3d surface_velocity = Eigen::Vector3d::Zero();
+};
+
 // All rows of a patch, in the order the loads and tests see them.
 std::vector<BoundaryRow> BoundaryRows(const FlowBlock& block,
                                       const grid::BoundaryPatch& patch);
@@ -34,11 +50,12 @@ std::vector<BoundaryRow> BoundaryRows(const FlowBlock& block,
 // The two ghost states of one boundary row of a patch of `kind`, from the
 // conservative states inside (i0, i1) and, for a periodic patch, at the
 // opposite end (o0, o1). The first ghost depends on i0 (or o0) alone, which
-// is what the implicit operator linearizes.
+// is what the implicit operator linearizes. `wall` applies to kWall only.
 void GhostStates(const FlowBlock& block, const IdealGas& gas,
                  const Primitive& freestream, grid::BoundaryKind kind,
                  const BoundaryRow& row, const double* i0, const double* i1,
-                 const double* o0, const double* o1, double* g0, double* g1);
+                 const double* o0, const double* o1, double* g0, double* g1,
+                 const WallCondition& wall = {});
 
 // Fills the ghost layers of every patch of `block` in `u` (conservative,
 // FlowBlock::Cell indexing). Walls and symmetry planes mirror the velocity
@@ -47,12 +64,14 @@ void GhostStates(const FlowBlock& block, const IdealGas& gas,
 // (the curvature term ρu_t²/R is left out, as usual for slip walls).
 // The far field uses the Riemann invariants Θ ± 2a/(γ−1) of the motion
 // relative to the face, with entropy and tangential velocity taken from
-// upstream.
+// upstream. `walls`, when given, holds the condition of every patch (read
+// for the walls); none: slip walls.
 void ApplyBoundaryConditions(const FlowBlock& block, const IdealGas& gas,
                              const Primitive& freestream,
                              const std::vector<grid::BoundaryKind>& kinds,
                              const std::vector<std::vector<BoundaryRow>>& rows,
-                             std::vector<double>& u);
+                             std::vector<double>& u,
+                             const std::vector<WallCondition>* walls = nullptr);
 
 }  // namespace dynderiv::flow
 

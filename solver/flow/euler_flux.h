@@ -73,15 +73,19 @@ inline void StegerWarmingFlux(const IdealGas& gas, const Primitive& w,
 
 // |λ| of the waves Θ, Θ + a, Θ − a of the relative motion, each below
 // δ = entropy_fix·(|Θ| + a) replaced by Harten's (λ² + δ²)/2δ (Harten,
-// J. Comput. Phys. 49, 1983).
+// J. Comput. Phys. 49, 1983); with `linear_waves` false the entropy and
+// shear waves Θ keep |Θ|, so a boundary layer, where Θ → 0, gets no
+// dissipation from them (the fix is for the acoustic sonic points).
 inline std::array<double, 3> HartenModuli(double theta, double c,
-                                          double entropy_fix) {
+                                          double entropy_fix,
+                                          bool linear_waves = true) {
   const double delta = entropy_fix * (std::abs(theta) + c);
   auto fix = [delta](double lambda) {
     const double a = std::abs(lambda);
     return a < delta ? 0.5 * (lambda * lambda + delta * delta) / delta : a;
   };
-  return {fix(theta), fix(theta + c), fix(theta - c)};
+  return {linear_waves ? fix(theta) : std::abs(theta), fix(theta + c),
+          fix(theta - c)};
 }
 
 // The state Roe's dissipation is linearized about: density, velocity,
@@ -142,12 +146,13 @@ inline WaveState RoeAverage(const IdealGas& gas, const Primitive& wl,
 // 1983): |λ| below δ = entropy_fix·(|Θ̃| + ã) is replaced by (λ² + δ²)/2δ.
 inline void RoeFlux(const IdealGas& gas, const Primitive& wl,
                     const Primitive& wr, const FaceFrame& f, double entropy_fix,
-                    double* flux) {
+                    double* flux, bool fix_linear_waves = true) {
   double fl[5], fr[5];
   PhysicalFlux(gas, wl, f, fl);
   PhysicalFlux(gas, wr, f, fr);
   const WaveState s = RoeAverage(gas, wl, wr, f);
-  const auto [l1, l4, l5] = HartenModuli(s.un - f.grid_speed, s.c, entropy_fix);
+  const auto [l1, l4, l5] =
+      HartenModuli(s.un - f.grid_speed, s.c, entropy_fix, fix_linear_waves);
 
   const double dr = wr[0] - wl[0], dp = wr[4] - wl[4];
   const double du = wr[1] - wl[1], dv = wr[2] - wl[2], dw = wr[3] - wl[3];

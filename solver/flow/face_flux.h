@@ -21,7 +21,8 @@ inline void SchemeFlux(const IdealGas& gas, const SchemeOptions& scheme,
     StegerWarmingFlux(gas, right, frame, -1.0, fm);
     for (int m = 0; m < 5; ++m) f[m] = (fp[m] + fm[m]) * area;
   } else {
-    RoeFlux(gas, left, right, frame, scheme.entropy_fix, f);
+    RoeFlux(gas, left, right, frame, scheme.entropy_fix, f,
+            scheme.fix_linear_waves);
     for (int m = 0; m < 5; ++m) f[m] *= area;
   }
 }

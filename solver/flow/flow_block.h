@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "solver/grid/block_metrics.h"
@@ -94,6 +95,13 @@ class FlowBlock {
     return centre0_[i + int64_t{ci_} * (j + int64_t{cj_} * k)];
   }
   const FaceSet& Faces(int d) const { return faces_[d]; }
+  // The faces of direction d on the low and the high side of cell
+  // (i, j, k) (their normals both point towards increasing index).
+  std::pair<int64_t, int64_t> CellFaces(int d, int i, int j, int k) const {
+    int hi[3] = {i, j, k};
+    hi[d] += 1;
+    return {faces_[d].Index(i, j, k), faces_[d].Index(hi[0], hi[1], hi[2])};
+  }
   const std::vector<grid::BoundaryPatch>& patches() const { return patches_; }
   const Eigen::Vector3d& pivot_reference() const { return pivot0_; }
 

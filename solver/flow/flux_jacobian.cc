@@ -33,7 +33,8 @@ FluxJacobian EulerFluxJacobian(const IdealGas& gas, const Primitive& w,
 }
 
 FluxJacobian AbsoluteFluxJacobian(const IdealGas& gas, const Primitive& w,
-                                  const FaceFrame& f, double entropy_fix) {
+                                  const FaceFrame& f, double entropy_fix,
+                                  bool fix_linear_waves) {
   const double g = gas.gamma;
   const double rho = w[0], u = w[1], v = w[2], wz = w[3];
   const double q2 = u * u + v * v + wz * wz;
@@ -41,7 +42,8 @@ FluxJacobian AbsoluteFluxJacobian(const IdealGas& gas, const Primitive& w,
   const double c = std::sqrt(c2);
   const double h = c2 / (g - 1.0) + 0.5 * q2;
   const double un = u * f.nx + v * f.ny + wz * f.nz;
-  const auto [l1, l4, l5] = HartenModuli(un - f.grid_speed, c, entropy_fix);
+  const auto [l1, l4, l5] =
+      HartenModuli(un - f.grid_speed, c, entropy_fix, fix_linear_waves);
   const WaveState state{rho, u, v, wz, q2, h, c, c2, un};
   FluxJacobian out;
   // Column j is |A| applied to the unit change of U_j, through the change

@@ -29,7 +29,8 @@ FluxJacobian EulerFluxJacobian(const IdealGas& gas, const Primitive& w,
 // of the relative motion, each |λ| below δ = entropy_fix·(|Θ| + a)
 // replaced by Harten's (λ² + δ²)/2δ as in RoeFlux.
 FluxJacobian AbsoluteFluxJacobian(const IdealGas& gas, const Primitive& w,
-                                  const FaceFrame& face, double entropy_fix);
+                                  const FaceFrame& face, double entropy_fix,
+                                  bool fix_linear_waves = true);
 
 // A± = ½(A ± |A|): the split Jacobians of a first-order upwind face flux,
 // the blocks of the implicit operator. For Roe's flux they are its exact

@@ -25,6 +25,10 @@ struct SchemeOptions {
   // Harten's δ for Roe's scheme, as a fraction of the spectral radius;
   // 0: none. (The case default is in spec/case_defaults.cc.)
   double entropy_fix = 0.0;
+  // Whether the fix also widens the entropy and shear waves Θ. Euler: yes
+  // (round 1's scheme); viscous models: no, the acoustic waves only, so the
+  // fix does not add to the boundary layer's viscosity where Θ → 0.
+  bool fix_linear_waves = true;
   // False: first-order (piecewise-constant) reconstruction.
   bool second_order = true;
 };

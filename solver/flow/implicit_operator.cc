@@ -44,6 +44,7 @@ void ImplicitOperator::LinearizeInteriorFaces(int d) {
   const IdealGas gas = residual_.gas();
   const SchemeOptions& scheme = residual_.scheme();
   const bool roe = scheme.flux == SchemeOptions::Flux::kRoe;
+  const ViscousFluxes* viscous = residual_.viscous();
   std::vector<StoredJacobian>& left = left_[d];
   std::vector<StoredJacobian>& right = right_[d];
 #pragma omp parallel for schedule(dynamic)
@@ -66,8 +67,8 @@ void ImplicitOperator::LinearizeInteriorFaces(int d) {
           const WaveState a = RoeAverage(gas, wl, wr, frame);
           const Primitive average{a.rho, a.u, a.v, a.w,
                                   a.rho * a.c2 / gas.gamma};
-          const FluxJacobian abs =
-              AbsoluteFluxJacobian(gas, average, frame, scheme.entropy_fix);
+          const FluxJacobian abs = AbsoluteFluxJacobian(
+              gas, average, frame, scheme.entropy_fix, scheme.fix_linear_waves);
           left[e] = ((0.5 * area) * (EulerFluxJacobian(gas, wl, frame) + abs))
                         .cast<float>();
           right[e] = ((0.5 * area) * (EulerFluxJacobian(gas, wr, frame) - abs))
@@ -77,6 +78,14 @@ void ImplicitOperator::LinearizeInteriorFaces(int d) {
               (area * StegerWarmingJacobian(gas, wl, frame, 1.0)).cast<float>();
           right[e] = (area * StegerWarmingJacobian(gas, wr, frame, -1.0))
                          .cast<float>();
+        }
+        if (viscous != nullptr) {
+          const Conservative ql = gas.ToConservative(wl);
+          const Conservative qr = gas.ToConservative(wr);
+          FluxJacobian vl, vr;
+          viscous->ThinLayerJacobians(d, e, ql.data(), qr.data(), vl, vr);
+          left[e] += vl.cast<float>();
+          right[e] += vr.cast<float>();
         }
       }
     }
@@ -89,9 +98,12 @@ void ImplicitOperator::LinearizeBoundaryFaces(const std::vector<double>& u) {
   const Primitive& freestream = residual_.freestream();
   const auto& kinds = residual_.boundary_kinds();
   const auto& rows = residual_.boundary_rows();
+  const auto& walls = residual_.wall_conditions();
+  const ViscousFluxes* viscous = residual_.viscous();
   const double* q = u.data();
   for (size_t p = 0; p < kinds.size(); ++p) {
     const grid::BoundaryKind kind = kinds[p];
+    const WallCondition& wall = walls[p];
     // A periodic face is an interior face whose outside cell is the ghost
     // copy of the cell at the other end: LinearizeInteriorFaces has it.
     if (kind == grid::BoundaryKind::kPeriodic) continue;
@@ -115,7 +127,8 @@ void ImplicitOperator::LinearizeBoundaryFaces(const std::vector<double>& u) {
       // inside.
       auto flux = [&](const double* i0, double* f) {
         double g0[kVars], g1[kVars];
-        GhostStates(block_, gas, freestream, kind, row, i0, i1, i0, i1, g0, g1);
+        GhostStates(block_, gas, freestream, kind, row, i0, i1, i0, i1, g0, g1,
+                    wall);
         const Primitive inside = gas.ToPrimitive(i0);
         const Primitive ghost = gas.ToPrimitive(g0);
         if (row.outward > 0.0) {
@@ -125,6 +138,15 @@ void ImplicitOperator::LinearizeBoundaryFaces(const std::vector<double>& u) {
         }
         if (kind == grid::BoundaryKind::kWall) {
           ImpermeableWallFlux(n, frame.grid_speed, area, f);
+        }
+        if (viscous != nullptr) {
+          double fv[kVars];
+          if (row.outward > 0.0) {
+            viscous->ThinLayerFlux(row.d, row.face, i0, g0, fv);
+          } else {
+            viscous->ThinLayerFlux(row.d, row.face, g0, i0, fv);
+          }
+          for (int m = 0; m < kVars; ++m) f[m] += fv[m];
         }
       };
       inside_block =
@@ -151,12 +173,8 @@ void ImplicitOperator::Apply(const std::vector<double>& v,
         const Eigen::Map<const Vector5> vc(v.data() + kVars * c);
         Vector5 sum = Vector5::Zero();
         for (int d = 0; d < 3; ++d) {
-          const FaceSet& faces = block_.Faces(d);
           const int64_t s = block_.Stride(d);
-          int hi[3] = {i, j, k};
-          hi[d] += 1;
-          const int64_t up = faces.Index(hi[0], hi[1], hi[2]);
-          const int64_t down = faces.Index(i, j, k);
+          const auto [down, up] = block_.CellFaces(d, i, j, k);
           sum += (Left(d, up) - Right(d, down)) * vc;
           const bool last = ijk[d] == n[d] - 1, first = ijk[d] == 0;
           if (!last || periodic_[d]) {

@@ -39,10 +39,39 @@ ResidualEvaluator::ResidualEvaluator(const FlowBlock& block,
     kinds_.push_back(patch.kind);
     rows_.push_back(BoundaryRows(block, patch));
   }
+  walls_.assign(kinds_.size(), WallCondition());
+}
+
+void ResidualEvaluator::SetViscous(const ViscousModel& model) {
+  for (size_t p = 0; p < kinds_.size(); ++p) {
+    if (kinds_[p] != grid::BoundaryKind::kWall) continue;
+    walls_[p].no_slip = true;
+    walls_[p].theta = model.WallTheta();
+  }
+  BuildViscousFluxes(model);
+}
+
+void ResidualEvaluator::SetWallCondition(size_t patch,
+                                         const WallCondition& wall) {
+  assert(viscous_ != nullptr && kinds_[patch] == grid::BoundaryKind::kWall);
+  walls_[patch] = wall;
+  BuildViscousFluxes(viscous_->model());
+}
+
+void ResidualEvaluator::BuildViscousFluxes(const ViscousModel& model) {
+  std::array<std::vector<int64_t>, 3> adiabatic;
+  for (size_t p = 0; p < kinds_.size(); ++p) {
+    if (!walls_[p].no_slip || walls_[p].theta > 0.0) continue;
+    for (const BoundaryRow& row : rows_[p]) {
+      adiabatic[row.d].push_back(row.face);
+    }
+  }
+  viscous_ = std::make_unique<ViscousFluxes>(block_, gas_, model, adiabatic);
 }
 
 void ResidualEvaluator::ApplyBoundaryConditions(std::vector<double>& u) {
-  flow::ApplyBoundaryConditions(block_, gas_, freestream_, kinds_, rows_, u);
+  flow::ApplyBoundaryConditions(block_, gas_, freestream_, kinds_, rows_, u,
+                                &walls_);
 }
 
 void ResidualEvaluator::ComputeFaceFluxes(int d) {
@@ -136,6 +165,33 @@ void ResidualEvaluator::Evaluate(std::vector<double>& u,
       const double pw = ImpermeableWallFlux(
           faces.normal[row.face], faces.grid_speed[row.face], area, f);
       wall_faces_.push_back({row.d, row.face, row.outward, pw});
+    }
+  }
+  if (viscous_) {
+    viscous_->Apply(w_, flux_, lambda_);
+    // What the viscous fluxes took from the wall faces' pressure flux is
+    // the stress the loads integrate, and, less the stress's work on the
+    // moving wall, the heat flux.
+    size_t next = 0;
+    for (size_t p = 0; p < kinds_.size(); ++p) {
+      if (kinds_[p] != grid::BoundaryKind::kWall) continue;
+      const Eigen::Vector3d surface =
+          block_.pose().rotation * walls_[p].surface_velocity;
+      for (const BoundaryRow& row : rows_[p]) {
+        const FaceSet& faces = block_.Faces(row.d);
+        const double area = faces.area[row.face];
+        if (area == 0.0) continue;
+        WallFace& wall = wall_faces_[next++];
+        const double* f = flux_[row.d].data() + kVars * row.face;
+        const Eigen::Vector3d& n = faces.normal[row.face];
+        wall.viscous_stress =
+            wall.pressure * n - Eigen::Vector3d(f[1], f[2], f[3]) / area;
+        const Eigen::Vector3d v_wall =
+            block_.GridVelocity(faces.centre0[row.face]) + surface;
+        wall.heat_flux = f[4] / area -
+                         wall.pressure * faces.grid_speed[row.face] +
+                         wall.viscous_stress.dot(v_wall);
+      }
     }
   }
 

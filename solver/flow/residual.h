@@ -2,6 +2,7 @@
 #define DYNDERIV_SOLVER_FLOW_RESIDUAL_H_
 
 #include <array>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -10,6 +11,8 @@
 #include "solver/flow/flux_scheme.h"
 #include "solver/flow/ideal_gas.h"
 #include "solver/flow/looping_flight.h"
+#include "solver/flow/viscous_flux.h"
+#include "solver/flow/viscous_model.h"
 
 namespace dynderiv::flow {
 
@@ -44,12 +47,31 @@ class ResidualEvaluator {
     // +1 when the stored face normal points out of the fluid (into the body).
     double outward;
     double pressure;
+    // τ·n̂ of the viscous stress with the stored face normal, inertial
+    // axes (zero for Euler): the fluid on the body exerts −outward·τ·n̂
+    // per unit area.
+    Eigen::Vector3d viscous_stress = Eigen::Vector3d::Zero();
+    // q·n̂, the conductive heat flux along the stored face normal (zero for
+    // Euler and on adiabatic walls).
+    double heat_flux = 0.0;
   };
   const std::vector<WallFace>& wall_faces() const { return wall_faces_; }
 
   // Solve in the body axes of a steady looping flight (the rotary
   // motion): Evaluate adds its source terms from then on.
   void SetLoopingFlight(const LoopingFlight& looping) { looping_ = looping; }
+
+  // Navier–Stokes from then on: viscous fluxes and no-slip walls (isothermal
+  // at model.WallTheta(), or adiabatic).
+  void SetViscous(const ViscousModel& model);
+  // Patch `patch`'s wall condition in place of the model's (its own wall
+  // temperature, a surface velocity). REQUIRES: SetViscous first; the
+  // patch a wall.
+  void SetWallCondition(size_t patch, const WallCondition& wall);
+  // Null for Euler.
+  const ViscousFluxes* viscous() const { return viscous_.get(); }
+  // Each patch's wall condition (slip for Euler).
+  const std::vector<WallCondition>& wall_conditions() const { return walls_; }
 
   const IdealGas& gas() const { return gas_; }
   const SchemeOptions& scheme() const { return scheme_; }
@@ -80,6 +102,11 @@ class ResidualEvaluator {
   std::vector<grid::BoundaryKind> kinds_;
   std::vector<std::vector<BoundaryRow>> rows_;
   std::optional<LoopingFlight> looping_;
+  // The viscous fluxes for the walls_ as they stand.
+  void BuildViscousFluxes(const ViscousModel& model);
+
+  std::vector<WallCondition> walls_;
+  std::unique_ptr<ViscousFluxes> viscous_;
 };
 
 }  // namespace dynderiv::flow

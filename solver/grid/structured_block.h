@@ -2,6 +2,7 @@
 #define DYNDERIV_SOLVER_GRID_STRUCTURED_BLOCK_H_
 
 #include <Eigen/Core>
+#include <array>
 #include <cassert>
 #include <cstdint>
 #include <string>
@@ -62,11 +63,20 @@ enum class BlockFace { kIMin, kIMax, kJMin, kJMax, kKMin, kKMax };
 
 const char* BlockFaceName(BlockFace face);  // "i_min", …
 
-// A boundary condition on a whole block face.
+// A boundary condition on a block face, whole or over a range of its cells:
+// [begin, end) of the cell indices along the face's two tangential
+// directions, in index order ((j, k) on an i face, (k, i) on a j face,
+// (i, j) on a k face); an end of −1 runs to the face's edge. The patches
+// of a face must cover it without overlap (the flat plate's k_min face:
+// symmetry ahead of the leading edge, wall behind it).
 struct BoundaryPatch {
   int block = 0;
   BlockFace face = BlockFace::kIMin;
   BoundaryKind kind = BoundaryKind::kWall;
+  std::array<int, 2> begin{0, 0};
+  std::array<int, 2> end{-1, -1};
+
+  friend bool operator==(const BoundaryPatch&, const BoundaryPatch&) = default;
 };
 
 // A multi-block structured grid with the boundary conditions of its faces.

@@ -7,7 +7,7 @@ namespace dynderiv::loads {
 
 Coefficients IntegrateLoads(const flow::ResidualEvaluator& residual,
                             const ReferenceValues& reference, double alpha,
-                            double beta) {
+                            double beta, LoadPart part) {
   const flow::FlowBlock& block = residual.block();
   const double p_inf = residual.freestream()[4];
   const Eigen::Vector3d pivot = block.pose().pivot;
@@ -17,8 +17,14 @@ Coefficients IntegrateLoads(const flow::ResidualEvaluator& residual,
     const flow::FaceSet& faces = block.Faces(wall.d);
     // Normal out of the body (into the fluid).
     const Eigen::Vector3d n_body = -wall.outward * faces.normal[wall.face];
-    const Eigen::Vector3d f =
-        -(wall.pressure - p_inf) * faces.area[wall.face] * n_body;
+    Eigen::Vector3d f = Eigen::Vector3d::Zero();
+    if (part != LoadPart::kViscous) {
+      f -= (wall.pressure - p_inf) * faces.area[wall.face] * n_body;
+    }
+    if (part != LoadPart::kPressure) {
+      // τ·n_body, n_body = −outward·n̂.
+      f -= wall.outward * faces.area[wall.face] * wall.viscous_stress;
+    }
     force += f;
     moment += (block.Position(faces.centre0[wall.face]) - pivot).cross(f);
   }

@@ -27,14 +27,22 @@ struct Coefficients {
   double CL = 0, CD = 0;
 };
 
-// Pressure integration over the wall faces of the last residual
-// evaluation: F = −Σ (p_w − p∞) n_body A about the current position of the
-// moment centre, expressed in body axes (the rotated grid's) and then in
-// wind axes by the angles the body sees, α and β in radians (on a moving
-// grid the instantaneous ones: CD = CA cos α + CN sin α at β = 0).
+// Which part of the surface stress a load integrates.
+enum class LoadPart {
+  kTotal,     // pressure and friction
+  kPressure,  // −(p_w − p∞)·n_body
+  kViscous,   // τ·n_body (zero for Euler)
+};
+
+// Integration over the wall faces of the last residual evaluation:
+// F = Σ (−(p_w − p∞) n_body + τ·n_body) A about the current position of
+// the moment centre, n_body out of the body, expressed in body axes (the
+// rotated grid's) and then in wind axes by the angles the body sees, α and
+// β in radians (on a moving grid the instantaneous ones: CD = CA cos α +
+// CN sin α at β = 0).
 Coefficients IntegrateLoads(const flow::ResidualEvaluator& residual,
                             const ReferenceValues& reference, double alpha,
-                            double beta);
+                            double beta, LoadPart part = LoadPart::kTotal);
 
 }  // namespace dynderiv::loads
 

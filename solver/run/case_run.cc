@@ -76,6 +76,7 @@ absl::StatusOr<CaseResult> RunSteadyCase(const spec::FlowSetup& setup,
   ASSIGN_OR_RETURN(auto solve, Solve(setup, std::nullopt, controls));
   out.cancelled = solve.cancelled;
   out.coefficients = solve.result.coefficients;
+  out.viscous_coefficients = solve.result.viscous_coefficients;
   out.converged = solve.result.convergence.converged;
   AddSteadyWarnings(solve.result, out);
   out.steady = std::move(solve.result);

@@ -1,6 +1,7 @@
 #ifndef DYNDERIV_SOLVER_RUN_CASE_RUN_H_
 #define DYNDERIV_SOLVER_RUN_CASE_RUN_H_
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,8 @@ struct CaseResult {
   // Steady: the solution's; rotary: the q = 0 mean of the ±q pair;
   // unsteady: the mean over the analysed cycles (free: the whole record).
   loads::Coefficients coefficients;
+  // The friction part of a steady viscous case's `coefficients`.
+  std::optional<loads::Coefficients> viscous_coefficients;
   // The identification (or the rotary pair's differences), rate
   // derivatives per q·Lref/V∞ (the plan's normalization is applied where
   // they are shown).

@@ -36,6 +36,7 @@ absl::StatusOr<SteadyResult> Solve(const spec::FlowSetup& setup,
   const flow::Primitive inf = flow::FreestreamState(setup.mach, setup.gas.gamma,
                                                     setup.alpha, setup.beta);
   flow::ResidualEvaluator residual(block, setup.gas, setup.scheme, inf);
+  if (setup.viscous) residual.SetViscous(*setup.viscous);
   // The pose keeps its pivot at the origin (round 1's), so that the moment
   // arms, and the steady results, stay the same to the last bit.
   block.SetPose(flow::RigidPose());
@@ -77,6 +78,11 @@ absl::StatusOr<SteadyResult> Solve(const spec::FlowSetup& setup,
   residual.Evaluate(u, r);
   result.coefficients =
       loads::IntegrateLoads(residual, setup.reference, setup.alpha, setup.beta);
+  if (setup.viscous) {
+    result.viscous_coefficients =
+        loads::IntegrateLoads(residual, setup.reference, setup.alpha,
+                              setup.beta, loads::LoadPart::kViscous);
+  }
   result.fields = CellFields(block, residual);
   FillWallSamples(block, residual, &result);
   return result;

@@ -2,6 +2,7 @@
 #define DYNDERIV_SOLVER_RUN_STEADY_RUN_H_
 
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "absl/status/statusor.h"
@@ -15,6 +16,8 @@ namespace dynderiv::run {
 
 struct SteadyResult {
   loads::Coefficients coefficients;
+  // The friction part of `coefficients` (viscous models only).
+  std::optional<loads::Coefficients> viscous_coefficients;
   time::ConvergenceReport convergence;
   std::vector<double> residual_history;
   FlowFields fields;

@@ -62,6 +62,7 @@ class UnsteadyRun {
                           plan.initial_rate);
       coupling_.emplace(*oscillator_);
     }
+    if (setup.viscous) residual_.SetViscous(*setup.viscous);
     // Within a step too: one step of a large grid is seconds.
     stepper_.set_iteration_observer([this](int, double) {
       governor_.Update();

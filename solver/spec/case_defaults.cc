@@ -142,6 +142,11 @@ const std::vector<FieldDefault>& CaseDefaults() {
       // 8 % (CNq) from its q → 0 limit at q = 0.001 … 26 % at 0.01, while a
       // forced case at k = 0.05, 1° reaches q = 0.0009 (docs/rotary.md).
       {"motion.rotary.pitch_rate", S::kAlways, 0.001, "", ""},
+      // Viscous: Roe, whose entropy and shear waves carry no dissipation
+      // where the flow is tangent to a face (the fix widens only the
+      // acoustic ones there); Steger–Warming's splitting smears boundary
+      // layers (van Leer, Thomas & Roe, AIAA 87-1104).
+      {"numerics.scheme", S::kViscous, 0, "roe", ""},
       {"numerics.scheme", S::kAlways, 0, "nnd", ""},
       {"numerics.limiter", S::kNnd, 0, "minmod", ""},
       {"numerics.limiter", S::kRoe, 0, "van_albada", ""},

@@ -133,6 +133,37 @@ void CheckNumerics(const v1::NumericsSpec& n, FlowSetup* s,
   s->threads = int(n.threads());
 }
 
+// The laminar transport of flow.model LAMINAR. REQUIRES: s->mach and
+// s->gas set (or a violation already listed for them).
+void CheckViscous(const v1::FlowSpec& f, FlowSetup* s,
+                  FieldViolationList& violations) {
+  bool re = f.reynolds() != 0.0;
+  if (!re) {
+    violations.Add("flow.reynolds", "(absent)",
+                   "is required for flow.model LAMINAR, in (0, 1e+10] "
+                   "(based on reference.length)");
+  } else {
+    re = CheckRange(violations, "flow.reynolds", f.reynolds(),
+                    OpenClosed(0, 1e10));
+  }
+  const bool t = CheckRange(violations, "flow.temperature_k", f.temperature_k(),
+                            OpenClosed(0, 5000));
+  const bool pr =
+      CheckRange(violations, "flow.prandtl", f.prandtl(), OpenClosed(0, 100));
+  const bool tw = CheckRange(violations, "flow.wall_temperature_ratio",
+                             f.wall_temperature_ratio(), Closed(0, 100));
+  if (!(re && t && pr && tw) || !(s->mach > 0.0)) return;
+  flow::ViscousModel m;
+  m.reynolds = f.reynolds();
+  m.prandtl = f.prandtl();
+  m.law = flow::ViscousModel::Law::kSutherland;
+  m.sutherland_ratio = flow::kSutherlandAirKelvin / f.temperature_k();
+  m.theta_inf = 1.0 / (s->gas.gamma * s->mach * s->mach);
+  m.wall_temperature_ratio = f.wall_temperature_ratio();
+  s->viscous = m;
+  s->scheme.fix_linear_waves = false;
+}
+
 }  // namespace
 
 absl::StatusOr<FlowSetup> MakeFlowSetup(const v1::CaseSpec& spec) {
@@ -145,9 +176,11 @@ absl::StatusOr<FlowSetup> MakeFlowSetup(const v1::CaseSpec& spec) {
     s.alpha = freestream->alpha;
     s.beta = freestream->beta;
   }
-  if (spec.flow().model() != v1::FlowSpec::EULER) {
+  if (spec.flow().model() == v1::FlowSpec::LAMINAR) {
+    CheckViscous(spec.flow(), &s, violations);
+  } else if (spec.flow().model() != v1::FlowSpec::EULER) {
     violations.Add("flow.model", v1::FlowSpec::Model_Name(spec.flow().model()),
-                   "EULER (viscous models are not available yet)");
+                   "EULER or LAMINAR (RANS_SA is not available yet)");
   }
   CheckNumerics(spec.numerics(), &s, violations);
   auto lref = ReferenceLength(spec);

@@ -2,12 +2,14 @@
 #define DYNDERIV_SOLVER_SPEC_FLOW_SETUP_H_
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "absl/status/statusor.h"
 #include "dynderiv/v1/case.pb.h"
 #include "solver/flow/flux_scheme.h"
 #include "solver/flow/ideal_gas.h"
+#include "solver/flow/viscous_model.h"
 #include "solver/loads/force_integrator.h"
 #include "solver/spec/grid_from_spec.h"
 #include "solver/time/pseudo_time.h"
@@ -28,6 +30,8 @@ struct FlowSetup {
   double mach = 0.0;
   double alpha = 0.0, beta = 0.0;  // radians
   flow::SchemeOptions scheme;
+  // flow.model LAMINAR: the Navier–Stokes equations (none: Euler).
+  std::optional<flow::ViscousModel> viscous;
   time::PseudoTimeControls steady;
   int max_inner_iterations = 0;
   double inner_residual_drop = 0.0;

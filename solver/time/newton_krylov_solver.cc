@@ -146,12 +146,13 @@ absl::StatusOr<IterationReport> NewtonKrylovSolver::Iterate(
     if (target_residual_ > 0.0) {
       // Line iterations to the goal at that rate (none once it is met,
       // unbounded where the residual does not fall).
-      const double needed =
-          report.residual <= target_residual_ ? 0.0
-          : rate3 >= 1.0
-              ? INFINITY
-              : 3.0 * std::log(report.residual / target_residual_) /
-                    -std::log(rate3);
+      double needed = 0.0;
+      if (report.residual > target_residual_) {
+        needed = rate3 >= 1.0
+                     ? INFINITY
+                     : 3.0 * std::log(report.residual / target_residual_) /
+                           -std::log(rate3);
+      }
       // A Newton iteration costs about 1 + krylov_dimension line
       // iterations (each Krylov vector a residual and a line solve): on the
       // 172k-cell ANSR grid 1.5 s against 0.14 s. Stalled at 0.9 but 9

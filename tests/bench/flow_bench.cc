@@ -8,9 +8,11 @@
 // iteration), 3 = Newton–Krylov on the defaults of its fields (one Newton
 // iteration: its FGMRES solve of up to 10 Jacobian-vector products, each a
 // residual evaluation and a preconditioning; krylov_per_iteration says how
-// many it took). bytes_per_cell is the resident memory of the grid, the
-// residual and the solver together. Read the numbers; tests never assert
-// them.
+// many it took); and the flow model: 0 = Euler, 1 = laminar Navier–Stokes
+// at Re = 1e6 per diameter (viscous fluxes, no-slip walls, the thin-layer
+// viscous Jacobians in the operator). bytes_per_cell is the resident memory of
+// the grid, the residual and the solver together. Read the numbers; tests never
+// assert them.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -37,7 +39,8 @@ struct Solver {
   std::vector<double> u;
 };
 
-std::unique_ptr<Solver> MakeSolver(const std::string& scheme, int method) {
+std::unique_ptr<Solver> MakeSolver(const std::string& scheme, int method,
+                                   bool laminar) {
   v1::CaseSpec spec;
   auto* body = spec.mutable_geometry()->mutable_ogive_cylinder();
   body->set_diameter(1.0);
@@ -50,6 +53,10 @@ std::unique_ptr<Solver> MakeSolver(const std::string& scheme, int method) {
   g->set_half_body(true);
   g->set_wall_spacing(2e-3);
   spec.mutable_flow()->set_mach(2.5);
+  if (laminar) {
+    spec.mutable_flow()->set_model(v1::FlowSpec::LAMINAR);
+    spec.mutable_flow()->set_reynolds(1e6);
+  }
   spec.mutable_numerics()->set_scheme(scheme);
   auto s = std::make_unique<Solver>();
   s->setup = *test::ResolvedFlow(spec);
@@ -60,6 +67,7 @@ std::unique_ptr<Solver> MakeSolver(const std::string& scheme, int method) {
       flow::FreestreamState(2.5, s->setup.gas.gamma, 0.0, 0.0);
   s->residual = std::make_unique<flow::ResidualEvaluator>(
       *s->block, s->setup.gas, s->setup.scheme, inf);
+  if (s->setup.viscous) s->residual->SetViscous(*s->setup.viscous);
   s->u.resize(size_t(flow::kVars * s->block->StoredCells()));
   const flow::Conservative q = s->setup.gas.ToConservative(inf);
   for (int64_t c = 0; c < s->block->StoredCells(); ++c) {
@@ -96,8 +104,8 @@ double ResidentBytes() {
 
 void BM_InnerIteration(benchmark::State& state) {
   const double before = ResidentBytes();
-  auto solver =
-      MakeSolver(state.range(0) == 0 ? "nnd" : "roe", int(state.range(2)));
+  auto solver = MakeSolver(state.range(0) == 0 ? "nnd" : "roe",
+                           int(state.range(2)), state.range(3) == 1);
   const double after = ResidentBytes();
   omp_set_num_threads(int(state.range(1)));
   const int64_t cells = solver->block->CellCount();
@@ -116,16 +124,23 @@ void BM_InnerIteration(benchmark::State& state) {
   state.counters["bytes_per_cell"] = (after - before) / double(cells);
 }
 BENCHMARK(BM_InnerIteration)
-    ->Args({0, 1, 0})
-    ->Args({0, 2, 0})
-    ->Args({1, 1, 0})
-    ->Args({1, 2, 0})
-    ->Args({0, 1, 1})
-    ->Args({0, 1, 2})
-    ->Args({0, 2, 2})
-    ->Args({1, 1, 2})
-    ->Args({0, 1, 3})
-    ->Args({0, 2, 3})
+    ->Args({0, 1, 0, 0})
+    ->Args({0, 2, 0, 0})
+    ->Args({1, 1, 0, 0})
+    ->Args({1, 2, 0, 0})
+    ->Args({0, 1, 1, 0})
+    ->Args({0, 1, 2, 0})
+    ->Args({0, 2, 2, 0})
+    ->Args({1, 1, 2, 0})
+    ->Args({1, 2, 2, 0})
+    ->Args({0, 1, 3, 0})
+    ->Args({0, 2, 3, 0})
+    ->Args({1, 1, 3, 0})
+    ->Args({1, 2, 3, 0})
+    ->Args({1, 1, 2, 1})
+    ->Args({1, 2, 2, 1})
+    ->Args({1, 1, 3, 1})
+    ->Args({1, 2, 3, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -93,7 +93,10 @@ TEST(RunCliTest, BadNumericsNameTheField) {
       {"/flow/gamma", 0.9, "flow.gamma = 0.9: must be in (1, 2]"},
       {"/flow/alpha_deg", 45, "flow.alpha_deg = 45: must be in [-30, 30]"},
       {"/flow/model", "RANS_SA",
-       "flow.model = RANS_SA: EULER (viscous models are not available yet)"},
+       "flow.model = RANS_SA: EULER or LAMINAR (RANS_SA is not available "
+       "yet)"},
+      {"/flow/model", "LAMINAR",
+       "flow.reynolds = (absent): is required for flow.model LAMINAR"},
       {"/motion", nlohmann::json::parse(R"({"pitch": {"amplitude_deg": 25,
           "reduced_frequency": 0.1}})"),
        "motion.pitch.amplitude_deg = 25: must be in (0, 20]"},

@@ -3,14 +3,15 @@ target_link_libraries(flow_test_grids PUBLIC dynderiv_solver
   PRIVATE dynderiv_options)
 
 # Verification rungs 2-4 and the steady-convergence requirement.
-add_executable(flow_verification_test freestream_preservation_test.cc
+add_executable(flow_verification_test couette_flow_test.cc
+  freestream_preservation_test.cc
   isentropic_vortex_test.cc loads_and_robustness_test.cc
-  oblique_shock_test.cc taylor_maccoll_test.cc)
+  oblique_shock_test.cc stokes_second_problem_test.cc taylor_maccoll_test.cc)
 target_link_libraries(flow_verification_test PRIVATE flow_test_grids
   GTest::gmock_main dynderiv_options)
 gtest_discover_tests(flow_verification_test PROPERTIES LABELS verification)
 
-add_executable(flow_unit_test flux_jacobian_test.cc implicit_operator_test.cc
+add_executable(flow_unit_test euler_flux_test.cc flux_jacobian_test.cc implicit_operator_test.cc
   rigid_pose_test.cc
   wall_boundary_test.cc)
 target_link_libraries(flow_unit_test PRIVATE flow_test_grids GTest::gmock_main

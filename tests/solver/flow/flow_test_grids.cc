@@ -77,4 +77,30 @@ grid::StructuredGrid PeriodicSquare(int n) {
   return g;
 }
 
+grid::StructuredGrid WallChannel(int nk, double height, double growth) {
+  const int ni = 4;
+  grid::StructuredGrid g;
+  g.blocks.emplace_back(ni + 1, 2, nk + 1);
+  grid::StructuredBlock& b = g.blocks.back();
+  std::vector<double> y(nk + 1, 0.0);
+  for (int k = 1; k <= nk; ++k) y[k] = y[k - 1] + std::pow(growth, k - 1);
+  for (double& v : y) v *= height / y[nk];
+  for (int k = 0; k <= nk; ++k) {
+    for (int j = 0; j <= 1; ++j) {
+      for (int i = 0; i <= ni; ++i) {
+        b.SetPoint(i, j, k, {0.5 * i / ni, y[k], -0.1 * j});
+      }
+    }
+  }
+  using grid::BlockFace;
+  using grid::BoundaryKind;
+  g.patches = {{0, BlockFace::kIMin, BoundaryKind::kPeriodic},
+               {0, BlockFace::kIMax, BoundaryKind::kPeriodic},
+               {0, BlockFace::kJMin, BoundaryKind::kSymmetry},
+               {0, BlockFace::kJMax, BoundaryKind::kSymmetry},
+               {0, BlockFace::kKMin, BoundaryKind::kWall},
+               {0, BlockFace::kKMax, BoundaryKind::kWall}};
+  return g;
+}
+
 }  // namespace dynderiv::flow::testing

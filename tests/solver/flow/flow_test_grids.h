@@ -25,6 +25,12 @@ grid::StructuredGrid Ramp(int ci, int ck, double ramp_deg);
 // one cell in z (j, towards −z) between symmetry planes.
 grid::StructuredGrid PeriodicSquare(int n);
 
+// A channel 0 ≤ y ≤ height (k, wall patches at both ends) periodic over
+// 0.5 in x (i, 4 cells), one cell deep in z (j, towards −z, symmetry
+// planes); the spacing in y grows geometrically by `growth` from y = 0.
+// Patches in the order i_min, i_max, j_min, j_max, k_min, k_max.
+grid::StructuredGrid WallChannel(int nk, double height, double growth);
+
 }  // namespace dynderiv::flow::testing
 
 #endif  // DYNDERIV_TESTS_SOLVER_FLOW_FLOW_TEST_GRIDS_H_

@@ -3,6 +3,8 @@
 // wall, ∂p/∂n = −ρ·a·n (n out of the fluid).
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include "solver/flow/boundary_conditions.h"
 #include "solver/flow/flow_block.h"
 #include "tests/solver/flow/flow_test_grids.h"
@@ -47,6 +49,39 @@ TEST(WallBoundaryTest, MirrorInTheWallFrameAndAccelerationPressure) {
     EXPECT_NEAR(g[4], inside[4] - 2.0 * row.depth[0] * inside[0] * 2.0, 1e-13);
     EXPECT_GT(row.depth[0], 0.0);
   }
+}
+
+// Two patches sharing a face over index ranges (a plate's leading edge:
+// symmetry ahead of it, wall behind): their rows are the face's cells, each
+// once, and the rows of each patch those of its range.
+TEST(WallBoundaryTest, PatchesOverIndexRangesCoverTheirFaceOnce) {
+  const grid::StructuredBlock box = testing::DistortedBox(6, 5, 4);
+  grid::BoundaryPatch ahead{0, grid::BlockFace::kKMin,
+                            grid::BoundaryKind::kSymmetry};
+  ahead.end = {2, -1};  // i < 2, every j
+  grid::BoundaryPatch plate{0, grid::BlockFace::kKMin,
+                            grid::BoundaryKind::kWall};
+  plate.begin = {2, 0};
+  std::vector<grid::BoundaryPatch> patches = testing::OpenBoxPatches();
+  patches.erase(patches.begin() + 4);  // the whole k_min patch
+  patches.push_back(ahead);
+  patches.push_back(plate);
+  FlowBlock block(box, patches, Eigen::Vector3d::Zero());
+  const std::vector<BoundaryRow> a = BoundaryRows(block, ahead);
+  const std::vector<BoundaryRow> b = BoundaryRows(block, plate);
+  EXPECT_EQ(a.size(), 2u * 5u);
+  EXPECT_EQ(b.size(), 4u * 5u);
+  std::set<int64_t> faces;
+  for (const auto* rows : {&a, &b}) {
+    for (const BoundaryRow& row : *rows) {
+      EXPECT_EQ(row.d, 2);
+      EXPECT_TRUE(faces.insert(row.face).second);
+    }
+  }
+  EXPECT_EQ(faces.size(), 6u * 5u);
+  const FaceSet& fk = block.Faces(2);
+  for (const BoundaryRow& row : a) EXPECT_LT(row.face % fk.ni, 2);
+  for (const BoundaryRow& row : b) EXPECT_GE(row.face % fk.ni, 2);
 }
 
 }  // namespace

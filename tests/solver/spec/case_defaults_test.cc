@@ -77,7 +77,8 @@ TEST(CaseDefaultsTest, EveryRowNamesARealFieldAndReadsInItsText) {
   }
   EXPECT_EQ(DefaultText("numerics.cfl"), "20 or 5");
   EXPECT_EQ(DefaultText("grid.axial"), "64 or 128");
-  EXPECT_EQ(DefaultText("numerics.scheme"), "\"nnd\"");
+  EXPECT_EQ(DefaultText("numerics.scheme"),
+            "\"roe\" or \"nnd\"");  // viscous or not
   EXPECT_EQ(DefaultText("flow.mach"), "");
   // A misspelt path would never apply: the empty spec gets every
   // always-scoped row.

@@ -5,6 +5,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "solver/spec/case_file.h"
 #include "solver/status/field_violation.h"
 
@@ -162,6 +164,65 @@ TEST(ResolvedCaseTest, DualTimeControlsAreCheckedAndDefaulted) {
   EXPECT_FALSE(round_one->flow.extrapolate_start);
   EXPECT_EQ(round_one->flow.inner_load_tolerance, 0.0);
   EXPECT_NE(round_one->fingerprint, omitted->fingerprint);
+}
+
+// flow.model LAMINAR: the Reynolds number required, the transport
+// properties checked, Sutherland's law at the case's temperature.
+TEST(ResolvedCaseTest, LaminarFieldsAreCheckedAndDefaulted) {
+  auto bad =
+      ResolveCase(Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2,
+          "model": "LAMINAR", "temperature_k": -5, "prandtl": -1,
+          "wall_temperature_ratio": -2}})")),
+                  NoGrid());
+  ASSERT_FALSE(bad.ok());
+  std::set<std::string> paths;
+  for (const auto& x : FieldViolationsOf(bad.status())) paths.insert(x.path);
+  EXPECT_EQ(paths, (std::set<std::string>{"flow.reynolds", "flow.temperature_k",
+                                          "flow.prandtl",
+                                          "flow.wall_temperature_ratio"}));
+  EXPECT_THAT(bad.status().message(),
+              HasSubstr("flow.reynolds = (absent): is required"));
+  EXPECT_THAT(bad.status().message(), HasSubstr("flow.temperature_k = -5"));
+  auto negative =
+      ResolveCase(Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2,
+          "model": "LAMINAR", "reynolds": -1e5}})")),
+                  NoGrid());
+  ASSERT_FALSE(negative.ok());
+  EXPECT_THAT(negative.status().message(), HasSubstr("flow.reynolds = -1"));
+  auto ok =
+      ResolveCase(Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2,
+          "model": "LAMINAR", "reynolds": 1e5}})")),
+                  NoGrid());
+  ASSERT_TRUE(ok.ok()) << ok.status();
+  ASSERT_TRUE(ok->flow.viscous.has_value());
+  const flow::ViscousModel& m = *ok->flow.viscous;
+  EXPECT_EQ(m.reynolds, 1e5);
+  EXPECT_EQ(m.prandtl, 0.72);
+  EXPECT_DOUBLE_EQ(m.sutherland_ratio, 110.4 / 288.15);
+  EXPECT_DOUBLE_EQ(m.theta_inf, 1.0 / (1.4 * 4.0));
+  EXPECT_EQ(m.WallTheta(), 0.0);  // adiabatic
+  // Roe by default, its entropy fix on the acoustic waves only.
+  EXPECT_EQ(ok->spec.numerics().scheme(), "roe");
+  EXPECT_EQ(ok->flow.scheme.flux, flow::SchemeOptions::Flux::kRoe);
+  EXPECT_FALSE(ok->flow.scheme.fix_linear_waves);
+  // Sutherland: μ/μ∞ = 1 at T∞, and at 2T∞ 2^{3/2}(1 + s)/(2 + s).
+  EXPECT_DOUBLE_EQ(m.Viscosity(m.theta_inf), 1.0);
+  const double s = 110.4 / 288.15;
+  EXPECT_NEAR(m.Viscosity(2.0 * m.theta_inf),
+              std::pow(2.0, 1.5) * (1.0 + s) / (2.0 + s), 1e-14);
+  auto euler = ResolveCase(
+      Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2}})")),
+      NoGrid());
+  ASSERT_TRUE(euler.ok());
+  EXPECT_FALSE(euler->flow.viscous.has_value());
+  EXPECT_EQ(euler->spec.numerics().scheme(), "nnd");
+  EXPECT_TRUE(euler->flow.scheme.fix_linear_waves);
+  auto rans =
+      ResolveCase(Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2,
+          "model": "RANS_SA", "reynolds": 1e6}})")),
+                  NoGrid());
+  ASSERT_FALSE(rans.ok());
+  EXPECT_THAT(rans.status().message(), HasSubstr("RANS_SA is not available"));
 }
 
 TEST(ResolvedCaseTest, ExplicitEntropyFixZeroRunsWithoutOne) {

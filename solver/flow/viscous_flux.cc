@@ -1,0 +1,273 @@
+#include "solver/flow/viscous_flux.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "solver/flow/forward_derivative.h"
+
+namespace dynderiv::flow {
+namespace {
+
+constexpr int kGradients = 12;  // ∇u, ∇v, ∇w, ∇θ
+
+// u, v, w, θ of a primitive state.
+inline void Transported(const double* w, double* phi) {
+  phi[0] = w[1];
+  phi[1] = w[2];
+  phi[2] = w[3];
+  phi[3] = w[4] / w[0];
+}
+
+int Along(int d, int i, int j, int k) { return d == 0 ? i : d == 1 ? j : k; }
+
+// −F_v·n̂·A with ∇φ = (φ_R − φ_L)/|d|·ê from conservative states (T a
+// double or a Dual): τ·n̂ = μ/|d|·(Δu(ê·n̂) + ê(Δu·n̂) − ⅔(Δu·ê)n̂), and the
+// energy −(τ·n̂·ū + μ·heat/|d|·Δθ(ê·n̂)), heat = γ/((γ−1)Pr) or 0.
+template <typename T>
+void ThinLayerFluxOf(double gamma, const T* ql, const T* qr,
+                     const Eigen::Vector3d& e, const Eigen::Vector3d& n,
+                     double mu_inv_d, double heat, double area, T* f) {
+  T ul[3], ur[3];
+  for (int x = 0; x < 3; ++x) {
+    ul[x] = ql[1 + x] / ql[0];
+    ur[x] = qr[1 + x] / qr[0];
+  }
+  const T tl =
+      (gamma - 1.0) *
+      (ql[4] / ql[0] - 0.5 * (ul[0] * ul[0] + ul[1] * ul[1] + ul[2] * ul[2]));
+  const T tr =
+      (gamma - 1.0) *
+      (qr[4] / qr[0] - 0.5 * (ur[0] * ur[0] + ur[1] * ur[1] + ur[2] * ur[2]));
+  T du[3];
+  for (int x = 0; x < 3; ++x) du[x] = ur[x] - ul[x];
+  const double en = e.dot(n);
+  const T du_n = du[0] * n.x() + du[1] * n.y() + du[2] * n.z();
+  const T du_e = du[0] * e.x() + du[1] * e.y() + du[2] * e.z();
+  T work = T(0.0);
+  f[0] = T(0.0);
+  for (int x = 0; x < 3; ++x) {
+    const T tau_n =
+        mu_inv_d * (du[x] * en + e[x] * du_n - (2.0 / 3.0) * du_e * n[x]);
+    f[1 + x] = -area * tau_n;
+    work = work + tau_n * (0.5 * (ul[x] + ur[x]));
+  }
+  f[4] = -area * (work + mu_inv_d * heat * en * (tr - tl));
+}
+
+// θ = p/ρ of a conservative state.
+double ThetaOf(double gamma, const double* q) {
+  const double kinetic = 0.5 * (q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) / q[0];
+  return (gamma - 1.0) * (q[4] - kinetic) / q[0];
+}
+
+}  // namespace
+
+void ViscousFluxes::ThinLayerCoefficients(int d, int64_t e, const double* ql,
+                                          const double* qr, double* mu_inv_d,
+                                          double* heat) const {
+  const double g = gas_.gamma;
+  const double theta = 0.5 * (ThetaOf(g, ql) + ThetaOf(g, qr));
+  *mu_inv_d = model_.Viscosity(theta) / model_.reynolds * inv_dist_[d][e];
+  *heat = adiabatic_[d][e] ? 0.0 : g / ((g - 1.0) * model_.prandtl);
+}
+
+void ViscousFluxes::ThinLayerFlux(int d, int64_t e, const double* ql,
+                                  const double* qr, double* f) const {
+  double mu_inv_d, heat;
+  ThinLayerCoefficients(d, e, ql, qr, &mu_inv_d, &heat);
+  const FaceSet& faces = block_.Faces(d);
+  ThinLayerFluxOf(gas_.gamma, ql, qr, block_.pose().rotation * e0_[d][e],
+                  faces.normal[e], mu_inv_d, heat, faces.area[e], f);
+}
+
+void ViscousFluxes::ThinLayerJacobians(int d, int64_t e, const double* ql,
+                                       const double* qr, FluxJacobian& left,
+                                       FluxJacobian& right) const {
+  using D = Dual<10>;
+  D l[5], r[5];
+  for (int m = 0; m < 5; ++m) {
+    l[m] = D::Variable(ql[m], m);
+    r[m] = D::Variable(qr[m], 5 + m);
+  }
+  double mu_inv_d, heat;
+  ThinLayerCoefficients(d, e, ql, qr, &mu_inv_d, &heat);
+  const FaceSet& faces = block_.Faces(d);
+  D f[5];
+  ThinLayerFluxOf(gas_.gamma, l, r, block_.pose().rotation * e0_[d][e],
+                  faces.normal[e], mu_inv_d, heat, faces.area[e], f);
+  for (int v = 0; v < 5; ++v) {
+    for (int m = 0; m < 5; ++m) {
+      left(v, m) = f[v].d[m];
+      right(v, m) = f[v].d[5 + m];
+    }
+  }
+}
+
+ViscousFluxes::ViscousFluxes(
+    const FlowBlock& block, const IdealGas& gas, const ViscousModel& model,
+    const std::array<std::vector<int64_t>, 3>& adiabatic_wall_faces)
+    : block_(block), gas_(gas), model_(model) {
+  const int cells[3] = {block.ci(), block.cj(), block.ck()};
+  for (int d = 0; d < 3; ++d) {
+    const FaceSet& faces = block.Faces(d);
+    e0_[d].assign(faces.area.size(), Eigen::Vector3d::Zero());
+    inv_dist_[d].assign(faces.area.size(), 0.0);
+    adiabatic_[d].assign(faces.area.size(), 0);
+    for (int64_t e : adiabatic_wall_faces[d]) adiabatic_[d][e] = 1;
+    for (int k = 0; k < faces.nk; ++k) {
+      for (int j = 0; j < faces.nj; ++j) {
+        for (int i = 0; i < faces.ni; ++i) {
+          const int64_t e = faces.Index(i, j, k);
+          if (faces.area[e] == 0.0) continue;  // the axis
+          const int along = Along(d, i, j, k);
+          int low[3] = {i, j, k};
+          low[d] -= 1;
+          if (along >= 1 && along <= cells[d] - 1) {
+            const Eigen::Vector3d dx =
+                block.CentreReference(i, j, k) -
+                block.CentreReference(low[0], low[1], low[2]);
+            e0_[d][e] = dx.normalized();
+            inv_dist_[d][e] = 1.0 / dx.norm();
+            continue;
+          }
+          // The ghost mirrors the inside cell across the face.
+          const Eigen::Vector3d& c =
+              along == 0 ? block.CentreReference(i, j, k)
+                         : block.CentreReference(low[0], low[1], low[2]);
+          const double depth =
+              std::abs((faces.centre0[e] - c).dot(faces.normal0[e]));
+          e0_[d][e] = faces.normal0[e];
+          inv_dist_[d][e] = depth > 0.0 ? 0.5 / depth : 0.0;
+        }
+      }
+    }
+  }
+  grad_.assign(size_t(kGradients * block.StoredCells()), 0.0);
+}
+
+double ViscousFluxes::Diffusivity(const double* wl, const double* wr) const {
+  const double rho = 0.5 * (wl[0] + wr[0]);
+  const double theta = 0.5 * (wl[4] / wl[0] + wr[4] / wr[0]);
+  const double g = gas_.gamma;
+  return std::max(4.0 / 3.0, g / model_.prandtl) * model_.Viscosity(theta) /
+         (model_.reynolds * rho);
+}
+
+void ViscousFluxes::CellGradients(const std::vector<double>& w) {
+  const int ci = block_.ci(), cj = block_.cj(), ck = block_.ck();
+  const double* wp = w.data();
+  double* grad = grad_.data();
+#pragma omp parallel for schedule(dynamic)
+  for (int k = 0; k < ck; ++k) {
+    for (int j = 0; j < cj; ++j) {
+      for (int i = 0; i < ci; ++i) {
+        const int64_t c = block_.Cell(i, j, k);
+        double phi[4];
+        Transported(wp + kVars * c, phi);
+        double g[kGradients] = {};
+        for (int d = 0; d < 3; ++d) {
+          const FaceSet& faces = block_.Faces(d);
+          const int64_t s = block_.Stride(d);
+          const auto [down, up] = block_.CellFaces(d, i, j, k);
+          double pu[4], pd[4];
+          Transported(wp + kVars * (c + s), pu);
+          Transported(wp + kVars * (c - s), pd);
+          const Eigen::Vector3d su = faces.area[up] * faces.normal[up];
+          const Eigen::Vector3d sd = faces.area[down] * faces.normal[down];
+          for (int m = 0; m < 4; ++m) {
+            const double fu = 0.5 * (phi[m] + pu[m]);
+            const double fd = 0.5 * (phi[m] + pd[m]);
+            for (int x = 0; x < 3; ++x) {
+              g[3 * m + x] += fu * su[x] - fd * sd[x];
+            }
+          }
+        }
+        const double inv_v = 1.0 / block_.Volume(i, j, k);
+        for (int m = 0; m < kGradients; ++m) {
+          grad[kGradients * c + m] = g[m] * inv_v;
+        }
+      }
+    }
+  }
+}
+
+void ViscousFluxes::FaceFluxes(int d, const std::vector<double>& w,
+                               std::vector<double>& flux,
+                               std::vector<double>& lambda) {
+  const FaceSet& faces = block_.Faces(d);
+  const int64_t s = block_.Stride(d);
+  const int cells[3] = {block_.ci(), block_.cj(), block_.ck()};
+  const Eigen::Matrix3d& rotation = block_.pose().rotation;
+  const double* wp = w.data();
+  const double* grad = grad_.data();
+  const double heat = gas_.gamma / ((gas_.gamma - 1.0) * model_.prandtl);
+  const double inv_re = 1.0 / model_.reynolds;
+#pragma omp parallel for schedule(dynamic)
+  for (int k = 0; k < faces.nk; ++k) {
+    for (int j = 0; j < faces.nj; ++j) {
+      for (int i = 0; i < faces.ni; ++i) {
+        const int64_t e = faces.Index(i, j, k);
+        const double area = faces.area[e];
+        if (area == 0.0) continue;
+        const int along = Along(d, i, j, k);
+        const int64_t cr = block_.Cell(i, j, k), cl = cr - s;
+        const double* wl = wp + kVars * cl;
+        const double* wr = wp + kVars * cr;
+        // A ghost side takes the inside cell's gradient.
+        const double* gl = grad + kGradients * (along >= 1 ? cl : cr);
+        const double* gr =
+            grad + kGradients * (along <= cells[d] - 1 ? cr : cl);
+        const Eigen::Vector3d ed = rotation * e0_[d][e];
+        const double inv = inv_dist_[d][e];
+        double pl[4], pr[4];
+        Transported(wl, pl);
+        Transported(wr, pr);
+        Eigen::Vector3d g[4];
+        for (int m = 0; m < 4; ++m) {
+          const Eigen::Vector3d mean(0.5 * (gl[3 * m] + gr[3 * m]),
+                                     0.5 * (gl[3 * m + 1] + gr[3 * m + 1]),
+                                     0.5 * (gl[3 * m + 2] + gr[3 * m + 2]));
+          g[m] = mean + ((pr[m] - pl[m]) * inv - mean.dot(ed)) * ed;
+        }
+        const double mu = model_.Viscosity(0.5 * (pl[3] + pr[3])) * inv_re;
+        Eigen::Matrix3d grad_u;
+        grad_u << g[0].transpose(), g[1].transpose(), g[2].transpose();
+        const double div = grad_u.trace();
+        const Eigen::Matrix3d tau =
+            mu * (grad_u + grad_u.transpose() -
+                  (2.0 / 3.0) * div * Eigen::Matrix3d::Identity());
+        const Eigen::Vector3d& n = faces.normal[e];
+        const Eigen::Vector3d tau_n = tau * n;
+        const Eigen::Vector3d u_face(0.5 * (pl[0] + pr[0]),
+                                     0.5 * (pl[1] + pr[1]),
+                                     0.5 * (pl[2] + pr[2]));
+        const double q_n = adiabatic_[d][e] ? 0.0 : -mu * heat * g[3].dot(n);
+        double* f = flux.data() + kVars * e;
+        f[1] -= tau_n.x() * area;
+        f[2] -= tau_n.y() * area;
+        f[3] -= tau_n.z() * area;
+        f[4] -= (tau_n.dot(u_face) - q_n) * area;
+        lambda[e] += Diffusivity(wl, wr) * area * inv;
+      }
+    }
+  }
+}
+
+void ViscousFluxes::Apply(const std::vector<double>& w,
+                          std::array<std::vector<double>, 3>& flux,
+                          std::array<std::vector<double>, 3>& lambda) {
+  CellGradients(w);
+  for (int d = 0; d < 3; ++d) FaceFluxes(d, w, flux[d], lambda[d]);
+}
+
+size_t ViscousFluxes::MemoryBytes() const {
+  size_t bytes = grad_.capacity() * sizeof(double);
+  for (int d = 0; d < 3; ++d) {
+    bytes += e0_[d].capacity() * sizeof(Eigen::Vector3d) +
+             inv_dist_[d].capacity() * sizeof(double) +
+             adiabatic_[d].capacity();
+  }
+  return bytes;
+}
+
+}  // namespace dynderiv::flow
