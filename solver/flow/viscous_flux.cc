@@ -20,6 +20,13 @@ inline void Transported(const double* w, double* phi) {
 
 int Along(int d, int i, int j, int k) { return d == 0 ? i : d == 1 ? j : k; }
 
+// θ = p/ρ of a conservative state (T a double or a Dual).
+template <typename T>
+T ThetaOf(double gamma, const T* q) {
+  const T kinetic = 0.5 * (q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) / q[0];
+  return (gamma - 1.0) * (q[4] - kinetic) / q[0];
+}
+
 // −F_v·n̂·A with ∇φ = (φ_R − φ_L)/|d|·ê from conservative states (T a
 // double or a Dual): τ·n̂ = μ/|d|·(Δu(ê·n̂) + ê(Δu·n̂) − ⅔(Δu·ê)n̂), and the
 // energy −(τ·n̂·ū + μ·heat/|d|·Δθ(ê·n̂)), heat = γ/((γ−1)Pr) or 0.
@@ -32,12 +39,7 @@ void ThinLayerFluxOf(double gamma, const T* ql, const T* qr,
     ul[x] = ql[1 + x] / ql[0];
     ur[x] = qr[1 + x] / qr[0];
   }
-  const T tl =
-      (gamma - 1.0) *
-      (ql[4] / ql[0] - 0.5 * (ul[0] * ul[0] + ul[1] * ul[1] + ul[2] * ul[2]));
-  const T tr =
-      (gamma - 1.0) *
-      (qr[4] / qr[0] - 0.5 * (ur[0] * ur[0] + ur[1] * ur[1] + ur[2] * ur[2]));
+  const T tl = ThetaOf(gamma, ql), tr = ThetaOf(gamma, qr);
   T du[3];
   for (int x = 0; x < 3; ++x) du[x] = ur[x] - ul[x];
   const double en = e.dot(n);
@@ -52,12 +54,6 @@ void ThinLayerFluxOf(double gamma, const T* ql, const T* qr,
     work = work + tau_n * (0.5 * (ul[x] + ur[x]));
   }
   f[4] = -area * (work + mu_inv_d * heat * en * (tr - tl));
-}
-
-// θ = p/ρ of a conservative state.
-double ThetaOf(double gamma, const double* q) {
-  const double kinetic = 0.5 * (q[1] * q[1] + q[2] * q[2] + q[3] * q[3]) / q[0];
-  return (gamma - 1.0) * (q[4] - kinetic) / q[0];
 }
 
 }  // namespace
@@ -145,14 +141,6 @@ ViscousFluxes::ViscousFluxes(
   grad_.assign(size_t(kGradients * block.StoredCells()), 0.0);
 }
 
-double ViscousFluxes::Diffusivity(const double* wl, const double* wr) const {
-  const double rho = 0.5 * (wl[0] + wr[0]);
-  const double theta = 0.5 * (wl[4] / wl[0] + wr[4] / wr[0]);
-  const double g = gas_.gamma;
-  return std::max(4.0 / 3.0, g / model_.prandtl) * model_.Viscosity(theta) /
-         (model_.reynolds * rho);
-}
-
 void ViscousFluxes::CellGradients(const std::vector<double>& w) {
   const int ci = block_.ci(), cj = block_.cj(), ck = block_.ck();
   const double* wp = w.data();
@@ -202,6 +190,9 @@ void ViscousFluxes::FaceFluxes(int d, const std::vector<double>& w,
   const double* grad = grad_.data();
   const double heat = gas_.gamma / ((gas_.gamma - 1.0) * model_.prandtl);
   const double inv_re = 1.0 / model_.reynolds;
+  // The largest diffusivity of the equations, 4/3·ν (momentum) or γν/Pr
+  // (energy), for the spectral radius.
+  const double radius = std::max(4.0 / 3.0, gas_.gamma / model_.prandtl);
 #pragma omp parallel for schedule(dynamic)
   for (int k = 0; k < faces.nk; ++k) {
     for (int j = 0; j < faces.nj; ++j) {
@@ -247,7 +238,7 @@ void ViscousFluxes::FaceFluxes(int d, const std::vector<double>& w,
         f[2] -= tau_n.y() * area;
         f[3] -= tau_n.z() * area;
         f[4] -= (tau_n.dot(u_face) - q_n) * area;
-        lambda[e] += Diffusivity(wl, wr) * area * inv;
+        lambda[e] += radius * mu / (0.5 * (wl[0] + wr[0])) * area * inv;
       }
     }
   }

@@ -48,10 +48,6 @@ class ViscousFluxes {
              std::array<std::vector<double>, 3>& flux,
              std::array<std::vector<double>, 3>& lambda);
 
-  // max(4/3, γ/Pr)·μ/(ρ·Re) from the two primitive states of a face: the
-  // viscous spectral radius's diffusivity.
-  double Diffusivity(const double* wl, const double* wr) const;
-
   // The thin-layer part of face e's contribution −F_v·n̂·A to the flux,
   // from the differences across it alone (the cell gradients left out),
   // with μ at the two conservative states' mean temperature; what the
@@ -62,9 +58,6 @@ class ViscousFluxes {
   // side, μ held (forward-mode differentiation of ThinLayerFlux).
   void ThinLayerJacobians(int d, int64_t e, const double* ql, const double* qr,
                           FluxJacobian& left, FluxJacobian& right) const;
-  // 1/|d| of face `e` of direction d (the distance between the centres
-  // either side, ghosts mirrored).
-  double InverseDistance(int d, int64_t e) const { return inv_dist_[d][e]; }
 
   const ViscousModel& model() const { return model_; }
   size_t MemoryBytes() const;
