@@ -18,6 +18,10 @@ const char* ScopeName(spec::DefaultScope scope) {
       return "generated bodies";
     case spec::DefaultScope::kGeneratedSection:
       return "generated sections";
+    case spec::DefaultScope::kGeneratedPlate:
+      return "generated flat plates";
+    case spec::DefaultScope::kTargetYPlus:
+      return "viscous, grid.target_y_plus given";
     case spec::DefaultScope::kHalfBody:
       return "generated half bodies";
     case spec::DefaultScope::kFullBody:

@@ -1,5 +1,7 @@
 #include "client/grid_command.h"
 
+#include <algorithm>
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -42,9 +44,18 @@ std::string FaceKey(grid::BlockFace face) {
 nlohmann::json PatchesJson(const grid::StructuredGrid& g) {
   nlohmann::json patches = nlohmann::json::array();
   for (const grid::BoundaryPatch& p : g.patches) {
-    patches.push_back({{"block", p.block},
-                       {"face", FaceKey(p.face)},
-                       {"kind", grid::BoundaryKindName(p.kind)}});
+    nlohmann::json patch = {{"block", p.block},
+                            {"face", FaceKey(p.face)},
+                            {"kind", grid::BoundaryKindName(p.kind)}};
+    if (p.begin != std::array<int, 2>{0, 0} ||
+        p.end != std::array<int, 2>{-1, -1}) {
+      // The spec's range: an end of 0 runs to the face's edge.
+      patch["range"] = {{"begin1", p.begin[0]},
+                        {"end1", std::max(p.end[0], 0)},
+                        {"begin2", p.begin[1]},
+                        {"end2", std::max(p.end[1], 0)}};
+    }
+    patches.push_back(patch);
   }
   return patches;
 }
@@ -153,9 +164,18 @@ void PrintText(const GridFlags& flags, const GridReport& r, std::ostream& out) {
                            blocks[b].CellCount());
   }
   for (const grid::BoundaryPatch& p : r.grid.grid.patches) {
-    out << absl::StrFormat("  block %d %-6s %s\n", p.block,
+    std::string range;
+    if (p.begin != std::array<int, 2>{0, 0} ||
+        p.end != std::array<int, 2>{-1, -1}) {
+      const auto end = [](int e) {
+        return e < 0 ? std::string("end") : absl::StrCat(e);
+      };
+      range = absl::StrFormat("  cells [%d, %s) x [%d, %s)", p.begin[0],
+                              end(p.end[0]), p.begin[1], end(p.end[1]));
+    }
+    out << absl::StrFormat("  block %d %-6s %s%s\n", p.block,
                            grid::BlockFaceName(p.face),
-                           grid::BoundaryKindName(p.kind));
+                           grid::BoundaryKindName(p.kind), range);
   }
   for (const std::string& f : r.files) out << "  wrote " << f << "\n";
   if (!flags.quality) return;

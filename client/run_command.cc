@@ -130,6 +130,11 @@ nlohmann::json ResultJson(const v1::CaseSpec& spec, const spec::RunPlan& plan,
   if (r.viscous_coefficients) {
     doc["viscous_coefficients"] = CoefficientsJson(*r.viscous_coefficients);
   }
+  if (r.y_plus) {
+    doc["y_plus"] = {{"min", r.y_plus->min},
+                     {"mean", r.y_plus->mean},
+                     {"max", r.y_plus->max}};
+  }
   if (plan.kind == spec::MotionKind::kSteady ||
       plan.kind == spec::MotionKind::kRotary) {
     doc["iterations"] = r.steady.convergence.iterations;

@@ -35,7 +35,7 @@ dynderiv_module(grid
   SOURCES grid/block_metrics.cc grid/body_of_revolution_grid.cc
     grid/boundary_kind.cc grid/elliptic_smoothing.cc grid/grid_quality.cc
     grid/normal_line_mesh.cc grid/outer_boundary.cc grid/output_file.cc
-    grid/plot3d.cc grid/section_grid.cc grid/structured_block.cc
+    grid/flat_plate_grid.cc grid/plot3d.cc grid/section_grid.cc grid/structured_block.cc
     grid/vtk_writer.cc grid/wall_clustering.cc
   DEPENDS dynderiv_geometry OpenMP::OpenMP_CXX)
 dynderiv_module(flow
@@ -54,7 +54,7 @@ dynderiv_module(motion
     motion/prescribed_motion.cc
   DEPENDS dynderiv_flow)
 dynderiv_module(loads
-  SOURCES loads/force_integrator.cc
+  SOURCES loads/force_integrator.cc loads/wall_y_plus.cc
   DEPENDS dynderiv_flow)
 dynderiv_module(ident
   SOURCES ident/chirp_z.cc ident/chirp_z_method.cc ident/derivative.cc
@@ -70,7 +70,8 @@ dynderiv_module(ident
   DEPENDS dynderiv_numerics)
 dynderiv_module(theory
   SOURCES theory/estimate.cc theory/newtonian_theory.cc
-    theory/slender_body_theory.cc theory/thin_section_theory.cc
+    theory/flat_plate_friction.cc theory/slender_body_theory.cc
+    theory/thin_section_theory.cc
   DEPENDS dynderiv_geometry dynderiv_ident)
 dynderiv_module(spec
   SOURCES spec/canonical_spec.cc spec/case_defaults.cc

@@ -130,6 +130,21 @@ void GhostStates(const FlowBlock& block, const IdealGas& gas,
     case grid::BoundaryKind::kSupersonicOutflow:
       for (int m = 0; m < kVars; ++m) g0[m] = g1[m] = i0[m];
       break;
+    case grid::BoundaryKind::kPressureOutlet: {
+      // The static-pressure outlet of SU2 (OUTLET) and CFL3D (BC 2002):
+      // where the flow leaves subsonically one characteristic enters, and
+      // it brings p∞; the rest comes from inside. A boundary layer leaves
+      // through it as it is, where the far field's Riemann invariants
+      // would impose the freestream's velocity on it.
+      const Eigen::Vector3d n = row.outward * faces.normal[row.face];
+      Primitive w = gas.ToPrimitive(i0);
+      const double un = Eigen::Vector3d(w[1], w[2], w[3]).dot(n) -
+                        row.outward * faces.grid_speed[row.face];
+      if (un < gas.SoundSpeed(w)) w[4] = freestream[4];
+      Store(gas, w, g0);
+      Store(gas, w, g1);
+      break;
+    }
     case grid::BoundaryKind::kSupersonicInflow:
       Store(gas, freestream, g0);
       Store(gas, freestream, g1);

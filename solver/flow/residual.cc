@@ -191,6 +191,16 @@ void ResidualEvaluator::Evaluate(std::vector<double>& u,
         wall.heat_flux = f[4] / area -
                          wall.pressure * faces.grid_speed[row.face] +
                          wall.viscous_stress.dot(v_wall);
+        const Eigen::Vector3d tau_wall =
+            wall.viscous_stress - wall.viscous_stress.dot(n) * n;
+        const double* inside = w_.data() + kVars * row.inside[0];
+        const ViscousModel& model = viscous_->model();
+        const double theta_wall =
+            walls_[p].theta > 0.0 ? walls_[p].theta : inside[4] / inside[0];
+        // ρ_w at the wall's pressure and temperature.
+        const double rho_wall = inside[4] / theta_wall;
+        wall.y_plus = std::sqrt(rho_wall * tau_wall.norm()) * model.reynolds *
+                      2.0 * row.depth[0] / model.Viscosity(theta_wall);
       }
     }
   }

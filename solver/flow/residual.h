@@ -54,6 +54,11 @@ class ResidualEvaluator {
     // q·n̂, the conductive heat flux along the stored face normal (zero for
     // Euler and on adiabatic walls).
     double heat_flux = 0.0;
+    // y⁺ = ρ_w·u_τ·Δs/μ_w of the first cell height Δs (twice its centre's
+    // distance from the face), u_τ = √(|τ_w|/ρ_w) from the stress's
+    // tangential part: the meshing convention of SU2's and NASA's
+    // turbulence-model guidance (zero for Euler).
+    double y_plus = 0.0;
   };
   const std::vector<WallFace>& wall_faces() const { return wall_faces_; }
 

@@ -9,14 +9,15 @@
 namespace dynderiv::grid {
 namespace {
 
-constexpr std::array<BoundaryKind, 7> kKinds = {
+constexpr std::array<BoundaryKind, 8> kKinds = {
     BoundaryKind::kWall,
     BoundaryKind::kFarField,
     BoundaryKind::kSupersonicInflow,
     BoundaryKind::kSupersonicOutflow,
     BoundaryKind::kSymmetry,
     BoundaryKind::kAxis,
-    BoundaryKind::kPeriodic};
+    BoundaryKind::kPeriodic,
+    BoundaryKind::kPressureOutlet};
 
 }  // namespace
 
@@ -36,6 +37,8 @@ const char* BoundaryKindName(BoundaryKind kind) {
       return "axis";
     case BoundaryKind::kPeriodic:
       return "periodic";
+    case BoundaryKind::kPressureOutlet:
+      return "pressure_outlet";
   }
   return "?";
 }

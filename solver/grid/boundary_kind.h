@@ -19,6 +19,7 @@ enum class BoundaryKind {
   kSymmetry,           // "symmetry": mirror plane
   kAxis,               // "axis": degenerate faces, ghosts extrapolated
   kPeriodic,           // "periodic": seam, ghosts from the opposite face
+  kPressureOutlet,     // "pressure_outlet": p∞ imposed where subsonic
 };
 
 // The spec key of a kind ("wall", …).

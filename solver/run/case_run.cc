@@ -77,6 +77,7 @@ absl::StatusOr<CaseResult> RunSteadyCase(const spec::FlowSetup& setup,
   out.cancelled = solve.cancelled;
   out.coefficients = solve.result.coefficients;
   out.viscous_coefficients = solve.result.viscous_coefficients;
+  out.y_plus = solve.result.y_plus;
   out.converged = solve.result.convergence.converged;
   AddSteadyWarnings(solve.result, out);
   out.steady = std::move(solve.result);
@@ -128,6 +129,7 @@ absl::StatusOr<CaseResult> RunRotaryCase(const spec::FlowSetup& setup,
   add("CN_q", p.CN, m.CN, pair[0].cn, pair[1].cn);
   out.converged = pair[0].result.convergence.converged &&
                   pair[1].result.convergence.converged;
+  out.y_plus = pair[0].result.y_plus;
   out.steady = std::move(pair[0].result);
   return out;
 }

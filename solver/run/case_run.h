@@ -9,6 +9,7 @@
 #include "solver/ident/derivative.h"
 #include "solver/ident/time_history.h"
 #include "solver/loads/force_integrator.h"
+#include "solver/loads/wall_y_plus.h"
 #include "solver/run/cancel_token.h"
 #include "solver/run/run_observer.h"
 #include "solver/run/steady_run.h"
@@ -35,6 +36,9 @@ struct CaseResult {
   loads::Coefficients coefficients;
   // The friction part of a steady viscous case's `coefficients`.
   std::optional<loads::Coefficients> viscous_coefficients;
+  // y⁺ of the first cell over the walls, viscous models: of the steady
+  // solution (rotary: the +q one), or of the last physical step.
+  std::optional<loads::WallYPlus> y_plus;
   // The identification (or the rotary pair's differences), rate
   // derivatives per q·Lref/V∞ (the plan's normalization is applied where
   // they are shown).

@@ -19,8 +19,10 @@ void FillWallSamples(const flow::FlowBlock& block,
                      SteadyResult* result) {
   const double p_inf = residual.freestream()[4];
   for (const auto& wall : residual.wall_faces()) {
-    result->wall.push_back({block.Faces(wall.d).centre0[wall.face],
-                            2.0 * (wall.pressure - p_inf)});
+    // Stresses in ρ∞V∞² units: over q∞ = 1/2.
+    result->wall.push_back(
+        {block.Faces(wall.d).centre0[wall.face], 2.0 * (wall.pressure - p_inf),
+         -2.0 * wall.outward * wall.viscous_stress, wall.y_plus});
   }
 }
 
@@ -83,6 +85,7 @@ absl::StatusOr<SteadyResult> Solve(const spec::FlowSetup& setup,
         loads::IntegrateLoads(residual, setup.reference, setup.alpha,
                               setup.beta, loads::LoadPart::kViscous);
   }
+  result.y_plus = loads::SummarizeWallYPlus(residual);
   result.fields = CellFields(block, residual);
   FillWallSamples(block, residual, &result);
   return result;

@@ -8,6 +8,7 @@
 #include "absl/status/statusor.h"
 #include "solver/flow/flow_block.h"
 #include "solver/loads/force_integrator.h"
+#include "solver/loads/wall_y_plus.h"
 #include "solver/run/flow_fields.h"
 #include "solver/spec/flow_setup.h"
 #include "solver/time/pseudo_time.h"
@@ -18,14 +19,20 @@ struct SteadyResult {
   loads::Coefficients coefficients;
   // The friction part of `coefficients` (viscous models only).
   std::optional<loads::Coefficients> viscous_coefficients;
+  // y⁺ of the first cell over the walls (viscous models only).
+  std::optional<loads::WallYPlus> y_plus;
   time::ConvergenceReport convergence;
   std::vector<double> residual_history;
   FlowFields fields;
   // Surface pressure coefficient at each wall face centre (x, y, z in
-  // reference lengths, body axes).
+  // reference lengths, body axes); viscous models: the skin-friction
+  // coefficient (the fluid's shear on the body over q∞, a vector in the
+  // same axes) and y⁺ of the first cell (ResidualEvaluator::WallFace).
   struct WallSample {
     Eigen::Vector3d centre;
     double cp;
+    Eigen::Vector3d cf = Eigen::Vector3d::Zero();
+    double y_plus = 0.0;
   };
   std::vector<WallSample> wall;
 };

@@ -10,6 +10,7 @@
 #include "solver/flow/residual.h"
 #include "solver/ident/forced_identification.h"
 #include "solver/ident/free_identification.h"
+#include "solver/loads/wall_y_plus.h"
 #include "solver/motion/free_coupling.h"
 #include "solver/motion/free_pitch_oscillator.h"
 #include "solver/run/checkpoint_plugin.h"
@@ -401,6 +402,7 @@ void UnsteadyRun::Finish(CaseResult& result) {
   c.CL = history_.Mean(channel::kCL, lo, hi);
   c.CD = history_.Mean(channel::kCD, lo, hi);
   result.history = history_.Release();
+  result.y_plus = loads::SummarizeWallYPlus(residual_);
 }
 
 absl::StatusOr<CaseResult> UnsteadyRun::Run() {

@@ -10,6 +10,7 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
+#include "solver/theory/flat_plate_friction.h"
 
 namespace dynderiv::spec {
 namespace {
@@ -22,18 +23,25 @@ bool Generated(const v1::CaseSpec& s) { return s.grid().plot3d_file().empty(); }
 
 bool Applies(DefaultScope scope, const v1::CaseSpec& s) {
   const bool section = s.geometry().has_section();
+  const bool plate = s.geometry().has_flat_plate();
   const v1::MotionSpec& m = s.motion();
   switch (scope) {
     case S::kAlways:
       return true;
     case S::kGeneratedBody:
-      return Generated(s) && !section;
+      return Generated(s) && !section && !plate;
     case S::kGeneratedSection:
       return Generated(s) && section;
+    case S::kGeneratedPlate:
+      return Generated(s) && plate;
+    case S::kTargetYPlus:
+      return Generated(s) && s.grid().target_y_plus() > 0.0 &&
+             (s.flow().model() == v1::FlowSpec::LAMINAR ||
+              s.flow().model() == v1::FlowSpec::RANS_SA);
     case S::kHalfBody:
-      return Generated(s) && !section && s.grid().half_body();
+      return Generated(s) && !section && !plate && s.grid().half_body();
     case S::kFullBody:
-      return Generated(s) && !section && !s.grid().half_body();
+      return Generated(s) && !section && !plate && !s.grid().half_body();
     case S::kNnd:
       return s.numerics().scheme() == "nnd";
     case S::kRoe:
@@ -121,6 +129,7 @@ constexpr absl::string_view kMaxCycles = "identification.max_cycles";
 constexpr absl::string_view kTimeStep = "numerics.time_step";
 constexpr absl::string_view kCheckpointInterval =
     "numerics.checkpoint_interval";
+constexpr absl::string_view kWallSpacing = "grid.wall_spacing";
 
 }  // namespace
 
@@ -132,6 +141,17 @@ const std::vector<FieldDefault>& CaseDefaults() {
       {"grid.circumferential", S::kFullBody, 96, "", ""},
       {"grid.normal", S::kGeneratedBody, 48, "", ""},
       {"grid.normal", S::kGeneratedSection, 64, "", ""},
+      {kWallSpacing, S::kTargetYPlus, 1, "",
+       "× y⁺/(Re·√(Cf/2)) at y⁺ = grid.target_y_plus (flat-plate Cf)"},
+      // The plate: Blasius's layer is 5·x/√Re_x thick; 1e-4 plate lengths
+      // puts about 25 cells in it at x = 0.2 L and Re_L = 1e5.
+      {"grid.axial", S::kGeneratedPlate, 96, "", ""},
+      {"grid.normal", S::kGeneratedPlate, 64, "", ""},
+      {"grid.wall_spacing", S::kGeneratedPlate, 1e-4, "", ""},
+      {"geometry.flat_plate.upstream_length", S::kGeneratedPlate, 0.5, "", ""},
+      {"geometry.flat_plate.height", S::kGeneratedPlate, 1.0, "", ""},
+      {"geometry.flat_plate.leading_edge_spacing", S::kGeneratedPlate, 1e-3, "",
+       ""},
       {"grid.wall_spacing", S::kAlways, 1e-3, "", ""},
       {"grid.growth_limit", S::kAlways, 1.15, "", ""},
       {"flow.gamma", S::kAlways, 1.4, "", ""},
@@ -214,6 +234,15 @@ void ApplyDefaults(v1::CaseSpec* spec) {
     } else if (d.path == kTimeStep) {
       value.number = d.number * spec->motion().free().duration();
       if (value.number == 0.0) continue;  // no duration: the validator says so
+    } else if (d.path == kWallSpacing && d.scope == S::kTargetYPlus) {
+      const double re = spec->flow().reynolds();
+      // No Reynolds number: the validator says so, and names the spacing
+      // it could not set.
+      if (!(re > 0.0) || !std::isfinite(re)) continue;
+      value.number =
+          d.number * theory::WallSpacingForYPlus(
+                         spec->grid().target_y_plus(), re,
+                         spec->flow().model() == v1::FlowSpec::RANS_SA);
     } else if (d.path == kCheckpointInterval && d.scope == S::kHarmonic) {
       value.number = d.number * spec->numerics().steps_per_cycle();
     }

@@ -14,6 +14,8 @@ enum class DefaultScope {
   kAlways,
   kGeneratedBody,     // a generated body-of-revolution grid
   kGeneratedSection,  // a generated section grid
+  kGeneratedPlate,    // a generated flat-plate grid
+  kTargetYPlus,       // generated, viscous, grid.target_y_plus given
   kHalfBody,          // generated body, grid.half_body
   kFullBody,          // generated body, full revolution
   kNnd,               // numerics.scheme "nnd"

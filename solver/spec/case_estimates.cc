@@ -41,7 +41,8 @@ absl::StatusOr<std::vector<theory::TheoryEstimate>> EstimatesForCase(
   frame.area = sref;
   frame.moment_x = spec.reference().moment_center().x();
   std::vector<theory::TheoryEstimate> out;
-  if (freestream.mach <= 1.0) return out;
+  // No theory for a flat plate at zero incidence (it runs steady only).
+  if (freestream.mach <= 1.0 || geometry.flat_plate) return out;
   if (geometry.body) {
     out.push_back(theory::SlenderBodyEstimate(*geometry.body, frame));
     out.push_back(theory::NewtonianEstimate(*geometry.body, freestream.mach,

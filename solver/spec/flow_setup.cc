@@ -7,6 +7,7 @@
 #include "absl/strings/str_format.h"
 #include "solver/spec/field_checks.h"
 #include "solver/spec/freestream.h"
+#include "solver/spec/geometry_from_spec.h"
 #include "solver/status/status_macros.h"
 
 namespace dynderiv::spec {
@@ -202,15 +203,15 @@ absl::StatusOr<FlowSetup> MakeFlowSetup(const v1::CaseSpec& spec) {
   }
   if (!violations.empty()) return violations.ToStatus();
   s.moment_centre /= s.reference_length;
-  // A section's grid spans y = 0 to −1: the moments are taken in its
-  // mid-span plane, so the axial force makes no yawing moment.
-  if (spec.geometry().has_section()) {
+  // A section's or a plate's grid spans y = −1 to 0: the moments are taken in
+  // its mid-span plane, so the axial force makes no yawing moment.
+  if (IsTwoDimensional(spec.geometry())) {
     s.moment_centre.y() = -0.5 / s.reference_length;
   }
   // A generated half body is the y >= 0 half; a loaded grid is one when
   // BuildFlowGrid finds it so.
   s.reference.half_body = spec.grid().plot3d_file().empty() &&
-                          !spec.geometry().has_section() &&
+                          !IsTwoDimensional(spec.geometry()) &&
                           spec.grid().half_body();
   return s;
 }
@@ -228,7 +229,8 @@ absl::Status BuildFlowGrid(const v1::CaseSpec& spec, const GridLimits& limits,
   // A loaded body grid is the y >= 0 half of a body symmetric about the
   // pitch plane when it has symmetry patches and no point below y = 0 (the
   // loads are then doubled, as for a generated half body).
-  if (!spec.grid().plot3d_file().empty() && !spec.geometry().has_section()) {
+  if (!spec.grid().plot3d_file().empty() &&
+      !IsTwoDimensional(spec.geometry())) {
     bool symmetry = false;
     for (const grid::BoundaryPatch& p : grid.grid.patches) {
       symmetry = symmetry || p.kind == grid::BoundaryKind::kSymmetry;

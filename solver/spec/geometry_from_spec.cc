@@ -1,12 +1,14 @@
 #include "solver/spec/geometry_from_spec.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "solver/geometry/analytic_bodies.h"
 #include "solver/geometry/profile_body.h"
 #include "solver/spec/enum_names.h"
+#include "solver/spec/field_checks.h"
 #include "solver/status/field_violation.h"
 #include "solver/status/status_macros.h"
 
@@ -100,12 +102,72 @@ absl::StatusOr<CaseGeometry> GeometryFromSpec(const v1::Geometry& geometry) {
       g.natural_length = s.chord();
       return g;
     }
+    case v1::Geometry::kFlatPlate: {
+      const auto& p = geometry.flat_plate();
+      FieldViolationList violations;
+      CheckRange(violations, "geometry.flat_plate.length", p.length(),
+                 Open(0, INFINITY));
+      CheckRange(violations, "geometry.flat_plate.upstream_length",
+                 p.upstream_length(), Closed(0.05, 10));
+      CheckRange(violations, "geometry.flat_plate.height", p.height(),
+                 Closed(0.05, 100));
+      CheckRange(violations, "geometry.flat_plate.leading_edge_spacing",
+                 p.leading_edge_spacing(), OpenClosed(0, 0.1));
+      if (!violations.empty()) return violations.ToStatus();
+      CaseGeometry g;
+      g.flat_plate = FlatPlateShape{
+          .length = p.length(),
+          .upstream_length = p.upstream_length() * p.length(),
+          .height = p.height() * p.length(),
+          .leading_edge_spacing = p.leading_edge_spacing() * p.length()};
+      g.family = "flat_plate";
+      g.natural_length = p.length();
+      return g;
+    }
     case v1::Geometry::SHAPE_NOT_SET:
       break;
   }
   return InvalidField("geometry", "(no shape)",
                       "give one of sharp_cone, blunt_cone, ogive_cylinder, "
-                      "profile or section (or grid.plot3d_file)");
+                      "profile, section or flat_plate (or grid.plot3d_file)");
+}
+
+absl::Status CheckFlatPlateCase(const v1::CaseSpec& spec) {
+  FieldViolationList violations;
+  const auto kind = spec.motion().kind_case();
+  if (kind != v1::MotionSpec::kSteady && kind != v1::MotionSpec::KIND_NOT_SET) {
+    violations.Add(
+        "motion",
+        spec.motion().GetDescriptor()->FindFieldByNumber(kind)->name(),
+        "a flat plate runs steady only (its grid holds the upper "
+        "side: a moving plate would need the lower one)");
+  }
+  const char* zero_incidence =
+      "must be 0 for a flat plate (its grid holds the upper side, with a "
+      "symmetry plane ahead of the leading edge)";
+  // In a moving case the motion's violation says it, and the run plan's
+  // own alpha_deg message stands.
+  const bool steady =
+      kind == v1::MotionSpec::kSteady || kind == v1::MotionSpec::KIND_NOT_SET;
+  if (steady && spec.flow().alpha_deg() != 0.0) {
+    violations.Add("flow.alpha_deg", FieldValue(spec.flow().alpha_deg()),
+                   zero_incidence);
+  }
+  if (spec.flow().beta_deg() != 0.0) {
+    violations.Add("flow.beta_deg", FieldValue(spec.flow().beta_deg()),
+                   zero_incidence);
+  }
+  if (spec.grid().outer_distance() != 0.0) {
+    violations.Add("grid.outer_distance",
+                   FieldValue(spec.grid().outer_distance()),
+                   "is not used by a flat plate (geometry.flat_plate.height "
+                   "sets the domain); leave it out");
+  }
+  return violations.empty() ? absl::OkStatus() : violations.ToStatus();
+}
+
+bool IsTwoDimensional(const v1::Geometry& geometry) {
+  return geometry.has_section() || geometry.has_flat_plate();
 }
 
 }  // namespace dynderiv::spec

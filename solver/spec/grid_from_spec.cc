@@ -1,9 +1,10 @@
 #include "solver/spec/grid_from_spec.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <numbers>
-#include <set>
 #include <utility>
 
 #include "absl/status/status.h"
@@ -11,6 +12,7 @@
 #include "absl/strings/str_format.h"
 #include "solver/grid/block_metrics.h"
 #include "solver/grid/body_of_revolution_grid.h"
+#include "solver/grid/flat_plate_grid.h"
 #include "solver/grid/grid_quality.h"
 #include "solver/grid/plot3d.h"
 #include "solver/grid/section_grid.h"
@@ -20,6 +22,7 @@
 #include "solver/spec/geometry_from_spec.h"
 #include "solver/status/field_violation.h"
 #include "solver/status/status_macros.h"
+#include "solver/theory/flat_plate_friction.h"
 
 namespace dynderiv::spec {
 namespace {
@@ -41,6 +44,8 @@ struct Resolved {
 };
 
 // REQUIRES: defaults applied.
+// `section`: a two-dimensional grid (a section or a flat plate), one cell
+// in y.
 absl::StatusOr<Resolved> ResolveGridSpec(const v1::GridSpec& g, bool section,
                                          const GridLimits& limits) {
   FieldViolationList violations;
@@ -105,7 +110,7 @@ absl::StatusOr<std::vector<BoundaryPatch>> PatchesFromSpec(
   }
   FieldViolationList violations;
   std::vector<BoundaryPatch> patches;
-  std::set<std::pair<int, int>> seen;
+  std::map<std::pair<int, int>, std::vector<int>> covered;
   for (int n = 0; n < g.boundaries_size(); ++n) {
     const v1::BoundaryPatch& p = g.boundaries(n);
     const std::string at = absl::StrFormat("grid.boundaries[%d]", n);
@@ -131,26 +136,75 @@ absl::StatusOr<std::vector<BoundaryPatch>> PatchesFromSpec(
     }
     if (!good) continue;
     const int face = p.face() - v1::BoundaryPatch::I_MIN;
-    if (!seen.insert({int(p.block()), face}).second) {
-      violations.Add(at,
-                     absl::StrFormat("block %d face %s", p.block(),
-                                     v1::BoundaryPatch::Face_Name(p.face())),
-                     "that face already has a condition");
+    const std::string face_name = absl::StrFormat(
+        "block %d face %s", p.block(), v1::BoundaryPatch::Face_Name(p.face()));
+    const StructuredBlock& block = blocks[p.block()];
+    const int cells[3] = {block.ni() - 1, block.nj() - 1, block.nk() - 1};
+    const int d = face / 2;
+    const int n1 = cells[(d + 1) % 3], n2 = cells[(d + 2) % 3];
+    BoundaryPatch patch{int(p.block()), static_cast<BlockFace>(face), *kind};
+    if (p.has_range()) {
+      const auto& r = p.range();
+      const int end1 = r.end1() == 0 ? n1 : int(r.end1());
+      const int end2 = r.end2() == 0 ? n2 : int(r.end2());
+      if (int(r.begin1()) >= end1 || end1 > n1 || int(r.begin2()) >= end2 ||
+          end2 > n2) {
+        violations.Add(
+            at + ".range",
+            absl::StrFormat("[%d, %d) x [%d, %d)", r.begin1(), end1, r.begin2(),
+                            end2),
+            absl::StrFormat("%s has %d x %d cells: need begin < end <= "
+                            "that (an end of 0 runs to the edge)",
+                            face_name, n1, n2));
+        continue;
+      }
+      patch.begin = {int(r.begin1()), int(r.begin2())};
+      patch.end = {r.end1() == 0 ? -1 : end1, r.end2() == 0 ? -1 : end2};
+    }
+    // Each cell of the face once, over every patch of it.
+    std::vector<int>& cover = covered[{int(p.block()), face}];
+    cover.resize(size_t(n1) * n2, 0);
+    const int e1 = patch.end[0] < 0 ? n1 : patch.end[0];
+    const int e2 = patch.end[1] < 0 ? n2 : patch.end[1];
+    bool overlaps = false;
+    for (int b2 = patch.begin[1]; b2 < e2; ++b2) {
+      for (int b1 = patch.begin[0]; b1 < e1; ++b1) {
+        overlaps = overlaps || cover[b1 + size_t(n1) * b2]++ > 0;
+      }
+    }
+    if (overlaps) {
+      violations.Add(at, face_name,
+                     "overlaps another condition of that face (give each "
+                     "patch its own grid.boundaries[].range)");
       continue;
     }
-    patches.push_back({int(p.block()), static_cast<BlockFace>(face), *kind});
+    patches.push_back(patch);
   }
   if (!violations.empty()) return violations.ToStatus();
   for (int b = 0; b < int(blocks.size()); ++b) {
     for (int face = 0; face < 6; ++face) {
-      if (!seen.contains({b, face})) {
+      const std::string face_name = absl::StrFormat(
+          "block %d face %s", b,
+          v1::BoundaryPatch::Face_Name(static_cast<v1::BoundaryPatch::Face>(
+              face + v1::BoundaryPatch::I_MIN)));
+      const auto it = covered.find({b, face});
+      if (it == covered.end()) {
+        violations.Add("grid.boundaries", face_name,
+                       "every block face needs a boundary condition");
+        continue;
+      }
+      const auto gap = std::find(it->second.begin(), it->second.end(), 0);
+      if (gap != it->second.end()) {
+        const int d = face / 2;
+        const int cells[3] = {blocks[b].ni() - 1, blocks[b].nj() - 1,
+                              blocks[b].nk() - 1};
+        const int n1 = cells[(d + 1) % 3];
+        const int c = int(gap - it->second.begin());
         violations.Add(
-            "grid.boundaries",
-            absl::StrFormat("block %d face %s", b,
-                            v1::BoundaryPatch::Face_Name(
-                                static_cast<v1::BoundaryPatch::Face>(
-                                    face + v1::BoundaryPatch::I_MIN))),
-            "every block face needs a boundary condition");
+            "grid.boundaries", face_name,
+            absl::StrFormat("its patches leave cell (%d, %d) of the face "
+                            "without a condition",
+                            c % n1, c / n1));
       }
     }
   }
@@ -193,6 +247,72 @@ absl::StatusOr<CaseGrid> LoadPlot3dGrid(const v1::GridSpec& g,
 
 }  // namespace
 
+absl::Status CheckViscousWallSpacing(const v1::CaseSpec& spec,
+                                     std::vector<std::string>* warnings) {
+  const v1::GridSpec& g = spec.grid();
+  const v1::FlowSpec::Model model = spec.flow().model();
+  const bool viscous =
+      model == v1::FlowSpec::LAMINAR || model == v1::FlowSpec::RANS_SA;
+  const bool turbulent = model == v1::FlowSpec::RANS_SA;
+  FieldViolationList violations;
+  if (g.target_y_plus() != 0.0) {
+    if (!viscous) {
+      return InvalidField("grid.target_y_plus", FieldValue(g.target_y_plus()),
+                          "applies to viscous models (flow.model LAMINAR or "
+                          "RANS_SA); an Euler grid takes grid.wall_spacing");
+    }
+    if (!g.plot3d_file().empty()) {
+      return InvalidField("grid.target_y_plus", FieldValue(g.target_y_plus()),
+                          "applies to generated grids; a grid.plot3d_file "
+                          "has its own wall spacing");
+    }
+    if (!CheckRange(violations, "grid.target_y_plus", g.target_y_plus(),
+                    OpenClosed(0, 30))) {
+      return violations.ToStatus();
+    }
+  }
+  const double re = spec.flow().reynolds();
+  // The Reynolds number's own check names a bad one.
+  if (!viscous || !g.plot3d_file().empty() || !(re > 0.0) ||
+      !std::isfinite(re)) {
+    return absl::OkStatus();
+  }
+  if (g.target_y_plus() != 0.0) {
+    const double set =
+        theory::WallSpacingForYPlus(g.target_y_plus(), re, turbulent);
+    if (g.wall_spacing() != set) {
+      return InvalidField(
+          "grid.wall_spacing", FieldValue(g.wall_spacing()),
+          absl::StrFormat("give grid.wall_spacing or grid.target_y_plus, "
+                          "not both (grid.target_y_plus = %g sets it to %g)",
+                          g.target_y_plus(), set));
+    }
+    return absl::OkStatus();
+  }
+  const double y_plus =
+      theory::YPlusOfWallSpacing(g.wall_spacing(), re, turbulent);
+  const std::string estimate = absl::StrFormat(
+      "gives an estimated first-cell y+ of %.3g at flow.reynolds = %g (%s "
+      "flat plate of length Lref)",
+      y_plus, re, turbulent ? "turbulent" : "laminar");
+  if (y_plus > 30.0) {
+    return InvalidField(
+        "grid.wall_spacing", FieldValue(g.wall_spacing()),
+        absl::StrFormat("%s; a viscous grid needs y+ <= 30: use "
+                        "grid.wall_spacing <= %.3g, or grid.target_y_plus",
+                        estimate,
+                        theory::WallSpacingForYPlus(30.0, re, turbulent)));
+  }
+  if (y_plus > 1.0) {
+    warnings->push_back(absl::StrFormat(
+        "grid.wall_spacing = %g %s, above 1: the wall shear and heat flux "
+        "are resolved less well (grid.target_y_plus = 1 sets %.3g)",
+        g.wall_spacing(), estimate,
+        theory::WallSpacingForYPlus(1.0, re, turbulent)));
+  }
+  return absl::OkStatus();
+}
+
 absl::StatusOr<double> ReferenceLength(const v1::CaseSpec& spec) {
   const double given = spec.reference().length();
   if (given != 0.0) {
@@ -217,12 +337,13 @@ absl::StatusOr<double> ReferenceArea(const v1::CaseSpec& spec, double lref) {
     if (!std::isfinite(area) || area < 0.0) {
       return InvalidField("reference.area", FieldValue(area),
                           "must be > 0 (0 for pi Lref^2 / 4, or Lref x unit "
-                          "span for sections)");
+                          "span for sections and plates)");
     }
     return area;
   }
-  return spec.geometry().has_section() ? lref * 1.0
-                                       : std::numbers::pi * lref * lref / 4.0;
+  return IsTwoDimensional(spec.geometry())
+             ? lref * 1.0
+             : std::numbers::pi * lref * lref / 4.0;
 }
 
 absl::StatusOr<CaseGrid> BuildCaseGrid(const v1::CaseSpec& spec,
@@ -239,11 +360,31 @@ absl::StatusOr<CaseGrid> BuildCaseGrid(const v1::CaseSpec& spec,
   ASSIGN_OR_RETURN(auto geometry, GeometryFromSpec(spec.geometry()));
   ASSIGN_OR_RETURN(auto lref, ReferenceLength(spec));
   const bool section = geometry.section != nullptr;
-  ASSIGN_OR_RETURN(auto r, ResolveGridSpec(g, section, limits));
+  ASSIGN_OR_RETURN(
+      auto r,
+      ResolveGridSpec(g, section || geometry.flat_plate.has_value(), limits));
 
   CaseGrid result;
   absl::StatusOr<StructuredGrid> grid;
-  if (section) {
+  if (geometry.flat_plate) {
+    const FlatPlateShape& p = *geometry.flat_plate;
+    grid::FlatPlateGridOptions o;
+    o.length = p.length;
+    o.upstream_length = p.upstream_length;
+    o.height = p.height;
+    o.leading_edge_spacing = p.leading_edge_spacing;
+    o.along = r.axial;
+    o.normal = r.normal;
+    o.wall_spacing = r.wall_spacing * lref;
+    o.growth_limit = r.growth_limit;
+    grid = grid::GenerateFlatPlateGrid(o);
+    if (grid.ok()) {
+      result.description = absl::StrFormat(
+          "flat-plate H-grid, %d x %d cells (along x normal; %d of them "
+          "ahead of the leading edge), one cell in y",
+          grid->blocks[0].ni() - 1, r.normal, grid::FlatPlateUpstreamCells(o));
+    }
+  } else if (section) {
     grid::SectionGridOptions o;
     o.around = r.axial;
     o.normal = r.normal;

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "absl/status/statusor.h"
 #include "dynderiv/v1/case.pb.h"
@@ -36,6 +37,16 @@ struct CaseGrid {
 absl::StatusOr<CaseGrid> BuildCaseGrid(const v1::CaseSpec& spec,
                                        const GridLimits& limits,
                                        const std::string& case_dir);
+
+// The viscous checks of a generated grid's wall spacing, from the
+// flat-plate estimate of theory/flat_plate_friction.h at flow.reynolds:
+// INVALID_ARGUMENT naming grid.target_y_plus with an Euler model or out of
+// (0, 30], grid.wall_spacing given beside it, or a spacing whose estimated
+// first-cell y⁺ exceeds 30; a y⁺ above 1 adds a warning. A loaded grid's
+// spacing is not known here: its run result reports the y⁺ it had.
+// REQUIRES: defaults applied.
+absl::Status CheckViscousWallSpacing(const v1::CaseSpec& spec,
+                                     std::vector<std::string>* warnings);
 
 // The reference length a case uses: reference.length, or by default the
 // body's base diameter (bodies of revolution; the largest diameter of a

@@ -1,8 +1,14 @@
 #include "solver/spec/resolved_case.h"
 
+#include <string>
+#include <utility>
+#include <vector>
+
 #include "solver/spec/canonical_spec.h"
 #include "solver/spec/case_defaults.h"
 #include "solver/spec/case_estimates.h"
+#include "solver/spec/geometry_from_spec.h"
+#include "solver/spec/grid_from_spec.h"
 #include "solver/status/field_violation.h"
 #include "solver/status/status_macros.h"
 
@@ -21,6 +27,11 @@ absl::StatusOr<ResolvedCase> ResolveCase(const v1::CaseSpec& spec,
   if (violations.Add(plan.status())) r.plan = std::move(*plan);
   auto flow = MakeFlowSetup(r.spec);
   if (violations.Add(flow.status())) r.flow = std::move(*flow);
+  if (r.spec.geometry().has_flat_plate()) {
+    violations.Add(CheckFlatPlateCase(r.spec));
+  }
+  std::vector<std::string> grid_warnings;
+  violations.Add(CheckViscousWallSpacing(r.spec, &grid_warnings));
   // The geometry (and, through it, the estimates) only once the flow side
   // is sound: its errors would repeat the freestream's and the reference's.
   // A grid from a file may come without a geometry: then no theory applies.
@@ -29,6 +40,7 @@ absl::StatusOr<ResolvedCase> ResolveCase(const v1::CaseSpec& spec,
     if (violations.Add(estimates.status())) r.estimates = std::move(*estimates);
   }
   if (!violations.empty()) return violations.ToStatus();
+  for (std::string& w : grid_warnings) r.plan.warnings.push_back(std::move(w));
   // What ran, explicitly: the reference values the coefficients use.
   r.spec.mutable_reference()->set_length(r.flow.reference_length);
   r.spec.mutable_reference()->set_area(r.flow.reference_area);

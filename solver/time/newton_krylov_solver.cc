@@ -187,7 +187,13 @@ absl::StatusOr<IterationReport> NewtonKrylovSolver::NewtonIterate(
     // iterations' CFL, where a Newton step is one more pseudo-time step
     // (the demo's first step: 1.0 and 0.93 an iteration at CFL 20, back to
     // line iterations, the cap at 3.47 of 3.5 orders).
+    // A steady solve measures from its largest residual (see
+    // PseudoTimeControls): from a round-off first one the growth would
+    // hold the CFL at its floor.
     first_residual_ = recent_.empty() ? report.residual : recent_.front();
+    if (physical == nullptr) {
+      for (double r : recent_) first_residual_ = std::max(first_residual_, r);
+    }
     cfl_penalty_ = 1.0;
   } else if (report.residual > last_residual_) {
     // A residual that rose: the Newton step overshot (a limiter switching

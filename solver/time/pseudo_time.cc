@@ -45,6 +45,9 @@ absl::StatusOr<ConvergenceReport> IterateToConvergence(
       report.first_residual = step->residual;
       report.initial_residual =
           std::max(controls.reference_residual, step->residual);
+    } else if (physical == nullptr) {
+      report.initial_residual =
+          std::max(report.initial_residual, step->residual);
     }
     report.final_residual = step->residual;
     report.orders_dropped =

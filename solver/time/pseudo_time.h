@@ -24,7 +24,11 @@ struct PseudoTimeControls {
   // Stop when the residual has fallen this many orders below the first
   // iteration's or `reference_residual`, whichever is larger (a dual-time
   // step measures from the residual of Uⁿ, whatever state it starts from,
-  // and from at least the largest of those over the last cycle).
+  // and from at least the largest of those over the last cycle). A steady
+  // solve (no physical-time terms) measures from the largest residual so
+  // far: a flat plate aligned with the flow starts from a freestream whose
+  // density residual is round-off (no-slip moves no mass), and a drop from
+  // that would be met by the residual's own growth.
   double residual_drop = 0.0;
   double reference_residual = 0.0;
 };
@@ -32,7 +36,7 @@ struct PseudoTimeControls {
 struct ConvergenceReport {
   int iterations = 0;
   // The residual the drop is measured from (the first iteration's, or the
-  // controls' reference where larger).
+  // controls' reference where larger; steady: the largest so far).
   double initial_residual = 0.0;
   double first_residual = 0.0;  // the first iteration's
   double final_residual = 0.0;

@@ -55,7 +55,10 @@ std::unique_ptr<Solver> MakeSolver(const std::string& scheme, int method,
   spec.mutable_flow()->set_mach(2.5);
   if (laminar) {
     spec.mutable_flow()->set_model(v1::FlowSpec::LAMINAR);
-    spec.mutable_flow()->set_reynolds(1e6);
+    // Re = 1e5: the grid's 2e-3 first cell is y+ = 6.5 by the flat-plate
+    // estimate (at 1e6 it would be 36, refused above 30). The cost of an
+    // iteration does not depend on Re.
+    spec.mutable_flow()->set_reynolds(1e5);
   }
   spec.mutable_numerics()->set_scheme(scheme);
   auto s = std::make_unique<Solver>();

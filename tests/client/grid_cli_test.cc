@@ -6,6 +6,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 
 #include "tests/support/cli_run.h"
 
@@ -38,6 +39,16 @@ nlohmann::json BluntCone() {
   })");
 }
 
+// A flat plate: its k_min face carries two patches over index ranges.
+nlohmann::json Plate() {
+  return nlohmann::json::parse(R"({
+    "name": "plate",
+    "geometry": {"flat_plate": {"length": 1}},
+    "grid": {"axial": 40, "normal": 36, "wall_spacing": 0.001},
+    "flow": {"mach": 0.3, "model": "LAMINAR", "reynolds": 1e5}
+  })");
+}
+
 TEST(GridCliTest, EveryExampleCaseMakesAGrid) {
   for (const auto& entry :
        fs::directory_iterator(fs::path(DYNDERIV_SOURCE_DIR) / "cases")) {
@@ -63,30 +74,80 @@ TEST(GridCliTest, EveryExampleCaseMakesAGrid) {
 // Generated → written → loaded back through grid.plot3d_file with the
 // written boundaries: the same cells and exactly the same metrics.
 TEST(GridCliTest, Plot3dFileRoundTripGivesIdenticalQuality) {
-  for (const std::string format : {"plot3d-binary", "plot3d-ascii"}) {
-    const fs::path out = Scratch(format);
-    const CliRun made =
-        RunCli("grid " + WriteCase("cone.json", BluntCone()) + " --out " +
-               out.string() + " --format " + format + " --quality --json");
-    ASSERT_EQ(made.exit_code, 0) << made.err;
-    nlohmann::json loaded_case = {
-        {"name", "loaded"},
-        {"grid", {{"plot3d_file", (out / "grid.xyz").string()}}},
-        {"reference", {{"length", 1.0}}}};
-    std::ifstream boundaries(out / "boundaries.json");
-    loaded_case["grid"]["boundaries"] =
-        nlohmann::json::parse(boundaries)["boundaries"];
-    const CliRun loaded =
-        RunCli("grid " + WriteCase("loaded.json", loaded_case) + " --out " +
-               Scratch(format + "_again").string() + " --quality --json");
-    ASSERT_EQ(loaded.exit_code, 0) << loaded.err;
-    const auto a = nlohmann::json::parse(made.out);
-    const auto b = nlohmann::json::parse(loaded.out);
-    EXPECT_EQ(a["quality"], b["quality"]) << format;
-    EXPECT_EQ(a["blocks"], b["blocks"]);
-    EXPECT_EQ(a["boundaries"], b["boundaries"]);
-    EXPECT_THAT(b["description"].get<std::string>(), HasSubstr("Plot3D file"));
+  for (const auto& [name, spec] :
+       {std::pair{"cone", BluntCone()}, std::pair{"plate", Plate()}}) {
+    for (const std::string format : {"plot3d-binary", "plot3d-ascii"}) {
+      const fs::path out = Scratch(name + format);
+      const CliRun made =
+          RunCli("grid " + WriteCase("made.json", spec) + " --out " +
+                 out.string() + " --format " + format + " --quality --json");
+      ASSERT_EQ(made.exit_code, 0) << made.err;
+      nlohmann::json loaded_case = {
+          {"name", "loaded"},
+          {"grid", {{"plot3d_file", (out / "grid.xyz").string()}}},
+          {"reference", {{"length", 1.0}}}};
+      std::ifstream boundaries(out / "boundaries.json");
+      loaded_case["grid"]["boundaries"] =
+          nlohmann::json::parse(boundaries)["boundaries"];
+      const CliRun loaded = RunCli(
+          "grid " + WriteCase("loaded.json", loaded_case) + " --out " +
+          Scratch(name + format + "_again").string() + " --quality --json");
+      ASSERT_EQ(loaded.exit_code, 0) << loaded.err;
+      const auto a = nlohmann::json::parse(made.out);
+      const auto b = nlohmann::json::parse(loaded.out);
+      EXPECT_EQ(a["quality"], b["quality"]) << name << " " << format;
+      EXPECT_EQ(a["blocks"], b["blocks"]);
+      EXPECT_EQ(a["boundaries"], b["boundaries"]);
+      EXPECT_THAT(b["description"].get<std::string>(),
+                  HasSubstr("Plot3D file"));
+    }
   }
+}
+
+// The plate's two k_min patches, written with their ranges; a gap or an
+// overlap between patches of a face is named.
+TEST(GridCliTest, PatchesOverIndexRangesAreWrittenAndChecked) {
+  const fs::path out = Scratch("plate");
+  const CliRun made = RunCli("grid " + WriteCase("plate.json", Plate()) +
+                             " --out " + out.string() + " --json");
+  ASSERT_EQ(made.exit_code, 0) << made.err;
+  std::ifstream in(out / "boundaries.json");
+  const nlohmann::json patches = nlohmann::json::parse(in)["boundaries"];
+  ASSERT_EQ(patches.size(), 7u);
+  int ranged = 0;
+  for (const auto& p : patches) ranged += p.contains("range") ? 1 : 0;
+  EXPECT_EQ(ranged, 2);
+  const CliRun text = RunCli("grid " + WriteCase("plate.json", Plate()) +
+                             " --out " + Scratch("plate_text").string());
+  EXPECT_THAT(text.out, HasSubstr("block 0 k_min  wall  cells ["));
+
+  auto loaded = [&](const nlohmann::json& boundaries) {
+    nlohmann::json spec = {{"name", "loaded"},
+                           {"grid",
+                            {{"plot3d_file", (out / "grid.xyz").string()},
+                             {"boundaries", boundaries}}},
+                           {"reference", {{"length", 1.0}}}};
+    return RunCli("grid " + WriteCase("loaded.json", spec) + " --out " +
+                  Scratch("plate_again").string());
+  };
+  // The symmetry patch ahead of the leading edge is index 4, the wall 5.
+  ASSERT_EQ(patches[4]["kind"], "symmetry");
+  nlohmann::json gap = patches;
+  gap[4]["range"]["end1"] = gap[4]["range"]["end1"].get<int>() - 1;
+  CliRun r = loaded(gap);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("block 0 face K_MIN: its patches leave cell"));
+  nlohmann::json overlap = patches;
+  overlap[5].erase("range");
+  r = loaded(overlap);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("grid.boundaries[5] = block 0 face K_MIN: "
+                               "overlaps another condition"));
+  nlohmann::json outside = patches;
+  outside[5]["range"]["end1"] = 1000;
+  r = loaded(outside);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("grid.boundaries[5].range"));
 }
 
 TEST(GridCliTest, TextReportAndVtkOutput) {

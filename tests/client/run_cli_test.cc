@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -66,6 +67,36 @@ TEST(RunCliTest, SteadyConeJsonProgressAndFiles) {
   int rows = 0;
   for (std::string line; std::getline(csv, line);) ++rows;
   EXPECT_EQ(rows, doc["iterations"].get<int>());
+}
+
+// A laminar flat plate: the friction part of the coefficients and the
+// first cell's y⁺ come with the result; a plate's drag is all friction,
+// Blasius's 1.328/√Re for each unit of length (Re per Lref = 1, 1.5 long,
+// so CA ≈ 1.328·√1.5/√Re: 0.7 % below it on this coarse grid, measured
+// 2026-12-17).
+TEST(RunCliTest, LaminarPlateReportsFrictionAndYPlus) {
+  const nlohmann::json plate = nlohmann::json::parse(R"({
+    "name": "plate",
+    "geometry": {"flat_plate": {"length": 1.5}},
+    "reference": {"length": 1.0},
+    "grid": {"axial": 40, "normal": 40, "wall_spacing": 3e-4,
+             "growth_limit": 1.25},
+    "flow": {"mach": 2.0, "model": "LAMINAR", "reynolds": 200000},
+    "numerics": {"steady_residual_drop": 4}
+  })");
+  const CliRun r = RunCli("run " + WriteCase("plate.json", plate) + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto doc = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(doc["converged"].get<bool>());
+  const double friction = doc["viscous_coefficients"]["CA"].get<double>();
+  EXPECT_EQ(friction, doc["coefficients"]["CA"].get<double>());
+  const double blasius = 1.328 * std::sqrt(1.5) / std::sqrt(2e5);
+  EXPECT_NEAR(friction, blasius, 0.03 * blasius);
+  const auto& y_plus = doc["y_plus"];
+  EXPECT_LT(y_plus["min"].get<double>(), y_plus["mean"].get<double>());
+  EXPECT_LT(y_plus["mean"].get<double>(), y_plus["max"].get<double>());
+  // 3e-4 at Re 2e5 and Cf ≈ 0.632/√(2e5·x): y⁺ ≈ 1 at mid-plate.
+  EXPECT_NEAR(y_plus["mean"].get<double>(), 1.0, 0.2);
 }
 
 TEST(RunCliTest, BadNumericsNameTheField) {

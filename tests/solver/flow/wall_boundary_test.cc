@@ -84,5 +84,37 @@ TEST(WallBoundaryTest, PatchesOverIndexRangesCoverTheirFaceOnce) {
   for (const BoundaryRow& row : b) EXPECT_GE(row.face % fk.ni, 2);
 }
 
+// The pressure outlet (i_max of the box, the outflow along +x): where the
+// flow leaves subsonically the ghost carries p∞ and the inside density
+// and velocity; where it leaves supersonically, the inside state whole. So
+// a boundary layer's profile passes through it unchanged.
+TEST(PressureOutletTest, ImposesFreestreamPressureOnlyWhereSubsonic) {
+  std::vector<grid::BoundaryPatch> patches = testing::OpenBoxPatches();
+  patches[1].kind = grid::BoundaryKind::kPressureOutlet;
+  FlowBlock block(testing::DistortedBox(6, 5, 4), patches,
+                  Eigen::Vector3d::Zero());
+  block.SetPose(RigidPose());
+  const IdealGas gas{1.4};
+  const Primitive freestream = FreestreamState(0.5, 1.4, 0, 0);
+  const std::vector<BoundaryRow> rows = BoundaryRows(block, patches[1]);
+  ASSERT_FALSE(rows.empty());
+  for (const double u_out : {0.3, 2.5}) {
+    // Sound speed √(1.4·0.5/1.3) = 0.73: 0.3 leaves subsonically.
+    const Primitive inside = {1.3, u_out, 0.05, -0.02, 0.5};
+    const Conservative q = gas.ToConservative(inside);
+    for (const BoundaryRow& row : rows) {
+      double g0[kVars], g1[kVars];
+      GhostStates(block, gas, freestream, grid::BoundaryKind::kPressureOutlet,
+                  row, q.data(), q.data(), q.data(), q.data(), g0, g1);
+      const Primitive g = gas.ToPrimitive(g0);
+      EXPECT_NEAR(g[0], inside[0], 1e-14);
+      for (int m = 1; m < 4; ++m) EXPECT_NEAR(g[m], inside[m], 1e-14);
+      EXPECT_NEAR(g[4], u_out < 1.0 ? freestream[4] : inside[4], 1e-14)
+          << "u = " << u_out;
+      for (int m = 0; m < kVars; ++m) EXPECT_EQ(g1[m], g0[m]);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace dynderiv::flow

@@ -33,7 +33,9 @@ TEST(CaseFilesTest, EveryBundledCaseIsValid) {
     options.case_dir = entry.path().parent_path().string();
     auto resolved = spec::ResolveCase(*spec, options);
     ASSERT_TRUE(resolved.ok()) << resolved.status();
-    EXPECT_FALSE(resolved->estimates.empty());
+    // A flat plate runs steady at zero incidence: no derivative to
+    // estimate.
+    EXPECT_EQ(resolved->estimates.empty(), spec->geometry().has_flat_plate());
     const grid::StructuredGrid& g = resolved->flow.grid.grid;
     ASSERT_EQ(g.blocks.size(), 1u);
     const grid::GridQuality q =

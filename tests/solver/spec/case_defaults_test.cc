@@ -76,7 +76,8 @@ TEST(CaseDefaultsTest, EveryRowNamesARealFieldAndReadsInItsText) {
     EXPECT_FALSE(DefaultText(d.path).empty()) << d.path;
   }
   EXPECT_EQ(DefaultText("numerics.cfl"), "20 or 5");
-  EXPECT_EQ(DefaultText("grid.axial"), "64 or 128");
+  EXPECT_EQ(DefaultText("grid.axial"),
+            "64 or 128 or 96");  // body, section, plate
   EXPECT_EQ(DefaultText("numerics.scheme"),
             "\"roe\" or \"nnd\"");  // viscous or not
   EXPECT_EQ(DefaultText("flow.mach"), "");

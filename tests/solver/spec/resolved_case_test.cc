@@ -27,6 +27,14 @@ const char kSection[] =
        "grid": {"axial": 32, "normal": 16, "wall_spacing": 0.02,
                 "growth_limit": 1.3, "outer_distance": 3})";
 
+// The section with a first cell fine enough for a viscous case (y+ about
+// 0.3 at Re = 1e5; kSection's 0.02 would be refused at 65).
+const char kViscousSection[] =
+    R"("geometry": {"section": {"shape": "DIAMOND", "thickness_ratio": 0.03,
+                                "chord": 1}},
+       "grid": {"axial": 32, "normal": 48, "wall_spacing": 1e-4,
+                "growth_limit": 1.3, "outer_distance": 3})";
+
 ResolveOptions NoGrid() {
   ResolveOptions o;
   o.build_grid = false;
@@ -189,10 +197,10 @@ TEST(ResolvedCaseTest, LaminarFieldsAreCheckedAndDefaulted) {
                   NoGrid());
   ASSERT_FALSE(negative.ok());
   EXPECT_THAT(negative.status().message(), HasSubstr("flow.reynolds = -1"));
-  auto ok =
-      ResolveCase(Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2,
+  auto ok = ResolveCase(
+      Parse(absl::StrCat("{", kViscousSection, R"(, "flow": {"mach": 2,
           "model": "LAMINAR", "reynolds": 1e5}})")),
-                  NoGrid());
+      NoGrid());
   ASSERT_TRUE(ok.ok()) << ok.status();
   ASSERT_TRUE(ok->flow.viscous.has_value());
   const flow::ViscousModel& m = *ok->flow.viscous;
@@ -316,6 +324,113 @@ TEST(ResolvedCaseTest, EstimatesAreThoseOfTheGeometry) {
   const auto v = FieldViolationsOf(ResolveCase(bad, NoGrid()).status());
   ASSERT_EQ(v.size(), 1u);
   EXPECT_EQ(v[0].path, "geometry.sharp_cone.half_angle_deg");
+}
+
+TEST(ResolvedCaseTest, FlatPlateRunsSteadyAtZeroIncidenceOnly) {
+  auto bad = ResolveCase(
+      Parse(R"({"geometry": {"flat_plate": {"length": 2, "height": 500,
+                                            "leading_edge_spacing": 0.5}},
+                "flow": {"mach": 0.3, "model": "LAMINAR", "reynolds": 1e5}})"),
+      NoGrid());
+  ASSERT_FALSE(bad.ok());
+  EXPECT_THAT(bad.status().message(),
+              HasSubstr("geometry.flat_plate.height = 500"));
+  EXPECT_THAT(bad.status().message(),
+              HasSubstr("geometry.flat_plate.leading_edge_spacing = 0.5"));
+  auto moving = ResolveCase(Parse(R"({"geometry": {"flat_plate": {"length": 1}},
+                "grid": {"outer_distance": 4},
+                "flow": {"mach": 0.3, "alpha_deg": 2, "model": "LAMINAR",
+                         "reynolds": 1e5},
+                "motion": {"pitch": {"amplitude_deg": 1,
+                                     "reduced_frequency": 0.1}}})"),
+                            ResolveOptions());
+  ASSERT_FALSE(moving.ok());
+  std::set<std::string> paths;
+  for (const auto& x : FieldViolationsOf(moving.status())) paths.insert(x.path);
+  EXPECT_EQ(paths, (std::set<std::string>{"motion", "flow.alpha_deg",
+                                          "grid.outer_distance"}))
+      << moving.status();
+  EXPECT_THAT(moving.status().message(),
+              HasSubstr("a flat plate runs steady only"));
+  auto ok = ResolveCase(Parse(R"({"geometry": {"flat_plate": {"length": 2}},
+                "flow": {"mach": 0.3, "model": "LAMINAR", "reynolds": 1e5}})"),
+                        ResolveOptions());
+  ASSERT_TRUE(ok.ok()) << ok.status();
+  // Defaults: 96 cells along, 64 up, 1e-4 Lref at the wall; the plate's
+  // length is Lref and the area Lref × the unit span.
+  EXPECT_EQ(ok->spec.grid().axial(), 96u);
+  EXPECT_EQ(ok->spec.grid().normal(), 64u);
+  EXPECT_EQ(ok->spec.grid().wall_spacing(), 1e-4);
+  EXPECT_EQ(ok->spec.geometry().flat_plate().upstream_length(), 0.5);
+  EXPECT_EQ(ok->spec.reference().length(), 2.0);
+  EXPECT_EQ(ok->spec.reference().area(), 2.0);
+  EXPECT_TRUE(ok->estimates.empty());
+  const grid::StructuredBlock& b = ok->flow.grid.grid.blocks[0];
+  EXPECT_EQ(b.nk(), 65);
+  // In reference lengths: the first cell 1e-4 high, the plate to x = 1.
+  EXPECT_NEAR(b.Point(0, 0, 1).z(), 1e-4, 1e-15);
+  EXPECT_NEAR(b.Point(b.ni() - 1, 0, 0).x(), 1.0, 1e-15);
+}
+
+// grid.target_y_plus sets the wall spacing from the flat-plate estimate;
+// a spacing too coarse for a viscous case is refused (y+ > 30) or warned
+// of (y+ > 1). Blasius at Re = 1e6: Cf = 0.664e-3, so y+ = 1 is
+// Δs = 1/(1e6·√(0.332e-3)) = 5.488e-5.
+TEST(ResolvedCaseTest, TargetYPlusSetsTheWallSpacing) {
+  const std::string section = R"("geometry": {"section": {"shape": "DIAMOND",
+      "thickness_ratio": 0.03, "chord": 1}},
+      "grid": {"axial": 32, "normal": 48, )";
+  auto set =
+      ResolveCase(Parse(absl::StrCat("{", section, R"("target_y_plus": 1},
+          "flow": {"mach": 2, "model": "LAMINAR", "reynolds": 1e6}})")),
+                  NoGrid());
+  ASSERT_TRUE(set.ok()) << set.status();
+  EXPECT_NEAR(set->spec.grid().wall_spacing(), 5.488e-5, 1e-8);
+  EXPECT_TRUE(set->plan.warnings.empty());
+
+  auto euler =
+      ResolveCase(Parse(absl::StrCat("{", section, R"("target_y_plus": 1},
+          "flow": {"mach": 2}})")),
+                  NoGrid());
+  ASSERT_FALSE(euler.ok());
+  EXPECT_THAT(euler.status().message(),
+              HasSubstr("grid.target_y_plus = 1: applies to viscous models"));
+
+  auto both = ResolveCase(
+      Parse(absl::StrCat("{", section,
+                         R"("target_y_plus": 1, "wall_spacing": 1e-4},
+          "flow": {"mach": 2, "model": "LAMINAR", "reynolds": 1e6}})")),
+      NoGrid());
+  ASSERT_FALSE(both.ok());
+  EXPECT_THAT(both.status().message(),
+              HasSubstr("give grid.wall_spacing or grid.target_y_plus, not "
+                        "both"));
+
+  auto high =
+      ResolveCase(Parse(absl::StrCat("{", section, R"("target_y_plus": 50},
+          "flow": {"mach": 2, "model": "LAMINAR", "reynolds": 1e6}})")),
+                  NoGrid());
+  ASSERT_FALSE(high.ok());
+  EXPECT_THAT(high.status().message(), HasSubstr("grid.target_y_plus = 50"));
+
+  // 1e-3 at Re = 1e6: y+ = 18.2, a warning; 0.01: 182, refused.
+  auto coarse =
+      ResolveCase(Parse(absl::StrCat("{", section, R"("wall_spacing": 1e-3},
+          "flow": {"mach": 2, "model": "LAMINAR", "reynolds": 1e6}})")),
+                  NoGrid());
+  ASSERT_TRUE(coarse.ok()) << coarse.status();
+  ASSERT_EQ(coarse->plan.warnings.size(), 1u);
+  EXPECT_THAT(coarse->plan.warnings[0],
+              HasSubstr("estimated first-cell y+ of 18.2"));
+  auto refused =
+      ResolveCase(Parse(absl::StrCat("{", section, R"("wall_spacing": 1e-2},
+          "flow": {"mach": 2, "model": "LAMINAR", "reynolds": 1e6}})")),
+                  NoGrid());
+  ASSERT_FALSE(refused.ok());
+  EXPECT_THAT(refused.status().message(),
+              HasSubstr("grid.wall_spacing = 0.01: gives an estimated "
+                        "first-cell y+ of 182"));
+  EXPECT_THAT(refused.status().message(), HasSubstr("y+ <= 30"));
 }
 
 }  // namespace
