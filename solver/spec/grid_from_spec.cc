@@ -145,10 +145,12 @@ absl::StatusOr<std::vector<BoundaryPatch>> PatchesFromSpec(
     BoundaryPatch patch{int(p.block()), static_cast<BlockFace>(face), *kind};
     if (p.has_range()) {
       const auto& r = p.range();
-      const int end1 = r.end1() == 0 ? n1 : int(r.end1());
-      const int end2 = r.end2() == 0 ? n2 : int(r.end2());
-      if (int(r.begin1()) >= end1 || end1 > n1 || int(r.begin2()) >= end2 ||
-          end2 > n2) {
+      // In 64 bits: a uint32 past INT_MAX must not wrap to a negative
+      // index.
+      const int64_t end1 = r.end1() == 0 ? n1 : int64_t{r.end1()};
+      const int64_t end2 = r.end2() == 0 ? n2 : int64_t{r.end2()};
+      if (int64_t{r.begin1()} >= end1 || end1 > n1 ||
+          int64_t{r.begin2()} >= end2 || end2 > n2) {
         violations.Add(
             at + ".range",
             absl::StrFormat("[%d, %d) x [%d, %d)", r.begin1(), end1, r.begin2(),
@@ -159,7 +161,8 @@ absl::StatusOr<std::vector<BoundaryPatch>> PatchesFromSpec(
         continue;
       }
       patch.begin = {int(r.begin1()), int(r.begin2())};
-      patch.end = {r.end1() == 0 ? -1 : end1, r.end2() == 0 ? -1 : end2};
+      patch.end = {r.end1() == 0 ? -1 : int(end1),
+                   r.end2() == 0 ? -1 : int(end2)};
     }
     // Each cell of the face once, over every patch of it.
     std::vector<int>& cover = covered[{int(p.block()), face}];

@@ -148,6 +148,12 @@ TEST(GridCliTest, PatchesOverIndexRangesAreWrittenAndChecked) {
   r = loaded(outside);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("grid.boundaries[5].range"));
+  // Past INT_MAX: refused, not wrapped to a negative index.
+  nlohmann::json wrapped = patches;
+  wrapped[4]["range"]["begin1"] = 3000000000u;
+  r = loaded(wrapped);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("grid.boundaries[4].range = [3000000000"));
 }
 
 TEST(GridCliTest, TextReportAndVtkOutput) {
