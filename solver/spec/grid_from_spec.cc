@@ -1,6 +1,7 @@
 #include "solver/spec/grid_from_spec.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -101,6 +102,14 @@ absl::Status CheckVolumes(const StructuredGrid& grid, const std::string& path,
   return InvalidField(path, "", absl::StrCat(hint, s.message()));
 }
 
+// A block face's cells along its two tangential directions, in the index
+// order of BoundaryPatch ranges.
+std::array<int, 2> FaceCells(const StructuredBlock& block, int face) {
+  const int cells[3] = {block.ni() - 1, block.nj() - 1, block.nk() - 1};
+  const int d = face / 2;
+  return {cells[(d + 1) % 3], cells[(d + 2) % 3]};
+}
+
 absl::StatusOr<std::vector<BoundaryPatch>> PatchesFromSpec(
     const v1::GridSpec& g, const std::vector<StructuredBlock>& blocks) {
   if (g.boundaries_size() == 0) {
@@ -138,10 +147,7 @@ absl::StatusOr<std::vector<BoundaryPatch>> PatchesFromSpec(
     const int face = p.face() - v1::BoundaryPatch::I_MIN;
     const std::string face_name = absl::StrFormat(
         "block %d face %s", p.block(), v1::BoundaryPatch::Face_Name(p.face()));
-    const StructuredBlock& block = blocks[p.block()];
-    const int cells[3] = {block.ni() - 1, block.nj() - 1, block.nk() - 1};
-    const int d = face / 2;
-    const int n1 = cells[(d + 1) % 3], n2 = cells[(d + 2) % 3];
+    const auto [n1, n2] = FaceCells(blocks[p.block()], face);
     BoundaryPatch patch{int(p.block()), static_cast<BlockFace>(face), *kind};
     if (p.has_range()) {
       const auto& r = p.range();
@@ -198,10 +204,7 @@ absl::StatusOr<std::vector<BoundaryPatch>> PatchesFromSpec(
       }
       const auto gap = std::find(it->second.begin(), it->second.end(), 0);
       if (gap != it->second.end()) {
-        const int d = face / 2;
-        const int cells[3] = {blocks[b].ni() - 1, blocks[b].nj() - 1,
-                              blocks[b].nk() - 1};
-        const int n1 = cells[(d + 1) % 3];
+        const int n1 = FaceCells(blocks[b], face)[0];
         const int c = int(gap - it->second.begin());
         violations.Add(
             "grid.boundaries", face_name,
