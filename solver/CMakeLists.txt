@@ -41,11 +41,12 @@ dynderiv_module(grid
 dynderiv_module(flow
   SOURCES flow/boundary_conditions.cc flow/flow_block.cc
     flow/flux_jacobian.cc flow/implicit_operator.cc flow/looping_flight.cc
-    flow/residual.cc flow/viscous_flux.cc
+    flow/residual.cc flow/viscous_flux.cc flow/face_centre_lines.cc
+    flow/spalart_allmaras.cc flow/wall_distance.cc
   DEPENDS dynderiv_grid OpenMP::OpenMP_CXX)
 dynderiv_module(time
   SOURCES time/dual_time_stepper.cc time/fgmres.cc time/line_implicit_solver.cc
-    time/newton_krylov_solver.cc
+    time/newton_krylov_solver.cc time/segregated_turbulence.cc
     time/line_relaxation.cc time/lu_sgs.cc time/pseudo_time.cc time/solver_registry.cc
     time/time_terms.cc time/cauchy_test.cc
   DEPENDS dynderiv_flow)
@@ -84,7 +85,8 @@ dynderiv_module(spec
     dynderiv_theory)
 dynderiv_module(run
   SOURCES run/case_run.cc run/checkpoint.cc run/checkpoint_plugin.cc
-    run/cycle_convergence.cc run/flow_fields.cc run/non_finite_load_guard.cc
+    run/cycle_convergence.cc run/flow_fields.cc run/flow_model.cc
+    run/non_finite_load_guard.cc
     run/progress_printer.cc run/run_history.cc run/steady_run.cc
     run/thread_governor.cc run/unsteady_run.cc run/vtk_snapshot_writer.cc
   DEPENDS dynderiv_spec OpenMP::OpenMP_CXX)

@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <utility>
 
 #include "solver/flow/euler_flux.h"
 #include "solver/flow/face_flux.h"
@@ -67,6 +68,49 @@ void ResidualEvaluator::BuildViscousFluxes(const ViscousModel& model) {
     }
   }
   viscous_ = std::make_unique<ViscousFluxes>(block_, gas_, model, adiabatic);
+  if (turbulence_) viscous_->SetEddyViscosity(&eddy_);
+}
+
+void ResidualEvaluator::SetTurbulence(std::vector<double> wall_distance) {
+  assert(viscous_ != nullptr);
+  turbulence_ = std::make_unique<SpalartAllmaras>(
+      block_, gas_, viscous_->model(), std::move(wall_distance), kinds_, rows_,
+      walls_);
+  for (int d = 0; d < 3; ++d) {
+    eddy_[d].assign(block_.Faces(d).area.size(), 0.0);
+  }
+  viscous_->SetEddyViscosity(&eddy_);
+}
+
+size_t ResidualEvaluator::StateSize() const {
+  return size_t((kVars + (turbulence_ ? 1 : 0)) * block_.StoredCells());
+}
+
+std::vector<double> ResidualEvaluator::UniformState(
+    const Conservative& q) const {
+  std::vector<double> u(StateSize(), SpalartAllmaras::kFreestreamNuTilde);
+  for (int64_t c = 0; c < block_.StoredCells(); ++c) {
+    for (int m = 0; m < kVars; ++m) u[kVars * c + m] = q[m];
+  }
+  return u;
+}
+
+void ResidualEvaluator::UpdateGhostsAndPrimitive(std::vector<double>& u) {
+  ApplyBoundaryConditions(u);
+  const int64_t stored = block_.StoredCells();
+  const double* q = u.data();
+  double* w = w_.data();
+  const IdealGas gas = gas_;
+#pragma omp parallel for schedule(dynamic, 2048)
+  for (int64_t c = 0; c < stored; ++c) {
+    const Primitive p = gas.ToPrimitive(q + kVars * c);
+    for (int m = 0; m < kVars; ++m) w[kVars * c + m] = p[m];
+  }
+  if (turbulence_) {
+    double* nu = u.data() + kVars * stored;
+    turbulence_->FillGhosts(w_, nu);
+    turbulence_->FaceEddyViscosity(w_, nu, eddy_);
+  }
 }
 
 void ResidualEvaluator::ApplyBoundaryConditions(std::vector<double>& u) {
@@ -140,16 +184,7 @@ void ResidualEvaluator::ComputeFaceFluxes(int d) {
 
 void ResidualEvaluator::Evaluate(std::vector<double>& u,
                                  std::vector<double>& r) {
-  ApplyBoundaryConditions(u);
-  const int64_t stored = block_.StoredCells();
-  const double* q = u.data();
-  double* w = w_.data();
-  const IdealGas gas = gas_;
-#pragma omp parallel for schedule(dynamic, 2048)
-  for (int64_t c = 0; c < stored; ++c) {
-    const Primitive p = gas.ToPrimitive(q + kVars * c);
-    for (int m = 0; m < kVars; ++m) w[kVars * c + m] = p[m];
-  }
+  UpdateGhostsAndPrimitive(u);
   for (int d = 0; d < 3; ++d) ComputeFaceFluxes(d);
 
   // Walls: exactly impermeable. The pressure is the normal momentum flux

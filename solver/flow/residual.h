@@ -11,6 +11,7 @@
 #include "solver/flow/flux_scheme.h"
 #include "solver/flow/ideal_gas.h"
 #include "solver/flow/looping_flight.h"
+#include "solver/flow/spalart_allmaras.h"
 #include "solver/flow/viscous_flux.h"
 #include "solver/flow/viscous_model.h"
 
@@ -75,6 +76,29 @@ class ResidualEvaluator {
   void SetWallCondition(size_t patch, const WallCondition& wall);
   // Null for Euler.
   const ViscousFluxes* viscous() const { return viscous_.get(); }
+
+  // RANS with Spalart–Allmaras from then on: the state gains ν̃, one double
+  // per stored cell after the flow's five (StateSize), whose eddy viscosity
+  // the viscous fluxes add; Evaluate fills its ghosts and leaves it
+  // unchanged (a segregated solver relaxes it: segregated_turbulence.h).
+  // `wall_distance`: per interior cell (WallDistance). REQUIRES:
+  // SetViscous first.
+  void SetTurbulence(std::vector<double> wall_distance);
+  // Null for Euler and laminar flow.
+  SpalartAllmaras* turbulence() { return turbulence_.get(); }
+  const SpalartAllmaras* turbulence() const { return turbulence_.get(); }
+  // The eddy viscosity μ_t/μ∞ of every face of direction d, from the last
+  // Evaluate (empty without a turbulence model).
+  const std::vector<double>& FaceEddyViscosity(int d) const { return eddy_[d]; }
+
+  // Doubles in a state vector: 5 per stored cell, 6 with a turbulence
+  // model.
+  size_t StateSize() const;
+  // The uniform state `q` (and ν̃∞ with a turbulence model).
+  std::vector<double> UniformState(const Conservative& q) const;
+  // Fills every ghost of `u` and refreshes primitive() without the fluxes:
+  // what a segregated turbulence solver needs after the flow's update.
+  void UpdateGhostsAndPrimitive(std::vector<double>& u);
   // Each patch's wall condition (slip for Euler).
   const std::vector<WallCondition>& wall_conditions() const { return walls_; }
 
@@ -112,6 +136,8 @@ class ResidualEvaluator {
 
   std::vector<WallCondition> walls_;
   std::unique_ptr<ViscousFluxes> viscous_;
+  std::unique_ptr<SpalartAllmaras> turbulence_;
+  std::array<std::vector<double>, 3> eddy_;
 };
 
 }  // namespace dynderiv::flow

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "solver/flow/forward_derivative.h"
+#include "solver/flow/green_gauss.h"
 
 namespace dynderiv::flow {
 namespace {
@@ -63,8 +64,21 @@ void ViscousFluxes::ThinLayerCoefficients(int d, int64_t e, const double* ql,
                                           double* heat) const {
   const double g = gas_.gamma;
   const double theta = 0.5 * (ThetaOf(g, ql) + ThetaOf(g, qr));
-  *mu_inv_d = model_.Viscosity(theta) / model_.reynolds * inv_dist_[d][e];
-  *heat = adiabatic_[d][e] ? 0.0 : g / ((g - 1.0) * model_.prandtl);
+  const double mu = model_.Viscosity(theta);
+  const double mu_t = eddy_ != nullptr ? (*eddy_)[d][e] : 0.0;
+  *mu_inv_d = (eddy_ != nullptr ? mu + mu_t : mu) / model_.reynolds *
+              lines_.inverse_distance[d][e];
+  // The conductivity μ/Pr + μ_t/Pr_t as a multiple of μ + μ_t (laminar:
+  // written as before the eddy viscosity, to the bit).
+  if (adiabatic_[d][e]) {
+    *heat = 0.0;
+  } else if (eddy_ == nullptr) {
+    *heat = g / ((g - 1.0) * model_.prandtl);
+  } else {
+    *heat = g / (g - 1.0) *
+            (mu / model_.prandtl + mu_t / model_.turbulent_prandtl) /
+            (mu + mu_t);
+  }
 }
 
 void ViscousFluxes::ThinLayerFlux(int d, int64_t e, const double* ql,
@@ -72,7 +86,8 @@ void ViscousFluxes::ThinLayerFlux(int d, int64_t e, const double* ql,
   double mu_inv_d, heat;
   ThinLayerCoefficients(d, e, ql, qr, &mu_inv_d, &heat);
   const FaceSet& faces = block_.Faces(d);
-  ThinLayerFluxOf(gas_.gamma, ql, qr, block_.pose().rotation * e0_[d][e],
+  ThinLayerFluxOf(gas_.gamma, ql, qr,
+                  block_.pose().rotation * lines_.direction0[d][e],
                   faces.normal[e], mu_inv_d, heat, faces.area[e], f);
 }
 
@@ -89,7 +104,8 @@ void ViscousFluxes::ThinLayerJacobians(int d, int64_t e, const double* ql,
   ThinLayerCoefficients(d, e, ql, qr, &mu_inv_d, &heat);
   const FaceSet& faces = block_.Faces(d);
   D f[5];
-  ThinLayerFluxOf(gas_.gamma, l, r, block_.pose().rotation * e0_[d][e],
+  ThinLayerFluxOf(gas_.gamma, l, r,
+                  block_.pose().rotation * lines_.direction0[d][e],
                   faces.normal[e], mu_inv_d, heat, faces.area[e], f);
   for (int v = 0; v < 5; ++v) {
     for (int m = 0; m < 5; ++m) {
@@ -102,81 +118,20 @@ void ViscousFluxes::ThinLayerJacobians(int d, int64_t e, const double* ql,
 ViscousFluxes::ViscousFluxes(
     const FlowBlock& block, const IdealGas& gas, const ViscousModel& model,
     const std::array<std::vector<int64_t>, 3>& adiabatic_wall_faces)
-    : block_(block), gas_(gas), model_(model) {
-  const int cells[3] = {block.ci(), block.cj(), block.ck()};
+    : block_(block), gas_(gas), model_(model), lines_(block) {
   for (int d = 0; d < 3; ++d) {
-    const FaceSet& faces = block.Faces(d);
-    e0_[d].assign(faces.area.size(), Eigen::Vector3d::Zero());
-    inv_dist_[d].assign(faces.area.size(), 0.0);
-    adiabatic_[d].assign(faces.area.size(), 0);
+    adiabatic_[d].assign(block.Faces(d).area.size(), 0);
     for (int64_t e : adiabatic_wall_faces[d]) adiabatic_[d][e] = 1;
-    for (int k = 0; k < faces.nk; ++k) {
-      for (int j = 0; j < faces.nj; ++j) {
-        for (int i = 0; i < faces.ni; ++i) {
-          const int64_t e = faces.Index(i, j, k);
-          if (faces.area[e] == 0.0) continue;  // the axis
-          const int along = Along(d, i, j, k);
-          int low[3] = {i, j, k};
-          low[d] -= 1;
-          if (along >= 1 && along <= cells[d] - 1) {
-            const Eigen::Vector3d dx =
-                block.CentreReference(i, j, k) -
-                block.CentreReference(low[0], low[1], low[2]);
-            e0_[d][e] = dx.normalized();
-            inv_dist_[d][e] = 1.0 / dx.norm();
-            continue;
-          }
-          // The ghost mirrors the inside cell across the face.
-          const Eigen::Vector3d& c =
-              along == 0 ? block.CentreReference(i, j, k)
-                         : block.CentreReference(low[0], low[1], low[2]);
-          const double depth =
-              std::abs((faces.centre0[e] - c).dot(faces.normal0[e]));
-          e0_[d][e] = faces.normal0[e];
-          inv_dist_[d][e] = depth > 0.0 ? 0.5 / depth : 0.0;
-        }
-      }
-    }
   }
   grad_.assign(size_t(kGradients * block.StoredCells()), 0.0);
 }
 
 void ViscousFluxes::CellGradients(const std::vector<double>& w) {
-  const int ci = block_.ci(), cj = block_.cj(), ck = block_.ck();
   const double* wp = w.data();
-  double* grad = grad_.data();
-#pragma omp parallel for schedule(dynamic)
-  for (int k = 0; k < ck; ++k) {
-    for (int j = 0; j < cj; ++j) {
-      for (int i = 0; i < ci; ++i) {
-        const int64_t c = block_.Cell(i, j, k);
-        double phi[4];
-        Transported(wp + kVars * c, phi);
-        double g[kGradients] = {};
-        for (int d = 0; d < 3; ++d) {
-          const FaceSet& faces = block_.Faces(d);
-          const int64_t s = block_.Stride(d);
-          const auto [down, up] = block_.CellFaces(d, i, j, k);
-          double pu[4], pd[4];
-          Transported(wp + kVars * (c + s), pu);
-          Transported(wp + kVars * (c - s), pd);
-          const Eigen::Vector3d su = faces.area[up] * faces.normal[up];
-          const Eigen::Vector3d sd = faces.area[down] * faces.normal[down];
-          for (int m = 0; m < 4; ++m) {
-            const double fu = 0.5 * (phi[m] + pu[m]);
-            const double fd = 0.5 * (phi[m] + pd[m]);
-            for (int x = 0; x < 3; ++x) {
-              g[3 * m + x] += fu * su[x] - fd * sd[x];
-            }
-          }
-        }
-        const double inv_v = 1.0 / block_.Volume(i, j, k);
-        for (int m = 0; m < kGradients; ++m) {
-          grad[kGradients * c + m] = g[m] * inv_v;
-        }
-      }
-    }
-  }
+  GreenGaussGradients<4>(
+      block_,
+      [wp](int64_t c, double* phi) { Transported(wp + kVars * c, phi); },
+      grad_.data());
 }
 
 void ViscousFluxes::FaceFluxes(int d, const std::vector<double>& w,
@@ -188,6 +143,7 @@ void ViscousFluxes::FaceFluxes(int d, const std::vector<double>& w,
   const Eigen::Matrix3d& rotation = block_.pose().rotation;
   const double* wp = w.data();
   const double* grad = grad_.data();
+  const double cp = gas_.gamma / (gas_.gamma - 1.0);
   const double heat = gas_.gamma / ((gas_.gamma - 1.0) * model_.prandtl);
   const double inv_re = 1.0 / model_.reynolds;
   // The largest diffusivity of the equations, 4/3·ν (momentum) or γν/Pr
@@ -208,8 +164,8 @@ void ViscousFluxes::FaceFluxes(int d, const std::vector<double>& w,
         const double* gl = grad + kGradients * (along >= 1 ? cl : cr);
         const double* gr =
             grad + kGradients * (along <= cells[d] - 1 ? cr : cl);
-        const Eigen::Vector3d ed = rotation * e0_[d][e];
-        const double inv = inv_dist_[d][e];
+        const Eigen::Vector3d ed = rotation * lines_.direction0[d][e];
+        const double inv = lines_.inverse_distance[d][e];
         double pl[4], pr[4];
         Transported(wl, pl);
         Transported(wr, pr);
@@ -220,7 +176,10 @@ void ViscousFluxes::FaceFluxes(int d, const std::vector<double>& w,
                                      0.5 * (gl[3 * m + 2] + gr[3 * m + 2]));
           g[m] = mean + ((pr[m] - pl[m]) * inv - mean.dot(ed)) * ed;
         }
-        const double mu = model_.Viscosity(0.5 * (pl[3] + pr[3])) * inv_re;
+        const double mu_laminar =
+            model_.Viscosity(0.5 * (pl[3] + pr[3])) * inv_re;
+        const double mu_t = eddy_ != nullptr ? (*eddy_)[d][e] * inv_re : 0.0;
+        const double mu = eddy_ != nullptr ? mu_laminar + mu_t : mu_laminar;
         Eigen::Matrix3d grad_u;
         grad_u << g[0].transpose(), g[1].transpose(), g[2].transpose();
         const double div = grad_u.trace();
@@ -232,7 +191,16 @@ void ViscousFluxes::FaceFluxes(int d, const std::vector<double>& w,
         const Eigen::Vector3d u_face(0.5 * (pl[0] + pr[0]),
                                      0.5 * (pl[1] + pr[1]),
                                      0.5 * (pl[2] + pr[2]));
-        const double q_n = adiabatic_[d][e] ? 0.0 : -mu * heat * g[3].dot(n);
+        double q_n = 0.0;
+        if (adiabatic_[d][e]) {
+        } else if (eddy_ == nullptr) {
+          q_n = -mu * heat * g[3].dot(n);
+        } else {
+          q_n =
+              -cp *
+              (mu_laminar / model_.prandtl + mu_t / model_.turbulent_prandtl) *
+              g[3].dot(n);
+        }
         double* f = flux.data() + kVars * e;
         f[1] -= tau_n.x() * area;
         f[2] -= tau_n.y() * area;
@@ -252,12 +220,8 @@ void ViscousFluxes::Apply(const std::vector<double>& w,
 }
 
 size_t ViscousFluxes::MemoryBytes() const {
-  size_t bytes = grad_.capacity() * sizeof(double);
-  for (int d = 0; d < 3; ++d) {
-    bytes += e0_[d].capacity() * sizeof(Eigen::Vector3d) +
-             inv_dist_[d].capacity() * sizeof(double) +
-             adiabatic_[d].capacity();
-  }
+  size_t bytes = grad_.capacity() * sizeof(double) + lines_.MemoryBytes();
+  for (int d = 0; d < 3; ++d) bytes += adiabatic_[d].capacity();
   return bytes;
 }
 

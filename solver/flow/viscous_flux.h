@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "solver/flow/face_centre_lines.h"
 #include "solver/flow/flow_block.h"
 #include "solver/flow/flux_jacobian.h"
 #include "solver/flow/ideal_gas.h"
@@ -59,12 +60,22 @@ class ViscousFluxes {
   void ThinLayerJacobians(int d, int64_t e, const double* ql, const double* qr,
                           FluxJacobian& left, FluxJacobian& right) const;
 
+  // The eddy viscosity μ_t/μ∞ of every face (a turbulence model's), added
+  // to μ in the stresses and as μ_t/Pr_t to the conductivity, from then on
+  // (the implicit blocks included). REQUIRES: `faces` outlives this and
+  // holds a value per face of each direction. Null: laminar.
+  void SetEddyViscosity(const std::array<std::vector<double>, 3>* faces) {
+    eddy_ = faces;
+  }
+
   const ViscousModel& model() const { return model_; }
+  const FaceCentreLines& lines() const { return lines_; }
   size_t MemoryBytes() const;
 
  private:
-  // μ/(Re·|d|) at the mean θ of two conservative states, and the heat
-  // factor γ/((γ−1)Pr) (0 on adiabatic wall faces).
+  // (μ + μ_t)/(Re·|d|) with μ at the mean θ of two conservative states,
+  // and the heat factor γ/(γ−1)·(μ/Pr + μ_t/Pr_t)/(μ + μ_t) (0 on
+  // adiabatic wall faces).
   void ThinLayerCoefficients(int d, int64_t e, const double* ql,
                              const double* qr, double* mu_inv_d,
                              double* heat) const;
@@ -75,8 +86,8 @@ class ViscousFluxes {
   const FlowBlock& block_;
   IdealGas gas_;
   ViscousModel model_;
-  std::array<std::vector<Eigen::Vector3d>, 3> e0_;  // unit, reference axes
-  std::array<std::vector<double>, 3> inv_dist_;
+  FaceCentreLines lines_;
+  const std::array<std::vector<double>, 3>* eddy_ = nullptr;
   std::array<std::vector<uint8_t>, 3> adiabatic_;
   // ∇u, ∇v, ∇w, ∇θ (12 per stored cell; the interior's are filled).
   std::vector<double> grad_;

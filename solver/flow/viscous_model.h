@@ -19,6 +19,9 @@ struct ViscousModel {
 
   double reynolds = 0.0;  // REQUIRES: > 0
   double prandtl = 0.72;  // REQUIRES: > 0
+  // Of the eddy conductivity μ_t·cp/Pr_t (RANS; 0.9 as in SU2, CFL3D and
+  // FUN3D).
+  double turbulent_prandtl = 0.9;
   Law law = Law::kSutherland;
   double sutherland_ratio = 110.4 / 288.15;  // S/T∞
   double theta_inf = 0.0;                    // REQUIRES: > 0

@@ -5,8 +5,11 @@
 namespace dynderiv::run {
 
 FlowFields CellFields(const flow::FlowBlock& block,
-                      const flow::ResidualEvaluator& residual) {
+                      const flow::ResidualEvaluator& residual,
+                      const std::vector<double>& u) {
   FlowFields f;
+  const bool turbulent = residual.turbulence() != nullptr;
+  const double* nu = u.data() + flow::kVars * block.StoredCells();
   const std::vector<double>& w = residual.primitive();
   const double gamma = residual.gas().gamma;
   const double p_inf = residual.freestream()[4];
@@ -20,6 +23,13 @@ FlowFields CellFields(const flow::FlowBlock& block,
         const double speed = std::sqrt(p[1] * p[1] + p[2] * p[2] + p[3] * p[3]);
         f.mach.push_back(speed / std::sqrt(gamma * p[4] / p[0]));
         f.cp.push_back(2.0 * (p[4] - p_inf));
+        if (turbulent) {
+          const double nu_tilde = nu[block.Cell(i, j, k)];
+          const double mu = residual.viscous()->model().Viscosity(p[4] / p[0]);
+          f.nu_tilde.push_back(nu_tilde);
+          f.eddy_viscosity_ratio.push_back(
+              flow::SpalartAllmaras::EddyViscosity(p[0], mu, nu_tilde) / mu);
+        }
       }
     }
   }
@@ -27,11 +37,16 @@ FlowFields CellFields(const flow::FlowBlock& block,
 }
 
 std::vector<grid::CellField> VtkCellFields(const FlowFields& f) {
-  return {{"density", 1, f.density},
-          {"velocity", 3, f.velocity},
-          {"pressure", 1, f.pressure},
-          {"mach", 1, f.mach},
-          {"cp", 1, f.cp}};
+  std::vector<grid::CellField> fields = {{"density", 1, f.density},
+                                         {"velocity", 3, f.velocity},
+                                         {"pressure", 1, f.pressure},
+                                         {"mach", 1, f.mach},
+                                         {"cp", 1, f.cp}};
+  if (!f.nu_tilde.empty()) {
+    fields.push_back({"nu_tilde", 1, f.nu_tilde});
+    fields.push_back({"eddy_viscosity_ratio", 1, f.eddy_viscosity_ratio});
+  }
+  return fields;
 }
 
 grid::StructuredBlock MovedBlock(const grid::StructuredBlock& reference,

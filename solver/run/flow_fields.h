@@ -12,14 +12,18 @@ namespace dynderiv::run {
 
 // Cell fields for output, in the block's i-fastest cell order: density,
 // velocity (3 per cell, inertial axes), pressure, Mach number and Cp, all
-// nondimensional (ρ∞, V∞).
+// nondimensional (ρ∞, V∞); with a turbulence model also ν̃/ν∞ and the
+// eddy viscosity ratio μ_t/μ (empty otherwise).
 struct FlowFields {
   std::vector<double> density, velocity, pressure, mach, cp;
+  std::vector<double> nu_tilde, eddy_viscosity_ratio;
 };
 
-// The fields of the state of the last residual evaluation.
+// The fields of the state of the last residual evaluation; `u` that state
+// (read for a turbulence model's ν̃).
 FlowFields CellFields(const flow::FlowBlock& block,
-                      const flow::ResidualEvaluator& residual);
+                      const flow::ResidualEvaluator& residual,
+                      const std::vector<double>& u);
 
 // The fields as VTK cell arrays, named as ParaView shows them.
 std::vector<grid::CellField> VtkCellFields(const FlowFields& fields);

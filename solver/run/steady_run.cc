@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "solver/flow/residual.h"
+#include "solver/run/flow_model.h"
 #include "solver/run/thread_governor.h"
 #include "solver/time/solver_registry.h"
 
@@ -38,7 +39,7 @@ absl::StatusOr<SteadyResult> Solve(const spec::FlowSetup& setup,
   const flow::Primitive inf = flow::FreestreamState(setup.mach, setup.gas.gamma,
                                                     setup.alpha, setup.beta);
   flow::ResidualEvaluator residual(block, setup.gas, setup.scheme, inf);
-  if (setup.viscous) residual.SetViscous(*setup.viscous);
+  ApplyFlowModel(setup, residual);
   // The pose keeps its pivot at the origin (round 1's), so that the moment
   // arms, and the steady results, stay the same to the last bit.
   block.SetPose(flow::RigidPose());
@@ -55,11 +56,7 @@ absl::StatusOr<SteadyResult> Solve(const spec::FlowSetup& setup,
     residual.SetLoopingFlight(looping);
   }
   const auto solver = time::MakePseudoTimeSolver(setup.inner_solver, residual);
-  std::vector<double> u(size_t(flow::kVars * block.StoredCells()));
-  const flow::Conservative q = setup.gas.ToConservative(inf);
-  for (int64_t c = 0; c < block.StoredCells(); ++c) {
-    for (int m = 0; m < flow::kVars; ++m) u[flow::kVars * c + m] = q[m];
-  }
+  std::vector<double> u = residual.UniformState(setup.gas.ToConservative(inf));
   SteadyResult result;
   ThreadGovernor governor(setup.threads);
   auto report = time::IterateToConvergence(
@@ -86,7 +83,7 @@ absl::StatusOr<SteadyResult> Solve(const spec::FlowSetup& setup,
                               setup.beta, loads::LoadPart::kViscous);
   }
   result.y_plus = loads::SummarizeWallYPlus(residual);
-  result.fields = CellFields(block, residual);
+  result.fields = CellFields(block, residual, u);
   FillWallSamples(block, residual, &result);
   return result;
 }

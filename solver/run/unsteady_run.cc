@@ -15,6 +15,7 @@
 #include "solver/motion/free_pitch_oscillator.h"
 #include "solver/run/checkpoint_plugin.h"
 #include "solver/run/cycle_convergence.h"
+#include "solver/run/flow_model.h"
 #include "solver/run/history_channels.h"
 #include "solver/run/non_finite_load_guard.h"
 #include "solver/run/run_history.h"
@@ -52,7 +53,7 @@ class UnsteadyRun {
         residual_(block_, setup.gas, setup.scheme,
                   flow::FreestreamState(setup.mach, setup.gas.gamma, 0.0,
                                         setup.beta)),
-        solver_(time::MakePseudoTimeSolver(setup.inner_solver, residual_)),
+        solver_(MakeSolver(setup, residual_)),
         stepper_(*solver_, InnerControls(setup), setup.extrapolate_start),
         free_(plan.kind == spec::MotionKind::kFree),
         load_test_(kLoadTestWindow, setup.inner_load_tolerance),
@@ -63,7 +64,7 @@ class UnsteadyRun {
                           plan.initial_rate);
       coupling_.emplace(*oscillator_);
     }
-    if (setup.viscous) residual_.SetViscous(*setup.viscous);
+    stepper_.set_flow_size(size_t(flow::kVars * block_.StoredCells()));
     // Within a step too: one step of a large grid is seconds.
     stepper_.set_iteration_observer([this](int, double) {
       governor_.Update();
@@ -80,6 +81,12 @@ class UnsteadyRun {
   absl::StatusOr<CaseResult> Run();
 
  private:
+  // The flow model first: the registry wraps a RANS flow's solver.
+  static std::unique_ptr<time::PseudoTimeSolver> MakeSolver(
+      const spec::FlowSetup& setup, flow::ResidualEvaluator& residual) {
+    ApplyFlowModel(setup, residual);
+    return time::MakePseudoTimeSolver(setup.inner_solver, residual);
+  }
   static time::PseudoTimeControls InnerControls(const spec::FlowSetup& s) {
     time::PseudoTimeControls c = s.steady;
     c.max_iterations = s.max_inner_iterations;
@@ -147,12 +154,8 @@ absl::Status UnsteadyRun::Start() {
   const motion::MotionState s0 =
       free_ ? oscillator_->Current() : PrescribedState(0.0);
   MoveTo(s0);
-  u_.assign(size_t(flow::kVars * block_.StoredCells()), 0.0);
-  const flow::Conservative q =
-      setup_.gas.ToConservative(residual_.freestream());
-  for (int64_t c = 0; c < block_.StoredCells(); ++c) {
-    for (int m = 0; m < flow::kVars; ++m) u_[flow::kVars * c + m] = q[m];
-  }
+  u_ =
+      residual_.UniformState(setup_.gas.ToConservative(residual_.freestream()));
   // The initial state is the steady flow about the body held at its t = 0
   // pose (with the grid velocities of that instant).
   auto steady = time::IterateToConvergence(
@@ -187,8 +190,7 @@ absl::Status UnsteadyRun::Resume() {
     return absl::InvalidArgumentError(
         "resume needs the checkpoint's path (RunControls::checkpoint_path)");
   }
-  auto cp = checkpoint_->Load(block_.CellCount(), free_,
-                              size_t(flow::kVars * block_.StoredCells()));
+  auto cp = checkpoint_->Load(block_.CellCount(), free_, residual_.StateSize());
   if (!cp.ok()) return cp.status();
   u_ = std::move(cp->u);
   stepper_.Restore(std::move(cp->u_n), std::move(cp->u_nm1), cp->last_dt,
@@ -290,7 +292,7 @@ absl::Status UnsteadyRun::Record(int step, const motion::MotionState& s,
   for (RunObserver* o : controls_.observers) {
     const int every = o->SnapshotInterval();
     if (every <= 0 || step % every != 0) continue;
-    if (!fields) fields = CellFields(block_, residual_);
+    if (!fields) fields = CellFields(block_, residual_, u_);
     o->OnSnapshot(step, s.t, *fields, block_.pose());
   }
   return absl::OkStatus();

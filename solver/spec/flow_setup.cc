@@ -134,14 +134,15 @@ void CheckNumerics(const v1::NumericsSpec& n, FlowSetup* s,
   s->threads = int(n.threads());
 }
 
-// The laminar transport of flow.model LAMINAR. REQUIRES: s->mach and
-// s->gas set (or a violation already listed for them).
+// The laminar transport of flow.model LAMINAR and RANS_SA. REQUIRES: s->mach
+// and s->gas set (or a violation already listed for them).
 void CheckViscous(const v1::FlowSpec& f, FlowSetup* s,
                   FieldViolationList& violations) {
   bool re = f.reynolds() != 0.0;
   if (!re) {
     violations.Add("flow.reynolds", "(absent)",
-                   "is required for flow.model LAMINAR, in (0, 1e+10] "
+                   "is required for flow.model LAMINAR and RANS_SA, in (0, "
+                   "1e+10] "
                    "(based on reference.length)");
   } else {
     re = CheckRange(violations, "flow.reynolds", f.reynolds(),
@@ -177,11 +178,13 @@ absl::StatusOr<FlowSetup> MakeFlowSetup(const v1::CaseSpec& spec) {
     s.alpha = freestream->alpha;
     s.beta = freestream->beta;
   }
-  if (spec.flow().model() == v1::FlowSpec::LAMINAR) {
+  const v1::FlowSpec::Model model = spec.flow().model();
+  if (model == v1::FlowSpec::LAMINAR || model == v1::FlowSpec::RANS_SA) {
     CheckViscous(spec.flow(), &s, violations);
-  } else if (spec.flow().model() != v1::FlowSpec::EULER) {
-    violations.Add("flow.model", v1::FlowSpec::Model_Name(spec.flow().model()),
-                   "EULER or LAMINAR (RANS_SA is not available yet)");
+    s.turbulent = model == v1::FlowSpec::RANS_SA;
+  } else if (model != v1::FlowSpec::EULER) {
+    violations.Add("flow.model", v1::FlowSpec::Model_Name(model),
+                   "EULER, LAMINAR or RANS_SA");
   }
   CheckNumerics(spec.numerics(), &s, violations);
   auto lref = ReferenceLength(spec);

@@ -30,8 +30,11 @@ struct FlowSetup {
   double mach = 0.0;
   double alpha = 0.0, beta = 0.0;  // radians
   flow::SchemeOptions scheme;
-  // flow.model LAMINAR: the Navier–Stokes equations (none: Euler).
+  // flow.model LAMINAR or RANS_SA: the Navier–Stokes equations (none:
+  // Euler).
   std::optional<flow::ViscousModel> viscous;
+  // flow.model RANS_SA: with the Spalart–Allmaras model (SA-neg).
+  bool turbulent = false;
   time::PseudoTimeControls steady;
   int max_inner_iterations = 0;
   double inner_residual_drop = 0.0;

@@ -11,12 +11,17 @@ namespace {
 // u = Uⁿ + r·(Uⁿ − Uⁿ⁻¹), r = Δt/Δtⁿ⁻¹, the linear extrapolation in time,
 // cell by cell where it keeps density and internal energy positive (Uⁿ
 // elsewhere): with the start O(Δt²) from the solution instead of O(Δt), the
-// inner iterations have less to remove.
+// inner iterations have less to remove. The doubles past `flow_size` (a
+// turbulence model's ν̃, which SA-neg lets go negative) are extrapolated
+// everywhere.
 void ExtrapolateStart(const std::vector<double>& u_n,
                       const std::vector<double>& u_nm1, double r,
-                      std::vector<double>& u) {
+                      size_t flow_size, std::vector<double>& u) {
   constexpr int n = flow::kVars;
-  for (size_t c = 0; c + n <= u.size(); c += n) {
+  for (size_t c = flow_size; c < u.size(); ++c) {
+    u[c] = u_n[c] + r * (u_n[c] - u_nm1[c]);
+  }
+  for (size_t c = 0; c + n <= flow_size; c += n) {
     double q[n];
     for (int m = 0; m < n; ++m) {
       q[m] = u_n[c + m] + r * (u_n[c + m] - u_nm1[c + m]);
@@ -42,7 +47,11 @@ absl::StatusOr<StepReport> DualTimeStepper::Step(std::vector<double>& u,
   u_n_ = u;
   const bool extrapolate = extrapolate_start_ && steps_ > 0 && last_dt_ > 0.0 &&
                            u_nm1_.size() == u.size();
-  if (extrapolate) ExtrapolateStart(u_n_, u_nm1_, dt / last_dt_, u);
+  if (extrapolate) {
+    ExtrapolateStart(u_n_, u_nm1_, dt / last_dt_,
+                     flow_size_ > 0 ? std::min(flow_size_, u.size()) : u.size(),
+                     u);
+  }
   PhysicalTimeTerms terms;
   terms.dt = dt;
   terms.u_n = &u_n_;

@@ -69,6 +69,10 @@ class DualTimeStepper {
   void set_iteration_observer(IterationObserver observer) {
     observer_ = std::move(observer);
   }
+  // The doubles of the state that are the flow's (5 per stored cell); the
+  // rest, a turbulence model's, extrapolates without the flow's positivity
+  // rule. 0: all of it.
+  void set_flow_size(size_t doubles) { flow_size_ = doubles; }
   double last_dt() const { return last_dt_; }
   // Continues from a checkpoint of the accessors above.
   void Restore(std::vector<double> previous, std::vector<double> before,
@@ -88,6 +92,7 @@ class DualTimeStepper {
   std::vector<double> u_n_, u_nm1_;
   double last_dt_ = 0.0;
   int steps_ = 0;
+  size_t flow_size_ = 0;
 };
 
 }  // namespace dynderiv::time

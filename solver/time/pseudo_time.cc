@@ -56,8 +56,14 @@ absl::StatusOr<ConvergenceReport> IterateToConvergence(
             : (report.final_residual == 0.0 ? 16.0 : 0.0);
     if (observer && !observer(it, step->residual)) break;
     const bool settled = !coupled || coupled();
-    if (settled && (report.orders_dropped >= controls.residual_drop ||
-                    report.final_residual == 0.0)) {
+    // A steady solve's first residual is that of its start: from a uniform
+    // flow about a plate aligned with it the density residual is exactly
+    // zero (no-slip moves no mass) while the momentum is far from
+    // converged.
+    const bool started = physical != nullptr || it > 1;
+    if (settled && started &&
+        (report.orders_dropped >= controls.residual_drop ||
+         report.final_residual == 0.0)) {
       report.converged = true;
       break;
     }

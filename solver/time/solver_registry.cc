@@ -1,10 +1,13 @@
 #include "solver/time/solver_registry.h"
 
 #include "solver/time/lu_sgs.h"
+#include "solver/time/segregated_turbulence.h"
 
 namespace dynderiv::time {
 
-std::unique_ptr<PseudoTimeSolver> MakePseudoTimeSolver(
+namespace {
+
+std::unique_ptr<PseudoTimeSolver> MakeFlowSolver(
     const InnerSolverOptions& options, flow::ResidualEvaluator& residual) {
   switch (options.method) {
     case InnerSolverOptions::Method::kLuSgs:
@@ -18,6 +21,16 @@ std::unique_ptr<PseudoTimeSolver> MakePseudoTimeSolver(
       break;
   }
   return std::make_unique<LineImplicitSolver>(residual, options.line);
+}
+
+}  // namespace
+
+std::unique_ptr<PseudoTimeSolver> MakePseudoTimeSolver(
+    const InnerSolverOptions& options, flow::ResidualEvaluator& residual) {
+  auto flow = MakeFlowSolver(options, residual);
+  if (residual.turbulence() == nullptr) return flow;
+  return std::make_unique<SegregatedTurbulenceSolver>(std::move(flow),
+                                                      residual);
 }
 
 }  // namespace dynderiv::time

@@ -124,8 +124,8 @@ TEST(RunCliTest, BadNumericsNameTheField) {
       {"/flow/gamma", 0.9, "flow.gamma = 0.9: must be in (1, 2]"},
       {"/flow/alpha_deg", 45, "flow.alpha_deg = 45: must be in [-30, 30]"},
       {"/flow/model", "RANS_SA",
-       "flow.model = RANS_SA: EULER or LAMINAR (RANS_SA is not available "
-       "yet)"},
+       "flow.reynolds = (absent): is required for flow.model LAMINAR and "
+       "RANS_SA"},
       {"/flow/model", "LAMINAR",
        "flow.reynolds = (absent): is required for flow.model LAMINAR"},
       {"/motion", nlohmann::json::parse(R"({"pitch": {"amplitude_deg": 25,

@@ -225,12 +225,16 @@ TEST(ResolvedCaseTest, LaminarFieldsAreCheckedAndDefaulted) {
   EXPECT_FALSE(euler->flow.viscous.has_value());
   EXPECT_EQ(euler->spec.numerics().scheme(), "nnd");
   EXPECT_TRUE(euler->flow.scheme.fix_linear_waves);
-  auto rans =
-      ResolveCase(Parse(absl::StrCat("{", kSection, R"(, "flow": {"mach": 2,
+  auto rans = ResolveCase(Parse(absl::StrCat("{", kViscousSection,
+                                             R"(, "flow": {"mach": 2,
           "model": "RANS_SA", "reynolds": 1e6}})")),
-                  NoGrid());
-  ASSERT_FALSE(rans.ok());
-  EXPECT_THAT(rans.status().message(), HasSubstr("RANS_SA is not available"));
+                          NoGrid());
+  ASSERT_TRUE(rans.ok()) << rans.status();
+  EXPECT_TRUE(rans->flow.turbulent);
+  ASSERT_TRUE(rans->flow.viscous.has_value());
+  EXPECT_EQ(rans->flow.viscous->reynolds, 1e6);
+  EXPECT_EQ(rans->spec.numerics().scheme(), "roe");
+  EXPECT_FALSE(euler->flow.turbulent);
 }
 
 TEST(ResolvedCaseTest, ExplicitEntropyFixZeroRunsWithoutOne) {

@@ -1,0 +1,329 @@
+#include "solver/flow/spalart_allmaras.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "solver/flow/green_gauss.h"
+
+namespace dynderiv::flow {
+namespace {
+
+constexpr int kFields = 4;      // u, v, w, ν̃
+constexpr int kFaceValues = 5;  // q, G, H, k, ν̃_f (see Evaluate)
+
+inline double Cube(double x) { return x * x * x; }
+
+int Along(int d, int i, int j, int k) { return d == 0 ? i : d == 1 ? j : k; }
+
+}  // namespace
+
+double SpalartAllmaras::EddyViscosity(double rho, double mu, double nu_tilde) {
+  if (!(nu_tilde > 0.0)) return 0.0;
+  const double chi3 = Cube(nu_tilde * rho / mu);
+  return rho * nu_tilde * chi3 / (chi3 + Cube(kCv1));
+}
+
+double SpalartAllmaras::Source(double nu_tilde, double nu, double vorticity,
+                               double distance, double reynolds,
+                               double* jacobian) {
+  const double inv_d2_re = 1.0 / (distance * distance * reynolds);
+  const double k2 = kKappa * kKappa;
+  if (nu_tilde < 0.0) {
+    // SA-neg (Allmaras et al. 2012, eqs. 21–22).
+    const double production = kCb1 * (1.0 - kCt3) * vorticity * nu_tilde;
+    const double destruction = -kCw1 * nu_tilde * nu_tilde * inv_d2_re;
+    *jacobian = std::max(0.0, -kCb1 * (1.0 - kCt3) * vorticity -
+                                  2.0 * kCw1 * nu_tilde * inv_d2_re);
+    return production - destruction;
+  }
+  const double chi = nu_tilde / nu;
+  const double chi3 = Cube(chi);
+  const double fv1 = chi3 / (chi3 + Cube(kCv1));
+  const double fv2 = 1.0 - chi / (1.0 + chi * fv1);
+  const double ft2 = kCt3 * std::exp(-kCt4 * chi * chi);
+  const double s_bar = nu_tilde * fv2 * inv_d2_re / k2;
+  // S̃ kept positive (eq. 11 of the 2012 paper).
+  const double s_tilde =
+      s_bar >= -kCv2 * vorticity
+          ? vorticity + s_bar
+          : vorticity + vorticity * (kCv2 * kCv2 * vorticity + kCv3 * s_bar) /
+                            ((kCv3 - 2.0 * kCv2) * vorticity - s_bar);
+  const double r = s_tilde > 0.0
+                       ? std::min(nu_tilde * inv_d2_re / (s_tilde * k2), 10.0)
+                       : 10.0;
+  const double g = r + kCw2 * (std::pow(r, 6) - r);
+  const double c6 = std::pow(kCw3, 6);
+  const double fw = g * std::pow((1.0 + c6) / (std::pow(g, 6) + c6), 1.0 / 6.0);
+  const double production = kCb1 * (1.0 - ft2) * s_tilde * nu_tilde;
+  const double wall_factor = kCw1 * fw - kCb1 * ft2 / k2;
+  const double destruction = wall_factor * nu_tilde * nu_tilde * inv_d2_re;
+  // S̃ and fw held: the destruction's ν̃² makes the diagonal, the
+  // production only takes from it.
+  *jacobian = std::max(0.0, 2.0 * wall_factor * nu_tilde * inv_d2_re -
+                                kCb1 * (1.0 - ft2) * s_tilde);
+  return production - destruction;
+}
+
+SpalartAllmaras::SpalartAllmaras(
+    const FlowBlock& block, const IdealGas& gas, const ViscousModel& model,
+    std::vector<double> wall_distance,
+    const std::vector<grid::BoundaryKind>& kinds,
+    const std::vector<std::vector<BoundaryRow>>& rows,
+    const std::vector<WallCondition>& walls)
+    : block_(block),
+      gas_(gas),
+      model_(model),
+      distance_(std::move(wall_distance)),
+      kinds_(kinds),
+      rows_(rows),
+      lines_(block) {
+  for (size_t p = 0; p < kinds.size(); ++p) {
+    no_slip_.push_back(kinds[p] == grid::BoundaryKind::kWall &&
+                       walls[p].no_slip);
+  }
+  grad_.assign(size_t(3 * kFields * block.StoredCells()), 0.0);
+  for (int d = 0; d < 3; ++d) {
+    const size_t n = block.Faces(d).area.size();
+    flux_[d].assign(kFaceValues * n, 0.0);
+    low_high_[d].assign(n, 0.0);
+    high_low_[d].assign(n, 0.0);
+    ghost_factor_[d].assign(n, 0.0);
+  }
+  diagonal_.assign(size_t(block.CellCount()), 0.0);
+}
+
+void SpalartAllmaras::FillGhosts(const std::vector<double>& w, double* nu) {
+  for (size_t p = 0; p < kinds_.size(); ++p) {
+    const grid::BoundaryKind kind = kinds_[p];
+    const std::vector<BoundaryRow>& rows = rows_[p];
+    const bool no_slip = no_slip_[p] != 0;
+#pragma omp parallel for schedule(dynamic, 64)
+    for (size_t r = 0; r < rows.size(); ++r) {
+      const BoundaryRow& row = rows[r];
+      double factor = 1.0;  // the ghost is the inside value
+      switch (kind) {
+        case grid::BoundaryKind::kWall:
+          factor = no_slip ? -1.0 : 1.0;
+          break;
+        case grid::BoundaryKind::kSupersonicInflow:
+          factor = 0.0;
+          break;
+        case grid::BoundaryKind::kFarField: {
+          const FaceSet& faces = block_.Faces(row.d);
+          const double* wi = w.data() + kVars * row.inside[0];
+          const double un = row.outward * (Eigen::Vector3d(wi[1], wi[2], wi[3])
+                                               .dot(faces.normal[row.face]) -
+                                           faces.grid_speed[row.face]);
+          factor = un < 0.0 ? 0.0 : 1.0;
+          break;
+        }
+        case grid::BoundaryKind::kPeriodic:
+          factor = 0.0;  // lagged in the implicit operator
+          break;
+        default:
+          break;
+      }
+      ghost_factor_[row.d][row.face] = factor;
+      if (kind == grid::BoundaryKind::kPeriodic) {
+        nu[row.ghost[0]] = nu[row.opposite[0]];
+        nu[row.ghost[1]] = nu[row.opposite[1]];
+      } else if (factor == 0.0) {
+        nu[row.ghost[0]] = nu[row.ghost[1]] = kFreestreamNuTilde;
+      } else if (kind == grid::BoundaryKind::kWall ||
+                 kind == grid::BoundaryKind::kSymmetry) {
+        nu[row.ghost[0]] = factor * nu[row.inside[0]];
+        nu[row.ghost[1]] = factor * nu[row.inside[1]];
+      } else {
+        nu[row.ghost[0]] = nu[row.ghost[1]] = nu[row.inside[0]];
+      }
+    }
+  }
+}
+
+void SpalartAllmaras::FaceEddyViscosity(
+    const std::vector<double>& w, const double* nu,
+    std::array<std::vector<double>, 3>& mu_t) const {
+  for (int d = 0; d < 3; ++d) {
+    const FaceSet& faces = block_.Faces(d);
+    const int64_t s = block_.Stride(d);
+    mu_t[d].assign(faces.area.size(), 0.0);
+    double* out = mu_t[d].data();
+#pragma omp parallel for schedule(dynamic)
+    for (int k = 0; k < faces.nk; ++k) {
+      for (int j = 0; j < faces.nj; ++j) {
+        for (int i = 0; i < faces.ni; ++i) {
+          const int64_t e = faces.Index(i, j, k);
+          if (faces.area[e] == 0.0) continue;
+          const int64_t cr = block_.Cell(i, j, k), cl = cr - s;
+          const double* wl = w.data() + kVars * cl;
+          const double* wr = w.data() + kVars * cr;
+          const double rho = 0.5 * (wl[0] + wr[0]);
+          const double theta = 0.5 * (wl[4] / wl[0] + wr[4] / wr[0]);
+          out[e] = EddyViscosity(rho, model_.Viscosity(theta),
+                                 0.5 * (nu[cl] + nu[cr]));
+        }
+      }
+    }
+  }
+}
+
+void SpalartAllmaras::Evaluate(const std::vector<double>& w, const double* nu,
+                               std::vector<double>& r) {
+  const double* wp = w.data();
+  GreenGaussGradients<kFields>(
+      block_,
+      [wp, nu](int64_t c, double* phi) {
+        phi[0] = wp[kVars * c + 1];
+        phi[1] = wp[kVars * c + 2];
+        phi[2] = wp[kVars * c + 3];
+        phi[3] = nu[c];
+      },
+      grad_.data());
+  const double inv_sigma_re = 1.0 / (kSigma * model_.reynolds);
+  const int cells[3] = {block_.ci(), block_.cj(), block_.ck()};
+  const Eigen::Matrix3d& rotation = block_.pose().rotation;
+  const double* grad = grad_.data();
+  // Face values: q = (ū·n − ẋ·n)·A; G = c·(∇ν̃·n)·A with
+  // c = (ν + (fn + cb2)ν̃)/(σRe) at the face; H = (∇ν̃·n)·A; k = c·A/|d|;
+  // ν̃_f reconstructed from the upwind cell with its gradient, kept within
+  // the two cells' values (first order where the upwind cell is a ghost).
+  for (int d = 0; d < 3; ++d) {
+    const FaceSet& faces = block_.Faces(d);
+    const int64_t s = block_.Stride(d);
+    double* fx = flux_[d].data();
+#pragma omp parallel for schedule(dynamic)
+    for (int k = 0; k < faces.nk; ++k) {
+      for (int j = 0; j < faces.nj; ++j) {
+        for (int i = 0; i < faces.ni; ++i) {
+          const int64_t e = faces.Index(i, j, k);
+          double* f = fx + kFaceValues * e;
+          const double area = faces.area[e];
+          if (area == 0.0) {
+            for (int m = 0; m < kFaceValues; ++m) f[m] = 0.0;
+            continue;
+          }
+          const int along = Along(d, i, j, k);
+          const int64_t cr = block_.Cell(i, j, k), cl = cr - s;
+          const double* wl = wp + kVars * cl;
+          const double* wr = wp + kVars * cr;
+          const Eigen::Vector3d& n = faces.normal[e];
+          const Eigen::Vector3d u(0.5 * (wl[1] + wr[1]), 0.5 * (wl[2] + wr[2]),
+                                  0.5 * (wl[3] + wr[3]));
+          const double* gl = grad + 3 * kFields * (along >= 1 ? cl : cr) + 9;
+          const double* gr =
+              grad + 3 * kFields * (along <= cells[d] - 1 ? cr : cl) + 9;
+          const Eigen::Vector3d mean(0.5 * (gl[0] + gr[0]),
+                                     0.5 * (gl[1] + gr[1]),
+                                     0.5 * (gl[2] + gr[2]));
+          const Eigen::Vector3d ed = rotation * lines_.direction0[d][e];
+          const double inv = lines_.inverse_distance[d][e];
+          const Eigen::Vector3d g =
+              mean + ((nu[cr] - nu[cl]) * inv - mean.dot(ed)) * ed;
+          const double rho = 0.5 * (wl[0] + wr[0]);
+          const double theta = 0.5 * (wl[4] / wl[0] + wr[4] / wr[0]);
+          const double nu_laminar = model_.Viscosity(theta) / rho;
+          const double nu_face = 0.5 * (nu[cl] + nu[cr]);
+          double fn = 1.0;
+          if (nu_face < 0.0) {
+            const double chi3 = Cube(nu_face / nu_laminar);
+            fn = (kCn1 + chi3) / (kCn1 - chi3);
+          }
+          const double c = (nu_laminar + (fn + kCb2) * nu_face) * inv_sigma_re;
+          const double gn = g.dot(n) * area;
+          f[0] = (u.dot(n) - faces.grid_speed[e]) * area;
+          f[1] = c * gn;
+          f[2] = gn;
+          f[3] = c * area * inv;
+          const bool from_low = f[0] > 0.0;
+          const int64_t up = from_low ? cl : cr;
+          double face_value = nu[up];
+          if (from_low ? along >= 1 : along <= cells[d] - 1) {
+            int ijk[3] = {i, j, k};
+            if (from_low) ijk[d] -= 1;
+            const Eigen::Vector3d offset =
+                rotation * (faces.centre0[e] -
+                            block_.CentreReference(ijk[0], ijk[1], ijk[2]));
+            const double* gu = grad + 3 * kFields * up + 9;
+            face_value +=
+                gu[0] * offset.x() + gu[1] * offset.y() + gu[2] * offset.z();
+            face_value = std::clamp(face_value, std::min(nu[cl], nu[cr]),
+                                    std::max(nu[cl], nu[cr]));
+          }
+          f[4] = face_value;
+        }
+      }
+    }
+  }
+  const int ci = cells[0], cj = cells[1], ck = cells[2];
+  r.resize(size_t(block_.CellCount()));
+#pragma omp parallel for schedule(dynamic)
+  for (int k = 0; k < ck; ++k) {
+    for (int j = 0; j < cj; ++j) {
+      for (int i = 0; i < ci; ++i) {
+        const int64_t c = block_.Cell(i, j, k);
+        const int64_t n = Interior(i, j, k);
+        const double nu_p = nu[c];
+        const int ijk[3] = {i, j, k};
+        double convection = 0.0, diffusion = 0.0, laplacian = 0.0;
+        double diagonal = 0.0;
+        for (int d = 0; d < 3; ++d) {
+          const auto [down, up] = block_.CellFaces(d, i, j, k);
+          for (int side = 0; side < 2; ++side) {
+            const int64_t e = side == 0 ? down : up;
+            const double sign = side == 0 ? -1.0 : 1.0;
+            const double* f = flux_[d].data() + kFaceValues * e;
+            const double q_out = sign * f[0];
+            const double upwind = std::min(q_out, 0.0);
+            convection += q_out * (f[4] - nu_p);
+            diffusion += sign * f[1];
+            laplacian += sign * f[2];
+            const double area_inv =
+                block_.Faces(d).area[e] * lines_.inverse_distance[d][e];
+            const double coupling =
+                upwind -
+                std::max(f[3] - kCb2 * inv_sigma_re * nu_p * area_inv, 0.0);
+            diagonal -= coupling;
+            const bool boundary =
+                side == 0 ? ijk[d] == 0 : ijk[d] == cells[d] - 1;
+            if (boundary) {
+              diagonal += coupling * ghost_factor_[d][e];
+            } else if (side == 0) {
+              high_low_[d][e] = coupling;
+            } else {
+              low_high_[d][e] = coupling;
+            }
+          }
+        }
+        const double* gc = grad + 3 * kFields * c;
+        const Eigen::Vector3d vorticity(gc[7] - gc[5], gc[2] - gc[6],
+                                        gc[3] - gc[1]);
+        const double* wc = wp + kVars * c;
+        const double nu_laminar = model_.Viscosity(wc[4] / wc[0]) / wc[0];
+        double jacobian = 0.0;
+        const double source = Source(nu_p, nu_laminar, vorticity.norm(),
+                                     distance_[n], model_.reynolds, &jacobian);
+        const double volume = block_.Volume(i, j, k);
+        r[n] = convection -
+               (diffusion - kCb2 * inv_sigma_re * nu_p * laplacian) -
+               volume * source;
+        diagonal_[n] = diagonal + volume * jacobian;
+      }
+    }
+  }
+}
+
+size_t SpalartAllmaras::MemoryBytes() const {
+  size_t bytes =
+      (distance_.capacity() + grad_.capacity() + diagonal_.capacity()) *
+          sizeof(double) +
+      lines_.MemoryBytes();
+  for (int d = 0; d < 3; ++d) {
+    bytes += (flux_[d].capacity() + low_high_[d].capacity() +
+              high_low_[d].capacity() + ghost_factor_[d].capacity()) *
+             sizeof(double);
+  }
+  return bytes;
+}
+
+}  // namespace dynderiv::flow

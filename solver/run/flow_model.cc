@@ -1,0 +1,17 @@
+#include "solver/run/flow_model.h"
+
+#include "solver/flow/wall_distance.h"
+
+namespace dynderiv::run {
+
+void ApplyFlowModel(const spec::FlowSetup& setup,
+                    flow::ResidualEvaluator& residual) {
+  if (!setup.viscous) return;
+  residual.SetViscous(*setup.viscous);
+  if (setup.turbulent) {
+    residual.SetTurbulence(
+        flow::WallDistance(setup.grid.grid.blocks[0], residual.block()));
+  }
+}
+
+}  // namespace dynderiv::run
