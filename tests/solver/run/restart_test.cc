@@ -116,6 +116,20 @@ TEST(RestartTest, NewtonKrylovContinuesBitForBit) {
   CheckRestart(spec, 22);
 }
 
+// A RANS state carries ν̃ after the flow (its own time levels, its own
+// extrapolation): the checkpoint holds it, so a resume on two threads
+// repeats the one-thread run to the bit.
+TEST(RestartTest, SpalartAllmarasContinuesBitForBit) {
+  v1::CaseSpec spec =
+      TinyCase(R"({"pitch": {"amplitude_deg": 1, "reduced_frequency": 0.3}})");
+  spec.mutable_flow()->set_model(v1::FlowSpec::RANS_SA);
+  spec.mutable_flow()->set_reynolds(2e4);
+  spec.mutable_grid()->set_wall_spacing(1e-4);
+  spec.mutable_grid()->set_normal(40);
+  spec.mutable_numerics()->set_max_inner_iterations(4);
+  CheckRestart(spec, 22);
+}
+
 TEST(RestartTest, FreeVibrationContinuesBitForBit) {
   CheckRestart(TinyCase(R"({"free": {"initial_deg": 2, "inertia": 2,
                    "damping": 0.1, "duration": 20}})",
