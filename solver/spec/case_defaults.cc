@@ -179,6 +179,11 @@ const std::vector<FieldDefault>& CaseDefaults() {
       // converges (docs/inner_solver.md).
       {"numerics.inner_solver", S::kAlways, 0, "newton_krylov", ""},
       {"numerics.line_sweeps", S::kAlways, 2, "", ""},
+      // "planes" carries a boundary layer's streamwise coupling across the
+      // grid in a sweep (the flat plates converge faster), but on the
+      // sections' O-grids its stronger steps broke down at the trailing-edge
+      // seam within 4 inner iterations a step (docs/viscous_flow.md).
+      {"numerics.line_order", S::kAlways, 0, "colours", ""},
       {"numerics.operator_refresh", S::kAlways, 10, "", ""},
       {"numerics.krylov_dimension", S::kNewtonKrylov, 10, "", ""},
       {"numerics.cfl_growth", S::kNewtonKrylov, 1, "", ""},

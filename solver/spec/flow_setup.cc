@@ -76,6 +76,13 @@ void CheckInnerSolver(const v1::NumericsSpec& n, FlowSetup* s,
                    absl::StrCat("\"", n.inner_solver(), "\""),
                    "one of \"line_implicit\", \"newton_krylov\", \"lu_sgs\"");
   }
+  if (n.line_order() == "planes" || n.line_order() == "colours") {
+    o.line.plane_order = n.line_order() == "planes";
+  } else {
+    violations.Add("numerics.line_order",
+                   absl::StrCat("\"", n.line_order(), "\""),
+                   "one of \"colours\", \"planes\"");
+  }
   CheckCount(violations, "numerics.line_sweeps", n.line_sweeps(), 1, 20);
   o.line.sweeps = int(n.line_sweeps());
   CheckCount(violations, "numerics.operator_refresh", n.operator_refresh(), 1,

@@ -10,7 +10,7 @@ LineImplicitSolver::LineImplicitSolver(flow::ResidualEvaluator& residual,
     : residual_(residual),
       block_(residual.block()),
       options_(options),
-      relaxation_(residual, options.sweeps) {
+      relaxation_(residual, options.sweeps, options.plane_order) {
   r_.assign(size_t(flow::kVars * block_.StoredCells()), 0.0);
   rhs_.assign(r_.size(), 0.0);
   du_.assign(r_.size(), 0.0);

@@ -26,6 +26,9 @@ struct LineRelaxationOptions {
   // Largest relative change of density and pressure a cell may take in one
   // iteration; a larger update of that cell is scaled down to it.
   double max_relative_change = 0.0;
+  // numerics.line_order "planes": the lines plane by plane (line_relaxation.h)
+  // instead of in colours.
+  bool plane_order = false;
 };
 
 // Line-implicit pseudo-time iteration: each iteration solves

@@ -30,7 +30,7 @@ int WallNormalDirection(const flow::FlowBlock& block) {
 }  // namespace
 
 LineRelaxation::LineRelaxation(const flow::ResidualEvaluator& residual,
-                               int sweeps)
+                               int sweeps, bool plane_order)
     : residual_(residual),
       block_(residual.block()),
       sweeps_(sweeps),
@@ -76,6 +76,14 @@ LineRelaxation::LineRelaxation(const flow::ResidualEvaluator& residual,
     add(a, b - 1, na, nb, pa, pb);
     add(a, b + 1, na, nb, pa, pb);
     int c = 0;
+    if (plane_order) {
+      // The colours of plane a are 3a, 3a + 1, 3a + 2 (the empty ones are
+      // dropped below): only the neighbours in b can share one.
+      neighbours.clear();
+      add(a, b - 1, na, nb, pa, pb);
+      add(a, b + 1, na, nb, pa, pb);
+      c = 3 * a;
+    }
     for (bool taken = true; taken; ++c) {
       taken = false;
       for (int o : neighbours) taken = taken || colour[o] == c;
@@ -86,6 +94,10 @@ LineRelaxation::LineRelaxation(const flow::ResidualEvaluator& residual,
       colour_lines_.resize(c + 1);
     colour_lines_[c].push_back(line);
   }
+  colour_lines_.erase(
+      std::remove_if(colour_lines_.begin(), colour_lines_.end(),
+                     [](const std::vector<int>& c) { return c.empty(); }),
+      colour_lines_.end());
   inverse_.assign(size_t(lines) * n_, StoredJacobian::Zero());
   // Forward and back, a colour never twice in a row (its second solve
   // would change nothing).

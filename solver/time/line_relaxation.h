@@ -23,13 +23,22 @@ namespace dynderiv::time {
 // Lines are coloured so that no two lines of a colour touch (periodic seams
 // included): a colour's lines are solved in parallel, the colours in order
 // forward and back, so a sweep synchronizes the threads twice per colour
-// (2–4 colours) and the result is bit for bit the same for any number of
-// threads. The line direction is the one normal to the first wall patch
-// (k for every generated grid), k when there is no wall.
+// (2–4 colours, or 2–3 per plane with plane_order) and the result is bit
+// for bit the same for any number of threads. The line direction is the one
+// normal to the first wall patch (k for every generated grid), k when there is
+// no wall.
 class LineRelaxation {
  public:
-  // REQUIRES: `residual` outlives this; sweeps >= 1.
-  LineRelaxation(const flow::ResidualEvaluator& residual, int sweeps);
+  // REQUIRES: `residual` outlives this; sweeps >= 1. `plane_order`: the
+  // lines in the planes of the first direction across them (i for lines
+  // of k), one plane after the other forward and back, each plane's lines
+  // in colours (2, or 3 across an odd periodic seam): the sweep carries
+  // information along that direction across the whole grid, where
+  // colours move it a cell a pass (the laminar plate at Re 1e7: 1.1e-4
+  // after 300 Newton iterations against 2.6e-3). Still independent of the
+  // thread count; 2 synchronizations per plane.
+  LineRelaxation(const flow::ResidualEvaluator& residual, int sweeps,
+                 bool plane_order = false);
 
   // Linearizes ∂R₁/∂U about `u` and factors the lines of M with the
   // spectral radii of the residual's last Evaluate, which must be of `u`.

@@ -195,11 +195,24 @@ absl::StatusOr<IterationReport> NewtonKrylovSolver::NewtonIterate(
       for (double r : recent_) first_residual_ = std::max(first_residual_, r);
     }
     cfl_penalty_ = 1.0;
-  } else if (report.residual > last_residual_) {
-    // A residual that rose: the Newton step overshot (a limiter switching
-    // between two stencils makes a cycle of two states at a large CFL),
-    // so the CFL halves and the pseudo-time term damps it.
-    cfl_penalty_ *= 0.5;
+  } else {
+    if (report.residual > last_residual_) {
+      // A residual that rose: the Newton step overshot (a limiter switching
+      // between two stencils makes a cycle of two states at a large CFL),
+      // so the CFL halves and the pseudo-time term damps it.
+      cfl_penalty_ *= 0.5;
+    } else if (physical == nullptr) {
+      // A steady solve runs hundreds of iterations, where the halvings of
+      // a few rises would add up to the floor for good (the laminar plate
+      // at Re 1e7 held CFL 2 and dropped 2 orders in 300 iterations):
+      // each iteration that did not rise gives a factor 1.5 of it back.
+      cfl_penalty_ = std::min(1.0, 1.5 * cfl_penalty_);
+    }
+    // Steady: from the largest residual so far, as the drop is measured
+    // (an aligned plate's first one is zero and its growth comes later).
+    if (physical == nullptr) {
+      first_residual_ = std::max(first_residual_, report.residual);
+    }
   }
   last_residual_ = report.residual;
   double grown = cfl;

@@ -96,7 +96,7 @@ class NewtonKrylovSolver : public PseudoTimeSolver {
   }
 
   // The CFL of the last iteration, after the growth.
-  double last_cfl() const { return last_cfl_; }
+  double last_cfl() const override { return last_cfl_; }
   // Whether the last iteration was a Newton iteration (not a line-implicit
   // one).
   bool last_was_newton() const { return last_was_newton_; }

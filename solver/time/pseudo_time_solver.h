@@ -60,6 +60,10 @@ class PseudoTimeSolver {
   // known: the residual at which it converges and the iterations left,
   // this one included. A solver that can choose between a cheap and a
   // strong method uses it to choose; the others ignore it.
+  // The CFL the last Iterate used, where the solver sets its own (0: the
+  // one it was given).
+  virtual double last_cfl() const { return 0.0; }
+
   virtual void SetGoal(double target_residual, int iterations_left) {
     (void)target_residual;
     (void)iterations_left;

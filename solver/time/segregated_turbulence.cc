@@ -1,5 +1,6 @@
 #include "solver/time/segregated_turbulence.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -12,8 +13,9 @@ namespace dynderiv::time {
 using flow::kVars;
 
 SegregatedTurbulenceSolver::SegregatedTurbulenceSolver(
-    std::unique_ptr<PseudoTimeSolver> flow, flow::ResidualEvaluator& residual)
-    : flow_(std::move(flow)), residual_(residual) {
+    std::unique_ptr<PseudoTimeSolver> flow, flow::ResidualEvaluator& residual,
+    bool plane_order)
+    : flow_(std::move(flow)), residual_(residual), plane_order_(plane_order) {
   const size_t cells = size_t(residual.block().CellCount());
   r_.assign(cells, 0.0);
   diagonal_.assign(cells, 0.0);
@@ -23,8 +25,23 @@ SegregatedTurbulenceSolver::SegregatedTurbulenceSolver(
 absl::StatusOr<IterationReport> SegregatedTurbulenceSolver::Iterate(
     std::vector<double>& u, double cfl, const PhysicalTimeTerms* physical) {
   ASSIGN_OR_RETURN(IterationReport report, flow_->Iterate(u, cfl, physical));
-  RETURN_IF_ERROR(RelaxTurbulence(u, cfl, physical));
+  const double flow_cfl = flow_->last_cfl();
+  RETURN_IF_ERROR(RelaxTurbulence(
+      u, physical == nullptr && flow_cfl > 0.0 ? flow_cfl : cfl, physical));
+  report.residual = Combined(report.residual);
   return report;
+}
+
+absl::StatusOr<double> SegregatedTurbulenceSolver::ResidualNorm(
+    std::vector<double>& u, const PhysicalTimeTerms* physical) {
+  ASSIGN_OR_RETURN(const double flow, flow_->ResidualNorm(u, physical));
+  EvaluateTurbulence(u, 0.0, physical);
+  return Combined(flow);
+}
+
+double SegregatedTurbulenceSolver::Combined(double flow_residual) const {
+  return std::max(flow_residual, turbulence_residual_ /
+                                     flow::SpalartAllmaras::kFreestreamNuTilde);
 }
 
 namespace {
@@ -72,27 +89,45 @@ void RelaxTurbulenceLines(const flow::FlowBlock& block,
                           const flow::SpalartAllmaras& model,
                           const std::vector<double>& diagonal,
                           const std::vector<double>& r, int sweeps,
-                          std::vector<double>& delta) {
+                          bool plane_order, std::vector<double>& delta) {
   const int ci = block.ci(), cj = block.cj();
-  for (int sweep = 0; sweep < sweeps; ++sweep) {
-    for (int colour = 0; colour < 2; ++colour) {
+  if (!plane_order) {
+    for (int sweep = 0; sweep < sweeps; ++sweep) {
+      for (int colour = 0; colour < 2; ++colour) {
 #pragma omp parallel for schedule(dynamic)
-      for (int j = 0; j < cj; ++j) {
-        for (int i = (j + colour) % 2; i < ci; i += 2) {
-          SolveLine(block, model, diagonal, r, i, j, delta.data());
+        for (int j = 0; j < cj; ++j) {
+          for (int i = (j + colour) % 2; i < ci; i += 2) {
+            SolveLine(block, model, diagonal, r, i, j, delta.data());
+          }
         }
       }
     }
+    return;
+  }
+  // Plane by plane of i, forward then back, each plane's lines red then
+  // black in j (the model's operator couples no periodic seam): ν̃ is
+  // carried along the flow across the grid in one sweep.
+  auto plane = [&](int i) {
+    for (int colour = 0; colour < 2; ++colour) {
+#pragma omp parallel for schedule(dynamic)
+      for (int j = colour; j < cj; j += 2) {
+        SolveLine(block, model, diagonal, r, i, j, delta.data());
+      }
+    }
+  };
+  for (int sweep = 0; sweep < sweeps; ++sweep) {
+    for (int i = 0; i < ci; ++i) plane(i);
+    for (int i = ci - 2; i >= 0; --i) plane(i);
   }
 }
 
-absl::Status SegregatedTurbulenceSolver::RelaxTurbulence(
+void SegregatedTurbulenceSolver::EvaluateTurbulence(
     std::vector<double>& u, double cfl, const PhysicalTimeTerms* physical) {
   const flow::FlowBlock& b = residual_.block();
   residual_.UpdateGhostsAndPrimitive(u);
   flow::SpalartAllmaras& sa = *residual_.turbulence();
   const int64_t tail = kVars * b.StoredCells();
-  double* nu = u.data() + tail;
+  const double* nu = u.data() + tail;
   sa.Evaluate(residual_.primitive(), nu, r_);
   const int ci = b.ci(), cj = b.cj(), ck = b.ck();
   const double* nu_n = physical ? physical->u_n->data() + tail : nullptr;
@@ -108,8 +143,8 @@ absl::Status SegregatedTurbulenceSolver::RelaxTurbulence(
         const int64_t n = i + int64_t{ci} * (j + int64_t{cj} * k);
         const int64_t c = b.Cell(i, j, k);
         const double volume = b.Volume(i, j, k);
-        double diagonal =
-            sa.Diagonal()[n] + SpectralRadiusSum(residual_, i, j, k) / cfl;
+        double diagonal = sa.Diagonal()[n];
+        if (cfl > 0.0) diagonal += SpectralRadiusSum(residual_, i, j, k) / cfl;
         if (physical) {
           double dt_term = physical->a0 * nu[c] + physical->a1 * nu_n[c];
           if (nu_nm1 != nullptr) dt_term += physical->a2 * nu_nm1[c];
@@ -126,13 +161,26 @@ absl::Status SegregatedTurbulenceSolver::RelaxTurbulence(
   double total = 0.0;
   for (double s : plane_sums) total += s;
   turbulence_residual_ = std::sqrt(total / double(b.CellCount()));
-  RelaxTurbulenceLines(b, sa, diagonal_, r_, kSweeps, delta_);
+}
+
+absl::Status SegregatedTurbulenceSolver::RelaxTurbulence(
+    std::vector<double>& u, double cfl, const PhysicalTimeTerms* physical) {
+  EvaluateTurbulence(u, cfl, physical);
+  const flow::FlowBlock& b = residual_.block();
+  const flow::SpalartAllmaras& sa = *residual_.turbulence();
+  double* nu = u.data() + kVars * b.StoredCells();
+  const int ci = b.ci(), cj = b.cj(), ck = b.ck();
+  RelaxTurbulenceLines(b, sa, diagonal_, r_, kSweeps, plane_order_, delta_);
   for (int k = 0; k < ck; ++k) {
     for (int j = 0; j < cj; ++j) {
       for (int i = 0; i < ci; ++i) {
         const int64_t n = i + int64_t{ci} * (j + int64_t{cj} * k);
         const int64_t c = b.Cell(i, j, k);
-        const double next = nu[c] + delta_[n];
+        // At most a change of max(|ν̃|, ν∞) a step: at Newton's CFL the
+        // approximate Jacobian's step can overshoot by orders where ν̃ is
+        // small (the pitching diamond's trailing-edge seam went to NaN).
+        const double limit = std::max(std::abs(nu[c]), 1.0);
+        const double next = nu[c] + std::clamp(delta_[n], -limit, limit);
         if (!std::isfinite(next)) {
           return absl::FailedPreconditionError(absl::StrFormat(
               "the turbulence model's nu_tilde is not finite at cell i=%d "

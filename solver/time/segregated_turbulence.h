@@ -17,39 +17,50 @@ namespace dynderiv::time {
 //   [(V/Δτ + a0·V/Δt) + ∂R_ν̃/∂ν̃]·Δν̃ = −R*_ν̃,
 // with Δτ the flow's local pseudo-time step at the same CFL and the
 // approximate Jacobian of SpalartAllmaras::Evaluate (upwind convection,
-// thin-layer diffusion, the destruction's diagonal), solved by red–black
-// Gauss–Seidel over the grid lines of k, each line exactly (the Thomas
-// algorithm), so the result does not depend on the number of threads.
+// thin-layer diffusion, the destruction's diagonal), solved by symmetric
+// Gauss–Seidel over the grid lines of k (RelaxTurbulenceLines), each line
+// exactly (the Thomas algorithm), so the result does not depend on the
+// number of threads.
 //
-// The iteration's convergence is the flow's (its density residual); the
-// turbulence residual is reported beside it.
+// The residual reported (and judged) is the larger of the flow's density
+// residual and the ν̃ residual over ν̃∞ (both per unit volume): a flow
+// converged about an eddy viscosity still growing is not converged (the
+// Mach 2.5 plate dropped 6 orders in 48 Newton iterations to its laminar
+// friction, a quarter of the turbulent one, while ν̃ was still at the
+// start). In a steady solve ν̃ takes the flow solver's own CFL where it
+// grows one (Newton–Krylov's: at the base CFL the flow converged about a
+// laminar layer first and ν̃ grew over thousands of iterations), else the
+// one given; dual-time steps keep the one given.
 // Approximately solves [diagonal + couplings]·Δ = −r for the turbulence
 // model's last Evaluate (its LowToHigh/HighToLow couplings; `diagonal` and
-// `r` per interior cell, interior order) by `sweeps` red–black passes of
-// line Gauss–Seidel, each line of k exact (the Thomas algorithm). Δ starts
-// from `delta` as given. The result does not depend on the thread count.
+// `r` per interior cell, interior order) by `sweeps` passes of line
+// Gauss–Seidel, each line of k exact (the Thomas algorithm): red–black over
+// the lines, or with `plane_order` symmetric over the planes of i (the
+// lines of a plane red–black in j), as numerics.line_order orders the
+// flow's lines. Δ starts from `delta` as given. The result does not depend
+// on the thread count.
 void RelaxTurbulenceLines(const flow::FlowBlock& block,
                           const flow::SpalartAllmaras& model,
                           const std::vector<double>& diagonal,
                           const std::vector<double>& r, int sweeps,
-                          std::vector<double>& delta);
+                          bool plane_order, std::vector<double>& delta);
 
 class SegregatedTurbulenceSolver : public PseudoTimeSolver {
  public:
-  // Sweeps (red then black) of the line Gauss–Seidel per iteration.
+  // Symmetric sweeps of the line Gauss–Seidel per iteration.
   static constexpr int kSweeps = 2;
 
   // REQUIRES: `residual` outlives this and has a turbulence model.
+  // `plane_order`: numerics.line_order "planes" (RelaxTurbulenceLines).
   SegregatedTurbulenceSolver(std::unique_ptr<PseudoTimeSolver> flow,
-                             flow::ResidualEvaluator& residual);
+                             flow::ResidualEvaluator& residual,
+                             bool plane_order);
 
   absl::StatusOr<IterationReport> Iterate(
       std::vector<double>& u, double cfl,
       const PhysicalTimeTerms* physical) override;
   absl::StatusOr<double> ResidualNorm(
-      std::vector<double>& u, const PhysicalTimeTerms* physical) override {
-    return flow_->ResidualNorm(u, physical);
-  }
+      std::vector<double>& u, const PhysicalTimeTerms* physical) override;
   const std::vector<double>& residual() const override {
     return flow_->residual();
   }
@@ -58,20 +69,31 @@ class SegregatedTurbulenceSolver : public PseudoTimeSolver {
     flow_->SetGoal(target_residual, iterations_left);
   }
 
-  // RMS over the cells of R*_ν̃/V before the last update.
+  double last_cfl() const override { return flow_->last_cfl(); }
+
+  // RMS over the cells of R*_ν̃/V before the last update (or of the last
+  // ResidualNorm).
   double turbulence_residual() const { return turbulence_residual_; }
   PseudoTimeSolver& flow_solver() { return *flow_; }
 
  private:
+  // R*_ν̃ into r_ (the flow's ghosts and primitives refreshed from u) and
+  // its RMS per unit volume into turbulence_residual_; with `cfl` > 0 also
+  // the diagonal of the implicit step at that CFL.
+  void EvaluateTurbulence(std::vector<double>& u, double cfl,
+                          const PhysicalTimeTerms* physical);
   // One implicit step of ν̃; FAILED_PRECONDITION naming the cell where it
   // is not finite.
   absl::Status RelaxTurbulence(std::vector<double>& u, double cfl,
                                const PhysicalTimeTerms* physical);
+  // The residual judged: max(flow, ν̃ residual / ν̃∞).
+  double Combined(double flow_residual) const;
 
   std::unique_ptr<PseudoTimeSolver> flow_;
   flow::ResidualEvaluator& residual_;
   std::vector<double> r_, diagonal_, delta_;
   double turbulence_residual_ = 0.0;
+  bool plane_order_;
 };
 
 }  // namespace dynderiv::time

@@ -29,8 +29,8 @@ std::unique_ptr<PseudoTimeSolver> MakePseudoTimeSolver(
     const InnerSolverOptions& options, flow::ResidualEvaluator& residual) {
   auto flow = MakeFlowSolver(options, residual);
   if (residual.turbulence() == nullptr) return flow;
-  return std::make_unique<SegregatedTurbulenceSolver>(std::move(flow),
-                                                      residual);
+  return std::make_unique<SegregatedTurbulenceSolver>(std::move(flow), residual,
+                                                      options.line.plane_order);
 }
 
 }  // namespace dynderiv::time

@@ -116,8 +116,10 @@ v1::CaseSpec Plate(double mach, const PlateGrid& plate) {
   spec.mutable_flow()->set_reynolds(plate.reynolds);
   spec.mutable_flow()->set_prandtl(kPrandtl);
   // 10 Krylov vectors stall 4 orders down on this grid (docs/
-  // viscous_flow.md); 20 converge 5 orders in about 200 iterations.
+  // viscous_flow.md); 20 with the lines in planes converge 5 orders in
+  // about 100 iterations (in colours the Mach 0.3 plate stalls near 4).
   spec.mutable_numerics()->set_krylov_dimension(20);
+  spec.mutable_numerics()->set_line_order("planes");
   spec.mutable_numerics()->set_steady_residual_drop(5.0);
   spec.mutable_numerics()->set_steady_max_iterations(400);
   return spec;

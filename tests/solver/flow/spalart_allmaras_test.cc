@@ -253,7 +253,7 @@ MmsResult SolveManufactured(int n) {
       diagonal[m] = sa.Diagonal()[m];
       delta[m] = 0.0;
     }
-    time::RelaxTurbulenceLines(block, sa, diagonal, r, 2, delta);
+    time::RelaxTurbulenceLines(block, sa, diagonal, r, 2, true, delta);
     for (int k = 0; k < block.ck(); ++k) {
       for (int i = 0; i < block.ci(); ++i) {
         const int64_t m = i + block.ci() * k;
