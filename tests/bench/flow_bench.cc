@@ -9,8 +9,10 @@
 // iteration: its FGMRES solve of up to 10 Jacobian-vector products, each a
 // residual evaluation and a preconditioning; krylov_per_iteration says how
 // many it took); and the flow model: 0 = Euler, 1 = laminar Navier–Stokes
-// at Re = 1e6 per diameter (viscous fluxes, no-slip walls, the thin-layer
-// viscous Jacobians in the operator). bytes_per_cell is the resident memory of
+// at Re = 1e5 per diameter (viscous fluxes, no-slip walls, the thin-layer
+// viscous Jacobians in the operator), 2 = RANS with Spalart–Allmaras at the
+// same Re (the eddy viscosity in the fluxes, and each iteration's ν̃ step
+// of the segregated solver). bytes_per_cell is the resident memory of
 // the grid, the residual and the solver together. Read the numbers; tests never
 // assert them.
 #include <benchmark/benchmark.h>
@@ -23,6 +25,7 @@
 
 #include "solver/flow/flow_block.h"
 #include "solver/flow/residual.h"
+#include "solver/flow/wall_distance.h"
 #include "solver/spec/flow_setup.h"
 #include "solver/time/lu_sgs.h"
 #include "solver/time/solver_registry.h"
@@ -40,7 +43,7 @@ struct Solver {
 };
 
 std::unique_ptr<Solver> MakeSolver(const std::string& scheme, int method,
-                                   bool laminar) {
+                                   int model) {
   v1::CaseSpec spec;
   auto* body = spec.mutable_geometry()->mutable_ogive_cylinder();
   body->set_diameter(1.0);
@@ -53,8 +56,9 @@ std::unique_ptr<Solver> MakeSolver(const std::string& scheme, int method,
   g->set_half_body(true);
   g->set_wall_spacing(2e-3);
   spec.mutable_flow()->set_mach(2.5);
-  if (laminar) {
-    spec.mutable_flow()->set_model(v1::FlowSpec::LAMINAR);
+  if (model > 0) {
+    spec.mutable_flow()->set_model(model == 2 ? v1::FlowSpec::RANS_SA
+                                              : v1::FlowSpec::LAMINAR);
     // Re = 1e5: the grid's 2e-3 first cell is y+ = 6.5 by the flat-plate
     // estimate (at 1e6 it would be 36, refused above 30). The cost of an
     // iteration does not depend on Re.
@@ -71,11 +75,10 @@ std::unique_ptr<Solver> MakeSolver(const std::string& scheme, int method,
   s->residual = std::make_unique<flow::ResidualEvaluator>(
       *s->block, s->setup.gas, s->setup.scheme, inf);
   if (s->setup.viscous) s->residual->SetViscous(*s->setup.viscous);
-  s->u.resize(size_t(flow::kVars * s->block->StoredCells()));
-  const flow::Conservative q = s->setup.gas.ToConservative(inf);
-  for (int64_t c = 0; c < s->block->StoredCells(); ++c) {
-    for (int m = 0; m < flow::kVars; ++m) s->u[flow::kVars * c + m] = q[m];
+  if (s->setup.turbulent) {
+    s->residual->SetTurbulence(flow::WallDistance(grid.blocks[0], *s->block));
   }
+  s->u = s->residual->UniformState(s->setup.gas.ToConservative(inf));
   {
     time::LuSgsSolver warm_up(*s->residual);
     for (int it = 0; it < 20; ++it) (void)warm_up.Iterate(s->u, 2.0, nullptr);
@@ -108,7 +111,7 @@ double ResidentBytes() {
 void BM_InnerIteration(benchmark::State& state) {
   const double before = ResidentBytes();
   auto solver = MakeSolver(state.range(0) == 0 ? "nnd" : "roe",
-                           int(state.range(2)), state.range(3) == 1);
+                           int(state.range(2)), int(state.range(3)));
   const double after = ResidentBytes();
   omp_set_num_threads(int(state.range(1)));
   const int64_t cells = solver->block->CellCount();
@@ -144,6 +147,10 @@ BENCHMARK(BM_InnerIteration)
     ->Args({1, 2, 2, 1})
     ->Args({1, 1, 3, 1})
     ->Args({1, 2, 3, 1})
+    ->Args({1, 1, 2, 2})
+    ->Args({1, 2, 2, 2})
+    ->Args({1, 1, 3, 2})
+    ->Args({1, 2, 3, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
