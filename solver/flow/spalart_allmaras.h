@@ -97,7 +97,6 @@ class SpalartAllmaras {
   const std::vector<double>& LowToHigh(int d) const { return low_high_[d]; }
   const std::vector<double>& HighToLow(int d) const { return high_low_[d]; }
 
-  const std::vector<double>& wall_distance() const { return distance_; }
   size_t MemoryBytes() const;
 
  private:

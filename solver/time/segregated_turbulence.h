@@ -74,7 +74,6 @@ class SegregatedTurbulenceSolver : public PseudoTimeSolver {
   // RMS over the cells of R*_ν̃/V before the last update (or of the last
   // ResidualNorm).
   double turbulence_residual() const { return turbulence_residual_; }
-  PseudoTimeSolver& flow_solver() { return *flow_; }
 
  private:
   // R*_ν̃ into r_ (the flow's ghosts and primitives refreshed from u) and
