@@ -36,7 +36,7 @@ dynderiv_module(grid
     grid/boundary_kind.cc grid/elliptic_smoothing.cc grid/grid_quality.cc
     grid/normal_line_mesh.cc grid/outer_boundary.cc grid/output_file.cc
     grid/flat_plate_grid.cc grid/plot3d.cc grid/section_grid.cc grid/structured_block.cc
-    grid/vtk_writer.cc grid/wall_clustering.cc
+    grid/vtk_writer.cc grid/wall_cell_height.cc grid/wall_clustering.cc
   DEPENDS dynderiv_geometry OpenMP::OpenMP_CXX)
 dynderiv_module(flow
   SOURCES flow/boundary_conditions.cc flow/flow_block.cc

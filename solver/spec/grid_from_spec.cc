@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <map>
 #include <numbers>
+#include <string>
+#include <string_view>
 #include <utility>
 
 #include "absl/status/status.h"
@@ -17,6 +19,7 @@
 #include "solver/grid/grid_quality.h"
 #include "solver/grid/plot3d.h"
 #include "solver/grid/section_grid.h"
+#include "solver/grid/wall_cell_height.h"
 #include "solver/spec/enum_names.h"
 #include "solver/spec/field_checks.h"
 #include "solver/spec/freestream.h"
@@ -251,6 +254,36 @@ absl::StatusOr<CaseGrid> LoadPlot3dGrid(const v1::GridSpec& g,
   return result;
 }
 
+// The y⁺ thresholds of a viscous grid, from the flat-plate estimate of the
+// first cell's y⁺ at `spacing` (in Lref): INVALID_ARGUMENT naming `field`
+// above 30, a warning above 1. `what`, when not empty, says where the
+// spacing comes from; `fix` and `hint` say how to reach 30 and 1.
+absl::Status CheckEstimatedYPlus(std::string_view field, std::string_view value,
+                                 std::string_view what, double spacing,
+                                 double re, bool turbulent,
+                                 std::string_view fix, std::string_view hint,
+                                 std::vector<std::string>* warnings) {
+  const double y_plus = theory::YPlusOfWallSpacing(spacing, re, turbulent);
+  const std::string estimate = absl::StrFormat(
+      "gives an estimated first-cell y+ of %.3g at flow.reynolds = %g (%s "
+      "flat plate of length Lref)",
+      y_plus, re, turbulent ? "turbulent" : "laminar");
+  const std::string subject =
+      what.empty() ? estimate : absl::StrFormat("%s %s", what, estimate);
+  if (y_plus > 30.0) {
+    return InvalidField(
+        std::string(field), std::string(value),
+        absl::StrFormat("%s; a viscous grid needs y+ <= 30: %s", subject, fix));
+  }
+  if (y_plus > 1.0) {
+    warnings->push_back(absl::StrFormat(
+        "%s = %s%s%s, above 1: the wall shear and heat flux are resolved less "
+        "well (%s)",
+        field, value, what.empty() ? " " : ": ", subject, hint));
+  }
+  return absl::OkStatus();
+}
+
 }  // namespace
 
 absl::Status CheckViscousWallSpacing(const v1::CaseSpec& spec,
@@ -295,28 +328,45 @@ absl::Status CheckViscousWallSpacing(const v1::CaseSpec& spec,
     }
     return absl::OkStatus();
   }
-  const double y_plus =
-      theory::YPlusOfWallSpacing(g.wall_spacing(), re, turbulent);
-  const std::string estimate = absl::StrFormat(
-      "gives an estimated first-cell y+ of %.3g at flow.reynolds = %g (%s "
-      "flat plate of length Lref)",
-      y_plus, re, turbulent ? "turbulent" : "laminar");
-  if (y_plus > 30.0) {
-    return InvalidField(
-        "grid.wall_spacing", FieldValue(g.wall_spacing()),
-        absl::StrFormat("%s; a viscous grid needs y+ <= 30: use "
-                        "grid.wall_spacing <= %.3g, or grid.target_y_plus",
-                        estimate,
-                        theory::WallSpacingForYPlus(30.0, re, turbulent)));
+  return CheckEstimatedYPlus(
+      "grid.wall_spacing", FieldValue(g.wall_spacing()), "", g.wall_spacing(),
+      re, turbulent,
+      absl::StrFormat("use grid.wall_spacing <= %.3g, or grid.target_y_plus",
+                      theory::WallSpacingForYPlus(30.0, re, turbulent)),
+      absl::StrFormat("grid.target_y_plus = 1 sets %.3g",
+                      theory::WallSpacingForYPlus(1.0, re, turbulent)),
+      warnings);
+}
+
+absl::Status CheckLoadedWallSpacing(const v1::CaseSpec& spec,
+                                    const grid::StructuredGrid& grid,
+                                    double reference_length,
+                                    std::vector<std::string>* warnings) {
+  const v1::FlowSpec::Model model = spec.flow().model();
+  if (spec.grid().plot3d_file().empty() ||
+      (model != v1::FlowSpec::LAMINAR && model != v1::FlowSpec::RANS_SA)) {
+    return absl::OkStatus();
   }
-  if (y_plus > 1.0) {
-    warnings->push_back(absl::StrFormat(
-        "grid.wall_spacing = %g %s, above 1: the wall shear and heat flux "
-        "are resolved less well (grid.target_y_plus = 1 sets %.3g)",
-        g.wall_spacing(), estimate,
-        theory::WallSpacingForYPlus(1.0, re, turbulent)));
-  }
-  return absl::OkStatus();
+  const grid::WallCellHeight h = grid::LargestWallCellHeight(grid);
+  if (h.wall_faces == 0) return absl::OkStatus();
+  const bool turbulent = model == v1::FlowSpec::RANS_SA;
+  const double re = spec.flow().reynolds();
+  const double spacing = h.max / reference_length;
+  // The spacing to aim for, in the file's units.
+  auto aim = [&](double y_plus) {
+    return theory::WallSpacingForYPlus(y_plus, re, turbulent) *
+           reference_length;
+  };
+  return CheckEstimatedYPlus(
+      "grid.plot3d_file", spec.grid().plot3d_file(),
+      absl::StrFormat(
+          "the largest wall-cell height, %.3g (%.3g Lref) in block %d cell "
+          "(%d, %d, %d),",
+          h.max, spacing, h.block + 1, h.cell[0], h.cell[1], h.cell[2]),
+      spacing, re, turbulent,
+      absl::StrFormat("regenerate it with wall cells no higher than %.3g",
+                      aim(30.0)),
+      absl::StrFormat("y+ 1 needs wall cells of %.3g", aim(1.0)), warnings);
 }
 
 absl::StatusOr<double> ReferenceLength(const v1::CaseSpec& spec) {

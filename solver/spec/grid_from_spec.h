@@ -43,10 +43,19 @@ absl::StatusOr<CaseGrid> BuildCaseGrid(const v1::CaseSpec& spec,
 // INVALID_ARGUMENT naming grid.target_y_plus with an Euler model or out of
 // (0, 30], grid.wall_spacing given beside it, or a spacing whose estimated
 // first-cell y⁺ exceeds 30; a y⁺ above 1 adds a warning. A loaded grid's
-// spacing is not known here: its run result reports the y⁺ it had.
+// spacing is not known here: CheckLoadedWallSpacing checks it once read.
 // REQUIRES: defaults applied.
 absl::Status CheckViscousWallSpacing(const v1::CaseSpec& spec,
                                      std::vector<std::string>* warnings);
+
+// The same thresholds for a grid.plot3d_file with a viscous model, from the
+// largest height of its wall cells (grid/wall_cell_height.h): the
+// INVALID_ARGUMENT names grid.plot3d_file, the cell and the height to aim
+// for. `grid` is in the file's units, `reference_length` too.
+absl::Status CheckLoadedWallSpacing(const v1::CaseSpec& spec,
+                                    const grid::StructuredGrid& grid,
+                                    double reference_length,
+                                    std::vector<std::string>* warnings);
 
 // The reference length a case uses: reference.length, or by default the
 // body's base diameter (bodies of revolution; the largest diameter of a

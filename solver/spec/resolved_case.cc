@@ -57,6 +57,9 @@ absl::Status BuildGrid(ResolvedCase& resolved, const GridLimits& limits,
   if (resolved.grid_built) return absl::OkStatus();
   RETURN_IF_ERROR(
       BuildFlowGrid(resolved.spec, limits, case_dir, resolved.flow));
+  RETURN_IF_ERROR(CheckLoadedWallSpacing(
+      resolved.spec, resolved.flow.geometry_units_grid,
+      resolved.flow.reference_length, &resolved.plan.warnings));
   resolved.grid_built = true;
   return absl::OkStatus();
 }

@@ -43,5 +43,5 @@ gtest_discover_tests(rotary_flap_test PROPERTIES LABELS verification
 
 add_executable(loaded_grid_test loaded_grid_test.cc)
 target_link_libraries(loaded_grid_test PRIVATE dynderiv_test_support
-  GTest::gtest_main dynderiv_options)
+  GTest::gmock_main dynderiv_options)
 gtest_discover_tests(loaded_grid_test PROPERTIES LABELS integration)

@@ -3,15 +3,19 @@
 // back, half and full body, in geometry units other than Lref, gives the
 // same steady loads (and a loaded half body is known as one, so its loads
 // are doubled too).
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "absl/strings/str_format.h"
 #include "solver/grid/plot3d.h"
+#include "solver/grid/wall_cell_height.h"
 #include "solver/run/steady_run.h"
 #include "solver/spec/case_file.h"
 #include "solver/spec/resolved_case.h"
+#include "solver/theory/flat_plate_friction.h"
 #include "tests/support/cli_run.h"
 
 namespace dynderiv::run {
@@ -21,6 +25,17 @@ const char* FaceKey(grid::BlockFace f) {
   static const char* keys[] = {"I_MIN", "I_MAX", "J_MIN",
                                "J_MAX", "K_MIN", "K_MAX"};
   return keys[static_cast<int>(f)];
+}
+
+// The boundary conditions of a one-block grid as grid.boundaries.
+std::string PatchesJson(const grid::StructuredGrid& grid) {
+  std::string patches;
+  for (const grid::BoundaryPatch& p : grid.patches) {
+    patches += absl::StrFormat(R"(%s{"block": 0, "face": "%s", "kind": "%s"})",
+                               patches.empty() ? "" : ", ", FaceKey(p.face),
+                               grid::BoundaryKindName(p.kind));
+  }
+  return patches;
 }
 
 v1::CaseSpec Parse(const std::string& json) {
@@ -49,12 +64,7 @@ void ExpectSameLoads(bool half) {
   ASSERT_TRUE(grid::WritePlot3d(a->flow.geometry_units_grid.blocks,
                                 file.string(), grid::Plot3dFormat::kBinary)
                   .ok());
-  std::string patches;
-  for (const grid::BoundaryPatch& p : a->flow.grid.grid.patches) {
-    patches += absl::StrFormat(R"(%s{"block": 0, "face": "%s", "kind": "%s"})",
-                               patches.empty() ? "" : ", ", FaceKey(p.face),
-                               grid::BoundaryKindName(p.kind));
-  }
+  const std::string patches = PatchesJson(a->flow.grid.grid);
   const v1::CaseSpec loaded = Parse(absl::StrFormat(
       R"({"name": "loaded", "grid": {"plot3d_file": "%s",
           "boundaries": [%s]}, "reference": {"length": 2,
@@ -81,6 +91,67 @@ void ExpectSameLoads(bool half) {
   EXPECT_NEAR(cb.CA, ca.CA, 1e-12);
   EXPECT_NEAR(cb.Cm, ca.Cm, 1e-12);
   EXPECT_NEAR(cb.CL, ca.CL, 1e-12);
+}
+
+// A viscous case on a loaded grid has its y⁺ checked from the wall cells
+// before it runs, with the thresholds of a generated grid: the heights are
+// the generator's wall spacing, and the estimate is the one the generated
+// grid's check makes from grid.wall_spacing.
+TEST(LoadedGridTest, ViscousCaseChecksTheLoadedWallSpacing) {
+  const double spacing = 0.002;  // in Lref
+  const v1::CaseSpec generated = Parse(absl::StrFormat(
+      R"({"name": "generated",
+          "geometry": {"ogive_cylinder": {"diameter": 2,
+              "nose_length_calibers": 3, "total_length_calibers": 5}},
+          "grid": {"axial": 16, "circumferential": 8, "normal": 32,
+                   "half_body": true, "wall_spacing": %g,
+                   "growth_limit": 1.25}, "flow": {"mach": 2.5}})",
+      spacing));
+  auto a = spec::ResolveCase(generated, spec::ResolveOptions());
+  ASSERT_TRUE(a.ok()) << a.status();
+  const grid::WallCellHeight h =
+      grid::LargestWallCellHeight(a->flow.geometry_units_grid);
+  ASSERT_EQ(h.wall_faces, 16 * 8);
+  // On the convex body a wall cell is a little higher than its wall face
+  // is wide: V/S = Δn (1 + Δn/(2R)) at most.
+  EXPECT_NEAR(h.max / 2.0, spacing, 0.02 * spacing);
+  const auto file = testing::Scratch("viscous.xyz");
+  ASSERT_TRUE(grid::WritePlot3d(a->flow.geometry_units_grid.blocks,
+                                file.string(), grid::Plot3dFormat::kBinary)
+                  .ok());
+  auto loaded = [&](double y_plus) {
+    // The Reynolds number that puts the estimated y⁺ at `y_plus`:
+    // y⁺ is proportional to Re^0.9 for the turbulent estimate, so two
+    // fixed-point steps land within a percent.
+    double re = 1e6;
+    for (int n = 0; n < 20; ++n) {
+      re *= std::pow(y_plus / theory::YPlusOfWallSpacing(h.max / 2.0, re, true),
+                     1.1);
+    }
+    return Parse(absl::StrFormat(
+        R"({"name": "loaded", "grid": {"plot3d_file": "%s",
+            "boundaries": [%s]},
+            "reference": {"length": 2},
+            "flow": {"mach": 2.5, "model": "RANS_SA", "reynolds": %.17g}})",
+        file.string(), PatchesJson(a->flow.grid.grid), re));
+  };
+  auto fine = spec::ResolveCase(loaded(0.5), spec::ResolveOptions());
+  ASSERT_TRUE(fine.ok()) << fine.status();
+  EXPECT_TRUE(fine->plan.warnings.empty());
+
+  auto coarse = spec::ResolveCase(loaded(5.0), spec::ResolveOptions());
+  ASSERT_TRUE(coarse.ok()) << coarse.status();
+  ASSERT_EQ(coarse->plan.warnings.size(), 1u);
+  EXPECT_THAT(coarse->plan.warnings[0],
+              ::testing::HasSubstr("estimated first-cell y+ of 5 at"));
+
+  auto refused = spec::ResolveCase(loaded(60.0), spec::ResolveOptions());
+  ASSERT_FALSE(refused.ok());
+  EXPECT_EQ(refused.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(refused.status().message(),
+              ::testing::AllOf(::testing::HasSubstr("grid.plot3d_file"),
+                               ::testing::HasSubstr("y+ of 60"),
+                               ::testing::HasSubstr("y+ <= 30")));
 }
 
 TEST(LoadedGridTest, HalfBodyFromPlot3dGivesTheGeneratedLoads) {
