@@ -23,6 +23,9 @@ HERE = pathlib.Path(__file__).resolve().parent
 # defaults' converged inner iterations no longer need; docs/inner_solver.md).
 ANSR_NUMERICS = {"steps_per_cycle": 48}
 ANSR_CG = {5: [2.5, 3.0, 3.5], 9: [5.0, 5.32, 6.0]}
+ANSR_MOTION = {"amplitude_deg": 1.0, "reduced_frequency": 0.1}
+ANSR_IDENTIFICATION = {"min_cycles": 2, "max_cycles": 8,
+                       "convergence_tolerance": 0.005}
 
 
 def write(path, case):
@@ -47,14 +50,67 @@ def ansr_cases():
                              "growth_limit": 1.15},
                     "flow": {"mach": 2.5},
                     "reference": {"moment_center": {"x": cg}},
-                    "motion": {motion: {"amplitude_deg": 1.0,
-                                        "reduced_frequency": 0.1}},
+                    "motion": {motion: ANSR_MOTION},
                     "numerics": ANSR_NUMERICS,
-                    "identification": {"min_cycles": 2, "max_cycles": 8,
-                                       "convergence_tolerance": 0.005},
+                    "identification": ANSR_IDENTIFICATION,
                 }
                 name = f"ansr_{calibers}cal_cg{cg:g}_{motion}.json"
                 write(HERE / "ansr" / name, case)
+
+
+# RANS: the ANSR flown at sea level (ISA: 288.15 K, 1.225 kg/m3, mu
+# 1.789e-5 Pa s) at Mach 2.5 (851 m/s) with d = 20 mm, an assumption (the
+# paper's Reynolds number was lost with its equations): Re_d = 1.17e6,
+# fully turbulent from the nose (SA has no transition). The grid is the
+# finest level of docs/ansr_rans_study.py for the 5-caliber body (y+ 0.67,
+# 45 x 18 x 72) and the same spacing and cross-section, 9/5 as many axial
+# cells, for the 9-caliber one.
+ANSR_RANS_FLOW = {"mach": 2.5, "model": "RANS_SA", "reynolds": 1.17e6,
+                  "temperature_k": 288.15}
+
+
+def ansr_rans_cases():
+    for calibers, cgs in ANSR_CG.items():
+        for cg in cgs:
+            case = {
+                "name": f"ANSR {calibers} cal, M 2.5, RANS SA, Re_d 1.17e6, "
+                        f"pitch about {cg:g} cal",
+                "tags": ["ansr", f"ansr-{calibers}cal", "cg-sweep", "pitch",
+                         "validation", "rans"],
+                "geometry": {"ogive_cylinder": {
+                    "diameter": 1.0, "nose_length_calibers": 3.0,
+                    "total_length_calibers": float(calibers)}},
+                "grid": {"axial": 81 if calibers == 9 else 45,
+                         "circumferential": 18, "normal": 72,
+                         "half_body": True, "wall_spacing": 1.333e-5,
+                         "growth_limit": 1.5},
+                "flow": ANSR_RANS_FLOW,
+                "reference": {"moment_center": {"x": cg}},
+                "motion": {"pitch": ANSR_MOTION},
+                "numerics": ANSR_NUMERICS,
+                "identification": ANSR_IDENTIFICATION,
+            }
+            name = f"ansr_{calibers}cal_cg{cg:g}_rans_pitch.json"
+            write(HERE / "ansr" / name, case)
+
+
+def blunt_cone_rans_case():
+    # The paper's blunt cone in free vibration with RANS. Its tunnel
+    # conditions were lost too; assumed: free flight at 20 km (ISA:
+    # 216.65 K, 0.0889 kg/m3, mu 1.422e-5 Pa s) at Mach 4 (1180 m/s) with a
+    # base diameter of 0.1 m, Re_D = 7.4e5. The Euler case's motion and
+    # identification; the grid gains a y+ 1 wall and the cells to hold the
+    # layer.
+    case = json.loads((HERE / "blunt_cone_10deg_free.json").read_text())
+    case["name"] = ("10 deg blunt cone, M 4, RANS SA, Re_D 7.4e5, free pitch "
+                    "vibration from 5 deg")
+    case["tags"] = ["blunt-cone", "free", "validation", "rans"]
+    case["grid"] = {"axial": 64, "circumferential": 32, "normal": 64,
+                    "half_body": True, "target_y_plus": 1.0,
+                    "growth_limit": 1.3}
+    case["flow"] = {"mach": 4.0, "model": "RANS_SA", "reynolds": 7.4e5,
+                    "temperature_k": 216.65}
+    write(HERE / "blunt_cone_10deg_free_rans.json", case)
 
 
 def section_cases():
@@ -112,4 +168,6 @@ if __name__ == "__main__":
     (HERE / "ansr").mkdir(exist_ok=True)
     (HERE / "sections").mkdir(exist_ok=True)
     ansr_cases()
+    ansr_rans_cases()
+    blunt_cone_rans_case()
     section_cases()

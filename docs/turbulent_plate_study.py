@@ -19,11 +19,11 @@ Resource reports its own.
 """
 import csv
 import json
-import math
 import pathlib
-import subprocess
 import sys
 import time
+
+from grid_convergence import celik, run_level
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 CLI = sys.argv[1]
@@ -62,38 +62,16 @@ def run(level):
     case["geometry"]["flat_plate"]["leading_edge_spacing"] = 0.002 / scale
     case["numerics"].update({"steady_residual_drop": 8,
                              "steady_max_iterations": 1000})
-    out = WORK / f"level{level}"
-    out.mkdir(parents=True, exist_ok=True)
-    path = WORK / f"level{level}.json"
-    path.write_text(json.dumps(case))
-    start = time.time()
-    text = subprocess.run([CLI, "run", str(path), "--quiet", "--threads",
-                           THREADS, "--out", str(out)], check=True,
-                          capture_output=True, text=True).stdout
-    r = json.loads(text)
+    r, out, wall = run_level(CLI, THREADS, WORK, level, case)
     return {"level": level, "cells": r["cells"],
             "iterations": r["iterations"],
             "orders": round(r["residual_drop"], 2),
             "converged": r["converged"],
-            "wall_s": round(time.time() - start, 1),
+            "wall_s": round(wall, 1),
             "y_plus": r["y_plus"],
             "cf_097": station_cf(out / "wall.csv"),
             # CA is on Lref² = 1; the Resource's drag is on the plate, 2.
             "cd": r["coefficients"]["CA"] / 2.0}
-
-
-def celik(fine, medium, coarse, ratio=2.0):
-    """Apparent order, extrapolated value and GCI_fine (Fs = 1.25) of
-    three levels refined by `ratio`."""
-    e21, e32 = medium - fine, coarse - medium
-    if e21 == 0 or e32 == 0 or e32 / e21 <= 0:
-        return {"order": None, "note": "oscillatory or exact: no estimate"}
-    p = abs(math.log(abs(e32 / e21))) / math.log(ratio)
-    extrapolated = (ratio ** p * fine - medium) / (ratio ** p - 1)
-    ea = abs((fine - medium) / fine)
-    return {"order": p, "extrapolated": extrapolated,
-            "ea21_pct": 100 * ea,
-            "gci_fine_pct": 100 * 1.25 * ea / (ratio ** p - 1)}
 
 
 def main():

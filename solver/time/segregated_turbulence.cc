@@ -26,8 +26,8 @@ absl::StatusOr<IterationReport> SegregatedTurbulenceSolver::Iterate(
     std::vector<double>& u, double cfl, const PhysicalTimeTerms* physical) {
   ASSIGN_OR_RETURN(IterationReport report, flow_->Iterate(u, cfl, physical));
   const double flow_cfl = flow_->last_cfl();
-  RETURN_IF_ERROR(RelaxTurbulence(
-      u, physical == nullptr && flow_cfl > 0.0 ? flow_cfl : cfl, physical));
+  RETURN_IF_ERROR(
+      RelaxTurbulence(u, flow_cfl > 0.0 ? flow_cfl : cfl, physical));
   report.residual = Combined(report.residual);
   return report;
 }
@@ -171,7 +171,6 @@ absl::Status SegregatedTurbulenceSolver::RelaxTurbulence(
   double* nu = u.data() + kVars * b.StoredCells();
   const int ci = b.ci(), cj = b.cj(), ck = b.ck();
   RelaxTurbulenceLines(b, sa, diagonal_, r_, kSweeps, plane_order_, delta_);
-  const double relaxation = physical == nullptr ? kSteadyRelaxation : 1.0;
   for (int k = 0; k < ck; ++k) {
     for (int j = 0; j < cj; ++j) {
       for (int i = 0; i < ci; ++i) {
@@ -182,7 +181,7 @@ absl::Status SegregatedTurbulenceSolver::RelaxTurbulence(
         // small (the pitching diamond's trailing-edge seam went to NaN).
         const double limit = std::max(std::abs(nu[c]), 1.0);
         const double next =
-            nu[c] + relaxation * std::clamp(delta_[n], -limit, limit);
+            nu[c] + kRelaxation * std::clamp(delta_[n], -limit, limit);
         if (!std::isfinite(next)) {
           return absl::FailedPreconditionError(absl::StrFormat(
               "the turbulence model's nu_tilde is not finite at cell i=%d "

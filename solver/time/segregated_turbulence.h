@@ -27,10 +27,13 @@ namespace dynderiv::time {
 // converged about an eddy viscosity still growing is not converged (the
 // Mach 2.5 plate dropped 6 orders in 48 Newton iterations to its laminar
 // friction, a quarter of the turbulent one, while ν̃ was still at the
-// start). In a steady solve ν̃ takes the flow solver's own CFL where it
-// grows one (Newton–Krylov's: at the base CFL the flow converged about a
-// laminar layer first and ν̃ grew over thousands of iterations), else the
-// one given; dual-time steps keep the one given.
+// start). ν̃ takes the flow solver's own CFL where it grows one
+// (Newton–Krylov's), else the one given: at the base CFL the steady flow
+// converged about a laminar layer first and ν̃ grew over thousands of
+// iterations, and in dual time ν̃ fell 0.1 orders an iteration while the
+// flow fell 7 orders in 20, so that the steps of the ANSR 5-caliber RANS
+// pitch (20 × 8 × 48) took 36.6 iterations on average and 4 of 27 stopped
+// at the cap.
 // Approximately solves [diagonal + couplings]·Δ = −r for the turbulence
 // model's last Evaluate (its LowToHigh/HighToLow couplings; `diagonal` and
 // `r` per interior cell, interior order) by `sweeps` passes of line
@@ -49,16 +52,18 @@ class SegregatedTurbulenceSolver : public PseudoTimeSolver {
  public:
   // Symmetric sweeps of the line Gauss–Seidel per iteration.
   static constexpr int kSweeps = 2;
-  // The fraction of ν̃'s step taken in a steady solve. At Newton's CFL
-  // (1e5–1e7) the flow and ν̃, each solved almost exactly for the other
-  // frozen, fell into a two-cycle in the corner of the turbulent plate's
-  // wall and pressure outlet, the residual stalling 5 orders down (the
-  // Resource reports that corner as anomalous for CFL3D and FUN3D too);
-  // 0.7 took the Mach 0.2 plate (TMR domain, 96 × 80) 8 orders in 105
-  // iterations instead of 177, its 64 × 48 grid in 120 instead of a
-  // stall, and the Mach 2.5 plate in 112 instead of 145. Dual-time steps,
-  // at the CFL given, take the whole step.
-  static constexpr double kSteadyRelaxation = 0.7;
+  // The fraction of ν̃'s step taken. At Newton's CFL (1e5–1e7) the flow
+  // and ν̃, each solved almost exactly for the other frozen, fall into a
+  // two-cycle. In a steady solve it sat in the corner of the turbulent
+  // plate's wall and pressure outlet, the residual stalling 5 orders down
+  // (the Resource reports that corner as anomalous for CFL3D and FUN3D
+  // too); 0.7 took the Mach 0.2 plate (TMR domain, 96 × 80) 8 orders in
+  // 105 iterations instead of 177, its 64 × 48 grid in 120 instead of a
+  // stall, and the Mach 2.5 plate in 112 instead of 145. In dual time the
+  // ANSR pitch's steps (above, at the flow's CFL) took 20.5 iterations on
+  // average with the whole step, 15.2 with 0.95, 11.5–12.9 with 0.7–0.9
+  // and 17.3 with 0.5, every step converged (docs/viscous_flow.md).
+  static constexpr double kRelaxation = 0.7;
 
   // REQUIRES: `residual` outlives this and has a turbulence model.
   // `plane_order`: numerics.line_order "planes" (RelaxTurbulenceLines).

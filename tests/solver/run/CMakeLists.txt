@@ -45,3 +45,11 @@ add_executable(loaded_grid_test loaded_grid_test.cc)
 target_link_libraries(loaded_grid_test PRIVATE dynderiv_test_support
   GTest::gmock_main dynderiv_options)
 gtest_discover_tests(loaded_grid_test PROPERTIES LABELS integration)
+
+# The coarse version of docs/ansr_rans_study.py: unsteady RANS against
+# steady RANS on the same grid.
+add_executable(rans_pitch_test rans_pitch_test.cc)
+target_link_libraries(rans_pitch_test PRIVATE dynderiv_test_support
+  GTest::gtest_main dynderiv_options)
+gtest_discover_tests(rans_pitch_test PROPERTIES LABELS verification
+  TIMEOUT 900)

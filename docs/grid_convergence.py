@@ -1,0 +1,37 @@
+"""What the grid-convergence studies under docs/ share: running one level
+through the CLI, and the apparent order, the Richardson value and the
+fine-grid convergence index of Celik et al. (J. Fluids Eng. 130, 078001,
+2008), as the NASA Turbulence Modeling Resource reports its own."""
+import json
+import math
+import subprocess
+import time
+
+
+def run_level(cli, threads, work, level, case):
+    """Writes `case` as work/level<N>.json, runs it with `dynderiv run
+    --quiet` into work/level<N>/, and returns (the result JSON, that
+    directory, the wall seconds)."""
+    out = work / f"level{level}"
+    out.mkdir(parents=True, exist_ok=True)
+    path = work / f"level{level}.json"
+    path.write_text(json.dumps(case))
+    start = time.time()
+    text = subprocess.run([cli, "run", str(path), "--quiet", "--threads",
+                           threads, "--out", str(out)], check=True,
+                          capture_output=True, text=True).stdout
+    return json.loads(text), out, time.time() - start
+
+
+def celik(fine, medium, coarse, ratio=2.0):
+    """Apparent order, extrapolated value and GCI_fine (Fs = 1.25) of
+    three levels refined by `ratio`."""
+    e21, e32 = medium - fine, coarse - medium
+    if e21 == 0 or e32 == 0 or e32 / e21 <= 0:
+        return {"order": None, "note": "oscillatory or exact: no estimate"}
+    p = abs(math.log(abs(e32 / e21))) / math.log(ratio)
+    extrapolated = (ratio ** p * fine - medium) / (ratio ** p - 1)
+    ea = abs((fine - medium) / fine)
+    return {"order": p, "extrapolated": extrapolated,
+            "ea21_pct": 100 * ea,
+            "gci_fine_pct": 100 * 1.25 * ea / (ratio ** p - 1)}
