@@ -6,17 +6,24 @@ Richardson value and the fine-grid convergence index, beside the Euler
 values of docs/convergence_study.md and the engineering estimates.
 Writes docs/ansr_rans_study.json; docs/viscous_flow.md quotes the figures.
 
-    python3 docs/ansr_rans_study.py build/ci/client/dynderiv [threads] [levels]
+    python3 docs/ansr_rans_study.py build/ci/client/dynderiv [threads] [levels] [reuse]
+
+With `reuse`, levels whose output is already under build/ansr_rans/ are
+read back rather than run again (their wall time from the last
+docs/ansr_rans_study.json, or the level's files' times).
 
 The case is cases/ansr/ansr_5cal_cg3_rans_pitch.json (Mach 2.5,
 Re_d = 1.17e6, SA, pitch 1 deg about 3 calibers at k = 0.1) at 32 steps per
 cycle (on the Euler medium grid 32 steps were 0.6 % from the time-step
-limit for Cm_q + Cm_alphadot, docs/convergence_study.md). Each level
+limit for Cm_q + Cm_alphadot, docs/convergence_study.md); the grid
+study takes each level's last cycle (last_cycle below). Each level
 multiplies the cells by 1.5 in every direction and divides the wall spacing
 by 1.5 (first-cell y+ about 1.5, 1 and 0.67); the growth ratio follows from
 the count and the spacing (1.39, 1.25, 1.16), so the family is geometric.
 """
+import csv
 import json
+import math
 import pathlib
 import sys
 import time
@@ -27,6 +34,7 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 CLI = sys.argv[1]
 THREADS = sys.argv[2] if len(sys.argv) > 2 else "0"
 LEVELS = int(sys.argv[3]) if len(sys.argv) > 3 else 3
+REUSE = len(sys.argv) > 4 and sys.argv[4] == "reuse"
 WORK = ROOT / "build" / "ansr_rans"
 RATIO = 1.5
 NAMES = ("Cm_alpha", "Cm_q_plus_alphadot", "CN_alpha", "CN_q_plus_alphadot")
@@ -35,6 +43,41 @@ NAMES = ("Cm_alpha", "Cm_q_plus_alphadot", "CN_alpha", "CN_q_plus_alphadot")
 EULER = {"Cm_alpha": {"fine": 2.60131, "richardson": 2.6367},
          "Cm_q_plus_alphadot": {"fine": -10.9100, "richardson": None},
          "CN_alpha": {"fine": 3.13424, "richardson": 3.1045}}
+
+
+def last_cycle(history_csv, steps_per_cycle, amplitude_deg, k):
+    """The derivatives of the last cycle alone, from its first Fourier
+    coefficients (the rectangle rule is exact for them on a whole cycle of
+    equal steps): the periodic state's values. The CLI's identification
+    window also holds the first cycle, whose damping is 0.3 % (Cm) and
+    0.9 % (CN) off the later ones; its standard error covers that, but it
+    is not the grid's error."""
+    rows = list(csv.DictReader(
+        line for line in open(history_csv) if not line.startswith("#")))
+    last = rows[-steps_per_cycle:]
+    t = [float(r["t"]) for r in last]
+    omega = 2 * math.pi / (steps_per_cycle * (t[1] - t[0]))
+    a = math.radians(amplitude_deg)
+    out = {}
+    for load in ("Cm", "CN"):
+        c = [float(r[load]) for r in last]
+        sin = sum(v * math.sin(omega * x) for v, x in zip(c, t))
+        cos = sum(v * math.cos(omega * x) for v, x in zip(c, t))
+        out[f"{load}_alpha"] = 2 * sin / steps_per_cycle / a
+        out[f"{load}_q_plus_alphadot"] = 2 * cos / steps_per_cycle / (a * k)
+    return out
+
+
+def previous_wall(level, out):
+    """A reused level's wall time: the last study's, or from its case
+    file's time (written just before the run) to its result's."""
+    previous = ROOT / "docs" / "ansr_rans_study.json"
+    if previous.exists():
+        for lv in json.loads(previous.read_text())["levels"]:
+            if lv["level"] == level:
+                return lv["wall_s"]
+    return ((out / "result.json").stat().st_mtime -
+            (WORK / f"level{level}.json").stat().st_mtime)
 
 
 def run(level):
@@ -50,7 +93,12 @@ def run(level):
     case["numerics"] = {"steps_per_cycle": 32}
     case["identification"] = {"min_cycles": 2, "max_cycles": 5,
                               "convergence_tolerance": 0.002}
-    r, _, wall = run_level(CLI, THREADS, WORK, level, case)
+    out = WORK / f"level{level}"
+    if REUSE and (out / "result.json").exists():
+        r = json.loads((out / "result.json").read_text())
+        wall = previous_wall(level, out)
+    else:
+        r, out, wall = run_level(CLI, THREADS, WORK, level, case)
     # The integral method's values (the CLI's table shows the same).
     chosen = {d["name"]: d for d in r["derivatives"]
               if d["method"] == "integral" and d["name"] in NAMES}
@@ -62,6 +110,7 @@ def run(level):
             "quality": r["quality"], "wall_s": round(wall, 1),
             "y_plus": r["y_plus"],
             "derivatives": {n: chosen[n]["value"] for n in NAMES},
+            "last_cycle": last_cycle(out / "history.csv", 32, 1.0, 0.1),
             "std_errors": {n: chosen[n]["std_error"] for n in NAMES},
             "estimates": estimates}
 
@@ -74,7 +123,7 @@ def main():
               "levels": levels}
     if LEVELS >= 3:
         for name in NAMES:
-            f, m, c = (lv["derivatives"][name] for lv in levels[-1:-4:-1])
+            f, m, c = (lv["last_cycle"][name] for lv in levels[-1:-4:-1])
             result[f"{name}_celik"] = celik(f, m, c, RATIO)
     (ROOT / "docs" / "ansr_rans_study.json").write_text(
         json.dumps(result, indent=2) + "\n")
