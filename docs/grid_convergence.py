@@ -29,6 +29,12 @@ def celik(fine, medium, coarse, ratio=2.0):
     e21, e32 = medium - fine, coarse - medium
     if e21 == 0 or e32 == 0 or e32 / e21 <= 0:
         return {"order": None, "note": "oscillatory or exact: no estimate"}
+    if abs(e32 / e21) < 1:
+        # Celik's |ln|e32/e21|| would give a positive order to values that
+        # move apart as the grid is refined.
+        return {"order": None, "e32_over_e21": e32 / e21,
+                "note": "the finer change is the larger: not in the "
+                        "asymptotic range, no estimate"}
     p = abs(math.log(abs(e32 / e21))) / math.log(ratio)
     extrapolated = (ratio ** p * fine - medium) / (ratio ** p - 1)
     ea = abs((fine - medium) / fine)
