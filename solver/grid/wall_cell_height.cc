@@ -1,6 +1,8 @@
 #include "solver/grid/wall_cell_height.h"
 
-#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <vector>
 
 #include "solver/grid/block_metrics.h"
 

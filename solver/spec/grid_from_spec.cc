@@ -351,6 +351,8 @@ absl::Status CheckLoadedWallSpacing(const v1::CaseSpec& spec,
   if (h.wall_faces == 0) return absl::OkStatus();
   const bool turbulent = model == v1::FlowSpec::RANS_SA;
   const double re = spec.flow().reynolds();
+  // The Reynolds number's own check names a bad one.
+  if (!(re > 0.0) || !std::isfinite(re)) return absl::OkStatus();
   const double spacing = h.max / reference_length;
   // The spacing to aim for, in the file's units.
   auto aim = [&](double y_plus) {
@@ -362,7 +364,7 @@ absl::Status CheckLoadedWallSpacing(const v1::CaseSpec& spec,
       absl::StrFormat(
           "the largest wall-cell height, %.3g (%.3g Lref) in block %d cell "
           "(%d, %d, %d),",
-          h.max, spacing, h.block + 1, h.cell[0], h.cell[1], h.cell[2]),
+          h.max, spacing, h.block, h.cell[0], h.cell[1], h.cell[2]),
       spacing, re, turbulent,
       absl::StrFormat("regenerate it with wall cells no higher than %.3g",
                       aim(30.0)),
