@@ -110,7 +110,10 @@ def run(level):
             "quality": r["quality"], "wall_s": round(wall, 1),
             "y_plus": r["y_plus"],
             "derivatives": {n: chosen[n]["value"] for n in NAMES},
-            "last_cycle": last_cycle(out / "history.csv", 32, 1.0, 0.1),
+            "last_cycle": last_cycle(
+                out / "history.csv", case["numerics"]["steps_per_cycle"],
+                case["motion"]["pitch"]["amplitude_deg"],
+                case["motion"]["pitch"]["reduced_frequency"]),
             "std_errors": {n: chosen[n]["std_error"] for n in NAMES},
             "estimates": estimates}
 
