@@ -168,13 +168,16 @@ async function refresh() {
     showMessage("status", "No case given: open case.html?id=c-000001 from the case list.", "error");
     return;
   }
+  const stale = newQuery();
   let c;
   try {
     c = await api("/api/cases/" + encodeURIComponent(caseId));
   } catch (e) {
+    if (stale()) return;
     showMessage("status", "Cannot load case " + caseId + ": " + e.message, "error");
     return;
   }
+  if (stale()) return;
   document.getElementById("title").textContent = c.id + " — " + c.spec.name;
   document.title = "dynderiv — " + c.id;
   document.getElementById("status").replaceChildren();
@@ -188,15 +191,20 @@ async function refresh() {
     const stride = Math.max(1, Math.ceil(steps / 4000));
     const h = await api("/api/cases/" + c.id + "/history?stride=" + stride +
       "&channels=t,alpha_deg,theta_deg,Cm,CN,residual_drop,inner_iterations");
+    const r = await api("/api/cases/" + c.id + "/residuals");
+    if (stale()) return;
     if (h.steps.length) drawHistories(h, c, d.frequency);
     drawDerivatives(d);
-    drawSteady(await api("/api/cases/" + c.id + "/residuals"));
+    drawSteady(r);
   } catch (e) {
+    if (stale()) return;
     // A steady case has no time history; its derivatives still show.
     if (e.status === 400) {
       const d = await api("/api/cases/" + c.id + "/derivatives?normalization=" + norm);
+      const r = await api("/api/cases/" + c.id + "/residuals");
+      if (stale()) return;
       drawDerivatives(d);
-      drawSteady(await api("/api/cases/" + c.id + "/residuals"));
+      drawSteady(r);
     } else {
       showMessage("status", "Cannot load the results: " + e.message, "error");
     }

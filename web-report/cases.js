@@ -4,6 +4,7 @@
 let timer = null;
 
 async function refresh() {
+  const stale = newQuery();
   const q = new URLSearchParams({ page_size: "500" });
   for (const id of ["state", "name", "tag"]) {
     const v = document.getElementById(id).value.trim();
@@ -13,9 +14,11 @@ async function refresh() {
   try {
     data = await api("/api/cases?" + q);
   } catch (e) {
+    if (stale()) return;
     showMessage("status", "Cannot load the cases: " + e.message, "error");
     return;
   }
+  if (stale()) return;
   const body = document.querySelector("#cases tbody");
   body.replaceChildren();
   document.getElementById("status").replaceChildren();

@@ -12,6 +12,17 @@ function apiToken() {
   return localStorage.getItem("dynderiv_token") || "";
 }
 
+// Each page queries again on every change and on a live timer, and answers
+// can arrive out of order (the first load's query can finish after the
+// user's first filter). newQuery() marks a query begun; the function it
+// returns says whether a later one has begun since, so a stale answer does
+// not draw over a newer one.
+let queriesBegun = 0;
+function newQuery() {
+  const mine = ++queriesBegun;
+  return () => mine !== queriesBegun;
+}
+
 class ApiError extends Error {
   constructor(status, message) { super(message); this.status = status; }
 }

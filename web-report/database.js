@@ -26,6 +26,7 @@ async function reference() {
 }
 
 async function refresh() {
+  const stale = newQuery();
   const parameter = value("parameter");
   const q = new URLSearchParams({ family: value("family"), name: value("name"),
                                   normalization: value("normalization"),
@@ -35,9 +36,11 @@ async function refresh() {
   try {
     data = await api("/api/derivatives?" + q);
   } catch (e) {
+    if (stale()) return;
     showMessage("status", "Cannot query the database: " + e.message, "error");
     return;
   }
+  if (stale()) return;
   const status = document.getElementById("status");
   status.replaceChildren();
   const method = value("method");
@@ -60,6 +63,7 @@ async function refresh() {
       borderDash: [6, 4], showLine: true });
   });
   const ref = await reference();
+  if (stale()) return;
   if (ref && ref.error) {
     status.append(el("div", { class: "message warning", text: ref.error }));
   } else if (ref && ref.parameter === parameter && ref.derivative === value("name") &&
