@@ -17,7 +17,9 @@ NewtonKrylovSolver::NewtonKrylovSolver(flow::ResidualEvaluator& residual,
       options_(options),
       line_(residual, options.line),
       fgmres_(kVars * residual.block().CellCount(), options.krylov_dimension),
-      newton_(options.newton_switch <= 0.0) {
+      newton_(options.newton_switch <= 0.0),
+      linear_tolerance_(options.linear_tolerance),
+      starting_(options.newton_switch <= 0.0) {
   const int ci = block_.ci(), cj = block_.cj(), ck = block_.ck();
   stored_of_.reserve(block_.CellCount());
   volume_.reserve(block_.CellCount());
@@ -103,6 +105,8 @@ void NewtonKrylovSolver::ApplyJacobian(const std::vector<double>& v,
 
 absl::StatusOr<IterationReport> NewtonKrylovSolver::Iterate(
     std::vector<double>& u, double cfl, const PhysicalTimeTerms* physical) {
+  last_was_start_ = starting_ && physical == nullptr;
+  if (last_was_start_) return StartIterate(u, cfl);
   if (newton_) {
     ASSIGN_OR_RETURN(const double residual,
                      EvaluateDualTimeResidual(residual_, physical, u, r_));
@@ -215,6 +219,16 @@ absl::StatusOr<IterationReport> NewtonKrylovSolver::NewtonIterate(
     }
   }
   last_residual_ = report.residual;
+  if (report.residual < 0.5 * lowest_residual_) {
+    lowest_residual_ = report.residual;
+    since_lowest_ = 0;
+  } else if (++since_lowest_ >= NewtonKrylovOptions::kStallWindow &&
+             linear_tolerance_ > NewtonKrylovOptions::kTightestTolerance) {
+    // Stalled: a tenth of the tolerance, and another window to show it.
+    linear_tolerance_ = std::max(NewtonKrylovOptions::kTightestTolerance,
+                                 0.1 * linear_tolerance_);
+    since_lowest_ = 0;
+  }
   double grown = cfl;
   if (options_.cfl_growth > 0.0 && report.residual > 0.0) {
     grown =
@@ -257,7 +271,7 @@ absl::StatusOr<IterationReport> NewtonKrylovSolver::NewtonIterate(
         line_.relaxation().Solve(stored_in_, stored_out_);
         Gather(stored_out_, out, false);
       },
-      b_, options_.linear_tolerance, x_);
+      b_, linear_tolerance_, x_);
   report.linear_iterations = krylov.iterations;
   // stored_out_'s ghosts are zero: Solve zeroes it whole, Scatter writes
   // the interior only.
@@ -266,6 +280,32 @@ absl::StatusOr<IterationReport> NewtonKrylovSolver::NewtonIterate(
       ApplyLimitedUpdate(block_, residual_.gas(), stored_out_,
                          options_.line.max_relative_change, u);
   RETURN_IF_ERROR(CheckPositivity(block_, residual_.gas(), u));
+  return report;
+}
+
+absl::StatusOr<IterationReport> NewtonKrylovSolver::StartIterate(
+    std::vector<double>& u, double cfl) {
+  if (!start_) start_ = std::make_unique<LuSgsSolver>(residual_);
+  const double start_cfl = std::min(cfl, NewtonKrylovOptions::kStartCfl);
+  before_ = u;
+  ASSIGN_OR_RETURN(IterationReport report,
+                   start_->Iterate(u, start_cfl, nullptr));
+  ++start_iterations_;
+  const bool large = CountLargeChanges(block_, residual_.gas(), before_, u,
+                                       options_.line.max_relative_change) > 0;
+  // Quiet only at the start's full CFL: under the ramp's first, small CFLs
+  // no cell moves far even where a shock has yet to form.
+  quiet_ = large || start_cfl < NewtonKrylovOptions::kStartCfl ? 0 : quiet_ + 1;
+  last_cfl_ = start_cfl;
+  last_was_newton_ = false;
+  if (quiet_ >= NewtonKrylovOptions::kQuietIterations ||
+      (target_residual_ > 0.0 && start_iterations_ >= iterations_left_)) {
+    // Newton from the next iteration, its evolution measured from there.
+    starting_ = false;
+    start_.reset();
+    std::vector<double>().swap(before_);
+    BeginStep();
+  }
   return report;
 }
 

@@ -1,6 +1,8 @@
 #ifndef DYNDERIV_SOLVER_TIME_NEWTON_KRYLOV_SOLVER_H_
 #define DYNDERIV_SOLVER_TIME_NEWTON_KRYLOV_SOLVER_H_
 
+#include <cmath>
+#include <memory>
 #include <vector>
 
 #include "absl/status/statusor.h"
@@ -8,6 +10,7 @@
 #include "solver/time/fgmres.h"
 #include "solver/time/line_implicit_solver.h"
 #include "solver/time/line_relaxation.h"
+#include "solver/time/lu_sgs.h"
 #include "solver/time/pseudo_time_solver.h"
 #include "solver/time/time_terms.h"
 
@@ -27,8 +30,17 @@ struct NewtonKrylovOptions {
   double cfl_growth = 0.0;
   double cfl_max = 0.0;
   // The Newton iteration's linear solve stops at this fraction of the
-  // residual (an inexact Newton method).
+  // residual (an inexact Newton method). Where the residual has not halved
+  // in kStallWindow Newton iterations, the solve tightens tenfold,
+  // down to kTightestTolerance, for the rest of the step (steady: of the
+  // solve): a tolerance on the global norm can be met while a few cells
+  // are left as they were (docs/inner_solver.md).
+  // REQUIRES: linear_tolerance >= kTightestTolerance.
   double linear_tolerance = 0.0;
+  static constexpr int kStallWindow = 20;
+  static constexpr double kTightestTolerance = 1e-3;
+  static constexpr double kStartCfl = 5.0;
+  static constexpr int kQuietIterations = 10;
   // numerics.newton_switch: each physical step (and a steady solve) runs
   // line-implicit iterations while at their rate over the last three they
   // would reach the goal (SetGoal) in the iterations left, and while they
@@ -42,6 +54,19 @@ struct NewtonKrylovOptions {
   LineRelaxationOptions line;
 };
 
+// Where Newton runs from the first iteration (newton_switch 0, the RANS
+// default), a steady solve begins with scalar LU-SGS (lu_sgs.h, no update
+// limit) at a CFL of at most kStartCfl, until it has run kQuietIterations
+// at that CFL without changing any cell's density or pressure by more than
+// the update limit (the shocks have formed and stand), or for half the
+// solve's iterations. From a uniform start Newton's steps are held by the
+// update limit where a shock must travel: on the blunt cone's y⁺ 1 nose
+// RANS Newton lost positivity within 230–330 iterations; with the start it
+// converges, and the other RANS cases measured converge as before in less
+// time, LU-SGS's iterations being cheap. Where line iterations come first
+// they take the start (the laminar plates, started so, stalled below 4.5
+// of 5 orders in 400 iterations; docs/inner_solver.md).
+//
 // Jacobian-free Newton–Krylov (Knoll & Keyes, J. Comput. Phys. 193, 2004)
 // in pseudo time, after line-implicit iterations while those converge well
 // (SU2's Newton–Krylov also starts from its approximate-Jacobian iterations:
@@ -79,6 +104,9 @@ class NewtonKrylovSolver : public PseudoTimeSolver {
     newton_iterations_ = 0;
     slow_newton_ = 0;
     reverted_ = false;
+    linear_tolerance_ = options_.linear_tolerance;
+    lowest_residual_ = INFINITY;
+    since_lowest_ = 0;
   }
   // The switch also comes when the line-implicit iterations, at their rate
   // over the last three, would not reach the target in the iterations left.
@@ -88,18 +116,24 @@ class NewtonKrylovSolver : public PseudoTimeSolver {
   }
   absl::StatusOr<double> ResidualNorm(
       std::vector<double>& u, const PhysicalTimeTerms* physical) override {
+    if (start_) return start_->ResidualNorm(u, physical);
     if (!newton_) return line_.ResidualNorm(u, physical);
     return EvaluateDualTimeResidual(residual_, physical, u, r_);
   }
   const std::vector<double>& residual() const override {
+    if (start_) return start_->residual();
     return newton_ ? r_ : line_.residual();
   }
 
   // The CFL of the last iteration, after the growth.
   double last_cfl() const override { return last_cfl_; }
   // Whether the last iteration was a Newton iteration (not a line-implicit
-  // one).
+  // or a steady start's one).
   bool last_was_newton() const { return last_was_newton_; }
+  // Whether the last iteration was the steady start's LU-SGS.
+  bool last_was_start() const { return last_was_start_; }
+  // The linear tolerance the next Newton iteration solves to.
+  double linear_tolerance() const { return linear_tolerance_; }
   // Bytes held: the preconditioner, the Krylov vectors and the scratch.
   size_t MemoryBytes() const;
 
@@ -110,6 +144,9 @@ class NewtonKrylovSolver : public PseudoTimeSolver {
   void Scatter(const std::vector<double>& compact, std::vector<double>& stored,
                bool times_volume) const;
   void ApplyJacobian(const std::vector<double>& v, std::vector<double>& out);
+  // An iteration of the steady start's LU-SGS.
+  absl::StatusOr<IterationReport> StartIterate(std::vector<double>& u,
+                                               double cfl);
   // The rest of the step (of a steady solve: the rest of it) in line
   // iterations.
   void RevertToLineIterations();
@@ -143,6 +180,7 @@ class NewtonKrylovSolver : public PseudoTimeSolver {
   double factored_cfl_ = 0.0;
   bool newton_ = false;  // this step has switched to Newton
   bool last_was_newton_ = false;
+  bool last_was_start_ = false;
   std::vector<double> recent_;    // the step's line-implicit residuals
   double target_residual_ = 0.0;  // 0: no goal told
   int iterations_left_ = 0;
@@ -154,6 +192,19 @@ class NewtonKrylovSolver : public PseudoTimeSolver {
   int newton_iterations_ = 0;
   int slow_newton_ = 0;
   bool reverted_ = false;
+  // This step's linear tolerance, the Newton residual last halved to and
+  // the Newton iterations since.
+  double linear_tolerance_ = 0.0;
+  double lowest_residual_ = INFINITY;
+  int since_lowest_ = 0;
+  // The steady start: whether it is still to come or running, its solver
+  // (while it runs), the state before its iteration, its iterations and
+  // the quiet ones running.
+  bool starting_ = false;
+  std::unique_ptr<LuSgsSolver> start_;
+  std::vector<double> before_;
+  int start_iterations_ = 0;
+  int quiet_ = 0;
 };
 
 }  // namespace dynderiv::time

@@ -117,6 +117,30 @@ int64_t ApplyLimitedUpdate(const flow::FlowBlock& block,
   return limited;
 }
 
+int64_t CountLargeChanges(const flow::FlowBlock& block,
+                          const flow::IdealGas& gas,
+                          const std::vector<double>& before,
+                          const std::vector<double>& after, double limit) {
+  const int ci = block.ci(), cj = block.cj(), ck = block.ck();
+  int64_t large = 0;
+#pragma omp parallel for schedule(dynamic) reduction(+ : large)
+  for (int k = 0; k < ck; ++k) {
+    for (int j = 0; j < cj; ++j) {
+      for (int i = 0; i < ci; ++i) {
+        const int64_t c = block.Cell(i, j, k);
+        const double* q0 = before.data() + kVars * c;
+        const double* q1 = after.data() + kVars * c;
+        const double p0 = gas.Pressure(q0);
+        if (std::abs(q1[0] - q0[0]) > limit * q0[0] ||
+            std::abs(gas.Pressure(q1) - p0) > limit * p0) {
+          ++large;
+        }
+      }
+    }
+  }
+  return large;
+}
+
 absl::StatusOr<double> EvaluateDualTimeResidual(
     flow::ResidualEvaluator& residual, const PhysicalTimeTerms* physical,
     std::vector<double>& u, std::vector<double>& r) {

@@ -46,6 +46,15 @@ int64_t ApplyLimitedUpdate(const flow::FlowBlock& block,
                            const std::vector<double>& du, double limit,
                            std::vector<double>& u);
 
+// The interior cells whose density or pressure differs between `before`
+// and `after` by more than `limit` (relative to before): those
+// ApplyLimitedUpdate would have held.
+// REQUIRES: both states positive; FlowBlock::Cell indexing.
+int64_t CountLargeChanges(const flow::FlowBlock& block,
+                          const flow::IdealGas& gas,
+                          const std::vector<double>& before,
+                          const std::vector<double>& after, double limit);
+
 // Σλ over the six faces of cell (i, j, k), from the last Evaluate: the
 // cell's local pseudo-time step is Δτ = CFL·V/Σλ.
 inline double SpectralRadiusSum(const flow::ResidualEvaluator& residual, int i,

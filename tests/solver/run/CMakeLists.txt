@@ -53,3 +53,10 @@ target_link_libraries(rans_pitch_test PRIVATE dynderiv_test_support
   GTest::gtest_main dynderiv_options)
 gtest_discover_tests(rans_pitch_test PROPERTIES LABELS verification
   TIMEOUT 900)
+
+# The blunt cone's RANS steady start from the uniform flow.
+add_executable(blunt_cone_rans_start_test blunt_cone_rans_start_test.cc)
+target_link_libraries(blunt_cone_rans_start_test PRIVATE dynderiv_test_support
+  GTest::gtest_main dynderiv_options)
+gtest_discover_tests(blunt_cone_rans_start_test PROPERTIES LABELS verification
+  TIMEOUT 900)

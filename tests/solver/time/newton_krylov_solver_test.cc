@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "solver/time/line_implicit_solver.h"
+#include "solver/time/lu_sgs.h"
 #include "solver/time/pseudo_time.h"
 #include "tests/solver/time/time_test_problem.h"
 
@@ -235,6 +236,92 @@ TEST(NewtonKrylovSolverTest, CflGrowsAsTheResidualFalls) {
         << "iteration " << it;
   }
   EXPECT_DOUBLE_EQ(cfl[3], 100.0);  // the cap
+}
+
+// A steady solve's first iterations are LU-SGS's at CFL 5, bit for bit,
+// until kQuietIterations running have moved no cell's density or pressure
+// by more than the update limit; Newton's from then on. (That the start
+// makes a solve converge is shown on the blunt cone,
+// tests/solver/run/blunt_cone_rans_start_test.cc.)
+TEST(NewtonKrylovSolverTest, SteadySolveStartsWithLuSgsUntilNoCellMovesFar) {
+  NewtonKrylovOptions o = Exact();
+  o.cfl_growth = 1.0;
+  o.line.max_relative_change = 0.2;
+  // At rest: a rotating box has no steady state without the looping
+  // flight's source.
+  Problem a(Patches(BlockFace::kKMin), kSmooth);
+  a.block.SetPose(flow::RigidPose());
+  NewtonKrylovSolver solver(a.residual, o);
+  Problem b(Patches(BlockFace::kKMin), kSmooth);
+  b.block.SetPose(flow::RigidPose());
+  LuSgsSolver lu_sgs(b.residual);
+  int start = 0, quiet = 0;
+  std::vector<double> r;
+  for (int it = 0; it < 200 && r.size() < 3; ++it) {
+    const std::vector<double> before = a.u;
+    auto x = solver.Iterate(a.u, 20.0, nullptr);
+    ASSERT_TRUE(x.ok()) << x.status();
+    if (solver.last_was_start()) {
+      ASSERT_TRUE(r.empty()) << "a start iteration after Newton's";
+      ++start;
+      auto y = lu_sgs.Iterate(b.u, NewtonKrylovOptions::kStartCfl, nullptr);
+      ASSERT_TRUE(y.ok());
+      ASSERT_EQ(a.u, b.u) << "iteration " << it;
+      EXPECT_EQ(solver.last_cfl(), NewtonKrylovOptions::kStartCfl);
+      quiet = CountLargeChanges(a.block, a.gas, before, a.u, 0.2) > 0
+                  ? 0
+                  : quiet + 1;
+    } else {
+      ASSERT_TRUE(solver.last_was_newton());
+      r.push_back(x->residual);
+    }
+  }
+  EXPECT_EQ(quiet, NewtonKrylovOptions::kQuietIterations);
+  EXPECT_GE(start, NewtonKrylovOptions::kQuietIterations);
+  EXPECT_EQ(r.size(), 3u);
+}
+
+// Where Newton's residual has not halved in kStallWindow iterations, the
+// linear solve tightens tenfold, down to kTightestTolerance; a new step
+// starts from the case's tolerance again. (A CFL of 0.02 held fixed makes
+// each Newton iteration a small pseudo-time step: a stall by construction.)
+TEST(NewtonKrylovSolverTest, LinearSolveTightensWhereNewtonStalls) {
+  NewtonKrylovOptions o = Exact();
+  o.cfl_growth = 0.0;
+  o.linear_tolerance = 0.1;
+  Problem a(Patches(BlockFace::kKMin), kSmooth);
+  NewtonKrylovSolver solver(a.residual, o);
+  DualTimeStep step(a, 0.2);
+  std::vector<double> r, tolerance;
+  for (int it = 0; it < 70; ++it) {
+    tolerance.push_back(solver.linear_tolerance());
+    auto x = solver.Iterate(a.u, 0.02, &step.terms);
+    ASSERT_TRUE(x.ok()) << x.status();
+    r.push_back(x->residual);
+  }
+  ASSERT_GT(r[20], 0.5 * r[0]) << "not a stall: the test proves nothing";
+  // Replays the rule: the mark is the last residual that halved the one
+  // before it.
+  double mark = INFINITY, expected = 0.1;
+  int since = 0, tightened = 0;
+  for (size_t n = 0; n < r.size(); ++n) {
+    EXPECT_DOUBLE_EQ(tolerance[n], expected) << "iteration " << n;
+    if (r[n] < 0.5 * mark) {
+      mark = r[n];
+      since = 0;
+    } else if (++since >= NewtonKrylovOptions::kStallWindow &&
+               expected > NewtonKrylovOptions::kTightestTolerance) {
+      expected =
+          std::max(NewtonKrylovOptions::kTightestTolerance, 0.1 * expected);
+      since = 0;
+      ++tightened;
+    }
+  }
+  EXPECT_GE(tightened, 2);
+  EXPECT_DOUBLE_EQ(solver.linear_tolerance(),
+                   NewtonKrylovOptions::kTightestTolerance);
+  solver.BeginStep();
+  EXPECT_DOUBLE_EQ(solver.linear_tolerance(), 0.1);
 }
 
 }  // namespace

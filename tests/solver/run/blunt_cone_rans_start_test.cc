@@ -1,0 +1,65 @@
+// The blunt cone's RANS steady start (Mach 4, Re_D 7.4e5, y⁺ 1 wall) from
+// the uniform flow on the defaults: the bow shock has to stand off the nose
+// through cells whose state changes twentyfold. Before the steady solve
+// began with LU-SGS (newton_krylov_solver.h) Newton–Krylov lost positivity
+// at iteration 324 on this grid. Checked against modified Newtonian theory
+// (the normal force of a blunt cone at Mach 4 is a pressure force, which
+// Newtonian theory gets within a few per cent) and a laminar-or-turbulent
+// friction drag of a plausible size.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "solver/spec/case_file.h"
+#include "solver/spec/resolved_case.h"
+#include "tests/support/resolve_for_test.h"
+
+namespace dynderiv::run {
+namespace {
+
+constexpr char kCase[] = R"({"name": "blunt cone RANS steady start",
+    "geometry": {"blunt_cone": {"half_angle_deg": 10, "nose_radius": 0.15,
+                                "base_radius": 0.5}},
+    "grid": {"axial": 32, "circumferential": 4, "normal": 36,
+             "half_body": true, "target_y_plus": 1, "growth_limit": 1.3},
+    "flow": {"mach": 4, "model": "RANS_SA", "reynolds": 7.4e5,
+             "temperature_k": 216.65, "alpha_deg": 5},
+    "reference": {"moment_center": {"x": 1}},
+    "numerics": {"steady_max_iterations": 800}})";
+
+TEST(BluntConeRansStartTest, ConvergesFromTheUniformFlowOnTheDefaults) {
+  auto spec = spec::ParseCaseJson(kCase, "test case");
+  ASSERT_TRUE(spec.ok()) << spec.status();
+  auto resolved = spec::ResolveCase(*spec, spec::ResolveOptions());
+  ASSERT_TRUE(resolved.ok()) << resolved.status();
+  auto result = RunCase(resolved->flow, resolved->plan, run::RunControls());
+  ASSERT_TRUE(result.ok()) << result.status();
+  EXPECT_TRUE(result->converged);
+  EXPECT_EQ(result->unconverged_solves, 0);
+  ASSERT_TRUE(result->y_plus.has_value());
+  EXPECT_LT(result->y_plus->max, 1.0);
+
+  double newtonian_cn_alpha = 0.0;
+  for (const auto& e : resolved->estimates) {
+    if (e.theory != "newtonian") continue;
+    for (const auto& d : e.derivatives) {
+      if (d.name == "CN_alpha") newtonian_cn_alpha = d.value;
+    }
+  }
+  ASSERT_GT(newtonian_cn_alpha, 0.0);
+  const double alpha = 5.0 * std::numbers::pi / 180.0;
+  // Measured 0.1467 against Newtonian's 0.1450.
+  EXPECT_NEAR(result->coefficients.CN, newtonian_cn_alpha * alpha,
+              0.05 * newtonian_cn_alpha * alpha);
+  // The friction's axial force, of the size a flat plate of the body's
+  // wetted area (4.1 of the 0.785 reference area, Re_L 1.5e6) gives:
+  // 0.005 laminar to 0.018 turbulent, incompressible (Blasius, Prandtl's
+  // 0.074·Re^−1/5; Mach 4 lowers both). Measured 0.0104 of the 0.138 total.
+  ASSERT_TRUE(result->viscous_coefficients.has_value());
+  EXPECT_GT(result->viscous_coefficients->CA, 0.003);
+  EXPECT_LT(result->viscous_coefficients->CA, 0.02);
+}
+
+}  // namespace
+}  // namespace dynderiv::run
