@@ -69,7 +69,8 @@ void CheckInnerSolver(const v1::NumericsSpec& n, FlowSetup* s,
     // A solver constant: each Newton iteration's linear solve stops at a
     // tenth of its residual (Eisenstat–Walker's η ≤ 0.1 regime); tighter
     // solves cost Krylov vectors without making the Newton iterations
-    // fewer while the pseudo-time term is still large.
+    // fewer while the pseudo-time term is still large. (Where Newton
+    // stalls the solver tightens it itself: newton_krylov_solver.h.)
     nk.linear_tolerance = 0.1;
   } else {
     violations.Add("numerics.inner_solver",
