@@ -115,6 +115,14 @@ void BM_InnerIteration(benchmark::State& state) {
   const double after = ResidentBytes();
   omp_set_num_threads(int(state.range(1)));
   const int64_t cells = solver->block->CellCount();
+  if (state.range(2) == 3) {
+    // Past the steady start's LU-SGS iterations (newton_krylov_solver.h),
+    // the only ones with no Krylov vectors: the rows time Newton's.
+    for (int it = 0; it < 200; ++it) {
+      auto report = solver->relaxation->Iterate(solver->u, 5.0, nullptr);
+      if (!report.ok() || report->linear_iterations > 0) break;
+    }
+  }
   double krylov = 0.0;
   for (auto _ : state) {
     auto report = solver->relaxation->Iterate(solver->u, 5.0, nullptr);
