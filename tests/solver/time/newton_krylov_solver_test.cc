@@ -300,8 +300,8 @@ TEST(NewtonKrylovSolverTest, LinearSolveTightensWhereNewtonStalls) {
     r.push_back(x->residual);
   }
   ASSERT_GT(r[20], 0.5 * r[0]) << "not a stall: the test proves nothing";
-  // Replays the rule: the mark is the last residual that halved the one
-  // before it.
+  // Replays the rule: the mark moves to the first residual below half of
+  // it, and 20 iterations without one tighten the solve.
   double mark = INFINITY, expected = 0.1;
   int since = 0, tightened = 0;
   for (size_t n = 0; n < r.size(); ++n) {
