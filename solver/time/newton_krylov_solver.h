@@ -62,8 +62,10 @@ struct NewtonKrylovOptions {
 // solve's iterations. From a uniform start Newton's steps are held by the
 // update limit where a shock must travel: on the blunt cone's y⁺ 1 nose
 // RANS Newton lost positivity within 230–330 iterations; with the start it
-// converges, and the other RANS cases measured converge as before in less
-// time, LU-SGS's iterations being cheap. Where line iterations come first
+// converged on two grids at α 5° (not yet with the body pitched 5° for a
+// free vibration, where ν̃'s residual wanders: docs/viscous_flow.md), and
+// the other RANS cases measured converge as before in less time, LU-SGS's
+// iterations being cheap. Where line iterations come first
 // they take the start (the laminar plates, started so, stalled below 4.5
 // of 5 orders in 400 iterations; docs/inner_solver.md).
 //
