@@ -219,15 +219,15 @@ absl::StatusOr<IterationReport> NewtonKrylovSolver::NewtonIterate(
     }
   }
   last_residual_ = report.residual;
-  if (report.residual < 0.5 * lowest_residual_) {
-    lowest_residual_ = report.residual;
-    since_lowest_ = 0;
-  } else if (++since_lowest_ >= NewtonKrylovOptions::kStallWindow &&
+  if (report.residual < 0.5 * stall_mark_) {
+    stall_mark_ = report.residual;
+    since_mark_ = 0;
+  } else if (++since_mark_ >= NewtonKrylovOptions::kStallWindow &&
              linear_tolerance_ > NewtonKrylovOptions::kTightestTolerance) {
     // Stalled: a tenth of the tolerance, and another window to show it.
     linear_tolerance_ = std::max(NewtonKrylovOptions::kTightestTolerance,
                                  0.1 * linear_tolerance_);
-    since_lowest_ = 0;
+    since_mark_ = 0;
   }
   double grown = cfl;
   if (options_.cfl_growth > 0.0 && report.residual > 0.0) {

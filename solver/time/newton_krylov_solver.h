@@ -107,8 +107,8 @@ class NewtonKrylovSolver : public PseudoTimeSolver {
     slow_newton_ = 0;
     reverted_ = false;
     linear_tolerance_ = options_.linear_tolerance;
-    lowest_residual_ = INFINITY;
-    since_lowest_ = 0;
+    stall_mark_ = INFINITY;
+    since_mark_ = 0;
   }
   // The switch also comes when the line-implicit iterations, at their rate
   // over the last three, would not reach the target in the iterations left.
@@ -194,11 +194,12 @@ class NewtonKrylovSolver : public PseudoTimeSolver {
   int newton_iterations_ = 0;
   int slow_newton_ = 0;
   bool reverted_ = false;
-  // This step's linear tolerance, the Newton residual last halved to and
-  // the Newton iterations since.
+  // This step's linear tolerance, the stall test's mark (the first Newton
+  // residual below half the mark before it) and the Newton iterations
+  // since.
   double linear_tolerance_ = 0.0;
-  double lowest_residual_ = INFINITY;
-  int since_lowest_ = 0;
+  double stall_mark_ = INFINITY;
+  int since_mark_ = 0;
   // The steady start: whether it is still to come or running, its solver
   // (while it runs), the state before its iteration, its iterations and
   // the quiet ones running.
