@@ -4,7 +4,8 @@ set(DYNDERIV_PROTOS
   ${CMAKE_CURRENT_SOURCE_DIR}/dynderiv/v1/case.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/dynderiv/v1/field_violation.proto
   ${CMAKE_CURRENT_SOURCE_DIR}/dynderiv/v1/wire_compat.proto
-  ${CMAKE_CURRENT_SOURCE_DIR}/dynderiv/v1/service.proto)
+  ${CMAKE_CURRENT_SOURCE_DIR}/dynderiv/v1/service.proto
+  ${CMAKE_CURRENT_SOURCE_DIR}/dynderiv/v1/worker.proto)
 set(DYNDERIV_PROTO_OUT ${CMAKE_CURRENT_BINARY_DIR}/gen)
 file(MAKE_DIRECTORY ${DYNDERIV_PROTO_OUT})
 
@@ -19,7 +20,8 @@ target_link_libraries(dynderiv_proto PUBLIC protobuf::libprotobuf)
 get_target_property(DYNDERIV_GRPC_CPP_PLUGIN gRPC::grpc_cpp_plugin LOCATION)
 add_library(dynderiv_proto_grpc)
 target_sources(dynderiv_proto_grpc PRIVATE
-  ${CMAKE_CURRENT_SOURCE_DIR}/dynderiv/v1/service.proto)
+  ${CMAKE_CURRENT_SOURCE_DIR}/dynderiv/v1/service.proto
+  ${CMAKE_CURRENT_SOURCE_DIR}/dynderiv/v1/worker.proto)
 protobuf_generate(TARGET dynderiv_proto_grpc LANGUAGE grpc
   GENERATE_EXTENSIONS .grpc.pb.h .grpc.pb.cc
   PLUGIN "protoc-gen-grpc=${DYNDERIV_GRPC_CPP_PLUGIN}"
@@ -35,7 +37,9 @@ set(DYNDERIV_PY_STUBS
   ${DYNDERIV_PY_OUT}/dynderiv/v1/field_violation_pb2.py
   ${DYNDERIV_PY_OUT}/dynderiv/v1/wire_compat_pb2.py
   ${DYNDERIV_PY_OUT}/dynderiv/v1/service_pb2.py
-  ${DYNDERIV_PY_OUT}/dynderiv/v1/service_pb2_grpc.py)
+  ${DYNDERIV_PY_OUT}/dynderiv/v1/service_pb2_grpc.py
+  ${DYNDERIV_PY_OUT}/dynderiv/v1/worker_pb2.py
+  ${DYNDERIV_PY_OUT}/dynderiv/v1/worker_pb2_grpc.py)
 add_custom_command(
   OUTPUT ${DYNDERIV_PY_STUBS}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${DYNDERIV_PY_OUT}/dynderiv/v1

@@ -6,12 +6,15 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 add_library(dynderiv_server
+  case_execution.cc
   case_id.cc
   case_index.cc
   case_queue.cc
+  case_outcome.cc
   case_scheduler.cc
   case_store.cc
   case_validation.cc
+  command_runner.cc
   connection_pool.cc
   daemon.cc
   daemon_config.cc
@@ -26,9 +29,11 @@ add_library(dynderiv_server
   request_checks.cc
   schema.cc
   server_log.cc
+  slurm_client.cc
   spec_hash.cc
   sqlite_db.cc
-  store_recorder.cc
+  run_record.cc
+  run_recorder.cc
   stream_reactors.cc
   token_auth.cc
   validation_pool.cc

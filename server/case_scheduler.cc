@@ -14,6 +14,11 @@ namespace dynderiv::server {
 absl::Status CaseScheduler::Recover() {
   ASSIGN_OR_RETURN(auto stale, cases_.IdsInState(v1::RUNNING));
   for (int64_t id : stale) {
+    if (executor_.Adopt(id)) {
+      LogInfo(FormatCaseId(id),
+              ": was running when the daemon stopped; still runs, followed");
+      continue;
+    }
     RETURN_IF_ERROR(cases_.Transition(id, v1::QUEUED).status());
     LogInfo(FormatCaseId(id),
             ": was running when the daemon stopped; queued to resume");
@@ -131,7 +136,7 @@ absl::StatusOr<v1::Case> CaseScheduler::Cancel(int64_t id,
   if (event) {
     queue_.Remove(id);
     hub_.Notify(id);
-  } else if (!workers_.Cancel(id, absl::StrCat("cancelled by ", who.name))) {
+  } else if (!executor_.Cancel(id, absl::StrCat("cancelled by ", who.name))) {
     // It finished between the two looks.
     auto now = cases_.Get(id);
     if (now.ok() && IsFinished(now->state())) {

@@ -8,13 +8,13 @@
 #include <string>
 
 #include "absl/status/statusor.h"
+#include "server/case_executor.h"
 #include "server/case_queue.h"
 #include "server/case_store.h"
 #include "server/case_validation.h"
 #include "server/event_hub.h"
 #include "server/prepared_cases.h"
 #include "server/validation_pool.h"
-#include "server/worker_pool.h"
 
 namespace dynderiv::server {
 
@@ -53,20 +53,21 @@ struct SchedulerOptions {
 // run the case (PreparedCases).
 class CaseScheduler {
  public:
-  CaseScheduler(CaseStore& cases, CaseQueue& queue, WorkerPool& workers,
+  CaseScheduler(CaseStore& cases, CaseQueue& queue, CaseExecutor& executor,
                 EventHub& hub, PreparedCases& prepared,
                 const SchedulerOptions& options)
       : cases_(cases),
         queue_(queue),
-        workers_(workers),
+        executor_(executor),
         hub_(hub),
         prepared_(prepared),
         limits_(options.limits),
         validation_(options.validation_threads, options.max_validating) {}
 
   // Cases left RUNNING by a daemon that died go back to QUEUED (their
-  // checkpoint lets them continue), and every QUEUED case is queued again
-  // in priority and submission order. Call before the workers start.
+  // checkpoint lets them continue) unless the executor still follows them
+  // (a cluster job), and every QUEUED case is queued again in priority and
+  // submission order. Call before the executor starts.
   absl::Status Recover();
 
   using SubmitDone = std::function<void(absl::StatusOr<SubmitOutcome>)>;
@@ -93,7 +94,7 @@ class CaseScheduler {
  private:
   CaseStore& cases_;
   CaseQueue& queue_;
-  WorkerPool& workers_;
+  CaseExecutor& executor_;
   // The grid-building part of admission, on a validation thread.
   absl::StatusOr<SubmitOutcome> Admit(const SubmitRequest& request,
                                       spec::ResolvedCase checked,

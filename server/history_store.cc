@@ -108,10 +108,17 @@ absl::StatusOr<std::pair<int64_t, int64_t>> HistoryStore::Extent(
 }
 
 absl::Status HistoryStore::ClearResiduals(int64_t case_id) {
+  return TruncateResiduals(case_id, -1);
+}
+
+absl::Status HistoryStore::TruncateResiduals(int64_t case_id,
+                                             int64_t last_iteration) {
   return pool_.Write([&](Database& db) -> absl::Status {
-    ASSIGN_OR_RETURN(auto residuals,
-                     db.Prepare("DELETE FROM residuals WHERE case_id = ?"));
-    residuals->Bind(1, case_id);
+    ASSIGN_OR_RETURN(
+        auto residuals,
+        db.Prepare(
+            "DELETE FROM residuals WHERE case_id = ? AND iteration > ?"));
+    residuals->Bind(1, case_id).Bind(2, last_iteration);
     return residuals->Run();
   });
 }

@@ -35,6 +35,8 @@ class HistoryStore {
   // Drops every sample after `last_step` (-1: all).
   absl::Status Truncate(int64_t case_id, int64_t last_step);
   absl::Status ClearResiduals(int64_t case_id);
+  // Drops every residual after `last_iteration` (-1: all).
+  absl::Status TruncateResiduals(int64_t case_id, int64_t last_iteration);
   // The steps the case has stored: their count and the highest (-1: none).
   absl::StatusOr<std::pair<int64_t, int64_t>> Extent(int64_t case_id);
   absl::Status AppendResiduals(

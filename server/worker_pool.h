@@ -9,6 +9,7 @@
 #include <thread>
 #include <vector>
 
+#include "server/case_executor.h"
 #include "server/case_queue.h"
 #include "server/case_store.h"
 #include "server/case_validation.h"
@@ -42,26 +43,29 @@ struct WorkerOptions {
   std::string solver_version;
 };
 
-// N threads, each taking the next case from the queue and running it
-// through the runner with a StoreRecorder watching. A case that has a
+// The local executor: N threads, each taking the next case from the queue
+// and running it with a RunRecorder into the store watching. A case that has a
 // checkpoint continues from it (after a crash or a drain); the samples the
 // store holds past the checkpoint are replaced by the recomputed ones.
-class WorkerPool {
+class WorkerPool : public CaseExecutor {
  public:
   // A case whose grid was built at submission takes it from `prepared`.
   WorkerPool(CaseQueue& queue, CaseStore& cases, HistoryStore& history,
              EventHub& hub, PreparedCases& prepared, WorkerOptions options);
-  ~WorkerPool();
+  ~WorkerPool() override;
 
-  void Start();
+  // Nothing outlives the daemon here: a stale case resumes from its
+  // checkpoint through the queue.
+  bool Adopt(int64_t /*id*/) override { return false; }
+  void Start() override;
   // Stops a running case at its next step; it ends CANCELLED with
   // `reason`. False when the case is not running here.
-  bool Cancel(int64_t id, const std::string& reason);
+  bool Cancel(int64_t id, const std::string& reason) override;
   // Stops every running case at its next step with a checkpoint and
   // returns it to QUEUED; closes the queue. Join() waits for the workers.
-  void Drain();
-  void Join();
-  size_t running() const;
+  void Drain() override;
+  void Join() override;
+  size_t running() const override;
 
  private:
   struct Running {

@@ -12,8 +12,10 @@
 
 #include "server/case_scheduler.h"
 #include "server/connection_pool.h"
+#include "server/history_store.h"
 #include "server/prepared_cases.h"
 #include "server/validation_pool.h"
+#include "server/worker_pool.h"
 #include "tests/server/server_test_support.h"
 
 namespace dynderiv::server {

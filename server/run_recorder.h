@@ -1,5 +1,5 @@
-#ifndef DYNDERIV_SERVER_STORE_RECORDER_H_
-#define DYNDERIV_SERVER_STORE_RECORDER_H_
+#ifndef DYNDERIV_SERVER_RUN_RECORDER_H_
+#define DYNDERIV_SERVER_RUN_RECORDER_H_
 
 #include <chrono>
 #include <cstdint>
@@ -8,24 +8,23 @@
 
 #include "absl/status/status.h"
 #include "dynderiv/v1/service.pb.h"
-#include "server/case_store.h"
 #include "server/derivative_proto.h"
-#include "server/event_hub.h"
-#include "server/history_store.h"
+#include "server/run_record.h"
 #include "solver/run/cancel_token.h"
 #include "solver/run/run_observer.h"
 
 namespace dynderiv::server {
 
-// The daemon's observer of a run (PyFR's plugin idea): samples and
-// residuals into the store in batches, progress and per-cycle derivatives
-// into the case's event log, watchers woken. Everything up to a
-// checkpoint is in the store before the run goes on past it. A store
-// failure stops the run (through `stop`) and is reported by Finish().
-class StoreRecorder : public run::RunObserver {
+// The observer of a run the daemon keeps (PyFR's plugin idea): samples and
+// residuals in batches, progress and per-cycle derivatives as the case's
+// events, all into a sink (the store, or the daemon seen from a cluster
+// node). Everything up to a checkpoint is in the sink before the run goes
+// on past it. A sink failure stops the run (through `stop`) and is
+// reported by Finish().
+class RunRecorder : public run::RunObserver {
  public:
-  StoreRecorder(int64_t case_id, CaseStore& cases, HistoryStore& history,
-                EventHub& hub, run::CancelToken& stop);
+  RunRecorder(RunRecordSink& sink, run::CancelToken& stop)
+      : sink_(sink), stop_(stop) {}
 
   void OnIteration(int iteration, double residual,
                    const loads::Coefficients& coefficients) override;
@@ -51,10 +50,7 @@ class StoreRecorder : public run::RunObserver {
   void Publish(v1::CaseEvent event);
   void Fail(const absl::Status& s);
 
-  const int64_t case_id_;
-  CaseStore& cases_;
-  HistoryStore& history_;
-  EventHub& hub_;
+  RunRecordSink& sink_;
   run::CancelToken& stop_;
   absl::Status status_;
   std::vector<run::StepSample> samples_;
@@ -69,4 +65,4 @@ class StoreRecorder : public run::RunObserver {
 
 }  // namespace dynderiv::server
 
-#endif  // DYNDERIV_SERVER_STORE_RECORDER_H_
+#endif  // DYNDERIV_SERVER_RUN_RECORDER_H_

@@ -1,4 +1,4 @@
-#include "server/store_recorder.h"
+#include "server/run_recorder.h"
 
 #include <google/protobuf/util/time_util.h>
 
@@ -17,46 +17,39 @@ constexpr auto kProgressInterval = std::chrono::milliseconds(200);
 
 }  // namespace
 
-StoreRecorder::StoreRecorder(int64_t case_id, CaseStore& cases,
-                             HistoryStore& history, EventHub& hub,
-                             run::CancelToken& stop)
-    : case_id_(case_id),
-      cases_(cases),
-      history_(history),
-      hub_(hub),
-      stop_(stop) {}
-
-void StoreRecorder::Fail(const absl::Status& s) {
+void RunRecorder::Fail(const absl::Status& s) {
   if (s.ok() || !status_.ok()) return;
   status_ = s;
   stop_.Cancel();
 }
 
-void StoreRecorder::Publish(v1::CaseEvent event) {
+void RunRecorder::Publish(v1::CaseEvent event) {
   if (!status_.ok()) return;
-  auto logged = cases_.Append(case_id_, std::move(event));
-  if (!logged.ok()) return Fail(logged.status());
-  hub_.Notify(case_id_);
+  RunRecordBatch batch;
+  batch.events.push_back(std::move(event));
+  Fail(sink_.Record(std::move(batch)));
 }
 
-void StoreRecorder::Flush() {
+void RunRecorder::Flush() {
   if (!status_.ok()) return;
-  Fail(history_.Append(case_id_, samples_));
+  RunRecordBatch batch;
+  batch.samples = std::move(samples_);
+  batch.residuals = std::move(residuals_);
   samples_.clear();
-  Fail(history_.AppendResiduals(case_id_, residuals_));
   residuals_.clear();
   last_flush_ = Clock::now();
   if (progress_pending_) {
     v1::CaseEvent event;
     *event.mutable_progress() = progress_;
+    batch.events.push_back(std::move(event));
     progress_pending_ = false;
     last_progress_ = Clock::now();
-    Publish(std::move(event));
   }
+  if (!batch.empty()) Fail(sink_.Record(std::move(batch)));
 }
 
-void StoreRecorder::OnIteration(int iteration, double residual,
-                                const loads::Coefficients& c) {
+void RunRecorder::OnIteration(int iteration, double residual,
+                              const loads::Coefficients& c) {
   // Rotary cases solve twice; the store numbers iterations through.
   residuals_.emplace_back(++residual_count_, residual);
   progress_.set_inner_iterations(iteration);
@@ -71,7 +64,7 @@ void StoreRecorder::OnIteration(int iteration, double residual,
   }
 }
 
-void StoreRecorder::OnStep(const run::StepSample& sample) {
+void RunRecorder::OnStep(const run::StepSample& sample) {
   samples_.push_back(sample);
   for (const char* name :
        {run::channel::kCN, run::channel::kCA, run::channel::kCm,
@@ -94,7 +87,7 @@ void StoreRecorder::OnStep(const run::StepSample& sample) {
     Flush();
 }
 
-void StoreRecorder::OnProgress(const run::RunProgress& p) {
+void RunRecorder::OnProgress(const run::RunProgress& p) {
   progress_.set_step(p.step);
   progress_.set_total_steps(p.max_steps);
   progress_.set_cycle(p.cycle);
@@ -105,8 +98,7 @@ void StoreRecorder::OnProgress(const run::RunProgress& p) {
   if (Clock::now() - last_progress_ > kProgressInterval) Flush();
 }
 
-void StoreRecorder::OnCycle(int /*cycle*/,
-                            const ident::IdentificationResult& r) {
+void RunRecorder::OnCycle(int /*cycle*/, const ident::IdentificationResult& r) {
   Flush();
   v1::CaseEvent event;
   DerivativeContext context = context_;
@@ -116,15 +108,15 @@ void StoreRecorder::OnCycle(int /*cycle*/,
   Publish(std::move(event));
 }
 
-void StoreRecorder::OnCheckpoint(int /*step*/) { Flush(); }
+void RunRecorder::OnCheckpoint(int /*step*/) { Flush(); }
 
-void StoreRecorder::Message(const std::string& text) {
+void RunRecorder::Message(const std::string& text) {
   v1::CaseEvent event;
   event.set_message(text);
   Publish(std::move(event));
 }
 
-absl::Status StoreRecorder::Finish() {
+absl::Status RunRecorder::Finish() {
   Flush();
   return status_;
 }
