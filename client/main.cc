@@ -10,6 +10,7 @@
 #include "client/identify_command.h"
 #include "client/remote_commands.h"
 #include "client/run_command.h"
+#include "client/worker_command.h"
 
 #ifndef DYNDERIV_VERSION
 #define DYNDERIV_VERSION "0.0.0"
@@ -39,6 +40,8 @@ int Run(int argc, char** argv) {
   dynderiv::client::DefaultsFlags defaults;
   CLI::App* defaults_cmd = dynderiv::client::AddDefaultsCommand(app, defaults);
   dynderiv::client::RemoteCommands remote(app);
+  dynderiv::client::WorkerFlags worker;
+  CLI::App* worker_cmd = dynderiv::client::AddWorkerCommand(app, worker);
   dynderiv::client::CompletionFlags completion;
   CLI::App* completion_cmd =
       dynderiv::client::AddCompletionCommand(app, completion);
@@ -68,6 +71,9 @@ int Run(int argc, char** argv) {
   }
   if (run_cmd->parsed()) {
     return dynderiv::client::RunRun(run, std::cout, std::cerr);
+  }
+  if (worker_cmd->parsed()) {
+    return dynderiv::client::RunWorker(worker, std::cerr);
   }
   return 0;
 }

@@ -5,11 +5,23 @@ find_package(OpenSSL REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
-add_library(dynderiv_server
+# dynderiv_case_run: one stored case run and recorded, with no store and
+# no service, for the daemon's worker threads and `dynderiv worker` alike.
+add_library(dynderiv_case_run
   case_execution.cc
   case_id.cc
+  derivative_proto.cc
+  run_recorder.cc
+  server_log.cc)
+target_include_directories(dynderiv_case_run PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dynderiv_case_run
+  PUBLIC dynderiv_solver dynderiv_proto
+  PRIVATE dynderiv_options)
+
+add_library(dynderiv_server
   case_index.cc
   case_queue.cc
+  cluster_job_store.cc
   case_outcome.cc
   case_scheduler.cc
   case_store.cc
@@ -18,31 +30,33 @@ add_library(dynderiv_server
   connection_pool.cc
   daemon.cc
   daemon_config.cc
-  derivative_proto.cc
   derivative_service.cc
   derivative_store.cc
   event_hub.cc
   grpc_status.cc
   history_store.cc
   instance_lock.cc
+  job_time_limit.cc
   prepared_cases.cc
   request_checks.cc
   schema.cc
-  server_log.cc
   slurm_client.cc
+  slurm_executor.cc
   spec_hash.cc
+  store_record_sink.cc
+  stored_history.cc
   sqlite_db.cc
-  run_record.cc
-  run_recorder.cc
   stream_reactors.cc
   token_auth.cc
+  token_digest.cc
   validation_pool.cc
   web_api.cc
   web_report_server.cc
-  worker_pool.cc)
+  worker_pool.cc
+  worker_service.cc)
 target_include_directories(dynderiv_server PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dynderiv_server
-  PUBLIC dynderiv_solver dynderiv_proto_grpc gRPC::grpc++
+  PUBLIC dynderiv_case_run dynderiv_solver dynderiv_proto_grpc gRPC::grpc++
          gRPC::grpc++_reflection SQLite::SQLite3 OpenSSL::Crypto
          PkgConfig::HTTPLIB
          nlohmann_json::nlohmann_json

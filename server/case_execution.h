@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "absl/status/statusor.h"
 #include "dynderiv/v1/service.pb.h"
@@ -31,6 +32,8 @@ struct CaseExecution {
   bool resume = false;
   // The grid built at submission; null: the spec is resolved here.
   std::shared_ptr<spec::ResolvedCase> resolved;
+  // Watch the run beside the recorder.
+  std::vector<run::RunObserver*> observers;
 };
 
 // Runs the case with `recorder` watching and returns its stored result
@@ -40,20 +43,6 @@ struct CaseExecution {
 absl::StatusOr<v1::GetDerivativesResponse> ExecuteCase(
     const CaseExecution& execution, RunRecorder& recorder,
     const run::CancelToken& cancel);
-
-class HistoryStore;
-
-// Before a run of the stored case: true when it continues from the
-// checkpoint at `checkpoint_path` (one of this spec), with the stored
-// history made the checkpoint's (a crash may have come between a
-// checkpoint and the store's copy of its last steps, and the steps after
-// it are computed again); false when it starts over, with the stored
-// history cleared. `notice` says which, for the case's events.
-absl::StatusOr<bool> PrepareStoredHistory(int64_t case_id,
-                                          const std::string& checkpoint_path,
-                                          const v1::CaseSpec& spec,
-                                          HistoryStore& history,
-                                          std::string* notice);
 
 }  // namespace dynderiv::server
 

@@ -10,6 +10,8 @@
 
 #include "absl/strings/str_cat.h"
 #include "server/server_log.h"
+#include "server/slurm_executor.h"
+#include "server/worker_pool.h"
 #include "solver/status/status_macros.h"
 
 #ifndef DYNDERIV_VERSION
@@ -86,12 +88,27 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(
   // allowed, wait for their workers (PreparedCases).
   d->prepared_ =
       std::make_unique<PreparedCases>(8, 4 * config.limits.max_cells);
-  d->workers_ = std::make_unique<WorkerPool>(
-      *d->queue_, *d->cases_, *d->history_, *d->hub_, *d->prepared_, workers);
+  SlurmExecutor* slurm_executor = nullptr;
+  if (config.executor == "slurm") {
+    SlurmOptions slurm = config.slurm;
+    slurm.data_dir = config.data_dir;
+    slurm.limits = config.limits;
+    slurm.solver_version = DYNDERIV_VERSION;
+    d->cluster_jobs_ = std::make_unique<ClusterJobStore>(*d->pool_);
+    d->slurm_ = std::make_unique<SlurmCommands>();
+    auto executor = std::make_unique<SlurmExecutor>(
+        *d->queue_, *d->cases_, *d->history_, *d->cluster_jobs_, *d->hub_,
+        *d->prepared_, *d->slurm_, slurm);
+    slurm_executor = executor.get();
+    d->executor_ = std::move(executor);
+  } else {
+    d->executor_ = std::make_unique<WorkerPool>(
+        *d->queue_, *d->cases_, *d->history_, *d->hub_, *d->prepared_, workers);
+  }
   SchedulerOptions scheduling;
   scheduling.limits = config.limits;
   d->scheduler_ =
-      std::make_unique<CaseScheduler>(*d->cases_, *d->queue_, *d->workers_,
+      std::make_unique<CaseScheduler>(*d->cases_, *d->queue_, *d->executor_,
                                       *d->hub_, *d->prepared_, scheduling);
   RETURN_IF_ERROR(d->scheduler_->Recover());
   d->auth_ = std::make_unique<TokenAuthenticator>(config.tokens);
@@ -131,15 +148,46 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(
     d->web_ = *std::move(started);
     LogInfo("web report on http://", d->web_->address(), "/");
   }
+  if (slurm_executor != nullptr) {
+    // Apart from the user service: the nodes reach this one, and it takes
+    // worker tokens only.
+    d->worker_service_ = std::make_unique<WorkerServiceImpl>(*slurm_executor);
+    grpc::ServerBuilder workers_builder;
+    int worker_port = 0;
+    workers_builder.AddListeningPort(config.slurm.worker_listen, credentials,
+                                     &worker_port);
+    workers_builder.RegisterService(d->worker_service_.get());
+    workers_builder.SetMaxReceiveMessageSize(64 << 20);
+    d->worker_server_ = workers_builder.BuildAndStart();
+    if (d->worker_server_ == nullptr || worker_port == 0) {
+      d->server_->Shutdown();
+      return absl::UnavailableError(
+          absl::StrCat("slurm.worker_listen: cannot listen on ",
+                       config.slurm.worker_listen));
+    }
+    const auto wcolon = config.slurm.worker_listen.rfind(':');
+    d->worker_address_ = absl::StrCat(
+        config.slurm.worker_listen.substr(0, wcolon), ":", worker_port);
+    slurm_executor->SetWorkerAddress(config.slurm.worker_address.empty()
+                                         ? d->worker_address_
+                                         : config.slurm.worker_address);
+    LogInfo("worker service for Slurm jobs on ", d->worker_address_);
+  }
   auto* health = d->server_->GetHealthCheckService();
   health->SetServingStatus(true);
   health->SetServingStatus(kServiceName, true);
-  d->workers_->Start();
+  d->executor_->Start();
   LogInfo("dynderivd ", DYNDERIV_VERSION, " serving dynderiv.v1 on ",
           d->address_, config.tls_cert.empty() ? " (plaintext)" : " (TLS)",
-          ", ", config.workers, " workers x ", workers.threads_per_case,
-          " threads (at most ", workers.max_threads_per_case, " a case, ",
-          cores, " cores), store ", config.db,
+          ", ",
+          slurm_executor != nullptr
+              ? absl::StrCat("cases as Slurm jobs of ",
+                             config.slurm.cpus_per_task, " CPUs")
+              : absl::StrCat(config.workers, " workers x ",
+                             workers.threads_per_case, " threads (at most ",
+                             workers.max_threads_per_case, " a case, ", cores,
+                             " cores)"),
+          ", store ", config.db,
           d->auth_->enabled()
               ? absl::StrCat(", ", config.tokens.size(), " tokens")
               : std::string(", no tokens (anyone on this machine is admin)"));
@@ -154,14 +202,23 @@ void Daemon::Drain() {
   health->SetServingStatus(false);
   health->SetServingStatus(kServiceName, false);
   scheduler_->StartDrain();
-  workers_->Drain();
-  workers_->Join();
+  // Workers on cluster nodes keep running and report to the next start.
+  if (worker_server_ != nullptr) {
+    worker_server_->Shutdown(std::chrono::system_clock::now() +
+                             std::chrono::milliseconds(500));
+    worker_server_->Wait();
+  }
+  executor_->Drain();
+  executor_->Join();
   // Streams still open (watchers) are cut after a grace period.
   server_->Shutdown(std::chrono::system_clock::now() +
                     std::chrono::milliseconds(500));
   server_->Wait();
   if (web_) web_->Stop();
-  LogInfo("drained; every unfinished case is queued for the next start");
+  LogInfo(worker_server_ != nullptr
+              ? "drained; cluster jobs run on and are followed at the next "
+                "start"
+              : "drained; every unfinished case is queued for the next start");
 }
 
 Daemon::~Daemon() {

@@ -7,9 +7,11 @@
 #include <string>
 
 #include "absl/status/statusor.h"
+#include "server/case_executor.h"
 #include "server/case_queue.h"
 #include "server/case_scheduler.h"
 #include "server/case_store.h"
+#include "server/cluster_job_store.h"
 #include "server/connection_pool.h"
 #include "server/daemon_config.h"
 #include "server/derivative_service.h"
@@ -17,16 +19,18 @@
 #include "server/event_hub.h"
 #include "server/history_store.h"
 #include "server/instance_lock.h"
+#include "server/slurm_client.h"
 #include "server/token_auth.h"
 #include "server/web_api.h"
 #include "server/web_report_server.h"
-#include "server/worker_pool.h"
+#include "server/worker_service.h"
 
 namespace dynderiv::server {
 
-// dynderivd assembled: the store, the queue, the workers and the gRPC
-// server (the service, grpc.health.v1, reflection), started from a
-// validated config. Tests and benchmarks run it in process.
+// dynderivd assembled: the store, the queue, the executor (worker threads,
+// or Slurm jobs with their worker service) and the gRPC server (the
+// service, grpc.health.v1, reflection), started from a validated config.
+// Tests and benchmarks run it in process.
 class Daemon {
  public:
   // Opens (migrating) the store, recovers interrupted cases, starts the
@@ -37,6 +41,8 @@ class Daemon {
 
   // The address actually bound (port 0 in the config picks one).
   const std::string& address() const { return address_; }
+  // The worker service's address (executor "slurm"; else "").
+  const std::string& worker_address() const { return worker_address_; }
   // Health NOT_SERVING, no new cases, running cases checkpointed and
   // requeued, then the server stops. Returns when all of it is done.
   void Drain();
@@ -59,7 +65,12 @@ class Daemon {
   std::unique_ptr<EventHub> hub_;
   std::unique_ptr<CaseQueue> queue_;
   std::unique_ptr<PreparedCases> prepared_;
-  std::unique_ptr<WorkerPool> workers_;
+  std::unique_ptr<ClusterJobStore> cluster_jobs_;
+  std::unique_ptr<SlurmClient> slurm_;
+  std::unique_ptr<CaseExecutor> executor_;
+  std::unique_ptr<WorkerServiceImpl> worker_service_;
+  std::unique_ptr<grpc::Server> worker_server_;
+  std::string worker_address_;
   std::unique_ptr<CaseScheduler> scheduler_;
   std::unique_ptr<TokenAuthenticator> auth_;
   std::unique_ptr<DerivativeServiceImpl> service_;

@@ -113,7 +113,7 @@ absl::StatusOr<DaemonConfig> LoadDaemonConfig(const std::string& path) {
   r.Keys(doc, "",
          {"listen", "http", "web_root", "chart_js", "reference_dir", "db",
           "data_dir", "workers", "threads_per_case", "allow_remote",
-          "log_level", "tls", "tokens", "limits"});
+          "log_level", "tls", "tokens", "limits", "executor", "slurm"});
   r.String(doc, "", "listen", c.listen);
   r.String(doc, "", "http", c.http);
   r.String(doc, "", "web_root", c.web_root);
@@ -125,6 +125,58 @@ absl::StatusOr<DaemonConfig> LoadDaemonConfig(const std::string& path) {
   r.Number(doc, "", "threads_per_case", c.threads_per_case);
   r.Bool(doc, "", "allow_remote", c.allow_remote);
   r.String(doc, "", "log_level", c.log_level);
+  r.String(doc, "", "executor", c.executor);
+  if (doc.is_object() && doc.contains("slurm")) {
+    const json& sl = doc["slurm"];
+    SlurmOptions& o = c.slurm;
+    r.Keys(sl, "slurm",
+           {"partition", "account", "qos", "sbatch_args", "cpus_per_task",
+            "time_limit", "retry_limit", "requeue_on_external_cancel",
+            "poll_interval_s", "max_jobs", "worker_command", "worker_listen",
+            "worker_address", "report_grace_s"});
+    r.String(sl, "slurm", "partition", o.partition);
+    r.String(sl, "slurm", "account", o.account);
+    r.String(sl, "slurm", "qos", o.qos);
+    if (r.status().ok() && sl.contains("sbatch_args")) {
+      const json& a = sl["sbatch_args"];
+      if (!a.is_array()) r.Fail("slurm.sbatch_args", "must be an array");
+      for (size_t i = 0; r.status().ok() && i < a.size(); ++i) {
+        if (!a[i].is_string()) {
+          r.Fail(absl::StrCat("slurm.sbatch_args[", i, "]"),
+                 "must be a string");
+        } else {
+          o.extra_sbatch_args.push_back(a[i].get<std::string>());
+        }
+      }
+    }
+    r.Number(sl, "slurm", "cpus_per_task", o.cpus_per_task);
+    r.Number(sl, "slurm", "retry_limit", o.retry_limit);
+    r.Bool(sl, "slurm", "requeue_on_external_cancel",
+           o.requeue_on_external_cancel);
+    double poll_s = o.poll_interval.count() / 1000.0;
+    r.Number(sl, "slurm", "poll_interval_s", poll_s);
+    o.poll_interval = std::chrono::milliseconds(
+        static_cast<int64_t>(std::max(0.0, poll_s) * 1000.0));
+    r.Number(sl, "slurm", "max_jobs", o.max_jobs);
+    r.String(sl, "slurm", "worker_command", o.worker_command);
+    r.String(sl, "slurm", "worker_listen", o.worker_listen);
+    r.String(sl, "slurm", "worker_address", o.worker_address);
+    int64_t grace_s = o.report_grace.count();
+    r.Number(sl, "slurm", "report_grace_s", grace_s);
+    o.report_grace = std::chrono::seconds(grace_s);
+    if (r.status().ok() && sl.contains("time_limit")) {
+      const json& t = sl["time_limit"];
+      const std::string where = "slurm.time_limit";
+      r.Keys(t, where,
+             {"min_minutes", "max_minutes", "seconds_per_cell_iteration",
+              "safety_factor"});
+      r.Number(t, where, "min_minutes", o.time_limit.min_minutes);
+      r.Number(t, where, "max_minutes", o.time_limit.max_minutes);
+      r.Number(t, where, "seconds_per_cell_iteration",
+               o.time_limit.seconds_per_cell_iteration);
+      r.Number(t, where, "safety_factor", o.time_limit.safety_factor);
+    }
+  }
   if (doc.is_object() && doc.contains("tls")) {
     r.Keys(doc["tls"], "tls", {"cert", "key"});
     r.String(doc["tls"], "tls", "cert", c.tls_cert);
@@ -191,6 +243,67 @@ bool IsLoopbackAddress(const std::string& address) {
   return host == "localhost" || host == "::1" || absl::StartsWith(host, "127.");
 }
 
+namespace {
+
+absl::Status ValidateSlurmOptions(const DaemonConfig& c) {
+  auto invalid = [](auto... parts) {
+    return absl::InvalidArgumentError(absl::StrCat("slurm.", parts...));
+  };
+  const SlurmOptions& o = c.slurm;
+  if (o.cpus_per_task < 1 || o.cpus_per_task > 256) {
+    return invalid("cpus_per_task = ", o.cpus_per_task, " is outside [1, 256]");
+  }
+  if (o.retry_limit < 0 || o.retry_limit > 100) {
+    return invalid("retry_limit = ", o.retry_limit, " is outside [0, 100]");
+  }
+  if (o.poll_interval < std::chrono::milliseconds(100) ||
+      o.poll_interval > std::chrono::hours(1)) {
+    return invalid("poll_interval_s = ", o.poll_interval.count() / 1000.0,
+                   " is outside [0.1, 3600]");
+  }
+  if (o.max_jobs < 1 || o.max_jobs > 100000) {
+    return invalid("max_jobs = ", o.max_jobs, " is outside [1, 100000]");
+  }
+  if (o.report_grace < std::chrono::seconds(1) ||
+      o.report_grace > std::chrono::hours(24)) {
+    return invalid("report_grace_s = ", o.report_grace.count(),
+                   " is outside [1, 86400]");
+  }
+  const TimeLimitPolicy& t = o.time_limit;
+  if (t.min_minutes < 1 || t.max_minutes < t.min_minutes ||
+      t.max_minutes > 525600) {
+    return invalid("time_limit: min_minutes = ", t.min_minutes,
+                   " and max_minutes = ", t.max_minutes,
+                   " must satisfy 1 <= min_minutes <= max_minutes <= 525600");
+  }
+  if (!(t.seconds_per_cell_iteration > 0) || t.seconds_per_cell_iteration > 1) {
+    return invalid("time_limit.seconds_per_cell_iteration = ",
+                   t.seconds_per_cell_iteration, " is outside (0, 1]");
+  }
+  if (!(t.safety_factor >= 1) || t.safety_factor > 100) {
+    return invalid("time_limit.safety_factor = ", t.safety_factor,
+                   " is outside [1, 100]");
+  }
+  if (o.worker_command.empty()) {
+    return invalid("worker_command must name the dynderiv CLI on the nodes");
+  }
+  if (o.worker_listen.empty()) {
+    return invalid("worker_listen must name an address");
+  }
+  if (!IsLoopbackAddress(o.worker_listen) && !c.allow_remote) {
+    return invalid("worker_listen = ", o.worker_listen,
+                   " is not loopback; pass --allow-remote (or "
+                   "\"allow_remote\": true) to let cluster nodes reach it");
+  }
+  if (c.data_dir.empty()) {
+    return absl::InvalidArgumentError(
+        "data_dir must name the directory shared with the cluster nodes");
+  }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
 absl::Status ValidateDaemonConfig(const DaemonConfig& c) {
   auto invalid = [](auto... parts) {
     return absl::InvalidArgumentError(absl::StrCat(parts...));
@@ -240,6 +353,11 @@ absl::Status ValidateDaemonConfig(const DaemonConfig& c) {
     }
   }
   if (c.listen.empty()) return invalid("listen must name an address");
+  if (c.executor != "local" && c.executor != "slurm") {
+    return invalid("executor = \"", c.executor.substr(0, 32),
+                   "\" is not one of local, slurm");
+  }
+  if (c.executor == "slurm") RETURN_IF_ERROR(ValidateSlurmOptions(c));
   for (size_t i = 0; i < c.tokens.size(); ++i) {
     for (size_t j = 0; j < i; ++j) {
       if (c.tokens[i].token == c.tokens[j].token) {

@@ -7,6 +7,7 @@
 
 #include "absl/status/statusor.h"
 #include "server/case_validation.h"
+#include "server/slurm_options.h"
 
 namespace dynderiv::server {
 
@@ -40,6 +41,10 @@ struct DaemonConfig {
   size_t max_queue = 1000;
   CaseLimits limits;
   int64_t max_request_bytes = 4 << 20;
+  // Where cases run: "local" (worker threads) or "slurm" (batch jobs on a
+  // cluster, with `slurm`'s settings).
+  std::string executor = "local";
+  SlurmOptions slurm;
 };
 
 // Reads the JSON file over the defaults. INVALID_ARGUMENT naming the file

@@ -281,6 +281,20 @@ ALTER TABLE cases ADD COLUMN flow_model INTEGER NOT NULL DEFAULT 1;
     // 8: Newton–Krylov's RANS defaults (issue 15): stored RANS cases ran
     // the Euler ones.
     {nullptr, &PinEulerNewtonOnStoredRansSpecs},
+    // 9: the cluster job of each case the Slurm executor runs (issue 19),
+    // so a restarted daemon follows the jobs instead of starting them
+    // again. A worker token is kept as its SHA-256 digest only.
+    {R"sql(
+CREATE TABLE cluster_jobs (
+  case_id INTEGER PRIMARY KEY REFERENCES cases (id) ON DELETE CASCADE,
+  job_id TEXT NOT NULL,
+  attempt INTEGER NOT NULL,
+  token_digest BLOB NOT NULL,
+  report_sequence INTEGER NOT NULL DEFAULT 0,
+  interrupted_at_step INTEGER NOT NULL DEFAULT -1
+);
+)sql",
+     nullptr},
 };
 
 constexpr int kMigrationCount = sizeof(kMigrations) / sizeof(kMigrations[0]);

@@ -1,28 +1,16 @@
 #include "server/token_auth.h"
 
-#include <openssl/crypto.h>
-#include <openssl/evp.h>
-
 #include "absl/strings/ascii.h"
 #include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/strip.h"
+#include "server/token_digest.h"
 
 namespace dynderiv::server {
-namespace {
-
-std::string Digest(absl::string_view text) {
-  unsigned char digest[EVP_MAX_MD_SIZE];
-  unsigned int length = 0;
-  EVP_Digest(text.data(), text.size(), digest, &length, EVP_sha256(), nullptr);
-  return std::string(reinterpret_cast<const char*>(digest), length);
-}
-
-}  // namespace
 
 TokenAuthenticator::TokenAuthenticator(const std::vector<TokenEntry>& tokens) {
   for (const TokenEntry& t : tokens) {
-    entries_.push_back({Digest(t.token), {t.name, t.role}});
+    entries_.push_back({TokenDigest(t.token), {t.name, t.role}});
   }
 }
 
@@ -43,11 +31,11 @@ absl::StatusOr<Principal> TokenAuthenticator::Authorize(
         "the authorization metadata must read \"Bearer <token>\"");
   }
   token = absl::StripAsciiWhitespace(token);
-  const std::string digest = Digest(token);
+  const std::string digest = TokenDigest(token);
   const Principal* found = nullptr;
   // Every entry is compared, so the time taken says nothing of which.
   for (const Entry& e : entries_) {
-    if (CRYPTO_memcmp(e.digest.data(), digest.data(), digest.size()) == 0) {
+    if (SameDigest(e.digest, digest)) {
       found = &e.principal;
     }
   }

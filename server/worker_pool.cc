@@ -15,6 +15,8 @@
 #include "server/run_record.h"
 #include "server/run_recorder.h"
 #include "server/server_log.h"
+#include "server/store_record_sink.h"
+#include "server/stored_history.h"
 #include "solver/spec/canonical_spec.h"
 #include "solver/status/status_macros.h"
 

@@ -1,8 +1,5 @@
-#include "server/run_record.h"
+#include "server/store_record_sink.h"
 
-#include "server/case_store.h"
-#include "server/event_hub.h"
-#include "server/history_store.h"
 #include "solver/status/status_macros.h"
 
 namespace dynderiv::server {
