@@ -24,6 +24,9 @@ packages=(
   zsh
   # TLS certificates for the daemon tests
   openssl
+  # the Slurm executor's tests: a one-node cluster on loopback
+  # (deploy/slurm/cluster.sh)
+  munge slurmctld slurmd slurm-client
   # the web report: Chart.js, and Chromium for its browser tests
   libjs-chart.js chromium
 )

@@ -11,6 +11,8 @@ preset="${DYNDERIV_PRESET:-ci}"
 jobs="$(nproc)"
 cmake --preset "$preset"
 cmake --build --preset "$preset" -j "$jobs"
+# install-deps put Slurm here: its e2e test must run, not skip.
+export DYNDERIV_REQUIRE_SLURM=1
 # ctest already runs one test per core; OpenMP threads inside each would
 # only oversubscribe them. (The thread-independence test sets its own.)
 OMP_NUM_THREADS=1 ctest --preset "$preset" -j "$jobs"

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "absl/strings/match.h"
 #include "absl/strings/str_cat.h"
 #include "server/server_log.h"
 #include "server/slurm_executor.h"
@@ -172,6 +173,12 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(
                                          ? d->worker_address_
                                          : config.slurm.worker_address);
     LogInfo("worker service for Slurm jobs on ", d->worker_address_);
+    if (config.slurm.worker_address.empty() &&
+        absl::EndsWith(config.slurm.worker_listen, ":0")) {
+      LogWarning("slurm.worker_listen ", config.slurm.worker_listen,
+                 " picks a new port at every start: jobs running across a "
+                 "restart will not reach the daemon; give a fixed port");
+    }
   }
   auto* health = d->server_->GetHealthCheckService();
   health->SetServingStatus(true);

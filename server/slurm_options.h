@@ -39,8 +39,10 @@ struct SlurmOptions {
   std::string worker_address;
   // How long a worker goes on trying to reach a daemon that is away.
   std::chrono::seconds report_grace = std::chrono::minutes(30);
-  // Where the worker service listens (apart from the user service).
-  std::string worker_listen = "127.0.0.1:0";
+  // Where the worker service listens (apart from the user service). Keep
+  // it fixed: running jobs hold the address, and reach a restarted daemon
+  // only at the same one (port 0 picks a new port at every start).
+  std::string worker_listen = "127.0.0.1:50052";
 
   // Set by the daemon, not the config: the data directory shared with the
   // nodes (data_dir/cases/<id>/ holds the job's script, token, output and

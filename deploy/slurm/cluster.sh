@@ -36,7 +36,16 @@ if [[ "$cmd" == down ]]; then
   [[ -d "$dir" ]] || exit 0
   export SLURM_CONF="$dir/slurm.conf"
   if [[ -f "$SLURM_CONF" ]] && command -v scancel >/dev/null; then
+    # The jobs end first (SIGTERM, then SIGKILL after KillWait), while
+    # slurmd is there to deliver the signals; a step left behind by a
+    # stopped slurmd would run on with nothing to stop it.
     scancel --full --quiet --user="$(id -un)" 2>/dev/null || true
+    for _ in $(seq 150); do
+      [[ -z "$(squeue --noheader --states=RUNNING,COMPLETING,PENDING \
+                 --format=%i 2>/dev/null)" ]] && break
+      sleep 0.2
+    done
+    scancel --full --quiet --signal=KILL --user="$(id -un)" 2>/dev/null || true
   fi
   stop_pid "$dir/slurmd.pid"
   stop_pid "$dir/slurmctld.pid"

@@ -29,6 +29,15 @@ add_test(NAME service_bench_smoke
 set_tests_properties(service_bench_smoke PROPERTIES LABELS bench TIMEOUT 600
   FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
 
+# The Slurm executor: submission overhead and report ingest (issue 19).
+add_executable(slurm_bench slurm_bench.cc)
+target_link_libraries(slurm_bench PRIVATE dynderiv_server
+  benchmark::benchmark dynderiv_options)
+add_test(NAME slurm_bench_smoke
+  COMMAND slurm_bench --benchmark_min_time=0.000001 --benchmark_filter=.)
+set_tests_properties(slurm_bench_smoke PROPERTIES LABELS bench TIMEOUT 300
+  FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
+
 # The Python client's tables: a 10 000-row query into a DataFrame.
 add_test(NAME python_client_bench_smoke
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python_client_bench.py

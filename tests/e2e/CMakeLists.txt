@@ -25,7 +25,15 @@ add_test(NAME web_api_e2e_test
 add_test(NAME concurrency_e2e_test
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/concurrency_e2e_test.py
           $<TARGET_FILE:dynderivd> ${DYNDERIV_E2E_SCRATCH} 20)
+# A real one-node Slurm cluster on loopback (deploy/slurm/cluster.sh);
+# skipped where Slurm is not installed, unless DYNDERIV_REQUIRE_SLURM=1.
+add_test(NAME slurm_e2e_test
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slurm_e2e_test.py
+          $<TARGET_FILE:dynderivd> $<TARGET_FILE:dynderiv>
+          ${PROJECT_SOURCE_DIR}/deploy/slurm/cluster.sh ${DYNDERIV_E2E_SCRATCH})
+set_tests_properties(slurm_e2e_test PROPERTIES SKIP_RETURN_CODE 77)
 set_tests_properties(service_e2e_test bad_input_e2e_test durability_e2e_test
+  slurm_e2e_test
   store_safety_e2e_test disk_full_e2e_test
   web_api_e2e_test concurrency_e2e_test PROPERTIES LABELS e2e TIMEOUT 600
   ENVIRONMENT "DYNDERIV_PYTHON_STUBS=${CMAKE_BINARY_DIR}/python")

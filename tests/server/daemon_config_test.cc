@@ -28,6 +28,54 @@ TEST(DaemonConfigTest, TheExampleConfigLoadsWithItsTokenFiles) {
               HasSubstr("tokens[0].token_file /etc/dynderiv/tokens/"));
 }
 
+TEST(DaemonConfigTest, TheSlurmExampleLoadsAndEveryBadSlurmKeyIsNamed) {
+  auto config = LoadDaemonConfig(DYNDERIV_SOURCE_DIR
+                                 "/deploy/slurm/dynderivd.slurm.example.json");
+  ASSERT_TRUE(config.ok()) << config.status();
+  EXPECT_EQ(config->executor, "slurm");
+  EXPECT_EQ(config->slurm.cpus_per_task, 8);
+  EXPECT_EQ(config->slurm.extra_sbatch_args,
+            std::vector<std::string>{"--mem-per-cpu=2G"});
+  EXPECT_EQ(config->slurm.poll_interval, std::chrono::seconds(30));
+  EXPECT_EQ(config->slurm.time_limit.max_minutes, 720);
+  EXPECT_TRUE(ValidateDaemonConfig(*config).ok());
+
+  auto unknown = LoadDaemonConfig(
+      WriteConfig("s1.json", R"({"slurm": {"partion": "cfd"}})"));
+  EXPECT_THAT(unknown.status().message(),
+              HasSubstr("slurm.partion is not a known key"));
+  auto args = LoadDaemonConfig(
+      WriteConfig("s2.json", R"({"slurm": {"sbatch_args": ["-N", 2]}})"));
+  EXPECT_THAT(args.status().message(),
+              HasSubstr("slurm.sbatch_args[1] must be a string"));
+
+  DaemonConfig c;
+  c.executor = "kubernetes";
+  EXPECT_THAT(ValidateDaemonConfig(c).message(),
+              HasSubstr("executor = \"kubernetes\" is not one of local, "
+                        "slurm"));
+  c.executor = "slurm";
+  EXPECT_TRUE(ValidateDaemonConfig(c).ok());
+  c.slurm.time_limit.min_minutes = 30;
+  c.slurm.time_limit.max_minutes = 20;
+  EXPECT_THAT(ValidateDaemonConfig(c).message(),
+              HasSubstr("slurm.time_limit: min_minutes = 30 and max_minutes "
+                        "= 20"));
+  c.slurm.time_limit = {};
+  c.slurm.poll_interval = std::chrono::milliseconds(10);
+  EXPECT_THAT(ValidateDaemonConfig(c).message(),
+              HasSubstr("slurm.poll_interval_s = 0.01 is outside"));
+  c.slurm.poll_interval = std::chrono::seconds(30);
+  c.slurm.worker_listen = "0.0.0.0:50052";
+  EXPECT_THAT(ValidateDaemonConfig(c).message(),
+              HasSubstr("slurm.worker_listen = 0.0.0.0:50052 is not loopback"));
+  c.allow_remote = true;
+  EXPECT_TRUE(ValidateDaemonConfig(c).ok());
+  c.slurm.retry_limit = -1;
+  EXPECT_THAT(ValidateDaemonConfig(c).message(),
+              HasSubstr("slurm.retry_limit = -1 is outside [0, 100]"));
+}
+
 TEST(DaemonConfigTest, KeysTypesAndRulesAreChecked) {
   auto unknown = LoadDaemonConfig(WriteConfig("c1.json", R"({"wokers": 2})"));
   EXPECT_THAT(unknown.status().message(),
