@@ -25,8 +25,9 @@ packages=(
   # TLS certificates for the daemon tests
   openssl
   # the Slurm executor's tests: a one-node cluster on loopback
-  # (deploy/slurm/cluster.sh)
-  munge slurmctld slurmd slurm-client
+  # (deploy/slurm/cluster.sh), with accounting (slurmdbd on a MariaDB
+  # server of its own) so that sacct works as on a real cluster
+  munge slurmctld slurmd slurm-client slurmdbd mariadb-server
   # the web report: Chart.js, and Chromium for its browser tests
   libjs-chart.js chromium
 )

@@ -92,6 +92,7 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(
   SlurmExecutor* slurm_executor = nullptr;
   if (config.executor == "slurm") {
     SlurmOptions slurm = config.slurm;
+    if (slurm.worker_tls_ca.empty()) slurm.worker_tls_ca = config.tls_cert;
     slurm.data_dir = config.data_dir;
     slurm.limits = config.limits;
     slurm.solver_version = DYNDERIV_VERSION;

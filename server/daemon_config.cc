@@ -133,7 +133,7 @@ absl::StatusOr<DaemonConfig> LoadDaemonConfig(const std::string& path) {
            {"partition", "account", "qos", "sbatch_args", "cpus_per_task",
             "time_limit", "retry_limit", "requeue_on_external_cancel",
             "poll_interval_s", "max_jobs", "worker_command", "worker_listen",
-            "worker_address", "report_grace_s"});
+            "worker_address", "worker_tls_ca", "report_grace_s"});
     r.String(sl, "slurm", "partition", o.partition);
     r.String(sl, "slurm", "account", o.account);
     r.String(sl, "slurm", "qos", o.qos);
@@ -161,6 +161,7 @@ absl::StatusOr<DaemonConfig> LoadDaemonConfig(const std::string& path) {
     r.String(sl, "slurm", "worker_command", o.worker_command);
     r.String(sl, "slurm", "worker_listen", o.worker_listen);
     r.String(sl, "slurm", "worker_address", o.worker_address);
+    r.String(sl, "slurm", "worker_tls_ca", o.worker_tls_ca);
     int64_t grace_s = o.report_grace.count();
     r.Number(sl, "slurm", "report_grace_s", grace_s);
     o.report_grace = std::chrono::seconds(grace_s);

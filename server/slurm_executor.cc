@@ -233,8 +233,11 @@ void SlurmExecutor::SubmitJob(int64_t id, int attempt, const std::string& why) {
       "#!/bin/sh\n# Written by dynderivd for case ", name, ", attempt ",
       attempt, " (docs/slurm.md).\nexec ", ShellWord(options_.worker_command),
       " worker --daemon ", ShellWord(options_.worker_address), " --case ", name,
-      " --token-file ", ShellWord(token_file.string()), " --report-grace ",
-      options_.report_grace.count(), "\n");
+      " --token-file ", ShellWord(token_file.string()),
+      options_.worker_tls_ca.empty()
+          ? std::string()
+          : absl::StrCat(" --tls-ca ", ShellWord(options_.worker_tls_ca)),
+      " --report-grace ", options_.report_grace.count(), "\n");
   absl::Status written = WriteFileAtomically(token_file, token + "\n", 0600);
   if (written.ok()) written = WriteFileAtomically(script, text, 0700);
   if (!written.ok()) return fail(std::string(written.message()));

@@ -37,6 +37,10 @@ struct SlurmOptions {
   // to, right for a one-node cluster).
   std::string worker_command = "dynderiv";
   std::string worker_address;
+  // With TLS (the daemon's tls.cert and tls.key serve the worker service
+  // too): the PEM the workers check the daemon's certificate against, as
+  // the nodes see it ("": tls.cert itself, right for a self-signed one).
+  std::string worker_tls_ca;
   // How long a worker goes on trying to reach a daemon that is away.
   std::chrono::seconds report_grace = std::chrono::minutes(30);
   // Where the worker service listens (apart from the user service). Keep

@@ -6,7 +6,7 @@ in the scratch folder. One daemon with the local executor computes the
 reference derivatives; one with the Slurm executor then runs the same
 specs as batch jobs and must show:
 
-* 8 cases run as Slurm jobs (squeue lists them, named for their cases,
+* 8 cases run as Slurm jobs (sacct lists them, named for their cases,
   with 1 CPU each) and their derivatives are bit for bit the local ones;
 * scancel from outside the daemon ends the case CANCELLED, the reason in
   its events;
@@ -164,8 +164,11 @@ def main():
     shutil.rmtree(SCRATCH, ignore_errors=True)
     os.makedirs(SCRATCH)
     cluster = SCRATCH + "/cluster"
+    # Four job slots on whatever cores there are: the time-limit job, the
+    # two restart jobs and one more run side by side.
     up = subprocess.run([CLUSTER, "up", cluster], capture_output=True,
-                        text=True, timeout=120)
+                        text=True, timeout=120,
+                        env=dict(os.environ, CPUS="4"))
     check(up.returncode == 0, f"cluster.sh up failed:\n{up.stdout}{up.stderr}")
     os.environ["SLURM_CONF"] = cluster + "/slurm.conf"
 
@@ -219,14 +222,25 @@ def run(slurm_conf):
               f"{cid} ended {final.state}: {final.error}")
         check_same(derivative_map(c.derivatives(cid)), ref_short[i], cid)
         check_contiguous(c.history(cid), cid)
-    listed = slurm("squeue", "--noheader", "--states=all",
-                   "--format=%i|%j|%C|%T").stdout
+    # Slurm's accounting lists the jobs: names, CPUs, final states (from
+    # the controller's memory where the cluster keeps no accounting).
+    accounted = slurm("sacct", "--noheader", "--parsable2", "--allocations",
+                      "--format=JobID,JobName%60,AllocCPUS,State")
+    if accounted.returncode == 0:
+        listed, tool = accounted.stdout, "sacct"
+    else:
+        check(os.environ.get("DYNDERIV_REQUIRE_SLURM") != "1",
+              f"sacct fails on the test cluster: {accounted.stderr}")
+        listed = slurm("squeue", "--noheader", "--states=all",
+                       "--format=%i|%j|%C|%T").stdout
+        tool = "squeue (no accounting here)"
     for cid in short_ids:
         m = re.search(rf"^(\d+)\|dynderiv-{cid}-slurm-batch-\d\|1\|COMPLETED$",
                       listed, re.M)
-        check(m, f"squeue does not list {cid}'s job as COMPLETED with 1 CPU:"
+        check(m, f"{tool} does not list {cid}'s job as COMPLETED with 1 CPU:"
               f"\n{listed}")
-    print("8 cases ran as Slurm jobs; derivatives bit for bit the local "
+    print(f"8 cases ran as Slurm jobs ({tool} lists them, named for their "
+          "cases, 1 CPU each, COMPLETED); derivatives bit for bit the local "
           "executor's")
 
     # scancel from outside, and refused workers while the case runs.

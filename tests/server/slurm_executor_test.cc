@@ -122,11 +122,18 @@ class SlurmExecutorTest : public ::testing::Test {
     return *id;
   }
 
-  void WaitForSubmissions(size_t n) {
-    for (int i = 0; i < 500 && slurm_.submitted().size() < n; ++i) {
+  // Until n jobs are submitted and `followed` of them followed by this
+  // executor (sbatch has answered and the job is recorded: its worker may
+  // call from then on).
+  void WaitForSubmissions(size_t n, size_t followed = 0) {
+    if (followed == 0) followed = n;
+    for (int i = 0; i < 500 && (slurm_.submitted().size() < n ||
+                                executor_->running() < followed);
+         ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     ASSERT_EQ(slurm_.submitted().size(), n);
+    ASSERT_EQ(executor_->running(), followed);
   }
 
   v1::Case Get(int64_t id) {
@@ -182,6 +189,7 @@ class SlurmExecutorTest : public ::testing::Test {
 };
 
 TEST_F(SlurmExecutorTest, AQueuedCaseBecomesAJobNamedForIt) {
+  options_.worker_tls_ca = "/shared/ca.pem";
   Start();
   const int64_t id = Queue();
   WaitForSubmissions(1);
@@ -197,6 +205,7 @@ TEST_F(SlurmExecutorTest, AQueuedCaseBecomesAJobNamedForIt) {
   std::string text((std::istreambuf_iterator<char>(script)), {});
   EXPECT_THAT(text, HasSubstr("'/opt/dynderiv/bin/dynderiv' worker --daemon "
                               "'127.0.0.1:1' --case c-000001"));
+  EXPECT_THAT(text, HasSubstr("--tls-ca '/shared/ca.pem'"));
   struct stat st;
   const std::string token_file =
       (std::filesystem::path(job.work_dir) / "worker_token").string();
@@ -249,7 +258,7 @@ TEST_F(SlurmExecutorTest, AScancelFromOutsideCancelsOrRequeuesByPolicy) {
   queue_ = std::make_unique<CaseQueue>(16);
   SlurmExecutor& requeuing = Start();
   const int64_t b = Queue("h2");
-  WaitForSubmissions(2);
+  WaitForSubmissions(2, 1);
   slurm_.Set("102", {"CANCELLED", ""});
   requeuing.PollNow();
   EXPECT_EQ(slurm_.submitted().size(), 3u);
