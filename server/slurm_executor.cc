@@ -131,9 +131,7 @@ bool SlurmExecutor::Adopt(int64_t id) {
   if (!job.ok() || !job->has_value()) return false;
   {
     std::lock_guard<std::mutex> lock(mu_);
-    Followed& f = followed_[id];
-    f.job = **job;
-    f.started = true;
+    followed_[id].job = **job;
   }
   Notice(id, absl::StrCat("the daemon restarted; following Slurm job ",
                           (*job)->job_id, " again"));
@@ -342,10 +340,6 @@ void SlurmExecutor::Poll() {
       JobEnded(id, {"UNKNOWN", "Slurm no longer knows the job"});
     } else if (IsEndedSlurmState(it->second.state)) {
       JobEnded(id, it->second);
-    } else {
-      std::lock_guard<std::mutex> lock(mu_);
-      auto f = followed_.find(id);
-      if (f != followed_.end()) f->second.last_state = it->second.state;
     }
   }
 }
@@ -497,11 +491,6 @@ absl::StatusOr<v1::StartRunResponse> SlurmExecutor::StartRun(
                  "running on ", r.host().empty() ? "?" : r.host(),
                  " as Slurm job ", r.job_id(),
                  notice.empty() ? std::string() : absl::StrCat("; ", notice)));
-  {
-    std::lock_guard<std::mutex> lock(mu_);
-    auto it = followed_.find(id);
-    if (it != followed_.end()) it->second.started = true;
-  }
   *response.mutable_spec() = c.spec();
   response.set_spec_hash(c.spec_hash());
   const int threads = c.spec().numerics().threads() > 0

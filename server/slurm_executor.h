@@ -71,10 +71,8 @@ class SlurmExecutor : public CaseExecutor {
  private:
   struct Followed {
     ClusterJob job;
-    bool started = false;  // the worker called StartRun
-    bool ended = false;    // the case's outcome is recorded
+    bool ended = false;  // the case's outcome is recorded
     bool succeeded = false;
-    std::string last_state;  // as the last poll saw the job
   };
 
   void Dispatch();

@@ -17,6 +17,9 @@ foreach(name ident_bench grid_bench flow_bench run_bench)
   set_tests_properties(${name}_smoke PROPERTIES LABELS bench
     FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
 endforeach()
+# Minutes each on a loaded machine: started first (COST), not left for the
+# end of a fresh clone's run.
+set_tests_properties(run_bench_smoke flow_bench_smoke PROPERTIES COST 5000)
 target_compile_definitions(run_bench PRIVATE
   DYNDERIV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

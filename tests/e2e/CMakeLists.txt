@@ -31,7 +31,11 @@ add_test(NAME slurm_e2e_test
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/slurm_e2e_test.py
           $<TARGET_FILE:dynderivd> $<TARGET_FILE:dynderiv>
           ${PROJECT_SOURCE_DIR}/deploy/slurm/cluster.sh ${DYNDERIV_E2E_SCRATCH})
-set_tests_properties(slurm_e2e_test PROPERTIES SKIP_RETURN_CODE 77)
+# The suite's longest test (about 3 minutes, mostly one case waiting out
+# Slurm's one-minute time limit): a high COST makes ctest start it first,
+# beside the others, even on a fresh clone with no timings recorded.
+set_tests_properties(slurm_e2e_test PROPERTIES SKIP_RETURN_CODE 77
+  COST 10000)
 set_tests_properties(service_e2e_test bad_input_e2e_test durability_e2e_test
   slurm_e2e_test
   store_safety_e2e_test disk_full_e2e_test

@@ -41,10 +41,10 @@ from daemon_harness import (Daemon, check, check_contiguous, derivative_map,
 DAEMON, CLI, CLUSTER, SCRATCH = (sys.argv[1], sys.argv[2], sys.argv[3],
                                  sys.argv[4] + "/slurm_e2e")
 
-# About 110 s on one free core: past the one-minute limit and Slurm's
+# About 95 s on one free core: past the one-minute limit and Slurm's
 # 30 s between time-limit checks, so its first job is killed by Slurm and
 # a later one resumes from a checkpoint.
-LONG = tiny_case(name="slurm time limit", identification__max_cycles=150,
+LONG = tiny_case(name="slurm time limit", identification__max_cycles=130,
                  numerics__checkpoint_interval=16)
 # About 12 s: still running while the daemon is killed and restarted.
 MEDIUM = [tiny_case(name=f"slurm restart {i}", identification__max_cycles=16,
