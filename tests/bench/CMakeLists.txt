@@ -15,7 +15,8 @@ foreach(name ident_bench grid_bench flow_bench run_bench)
   add_test(NAME ${name}_smoke
     COMMAND ${name} --benchmark_min_time=0.000001 --benchmark_filter=${filter})
   set_tests_properties(${name}_smoke PROPERTIES LABELS bench
-    FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
+    FAIL_REGULAR_EXPRESSION "ERROR OCCURRED"
+    ENVIRONMENT DYNDERIV_BENCH_SMOKE=1)
 endforeach()
 # Minutes each on a loaded machine: started first (COST), not left for the
 # end of a fresh clone's run.

@@ -19,6 +19,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -115,7 +116,10 @@ void BM_InnerIteration(benchmark::State& state) {
   const double after = ResidentBytes();
   omp_set_num_threads(int(state.range(1)));
   const int64_t cells = solver->block->CellCount();
-  if (state.range(2) == 3) {
+  // DYNDERIV_BENCH_SMOKE (CI's smoke run, one iteration a row): the start
+  // is left out there; on the 131k-cell grid it is minutes of LU-SGS.
+  const bool smoke = std::getenv("DYNDERIV_BENCH_SMOKE") != nullptr;
+  if (state.range(2) == 3 && !smoke) {
     // Past the steady start's LU-SGS iterations (newton_krylov_solver.h),
     // the only ones with no Krylov vectors: the rows time Newton's.
     for (int it = 0; it < 200; ++it) {
