@@ -33,7 +33,7 @@ dynderiv_module(geometry
   DEPENDS dynderiv_numerics dynderiv_status)
 dynderiv_module(grid
   SOURCES grid/block_metrics.cc grid/body_of_revolution_grid.cc
-    grid/boundary_kind.cc grid/elliptic_smoothing.cc grid/grid_quality.cc
+    grid/block_interface.cc grid/block_split.cc grid/boundary_kind.cc grid/elliptic_smoothing.cc grid/grid_quality.cc
     grid/normal_line_mesh.cc grid/outer_boundary.cc grid/output_file.cc
     grid/flat_plate_grid.cc grid/plot3d.cc grid/section_grid.cc grid/structured_block.cc
     grid/vtk_writer.cc grid/wall_cell_height.cc grid/wall_clustering.cc
@@ -42,7 +42,7 @@ dynderiv_module(flow
   SOURCES flow/boundary_conditions.cc flow/flow_block.cc
     flow/flux_jacobian.cc flow/implicit_operator.cc flow/looping_flight.cc
     flow/residual.cc flow/viscous_flux.cc flow/face_centre_lines.cc
-    flow/spalart_allmaras.cc flow/wall_distance.cc
+    flow/spalart_allmaras.cc flow/wall_distance.cc flow/interface_exchange.cc
   DEPENDS dynderiv_grid OpenMP::OpenMP_CXX)
 dynderiv_module(time
   SOURCES time/dual_time_stepper.cc time/fgmres.cc time/line_implicit_solver.cc

@@ -120,6 +120,10 @@ void GhostStates(const FlowBlock& block, const IdealGas& gas,
                  const WallCondition& wall) {
   const FaceSet& faces = block.Faces(row.d);
   switch (kind) {
+    case grid::BoundaryKind::kInterface:
+      // The donor block's cells, copied in by InterfaceExchange before the
+      // residual (interface_exchange.h).
+      break;
     case grid::BoundaryKind::kPeriodic:
       for (int m = 0; m < kVars; ++m) {
         g0[m] = o0[m];

@@ -105,8 +105,14 @@ void ImplicitOperator::LinearizeBoundaryFaces(const std::vector<double>& u) {
     const grid::BoundaryKind kind = kinds[p];
     const WallCondition& wall = walls[p];
     // A periodic face is an interior face whose outside cell is the ghost
-    // copy of the cell at the other end: LinearizeInteriorFaces has it.
-    if (kind == grid::BoundaryKind::kPeriodic) continue;
+    // copy of the cell at the other end: LinearizeInteriorFaces has it. So
+    // is an interface face, whose outside cell is the donor block's: its
+    // outside block is lagged (Apply never reaches past the block), which
+    // makes the implicit operator block-Jacobi across blocks.
+    if (kind == grid::BoundaryKind::kPeriodic ||
+        kind == grid::BoundaryKind::kInterface) {
+      continue;
+    }
     const std::vector<BoundaryRow>& patch_rows = rows[p];
 #pragma omp parallel for schedule(dynamic, 16)
     for (size_t r = 0; r < patch_rows.size(); ++r) {

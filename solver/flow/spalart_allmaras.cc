@@ -156,12 +156,15 @@ void SpalartAllmaras::FillGhosts(const std::vector<double>& w, double* nu) {
           break;
         }
         case grid::BoundaryKind::kPeriodic:
+        case grid::BoundaryKind::kInterface:
           factor = 0.0;  // lagged in the implicit operator
           break;
         default:
           break;
       }
       ghost_factor_[row.d][row.face] = factor;
+      // The donor block's values, copied in by InterfaceExchange.
+      if (kind == grid::BoundaryKind::kInterface) continue;
       if (kind == grid::BoundaryKind::kPeriodic) {
         nu[row.ghost[0]] = nu[row.opposite[0]];
         nu[row.ghost[1]] = nu[row.opposite[1]];

@@ -39,11 +39,20 @@ const char* BoundaryKindName(BoundaryKind kind) {
       return "periodic";
     case BoundaryKind::kPressureOutlet:
       return "pressure_outlet";
+    case BoundaryKind::kInterface:
+      return "interface";
   }
   return "?";
 }
 
 absl::StatusOr<BoundaryKind> ParseBoundaryKind(absl::string_view key) {
+  if (key == BoundaryKindName(BoundaryKind::kInterface)) {
+    return InvalidField("kind", "\"interface\"",
+                        absl::StrCat("one of ", BoundaryKindList(),
+                                     " (block interfaces come from the grid: "
+                                     "faces that coincide, or a CGNS file's "
+                                     "1-to-1 connectivity)"));
+  }
   for (BoundaryKind kind : kKinds) {
     if (key == BoundaryKindName(kind)) return kind;
   }

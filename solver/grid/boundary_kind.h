@@ -20,6 +20,10 @@ enum class BoundaryKind {
   kAxis,               // "axis": degenerate faces, ghosts extrapolated
   kPeriodic,           // "periodic": seam, ghosts from the opposite face
   kPressureOutlet,     // "pressure_outlet": p∞ imposed where subsonic
+  // "interface": one side of a block-to-block connection. Never a spec key:
+  // interfaces come from the grid (CGNS connectivity, matched Plot3D
+  // faces); the solver's ghosts there are the donor block's cells.
+  kInterface,
 };
 
 // The spec key of a kind ("wall", …).

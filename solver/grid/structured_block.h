@@ -79,10 +79,45 @@ struct BoundaryPatch {
   friend bool operator==(const BoundaryPatch&, const BoundaryPatch&) = default;
 };
 
-// A multi-block structured grid with the boundary conditions of its faces.
+// 0-based node indices (i, j, k) of a block.
+using NodeIndex = std::array<int, 3>;
+
+// A 1-to-1 point-matched connection between a rectangle of nodes on a face
+// of `block` and one on a face of `donor` (the same block for a periodic
+// seam or an O-grid cut): CGNS's GridConnectivity1to1, in 0-based node
+// indices with both corners inclusive. `begin` <= `end` in every direction
+// and equal in the face's normal one; `donor_begin` and `donor_end` are
+// their images, so they may run backwards. `transform` is CGNS's: entry d
+// is ±(e + 1) when index direction d of the block runs along direction e of
+// the donor, the same way (+) or the opposite way (−); the map is
+//   donor_node = T·(node − begin) + donor_begin,  T[e][d] = sign(t[d])·δ(e,
+//   |t[d]| − 1),
+// linear beyond the range too, so the nodes past the block's face are the
+// donor's inside ones (the normal entry's sign makes it so). Each
+// connection is held once; the solver fills the ghosts of both sides.
+struct BlockInterface {
+  int block = 0;
+  NodeIndex begin{0, 0, 0}, end{0, 0, 0};
+  int donor = 0;
+  NodeIndex donor_begin{0, 0, 0}, donor_end{0, 0, 0};
+  std::array<int, 3> transform{1, 2, 3};
+  // A translational periodic connection: the donor's nodes are the block's
+  // moved by this (CGNS's Periodic Translation); zero for abutting blocks.
+  // The state is copied as it is (no rotation: rotational periodicity is
+  // not supported).
+  Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+
+  friend bool operator==(const BlockInterface&,
+                         const BlockInterface&) = default;
+};
+
+// A multi-block structured grid with the boundary conditions of its faces
+// and the connections between its blocks: every cell of every block face is
+// covered by exactly one patch or one side of one interface.
 struct StructuredGrid {
   std::vector<StructuredBlock> blocks;
   std::vector<BoundaryPatch> patches;
+  std::vector<BlockInterface> interfaces;
 
   int64_t CellCount() const;
   int64_t PointCount() const;

@@ -1,6 +1,6 @@
-add_executable(grid_unit_test block_metrics_test.cc plot3d_test.cc
+add_executable(grid_unit_test block_interface_test.cc block_metrics_test.cc plot3d_test.cc
   wall_clustering_test.cc)
-target_link_libraries(grid_unit_test PRIVATE dynderiv_solver GTest::gmock_main
+target_link_libraries(grid_unit_test PRIVATE dynderiv_solver flow_test_grids GTest::gmock_main
   dynderiv_options)
 gtest_discover_tests(grid_unit_test PROPERTIES LABELS unit)
 
