@@ -42,13 +42,13 @@ dynderiv_module(flow
   SOURCES flow/boundary_conditions.cc flow/flow_block.cc
     flow/flux_jacobian.cc flow/implicit_operator.cc flow/looping_flight.cc
     flow/residual.cc flow/viscous_flux.cc flow/face_centre_lines.cc
-    flow/spalart_allmaras.cc flow/wall_distance.cc flow/interface_exchange.cc
+    flow/spalart_allmaras.cc flow/wall_distance.cc flow/interface_exchange.cc flow/multi_block_flow.cc
   DEPENDS dynderiv_grid OpenMP::OpenMP_CXX)
 dynderiv_module(time
   SOURCES time/dual_time_stepper.cc time/fgmres.cc time/line_implicit_solver.cc
     time/newton_krylov_solver.cc time/segregated_turbulence.cc
     time/line_relaxation.cc time/lu_sgs.cc time/pseudo_time.cc time/solver_registry.cc
-    time/time_terms.cc time/cauchy_test.cc
+    time/time_terms.cc time/cauchy_test.cc time/multi_block_solver.cc
   DEPENDS dynderiv_flow)
 dynderiv_module(motion
   SOURCES motion/free_coupling.cc motion/free_pitch_oscillator.cc

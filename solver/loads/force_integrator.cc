@@ -55,4 +55,24 @@ Coefficients IntegrateLoads(const flow::ResidualEvaluator& residual,
   return c;
 }
 
+Coefficients IntegrateLoads(const flow::MultiBlockFlow& flow,
+                            const ReferenceValues& reference, double alpha,
+                            double beta, LoadPart part) {
+  Coefficients sum =
+      IntegrateLoads(flow.residual(0), reference, alpha, beta, part);
+  for (int b = 1; b < flow.size(); ++b) {
+    const Coefficients c =
+        IntegrateLoads(flow.residual(b), reference, alpha, beta, part);
+    sum.CN += c.CN;
+    sum.CA += c.CA;
+    sum.CY += c.CY;
+    sum.Cl += c.Cl;
+    sum.Cm += c.Cm;
+    sum.Cn += c.Cn;
+    sum.CL += c.CL;
+    sum.CD += c.CD;
+  }
+  return sum;
+}
+
 }  // namespace dynderiv::loads

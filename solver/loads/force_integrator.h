@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 
+#include "solver/flow/multi_block_flow.h"
 #include "solver/flow/residual.h"
 
 namespace dynderiv::loads {
@@ -41,6 +42,12 @@ enum class LoadPart {
 // β in radians (on a moving grid the instantaneous ones: CD = CA cos α +
 // CN sin α at β = 0).
 Coefficients IntegrateLoads(const flow::ResidualEvaluator& residual,
+                            const ReferenceValues& reference, double alpha,
+                            double beta, LoadPart part = LoadPart::kTotal);
+
+// Over every block of a multi-block grid: the sum of the blocks' loads
+// (each linear in its forces), one block's own for a single block.
+Coefficients IntegrateLoads(const flow::MultiBlockFlow& flow,
                             const ReferenceValues& reference, double alpha,
                             double beta, LoadPart part = LoadPart::kTotal);
 

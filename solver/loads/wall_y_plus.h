@@ -3,6 +3,7 @@
 
 #include <optional>
 
+#include "solver/flow/multi_block_flow.h"
 #include "solver/flow/residual.h"
 
 namespace dynderiv::loads {
@@ -20,6 +21,8 @@ struct WallYPlus {
 // (no viscous model) or a grid without walls.
 std::optional<WallYPlus> SummarizeWallYPlus(
     const flow::ResidualEvaluator& residual);
+// Over the walls of every block.
+std::optional<WallYPlus> SummarizeWallYPlus(const flow::MultiBlockFlow& flow);
 
 }  // namespace dynderiv::loads
 

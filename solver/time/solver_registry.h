@@ -3,6 +3,7 @@
 
 #include <memory>
 
+#include "solver/flow/multi_block_flow.h"
 #include "solver/flow/residual.h"
 #include "solver/time/line_implicit_solver.h"
 #include "solver/time/newton_krylov_solver.h"
@@ -23,6 +24,13 @@ struct InnerSolverOptions {
 // REQUIRES: `residual` outlives the solver; options as each solver needs.
 std::unique_ptr<PseudoTimeSolver> MakePseudoTimeSolver(
     const InnerSolverOptions& options, flow::ResidualEvaluator& residual);
+
+// The solver of a multi-block grid: the block-Jacobi MultiBlockSolver over
+// one solver per block, or, for a single block without interfaces, that
+// block's solver itself. REQUIRES: `flow` outlives the solver; its flow
+// model set.
+std::unique_ptr<PseudoTimeSolver> MakePseudoTimeSolver(
+    const InnerSolverOptions& options, flow::MultiBlockFlow& flow);
 
 }  // namespace dynderiv::time
 

@@ -1,0 +1,118 @@
+// The block-Jacobi iteration of a split grid converges to the single
+// block's solution: a supersonic compression ramp split into four blocks
+// (two of them reoriented) gives the single block's wall loads to the
+// convergence tolerance, with each inner solver; the iterations it needs
+// beside the single block's are printed (the cost of lagging the
+// interfaces).
+#include "solver/time/multi_block_solver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "solver/flow/multi_block_flow.h"
+#include "solver/grid/block_interface.h"
+#include "solver/grid/block_split.h"
+#include "solver/loads/force_integrator.h"
+#include "solver/time/pseudo_time.h"
+#include "solver/time/solver_registry.h"
+#include "tests/solver/flow/flow_test_grids.h"
+
+namespace dynderiv::time {
+namespace {
+
+struct Solution {
+  loads::Coefficients loads;
+  ConvergenceReport report;
+};
+
+Solution Solve(const grid::StructuredGrid& grid,
+               InnerSolverOptions::Method method) {
+  const flow::IdealGas gas;
+  flow::SchemeOptions scheme;
+  scheme.flux = flow::SchemeOptions::Flux::kRoe;
+  scheme.entropy_fix = 0.1;
+  const flow::Primitive inf = flow::FreestreamState(2.0, gas.gamma, 0.0, 0.0);
+  flow::MultiBlockFlow flow(grid, Eigen::Vector3d::Zero(), gas, scheme, inf);
+  // The case defaults (spec/case_defaults.cc, spec/flow_setup.cc).
+  InnerSolverOptions options;
+  options.method = method;
+  options.line = {2, 10, 0.2, false};
+  options.newton_krylov.krylov_dimension = 10;
+  options.newton_krylov.cfl_growth = 1.0;
+  options.newton_krylov.cfl_max = 1000.0;
+  options.newton_krylov.linear_tolerance = 0.1;
+  options.newton_krylov.newton_switch = 0.9;
+  auto solver = MakePseudoTimeSolver(options, flow);
+  std::vector<double> u = flow.UniformState(gas.ToConservative(inf));
+  PseudoTimeControls controls;
+  controls.cfl = method == InnerSolverOptions::Method::kLuSgs ? 5.0 : 20.0;
+  controls.cfl_start = 1.0;
+  controls.cfl_ramp_iterations = 30;
+  controls.max_iterations = 3000;
+  controls.residual_drop = 10.0;
+  auto report = IterateToConvergence(*solver, u, controls, nullptr);
+  EXPECT_TRUE(report.ok()) << report.status();
+  Solution s;
+  if (!report.ok()) return s;
+  s.report = *report;
+  std::vector<double> r;
+  flow.Evaluate(u, r);
+  s.loads = loads::IntegrateLoads(flow, loads::ReferenceValues(), 0.0, 0.0);
+  return s;
+}
+
+grid::StructuredGrid SplitRamp(const grid::StructuredGrid& single) {
+  grid::StructuredGrid g =
+      *grid::SplitBlock(single, 0, 0, 13);  // past the corner
+  g = *grid::SplitBlock(g, 0, 2, 6);
+  g = *grid::SplitBlock(g, 1, 2, 9);
+  g = *grid::ReindexBlock(g, 1, {-1, 2, -3});
+  g = *grid::ReindexBlock(g, 3, {3, -2, 1});
+  for (grid::BlockInterface& c : g.interfaces) {
+    EXPECT_TRUE(grid::CheckInterface(g, "interface", c).ok());
+  }
+  return g;
+}
+
+class MultiBlockSolverTest
+    : public ::testing::TestWithParam<InnerSolverOptions::Method> {};
+
+TEST_P(MultiBlockSolverTest, SplitRampConvergesToTheSingleBlockLoads) {
+  const grid::StructuredGrid single = flow::testing::Ramp(32, 16, 10.0);
+  const grid::StructuredGrid split = SplitRamp(single);
+  ASSERT_EQ(split.blocks.size(), 4u);
+  const Solution one = Solve(single, GetParam());
+  const Solution four = Solve(split, GetParam());
+  ASSERT_TRUE(one.report.converged) << one.report.orders_dropped;
+  ASSERT_TRUE(four.report.converged) << four.report.orders_dropped;
+  std::printf("ramp, %d cells: %d iterations on one block, %d on four\n",
+              int(single.CellCount()), one.report.iterations,
+              four.report.iterations);
+  // The ramp's wall normal is y (its span z is the one-cell j direction).
+  EXPECT_NEAR(four.loads.CY, one.loads.CY, 1e-9 * std::abs(one.loads.CY));
+  EXPECT_NEAR(four.loads.CA, one.loads.CA, 1e-9 * std::abs(one.loads.CA));
+  EXPECT_NEAR(four.loads.Cn, one.loads.Cn, 1e-9 * std::abs(one.loads.Cn));
+  // The ramp is loaded: a wrong interface would not cancel out.
+  EXPECT_GT(std::abs(one.loads.CY), 0.02);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Solvers, MultiBlockSolverTest,
+    ::testing::Values(InnerSolverOptions::Method::kLineImplicit,
+                      InnerSolverOptions::Method::kLuSgs,
+                      InnerSolverOptions::Method::kNewtonKrylov),
+    [](const auto& info) {
+      switch (info.param) {
+        case InnerSolverOptions::Method::kLuSgs:
+          return std::string("LuSgs");
+        case InnerSolverOptions::Method::kNewtonKrylov:
+          return std::string("NewtonKrylov");
+        default:
+          return std::string("LineImplicit");
+      }
+    });
+
+}  // namespace
+}  // namespace dynderiv::time
