@@ -67,24 +67,13 @@ absl::Status WriteGridFiles(const GridFlags& flags,
   const fs::path dir(flags.out_dir);
   const auto& blocks = report->grid.grid.blocks;
   if (flags.format == "vtk") {
-    std::vector<std::string> pieces;
-    for (size_t b = 0; b < blocks.size(); ++b) {
-      const std::string name =
-          blocks.size() == 1 ? "grid.vts" : absl::StrFormat("grid_b%d.vts", b);
-      grid::CellField volume{"volume", 1, metrics[b].volume};
-      if (auto s = grid::WriteVtkStructuredGrid(blocks[b], {volume},
-                                                (dir / name).string());
-          !s.ok()) {
-        return s;
-      }
-      pieces.push_back(name);
-      report->files.push_back((dir / name).string());
+    std::vector<std::vector<grid::CellField>> volumes;
+    for (const grid::BlockMetrics& m : metrics) {
+      volumes.push_back({{"volume", 1, m.volume}});
     }
-    if (blocks.size() > 1) {
-      const std::string index = (dir / "grid.vtm").string();
-      RETURN_IF_ERROR(grid::WriteVtkMultiBlockIndex(pieces, index));
-      report->files.push_back(index);
-    }
+    ASSIGN_OR_RETURN(auto files, grid::WriteVtkBlocks(blocks, volumes,
+                                                      dir.string(), "grid"));
+    report->files.insert(report->files.end(), files.begin(), files.end());
   } else {
     const std::string path = (dir / "grid.xyz").string();
     RETURN_IF_ERROR(grid::WritePlot3d(blocks, path,

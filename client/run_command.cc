@@ -87,9 +87,10 @@ absl::Status WriteSteadyOutputs(const fs::path& dir,
                             w.cf.x(), w.cf.y(), w.cf.z(), w.y_plus);
   }
   RETURN_IF_ERROR(WriteText(dir / "wall.csv", wall));
-  return grid::WriteVtkStructuredGrid(setup.geometry_units_grid.blocks[0],
-                                      run::VtkCellFields(result.fields),
-                                      (dir / "flow.vts").string());
+  return grid::WriteVtkBlocks(setup.geometry_units_grid.blocks,
+                              run::VtkCellFields(result.fields), dir.string(),
+                              "flow")
+      .status();
 }
 
 absl::Status WriteHistory(const fs::path& dir, const v1::CaseSpec& spec,

@@ -128,54 +128,91 @@ FaceNodes DescribeFace(const StructuredGrid& grid, int b, int f,
   return face;
 }
 
-// The interface when all of face `g` coincides with a part of face `f`
-// (f's block the interface's block, g's the donor), if it does.
-std::optional<BlockInterface> MatchInside(const StructuredGrid& grid,
-                                          const FaceNodes& f,
-                                          const FaceNodes& g) {
+// The interface where face `g` coincides node for node with face `f` over
+// a rectangle of at least one cell each way (f's block the interface's
+// block, g's the donor), if they do anywhere. Each node of g that
+// coincides with a node of f proposes, with each of the 8 ways the two
+// faces' index directions can line up, a map of g's nodes onto f's; the
+// first whose whole overlap coincides is the interface.
+std::optional<BlockInterface> MatchOverlap(const StructuredGrid& grid,
+                                           const FaceNodes& f,
+                                           const FaceNodes& g) {
   const StructuredBlock& fb = grid.blocks[f.block];
   const StructuredBlock& gb = grid.blocks[g.block];
   const double tol = std::min(f.tolerance, g.tolerance);
   if (!std::isfinite(tol)) return std::nullopt;
-  const Eigen::Vector3d g00 = PointAt(gb, g.Node(0, 0));
-  for (int b0 = 0; b0 < f.nb; ++b0) {
-    for (int a0 = 0; a0 < f.na; ++a0) {
-      if ((PointAt(fb, f.Node(a0, b0)) - g00).norm() > tol) continue;
-      for (int orientation = 0; orientation < 8; ++orientation) {
-        const bool swap = orientation & 4;
-        const int sa = orientation & 1 ? -1 : 1;
-        const int sb = orientation & 2 ? -1 : 1;
-        // g's (a, b) lands on f's (a0 + sa·a, b0 + sb·b), or with a and b
-        // swapped.
-        const int ga = swap ? g.nb : g.na, gbn = swap ? g.na : g.nb;
-        const int a_end = a0 + sa * (ga - 1), b_end = b0 + sb * (gbn - 1);
-        if (a_end < 0 || a_end >= f.na || b_end < 0 || b_end >= f.nb) {
-          continue;
-        }
-        bool all = true;
-        for (int y = 0; y < g.nb && all; ++y) {
-          for (int x = 0; x < g.na && all; ++x) {
-            const int fa = a0 + sa * (swap ? y : x);
-            const int fbn = b0 + sb * (swap ? x : y);
-            all = (PointAt(fb, f.Node(fa, fbn)) - PointAt(gb, g.Node(x, y)))
-                      .norm() <= tol;
+  // f's nodes by x, for the coincidence search.
+  std::vector<std::pair<double, int>> by_x;
+  by_x.reserve(size_t(f.na) * f.nb);
+  for (int b = 0; b < f.nb; ++b) {
+    for (int a = 0; a < f.na; ++a) {
+      by_x.push_back({PointAt(fb, f.Node(a, b)).x(), a + f.na * b});
+    }
+  }
+  std::sort(by_x.begin(), by_x.end());
+  const auto coincide = [&](int fa, int fbn, int x, int y) {
+    return (PointAt(fb, f.Node(fa, fbn)) - PointAt(gb, g.Node(x, y))).norm() <=
+           tol;
+  };
+  for (int y0 = 0; y0 < g.nb; ++y0) {
+    for (int x0 = 0; x0 < g.na; ++x0) {
+      const Eigen::Vector3d q = PointAt(gb, g.Node(x0, y0));
+      auto it = std::lower_bound(by_x.begin(), by_x.end(),
+                                 std::make_pair(q.x() - tol, -1));
+      for (; it != by_x.end() && it->first <= q.x() + tol; ++it) {
+        const int a0 = it->second % f.na, b0 = it->second / f.na;
+        if (!coincide(a0, b0, x0, y0)) continue;
+        for (int orientation = 0; orientation < 8; ++orientation) {
+          const bool swap = orientation & 4;
+          const int sa = orientation & 1 ? -1 : 1;
+          const int sb = orientation & 2 ? -1 : 1;
+          // g's (x, y) lands on f's (a0 + sa·(x − x0), b0 + sb·(y − y0)),
+          // with x and y swapped when `swap`.
+          const auto to_f = [&](int x, int y) {
+            const int u = swap ? y - y0 : x - x0, v = swap ? x - x0 : y - y0;
+            return std::array<int, 2>{a0 + sa * u, b0 + sb * v};
+          };
+          // The overlap in g's indices: g's range within f's.
+          int lo[2] = {0, 0}, hi[2] = {g.na - 1, g.nb - 1};
+          for (int m = 0; m < 2; ++m) {
+            // g's direction m runs along f's direction (m ^ swap).
+            const int fd = swap ? 1 - m : m;
+            const int s_m = fd == 0 ? sa : sb;
+            const int origin = fd == 0 ? a0 : b0;
+            const int g0 = m == 0 ? x0 : y0;
+            const int f_extent = fd == 0 ? f.na : f.nb;
+            // f index = origin + s_m·(g index − g0) within [0, f_extent).
+            const int at_lo = g0 + (s_m > 0 ? -origin : origin - f_extent + 1);
+            const int at_hi = g0 + (s_m > 0 ? f_extent - 1 - origin : origin);
+            lo[m] = std::max(lo[m], at_lo);
+            hi[m] = std::min(hi[m], at_hi);
           }
+          if (hi[0] <= lo[0] || hi[1] <= lo[1]) continue;
+          bool all = true;
+          for (int y = lo[1]; y <= hi[1] && all; ++y) {
+            for (int x = lo[0]; x <= hi[0] && all; ++x) {
+              const auto ab = to_f(x, y);
+              all = coincide(ab[0], ab[1], x, y);
+            }
+          }
+          if (!all) continue;
+          const auto begin = to_f(lo[0], lo[1]);
+          const auto end = to_f(hi[0], hi[1]);
+          BlockInterface c;
+          c.block = f.block;
+          c.donor = g.block;
+          c.begin = f.Node(begin[0], begin[1]);
+          c.end = f.Node(end[0], end[1]);
+          c.donor_begin = g.Node(lo[0], lo[1]);
+          c.donor_end = g.Node(hi[0], hi[1]);
+          // f's t1 runs along g's t1 (t2 when swapped) with sign sa.
+          c.transform[f.t1] = sa * ((swap ? g.t2 : g.t1) + 1);
+          c.transform[f.t2] = sb * ((swap ? g.t1 : g.t2) + 1);
+          const int out_f = int(f.face) % 2 == 0 ? -1 : 1;
+          const int in_g = int(g.face) % 2 == 0 ? 1 : -1;
+          c.transform[f.d] = out_f * in_g * (g.d + 1);
+          return Normalized(c);
         }
-        if (!all) continue;
-        BlockInterface c;
-        c.block = f.block;
-        c.donor = g.block;
-        c.begin = f.Node(a0, b0);
-        c.end = f.Node(a_end, b_end);
-        c.donor_begin = g.Node(0, 0);
-        c.donor_end = g.Node(g.na - 1, g.nb - 1);
-        // f's t1 runs along g's t1 (or t2 when swapped) with sign sa.
-        c.transform[f.t1] = sa * ((swap ? g.t2 : g.t1) + 1);
-        c.transform[f.t2] = sb * ((swap ? g.t1 : g.t2) + 1);
-        const int out_f = int(f.face) % 2 == 0 ? -1 : 1;
-        const int in_g = int(g.face) % 2 == 0 ? 1 : -1;
-        c.transform[f.d] = out_f * in_g * (g.d + 1);
-        return Normalized(c);
       }
     }
   }
@@ -364,14 +401,13 @@ std::vector<BlockInterface> MatchBlockFaces(const StructuredGrid& grid,
     if (f.degenerate) continue;
     for (const FaceNodes& g : faces) {
       if (g.degenerate || (&f == &g)) continue;
-      if (int64_t{g.na} * g.nb > int64_t{f.na} * f.nb) continue;
       const double slack = std::min(f.tolerance, g.tolerance);
-      if (((g.lo.array() < f.lo.array() - slack) ||
-           (g.hi.array() > f.hi.array() + slack))
+      if (((g.hi.array() < f.lo.array() - slack) ||
+           (g.lo.array() > f.hi.array() + slack))
               .any()) {
-        continue;
+        continue;  // the bounding boxes do not meet
       }
-      auto c = MatchInside(grid, f, g);
+      auto c = MatchOverlap(grid, f, g);
       if (!c) continue;
       const bool known = std::any_of(
           found.begin(), found.end(),

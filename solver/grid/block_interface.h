@@ -54,14 +54,15 @@ BoundaryPatch InterfacePatch(const StructuredGrid& grid,
 absl::Status CheckInterface(const StructuredGrid& grid, const std::string& what,
                             BlockInterface& c, double tolerance = 1e-6);
 
-// Every whole block face that coincides node for node with a face of
-// another block, or with a part of one (a face of the same block too: an
-// O-grid's cut), as 1-to-1 interfaces, each once. A face's nodes coincide
-// within `tolerance` times its shortest nonzero edge. Faces that collapse
-// to a line or a point (an axis) are never matched. What this does not
-// find — two faces that overlap without either containing the other, or a
-// face that matches a part of itself (a C-grid's wake cut) — stays
-// uncovered, for the case's boundaries to cover or refuse.
+// The 1-to-1 interfaces of the block faces that coincide node for node
+// over a rectangle of at least one cell each way — whole faces, a face and
+// part of another, or parts of two (faces split at different places), a
+// face of the same block too (an O-grid's cut) — each once. Nodes coincide
+// within `tolerance` times the face's shortest nonzero edge. Faces that
+// collapse to a line or a point (an axis) are never matched. Each pair of
+// faces gives one interface at most, and a face never matches a part of
+// itself (a C-grid's wake cut): what is not found stays uncovered, for the
+// case's boundaries to cover or refuse.
 std::vector<BlockInterface> MatchBlockFaces(const StructuredGrid& grid,
                                             double tolerance = 1e-6);
 

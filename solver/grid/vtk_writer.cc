@@ -107,4 +107,26 @@ absl::Status WriteVtkMultiBlockIndex(const std::vector<std::string>& pieces,
   return CloseChecked(std::move(file), path);
 }
 
+absl::StatusOr<std::vector<std::string>> WriteVtkBlocks(
+    const std::vector<StructuredBlock>& blocks,
+    const std::vector<std::vector<CellField>>& cell_data,
+    const std::string& dir, const std::string& stem) {
+  std::vector<std::string> files, pieces;
+  const std::string prefix = dir.empty() ? "" : dir + "/";
+  for (size_t b = 0; b < blocks.size(); ++b) {
+    const std::string name = blocks.size() == 1
+                                 ? stem + ".vts"
+                                 : absl::StrFormat("%s_b%d.vts", stem, b);
+    RETURN_IF_ERROR(
+        WriteVtkStructuredGrid(blocks[b], cell_data[b], prefix + name));
+    pieces.push_back(name);
+    files.push_back(prefix + name);
+  }
+  if (blocks.size() > 1) {
+    files.push_back(prefix + stem + ".vtm");
+    RETURN_IF_ERROR(WriteVtkMultiBlockIndex(pieces, files.back()));
+  }
+  return files;
+}
+
 }  // namespace dynderiv::grid

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "absl/status/status.h"
+#include "absl/status/statusor.h"
 #include "solver/grid/structured_block.h"
 
 namespace dynderiv::grid {
@@ -28,6 +29,15 @@ absl::Status WriteVtkStructuredGrid(const StructuredBlock& block,
 // their names relative to the index).
 absl::Status WriteVtkMultiBlockIndex(const std::vector<std::string>& pieces,
                                      const std::string& path);
+
+// The blocks of a grid in `dir`: `stem`.vts for a single block; for
+// several, `stem`_b0.vts, `stem`_b1.vts, … and the index `stem`.vtm.
+// cell_data[b] is block b's. Returns the paths written, the file to open
+// last.
+absl::StatusOr<std::vector<std::string>> WriteVtkBlocks(
+    const std::vector<StructuredBlock>& blocks,
+    const std::vector<std::vector<CellField>>& cell_data,
+    const std::string& dir, const std::string& stem);
 
 }  // namespace dynderiv::grid
 

@@ -36,6 +36,27 @@ FlowFields CellFields(const flow::FlowBlock& block,
   return f;
 }
 
+std::vector<FlowFields> CellFields(const flow::MultiBlockFlow& flow,
+                                   const std::vector<double>& u) {
+  if (flow.size() == 1) {
+    return {CellFields(flow.block(0), flow.residual(0), u)};
+  }
+  std::vector<FlowFields> fields;
+  std::vector<double> part;
+  for (int b = 0; b < flow.size(); ++b) {
+    flow.Unpack(u, b, part);
+    fields.push_back(CellFields(flow.block(b), flow.residual(b), part));
+  }
+  return fields;
+}
+
+std::vector<std::vector<grid::CellField>> VtkCellFields(
+    const std::vector<FlowFields>& fields) {
+  std::vector<std::vector<grid::CellField>> out;
+  for (const FlowFields& f : fields) out.push_back(VtkCellFields(f));
+  return out;
+}
+
 std::vector<grid::CellField> VtkCellFields(const FlowFields& f) {
   std::vector<grid::CellField> fields = {{"density", 1, f.density},
                                          {"velocity", 3, f.velocity},
@@ -64,6 +85,17 @@ grid::StructuredBlock MovedBlock(const grid::StructuredBlock& reference,
             pivot + pose.rotation * (reference.Point(i, j, k) - pivot0));
       }
     }
+  }
+  return moved;
+}
+
+std::vector<grid::StructuredBlock> MovedBlocks(
+    const std::vector<grid::StructuredBlock>& reference,
+    const flow::RigidPose& pose, const Eigen::Vector3d& pivot_reference,
+    double length) {
+  std::vector<grid::StructuredBlock> moved;
+  for (const grid::StructuredBlock& b : reference) {
+    moved.push_back(MovedBlock(b, pose, pivot_reference, length));
   }
   return moved;
 }

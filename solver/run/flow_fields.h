@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "solver/flow/flow_block.h"
+#include "solver/flow/multi_block_flow.h"
 #include "solver/flow/residual.h"
 #include "solver/grid/structured_block.h"
 #include "solver/grid/vtk_writer.h"
@@ -25,8 +26,15 @@ FlowFields CellFields(const flow::FlowBlock& block,
                       const flow::ResidualEvaluator& residual,
                       const std::vector<double>& u);
 
+// Every block's fields, from the whole state `u` of the last
+// MultiBlockFlow::Evaluate.
+std::vector<FlowFields> CellFields(const flow::MultiBlockFlow& flow,
+                                   const std::vector<double>& u);
+
 // The fields as VTK cell arrays, named as ParaView shows them.
 std::vector<grid::CellField> VtkCellFields(const FlowFields& fields);
+std::vector<std::vector<grid::CellField>> VtkCellFields(
+    const std::vector<FlowFields>& fields);
 
 // `reference` (geometry units) moved to `pose`, whose translation is in
 // reference lengths of `length`: the grid where the body is now.
@@ -34,6 +42,10 @@ grid::StructuredBlock MovedBlock(const grid::StructuredBlock& reference,
                                  const flow::RigidPose& pose,
                                  const Eigen::Vector3d& pivot_reference,
                                  double length);
+std::vector<grid::StructuredBlock> MovedBlocks(
+    const std::vector<grid::StructuredBlock>& reference,
+    const flow::RigidPose& pose, const Eigen::Vector3d& pivot_reference,
+    double length);
 
 }  // namespace dynderiv::run
 

@@ -14,4 +14,8 @@ void ApplyFlowModel(const spec::FlowSetup& setup,
   }
 }
 
+void ApplyFlowModel(const spec::FlowSetup& setup, flow::MultiBlockFlow& flow) {
+  for (int b = 0; b < flow.size(); ++b) ApplyFlowModel(setup, flow.residual(b));
+}
+
 }  // namespace dynderiv::run

@@ -1,6 +1,7 @@
 #ifndef DYNDERIV_SOLVER_RUN_FLOW_MODEL_H_
 #define DYNDERIV_SOLVER_RUN_FLOW_MODEL_H_
 
+#include "solver/flow/multi_block_flow.h"
 #include "solver/flow/residual.h"
 #include "solver/spec/flow_setup.h"
 
@@ -14,6 +15,9 @@ namespace dynderiv::run {
 // segregated turbulence solver.
 void ApplyFlowModel(const spec::FlowSetup& setup,
                     flow::ResidualEvaluator& residual);
+// Every block's. REQUIRES: a single block for a viscous model (the setup
+// refuses viscous multi-block grids: flow_setup.cc).
+void ApplyFlowModel(const spec::FlowSetup& setup, flow::MultiBlockFlow& flow);
 
 }  // namespace dynderiv::run
 

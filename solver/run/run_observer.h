@@ -50,10 +50,11 @@ class RunObserver {
   // A checkpoint now holds every step up to `step`.
   virtual void OnCheckpoint(int /*step*/) {}
   // Unsteady runs: every SnapshotInterval() physical steps (0: never), and
-  // at step 0, the flow fields and the grid's pose at that step.
+  // at step 0, the flow fields (one per block) and the grid's pose at that
+  // step.
   virtual int SnapshotInterval() const { return 0; }
   virtual void OnSnapshot(int /*step*/, double /*t*/,
-                          const FlowFields& /*fields*/,
+                          const std::vector<FlowFields>& /*fields*/,
                           const flow::RigidPose& /*pose*/) {}
 };
 

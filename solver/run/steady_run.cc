@@ -15,15 +15,18 @@
 namespace dynderiv::run {
 namespace {
 
-void FillWallSamples(const flow::FlowBlock& block,
-                     const flow::ResidualEvaluator& residual,
-                     SteadyResult* result) {
-  const double p_inf = residual.freestream()[4];
-  for (const auto& wall : residual.wall_faces()) {
-    // Stresses in ρ∞V∞² units: over q∞ = 1/2.
-    result->wall.push_back(
-        {block.Faces(wall.d).centre0[wall.face], 2.0 * (wall.pressure - p_inf),
-         -2.0 * wall.outward * wall.viscous_stress, wall.y_plus});
+void FillWallSamples(const flow::MultiBlockFlow& flow, SteadyResult* result) {
+  for (int b = 0; b < flow.size(); ++b) {
+    const flow::FlowBlock& block = flow.block(b);
+    const flow::ResidualEvaluator& residual = flow.residual(b);
+    const double p_inf = residual.freestream()[4];
+    for (const auto& wall : residual.wall_faces()) {
+      // Stresses in ρ∞V∞² units: over q∞ = 1/2.
+      result->wall.push_back({block.Faces(wall.d).centre0[wall.face],
+                              2.0 * (wall.pressure - p_inf),
+                              -2.0 * wall.outward * wall.viscous_stress,
+                              wall.y_plus});
+    }
   }
 }
 
@@ -34,15 +37,14 @@ absl::StatusOr<SteadyResult> Solve(const spec::FlowSetup& setup,
 #ifdef _OPENMP
   if (setup.threads > 0) omp_set_num_threads(setup.threads);
 #endif
-  const grid::StructuredGrid& g = setup.grid.grid;
-  flow::FlowBlock block(g.blocks[0], g.patches, setup.moment_centre);
   const flow::Primitive inf = flow::FreestreamState(setup.mach, setup.gas.gamma,
                                                     setup.alpha, setup.beta);
-  flow::ResidualEvaluator residual(block, setup.gas, setup.scheme, inf);
-  ApplyFlowModel(setup, residual);
+  flow::MultiBlockFlow flow(setup.grid.grid, setup.moment_centre, setup.gas,
+                            setup.scheme, inf);
+  ApplyFlowModel(setup, flow);
   // The pose keeps its pivot at the origin (round 1's), so that the moment
   // arms, and the steady results, stay the same to the last bit.
-  block.SetPose(flow::RigidPose());
+  flow.SetPose(flow::RigidPose());
   if (pitch_rate) {
     flow::LoopingFlight looping;
     looping.angular_velocity = Eigen::Vector3d(0.0, *pitch_rate, 0.0);
@@ -52,11 +54,13 @@ absl::StatusOr<SteadyResult> Solve(const spec::FlowSetup& setup,
     // The walls accelerate with the circling centre of mass as well as
     // centripetally about it: their normal momentum balance needs both.
     pose.acceleration = looping.CentreAcceleration();
-    block.SetPose(pose);
-    residual.SetLoopingFlight(looping);
+    flow.SetPose(pose);
+    for (int b = 0; b < flow.size(); ++b) {
+      flow.residual(b).SetLoopingFlight(looping);
+    }
   }
-  const auto solver = time::MakePseudoTimeSolver(setup.inner_solver, residual);
-  std::vector<double> u = residual.UniformState(setup.gas.ToConservative(inf));
+  const auto solver = time::MakePseudoTimeSolver(setup.inner_solver, flow);
+  std::vector<double> u = flow.UniformState(setup.gas.ToConservative(inf));
   SteadyResult result;
   ThreadGovernor governor(setup.threads);
   auto report = time::IterateToConvergence(
@@ -67,24 +71,24 @@ absl::StatusOr<SteadyResult> Solve(const spec::FlowSetup& setup,
         // The wall pressures are those of the state the residual was taken
         // of: the coefficients lag the update by one iteration.
         return observer(it, res,
-                        loads::IntegrateLoads(residual, setup.reference,
+                        loads::IntegrateLoads(flow, setup.reference,
                                               setup.alpha, setup.beta));
       });
   if (!report.ok()) return report.status();
   result.convergence = *report;
   // The loads and fields of the final state.
   std::vector<double> r(u.size());
-  residual.Evaluate(u, r);
+  flow.Evaluate(u, r);
   result.coefficients =
-      loads::IntegrateLoads(residual, setup.reference, setup.alpha, setup.beta);
+      loads::IntegrateLoads(flow, setup.reference, setup.alpha, setup.beta);
   if (setup.viscous) {
     result.viscous_coefficients =
-        loads::IntegrateLoads(residual, setup.reference, setup.alpha,
-                              setup.beta, loads::LoadPart::kViscous);
+        loads::IntegrateLoads(flow, setup.reference, setup.alpha, setup.beta,
+                              loads::LoadPart::kViscous);
   }
-  result.y_plus = loads::SummarizeWallYPlus(residual);
-  result.fields = CellFields(block, residual, u);
-  FillWallSamples(block, residual, &result);
+  result.y_plus = loads::SummarizeWallYPlus(flow);
+  result.fields = CellFields(flow, u);
+  FillWallSamples(flow, &result);
   return result;
 }
 

@@ -23,7 +23,8 @@ struct SteadyResult {
   std::optional<loads::WallYPlus> y_plus;
   time::ConvergenceReport convergence;
   std::vector<double> residual_history;
-  FlowFields fields;
+  // One per block.
+  std::vector<FlowFields> fields;
   // Surface pressure coefficient at each wall face centre (x, y, z in
   // reference lengths, body axes); viscous models: the skin-friction
   // coefficient (the fluid's shear on the body over q∞, a vector in the

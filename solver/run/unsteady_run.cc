@@ -48,12 +48,10 @@ class UnsteadyRun {
       : setup_(setup),
         plan_(plan),
         controls_(controls),
-        block_(setup.grid.grid.blocks[0], setup.grid.grid.patches,
-               setup.moment_centre),
-        residual_(block_, setup.gas, setup.scheme,
-                  flow::FreestreamState(setup.mach, setup.gas.gamma, 0.0,
-                                        setup.beta)),
-        solver_(MakeSolver(setup, residual_)),
+        flow_(setup.grid.grid, setup.moment_centre, setup.gas, setup.scheme,
+              flow::FreestreamState(setup.mach, setup.gas.gamma, 0.0,
+                                    setup.beta)),
+        solver_(MakeSolver(setup, flow_)),
         stepper_(*solver_, InnerControls(setup), setup.extrapolate_start),
         free_(plan.kind == spec::MotionKind::kFree),
         load_test_(kLoadTestWindow, setup.inner_load_tolerance),
@@ -64,7 +62,11 @@ class UnsteadyRun {
                           plan.initial_rate);
       coupling_.emplace(*oscillator_);
     }
-    stepper_.set_flow_size(size_t(flow::kVars * block_.StoredCells()));
+    // A turbulence model's ν̃ follows the flow's five per stored cell (a
+    // single block: the setup refuses viscous multi-block grids).
+    stepper_.set_flow_size(
+        flow_.size() == 1 ? size_t(flow::kVars * flow_.block(0).StoredCells())
+                          : flow_.StateSize());
     // Within a step too: one step of a large grid is seconds.
     stepper_.set_iteration_observer([this](int, double) {
       governor_.Update();
@@ -83,9 +85,9 @@ class UnsteadyRun {
  private:
   // The flow model first: the registry wraps a RANS flow's solver.
   static std::unique_ptr<time::PseudoTimeSolver> MakeSolver(
-      const spec::FlowSetup& setup, flow::ResidualEvaluator& residual) {
-    ApplyFlowModel(setup, residual);
-    return time::MakePseudoTimeSolver(setup.inner_solver, residual);
+      const spec::FlowSetup& setup, flow::MultiBlockFlow& flow) {
+    ApplyFlowModel(setup, flow);
+    return time::MakePseudoTimeSolver(setup.inner_solver, flow);
   }
   static time::PseudoTimeControls InnerControls(const spec::FlowSetup& s) {
     time::PseudoTimeControls c = s.steady;
@@ -103,12 +105,12 @@ class UnsteadyRun {
     return plan_.motion->At(t);
   }
   void MoveTo(const motion::MotionState& s) {
-    block_.SetPose(motion::PoseOf(s, setup_.moment_centre));
+    flow_.SetPose(motion::PoseOf(s, setup_.moment_centre));
   }
   UnsteadyState State(int step) const {
     UnsteadyState state;
     state.step = step;
-    state.cells = block_.CellCount();
+    state.cells = flow_.CellCount();
     state.u = &u_;
     state.stepper = &stepper_;
     state.oscillator = free_ ? &*oscillator_ : nullptr;
@@ -130,8 +132,7 @@ class UnsteadyRun {
   const spec::FlowSetup& setup_;
   const spec::RunPlan& plan_;
   const RunControls& controls_;
-  flow::FlowBlock block_;
-  flow::ResidualEvaluator residual_;
+  flow::MultiBlockFlow flow_;
   std::unique_ptr<time::PseudoTimeSolver> solver_;
   time::DualTimeStepper stepper_;
   const bool free_;
@@ -154,8 +155,8 @@ absl::Status UnsteadyRun::Start() {
   const motion::MotionState s0 =
       free_ ? oscillator_->Current() : PrescribedState(0.0);
   MoveTo(s0);
-  u_ =
-      residual_.UniformState(setup_.gas.ToConservative(residual_.freestream()));
+  u_ = flow_.UniformState(
+      setup_.gas.ToConservative(flow_.residual(0).freestream()));
   // The initial state is the steady flow about the body held at its t = 0
   // pose (with the grid velocities of that instant).
   auto steady = time::IterateToConvergence(
@@ -163,7 +164,7 @@ absl::Status UnsteadyRun::Start() {
         governor_.Update();
         if (!controls_.observers.empty()) {
           const loads::Coefficients c =
-              loads::IntegrateLoads(residual_, setup_.reference, s0.alpha, 0.0);
+              loads::IntegrateLoads(flow_, setup_.reference, s0.alpha, 0.0);
           for (RunObserver* o : controls_.observers) o->OnIteration(it, res, c);
         }
         return controls_.cancel == nullptr || !controls_.cancel->cancelled();
@@ -190,7 +191,7 @@ absl::Status UnsteadyRun::Resume() {
     return absl::InvalidArgumentError(
         "resume needs the checkpoint's path (RunControls::checkpoint_path)");
   }
-  auto cp = checkpoint_->Load(block_.CellCount(), free_, residual_.StateSize());
+  auto cp = checkpoint_->Load(flow_.CellCount(), free_, flow_.StateSize());
   if (!cp.ok()) return cp.status();
   u_ = std::move(cp->u);
   stepper_.Restore(std::move(cp->u_n), std::move(cp->u_nm1), cp->last_dt,
@@ -228,7 +229,7 @@ absl::StatusOr<time::StepReport> UnsteadyRun::Advance(int step) {
     if (setup_.inner_load_tolerance > 0.0) {
       loads_settled = [&]() {
         return LoadsSettled(
-            loads::IntegrateLoads(residual_, setup_.reference, s.alpha, 0.0));
+            loads::IntegrateLoads(flow_, setup_.reference, s.alpha, 0.0));
       };
     }
     report = stepper_.Step(u_, dt, loads_settled);
@@ -236,7 +237,7 @@ absl::StatusOr<time::StepReport> UnsteadyRun::Advance(int step) {
     MoveTo(coupling_->Begin(dt));
     report = stepper_.Step(u_, dt, [&]() {
       const loads::Coefficients c = loads::IntegrateLoads(
-          residual_, setup_.reference, coupling_->state().alpha, 0.0);
+          flow_, setup_.reference, coupling_->state().alpha, 0.0);
       const bool settled = coupling_->Update(c.Cm);
       MoveTo(coupling_->state());
       // Both run every iteration: the load test keeps its window.
@@ -260,9 +261,9 @@ absl::Status UnsteadyRun::Record(int step, const motion::MotionState& s,
   // The loads of the converged state (the inner iterations' last residual
   // was that of the state before their last update).
   scratch_.resize(u_.size());
-  residual_.Evaluate(u_, scratch_);
+  flow_.Evaluate(u_, scratch_);
   const loads::Coefficients c =
-      loads::IntegrateLoads(residual_, setup_.reference, s.alpha, 0.0);
+      loads::IntegrateLoads(flow_, setup_.reference, s.alpha, 0.0);
   StepSample sample;
   sample.step = step;
   sample.t = s.t;
@@ -285,11 +286,11 @@ absl::Status UnsteadyRun::Record(int step, const motion::MotionState& s,
       {channel::kInnerConverged, report.converged ? 1.0 : 0.0},
       {channel::kInitialResidual, report.initial_residual},
       {channel::kLoadChange, report.load_change}};
-  if (residual_.viscous() != nullptr) {
+  if (flow_.residual(0).viscous() != nullptr) {
     const loads::Coefficients f = loads::IntegrateLoads(
-        residual_, setup_.reference, s.alpha, 0.0, loads::LoadPart::kViscous);
+        flow_, setup_.reference, s.alpha, 0.0, loads::LoadPart::kViscous);
     const std::optional<loads::WallYPlus> y_plus =
-        loads::SummarizeWallYPlus(residual_);
+        loads::SummarizeWallYPlus(flow_);
     sample.channels.insert({{channel::kCNFriction, f.CN},
                             {channel::kCAFriction, f.CA},
                             {channel::kCmFriction, f.Cm},
@@ -298,12 +299,12 @@ absl::Status UnsteadyRun::Record(int step, const motion::MotionState& s,
   for (StepPlugin* p : plugins_) RETURN_IF_ERROR(p->CheckSample(sample));
   history_.Append(sample);
   for (RunObserver* o : controls_.observers) o->OnStep(sample);
-  std::optional<FlowFields> fields;
+  std::optional<std::vector<FlowFields>> fields;
   for (RunObserver* o : controls_.observers) {
     const int every = o->SnapshotInterval();
     if (every <= 0 || step % every != 0) continue;
-    if (!fields) fields = CellFields(block_, residual_, u_);
-    o->OnSnapshot(step, s.t, *fields, block_.pose());
+    if (!fields) fields = CellFields(flow_, u_);
+    o->OnSnapshot(step, s.t, *fields, flow_.pose());
   }
   return absl::OkStatus();
 }
@@ -414,7 +415,7 @@ void UnsteadyRun::Finish(CaseResult& result) {
   c.CL = history_.Mean(channel::kCL, lo, hi);
   c.CD = history_.Mean(channel::kCD, lo, hi);
   result.history = history_.Release();
-  result.y_plus = loads::SummarizeWallYPlus(residual_);
+  result.y_plus = loads::SummarizeWallYPlus(flow_);
 }
 
 absl::StatusOr<CaseResult> UnsteadyRun::Run() {

@@ -13,17 +13,22 @@ namespace dynderiv::run {
 
 namespace fs = std::filesystem;
 
-void VtkSnapshotWriter::OnSnapshot(int step, double t, const FlowFields& fields,
+void VtkSnapshotWriter::OnSnapshot(int step, double t,
+                                   const std::vector<FlowFields>& fields,
                                    const flow::RigidPose& pose) {
   if (!status_.ok()) return;
-  const std::string name = absl::StrFormat("flow_%06d.vts", step);
-  const grid::StructuredBlock moved =
-      MovedBlock(setup_.geometry_units_grid.blocks[0], pose,
-                 setup_.moment_centre, setup_.reference_length);
-  status_ = grid::WriteVtkStructuredGrid(moved, VtkCellFields(fields),
-                                         (fs::path(dir_) / name).string());
-  entries_[step] = absl::StrFormat(
-      "    <DataSet timestep=\"%.17g\" file=\"%s\"/>\n", t, name);
+  const std::vector<grid::StructuredBlock> moved =
+      MovedBlocks(setup_.geometry_units_grid.blocks, pose, setup_.moment_centre,
+                  setup_.reference_length);
+  auto files = grid::WriteVtkBlocks(moved, VtkCellFields(fields), dir_,
+                                    absl::StrFormat("flow_%06d", step));
+  if (!files.ok()) {
+    status_ = files.status();
+    return;
+  }
+  entries_[step] =
+      absl::StrFormat("    <DataSet timestep=\"%.17g\" file=\"%s\"/>\n", t,
+                      fs::path(files->back()).filename().string());
 }
 
 std::map<int, std::string> VtkSnapshotWriter::ExistingEntries() const {

@@ -22,7 +22,7 @@ class VtkSnapshotWriter : public RunObserver {
       : dir_(std::move(dir)), setup_(setup), every_(every) {}
 
   int SnapshotInterval() const override { return every_; }
-  void OnSnapshot(int step, double t, const FlowFields& fields,
+  void OnSnapshot(int step, double t, const std::vector<FlowFields>& fields,
                   const flow::RigidPose& pose) override;
 
   // Writes flow.pvd; the first snapshot write error, if any.

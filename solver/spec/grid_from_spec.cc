@@ -13,6 +13,7 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "solver/grid/block_interface.h"
 #include "solver/grid/block_metrics.h"
 #include "solver/grid/body_of_revolution_grid.h"
 #include "solver/grid/flat_plate_grid.h"
@@ -36,8 +37,10 @@ constexpr uint32_t kMaxSmoothing = 10000;
 constexpr uint32_t kMaxCount = 100000;
 
 using grid::BlockFace;
+using grid::BlockInterface;
 using grid::BlockMetrics;
 using grid::BoundaryPatch;
+using grid::NodeBox;
 using grid::StructuredBlock;
 using grid::StructuredGrid;
 
@@ -193,32 +196,70 @@ absl::StatusOr<std::vector<BoundaryPatch>> PatchesFromSpec(
     patches.push_back(patch);
   }
   if (!violations.empty()) return violations.ToStatus();
-  for (int b = 0; b < int(blocks.size()); ++b) {
+  return patches;
+}
+
+std::string FaceName(int block, int face) {
+  return absl::StrFormat(
+      "block %d face %s", block,
+      v1::BoundaryPatch::Face_Name(static_cast<v1::BoundaryPatch::Face>(
+          face + v1::BoundaryPatch::I_MIN)));
+}
+
+// Every cell of every block face has one condition: a patch of
+// grid.boundaries or a side of an interface.
+absl::Status CheckFaceCoverage(const StructuredGrid& grid) {
+  FieldViolationList violations;
+  const std::vector<std::vector<int>> cover = grid::FaceCoverage(grid);
+  for (int b = 0; b < int(grid.blocks.size()); ++b) {
     for (int face = 0; face < 6; ++face) {
-      const std::string face_name = absl::StrFormat(
-          "block %d face %s", b,
-          v1::BoundaryPatch::Face_Name(static_cast<v1::BoundaryPatch::Face>(
-              face + v1::BoundaryPatch::I_MIN)));
-      const auto it = covered.find({b, face});
-      if (it == covered.end()) {
-        violations.Add("grid.boundaries", face_name,
-                       "every block face needs a boundary condition");
+      const std::vector<int>& cells = cover[6 * b + face];
+      const auto gap = std::find(cells.begin(), cells.end(), 0);
+      if (gap == cells.end()) continue;
+      if (std::all_of(cells.begin(), cells.end(),
+                      [](int c) { return c == 0; })) {
+        violations.Add("grid.boundaries", FaceName(b, face),
+                       "every block face needs a boundary condition (or must "
+                       "coincide with another block's face)");
         continue;
       }
-      const auto gap = std::find(it->second.begin(), it->second.end(), 0);
-      if (gap != it->second.end()) {
-        const int n1 = FaceCells(blocks[b], face)[0];
-        const int c = int(gap - it->second.begin());
-        violations.Add(
-            "grid.boundaries", face_name,
-            absl::StrFormat("its patches leave cell (%d, %d) of the face "
-                            "without a condition",
-                            c % n1, c / n1));
-      }
+      const int n1 = FaceCells(grid.blocks[b], face)[0];
+      const int c = int(gap - cells.begin());
+      violations.Add(
+          "grid.boundaries", FaceName(b, face),
+          absl::StrFormat("its patches leave cell (%d, %d) of the face "
+                          "without a condition",
+                          c % n1, c / n1));
     }
   }
-  if (!violations.empty()) return violations.ToStatus();
-  return patches;
+  return violations.ToStatus();
+}
+
+// The interfaces of the faces that coincide, less those on a cell
+// grid.boundaries gives a condition: what the case names wins (a periodic
+// seam the user calls periodic stays one).
+std::vector<BlockInterface> MatchedInterfaces(const StructuredGrid& grid) {
+  StructuredGrid named = grid;
+  named.interfaces.clear();
+  const std::vector<std::vector<int>> taken = grid::FaceCoverage(named);
+  std::vector<BlockInterface> kept;
+  for (const BlockInterface& c : grid::MatchBlockFaces(named)) {
+    bool free = true;
+    for (const BlockInterface& side : {c, grid::Reversed(c)}) {
+      const grid::BoundaryPatch p = grid::InterfacePatch(named, side);
+      const NodeBox box = grid::PatchBox(named.blocks[p.block], p);
+      const int face = static_cast<int>(p.face);
+      const int n1 = FaceCells(named.blocks[p.block], face)[0];
+      const int d = face / 2, t1 = (d + 1) % 3, t2 = (d + 2) % 3;
+      for (int y = box.lo[t2]; y < box.hi[t2] && free; ++y) {
+        for (int x = box.lo[t1]; x < box.hi[t1] && free; ++x) {
+          free = taken[6 * p.block + face][x + size_t(n1) * y] == 0;
+        }
+      }
+    }
+    if (free) kept.push_back(c);
+  }
+  return kept;
 }
 
 absl::StatusOr<CaseGrid> LoadPlot3dGrid(const v1::GridSpec& g,
@@ -247,10 +288,13 @@ absl::StatusOr<CaseGrid> LoadPlot3dGrid(const v1::GridSpec& g,
   }
   ASSIGN_OR_RETURN(auto patches, PatchesFromSpec(g, result.grid.blocks));
   result.grid.patches = std::move(patches);
+  result.grid.interfaces = MatchedInterfaces(result.grid);
+  if (absl::Status s = CheckFaceCoverage(result.grid); !s.ok()) return s;
   RETURN_IF_ERROR(CheckVolumes(result.grid, "grid.plot3d_file",
                                absl::StrCat(path.string(), ": ")));
   result.description = absl::StrFormat(
-      "Plot3D file %s, %d block(s)", path.string(), result.grid.blocks.size());
+      "Plot3D file %s, %d block(s), %d interface(s)", path.string(),
+      result.grid.blocks.size(), result.grid.interfaces.size());
   return result;
 }
 

@@ -196,8 +196,8 @@ TEST(TaylorMaccollTest, ConeSurfacePressureAndAxialForce) {
     EXPECT_NEAR(result->coefficients.CN, 0.0, 1e-6);
     EXPECT_NEAR(result->coefficients.Cm, 0.0, 1e-6);
     shock_error[level] =
-        ComputedShockAngle(setup->grid.grid.blocks[0], result->fields, length,
-                           p_free, p_shock) -
+        ComputedShockAngle(setup->grid.grid.blocks[0], result->fields[0],
+                           length, p_free, p_shock) -
         conical.shock_angle;
     std::printf("level %d: shock angle %.3f deg vs Taylor-Maccoll %.3f deg\n",
                 level, (conical.shock_angle + shock_error[level]) * 180 / M_PI,

@@ -121,7 +121,7 @@ Comparison VanDriestII(const Solved& s, double mach, double x) {
       column = i;
     }
   }
-  const run::FlowFields& f = s.result.fields;
+  const run::FlowFields& f = s.result.fields[0];
   auto cell = [&](int k) { return column + int64_t{ci} * k; };
   auto temperature = [&](int k) {  // T/T∞ = γM²p/ρ
     return kGamma * mach * mach * f.pressure[cell(k)] / f.density[cell(k)];

@@ -103,6 +103,28 @@ TEST(BlockInterfaceTest, MatchingCoincidentFacesFindsTheSplitsInterfaces) {
   }
 }
 
+TEST(BlockInterfaceTest, MatchingFindsFacesSplitAtDifferentPlaces) {
+  // Cut along i, then the two halves across j and k at different nodes:
+  // no face contains another, each overlaps two.
+  for (const auto& t : RightHandedTransforms()) {
+    StructuredGrid g = *SplitBlock(Box(8, 6, 6), 0, 0, 4);
+    g = *SplitBlock(g, 0, 1, 2);
+    g = *SplitBlock(g, 1, 2, 4);
+    g = *ReindexBlock(g, 3, t);
+    ExpectSound(g);
+    // The periodic seam (the box's j faces, a translation apart) is not
+    // a coincidence.
+    std::vector<BlockInterface> abutting;
+    for (const BlockInterface& c : g.interfaces) {
+      if (c.translation.norm() == 0.0) abutting.push_back(c);
+    }
+    ASSERT_EQ(abutting.size(), g.interfaces.size() - 1);
+    EXPECT_TRUE(SameConnections(MatchBlockFaces(g), abutting))
+        << MatchBlockFaces(g).size() << " found, " << abutting.size()
+        << " made";
+  }
+}
+
 TEST(BlockInterfaceTest, MatchingFindsAFaceAgainstPartOfAnother) {
   // Block 1 (k above block 0's upper half in i) abuts part of block 0's
   // k_max face.

@@ -10,8 +10,10 @@
 #include <filesystem>
 
 #include "absl/strings/str_format.h"
+#include "solver/grid/block_split.h"
 #include "solver/grid/plot3d.h"
 #include "solver/grid/wall_cell_height.h"
+#include "solver/run/case_run.h"
 #include "solver/run/steady_run.h"
 #include "solver/spec/case_file.h"
 #include "solver/spec/resolved_case.h"
@@ -27,13 +29,21 @@ const char* FaceKey(grid::BlockFace f) {
   return keys[static_cast<int>(f)];
 }
 
-// The boundary conditions of a one-block grid as grid.boundaries.
+// The boundary conditions of a grid as grid.boundaries.
 std::string PatchesJson(const grid::StructuredGrid& grid) {
   std::string patches;
   for (const grid::BoundaryPatch& p : grid.patches) {
-    patches += absl::StrFormat(R"(%s{"block": 0, "face": "%s", "kind": "%s"})",
-                               patches.empty() ? "" : ", ", FaceKey(p.face),
-                               grid::BoundaryKindName(p.kind));
+    std::string range;
+    if (p.begin != std::array<int, 2>{0, 0} ||
+        p.end != std::array<int, 2>{-1, -1}) {
+      range = absl::StrFormat(
+          R"(, "range": {"begin1": %d, "end1": %d, "begin2": %d, "end2": %d})",
+          p.begin[0], std::max(p.end[0], 0), p.begin[1], std::max(p.end[1], 0));
+    }
+    patches +=
+        absl::StrFormat(R"(%s{"block": %d, "face": "%s", "kind": "%s"%s})",
+                        patches.empty() ? "" : ", ", p.block, FaceKey(p.face),
+                        grid::BoundaryKindName(p.kind), range);
   }
   return patches;
 }
@@ -160,6 +170,81 @@ TEST(LoadedGridTest, HalfBodyFromPlot3dGivesTheGeneratedLoads) {
 
 TEST(LoadedGridTest, FullBodyFromPlot3dGivesTheGeneratedLoads) {
   ExpectSameLoads(false);
+}
+
+// A multi-block Plot3D file: the same body grid cut into four blocks (along
+// the body, across the periodic seam, through the layer of cells at the
+// wall), one of them reindexed, with its boundary conditions and no word
+// of its interfaces: the coincident faces are found, and the steady loads
+// and a forced-pitch history are the single block's.
+TEST(LoadedGridTest, SplitPlot3dGridGivesTheSingleBlockLoads) {
+  const std::string common = R"("flow": {"mach": 2.5},
+      "motion": {"pitch": {"amplitude_deg": 1.0, "reduced_frequency": 0.2,
+                           "mean_deg": 3.0}},
+      "numerics": {"cfl": 10, "steady_residual_drop": 10,
+                   "steady_max_iterations": 3000, "steps_per_cycle": 16,
+                   "max_inner_iterations": 200, "inner_residual_drop": 8,
+                   "inner_load_tolerance": 0},
+      "identification": {"min_cycles": 1, "max_cycles": 1})";
+  const v1::CaseSpec generated = Parse(absl::StrFormat(
+      R"({"name": "generated",
+          "geometry": {"ogive_cylinder": {"diameter": 2,
+              "nose_length_calibers": 3, "total_length_calibers": 5}},
+          "grid": {"axial": 16, "circumferential": 12, "normal": 20,
+                   "wall_spacing": 0.02, "growth_limit": 1.25},
+          "reference": {"moment_center": {"x": 6}}, %s})",
+      common));
+  auto a = spec::ResolveCase(generated, spec::ResolveOptions());
+  ASSERT_TRUE(a.ok()) << a.status();
+  grid::StructuredGrid g = a->flow.geometry_units_grid;
+  const int nodes_i = g.blocks[0].ni();
+  g = *grid::SplitBlock(g, 0, 0, nodes_i / 2);
+  g = *grid::SplitBlock(g, 0, 1, 5);  // the seam becomes an interface
+  g = *grid::SplitBlock(g, 1, 2, 6);
+  g = *grid::ReindexBlock(g, 2, {2, -1, 3});
+  ASSERT_EQ(g.blocks.size(), 4u);
+  const auto file = testing::Scratch("split.xyz");
+  ASSERT_TRUE(
+      grid::WritePlot3d(g.blocks, file.string(), grid::Plot3dFormat::kBinary)
+          .ok());
+  const v1::CaseSpec loaded = Parse(absl::StrFormat(
+      R"({"name": "loaded", "grid": {"plot3d_file": "%s",
+          "boundaries": [%s]}, "reference": {"length": 2,
+          "moment_center": {"x": 6}}, %s})",
+      file.string(), PatchesJson(g), common));
+  auto b = spec::ResolveCase(loaded, spec::ResolveOptions());
+  ASSERT_TRUE(b.ok()) << b.status();
+  EXPECT_EQ(b->flow.grid.grid.interfaces.size(), g.interfaces.size());
+
+  // The steady start at α = 3°: converged 10 orders on both grids.
+  auto sa = RunSteady(a->flow);
+  auto sb = RunSteady(b->flow);
+  ASSERT_TRUE(sa.ok()) << sa.status();
+  ASSERT_TRUE(sb.ok()) << sb.status();
+  ASSERT_EQ(sb->fields.size(), 4u);
+  EXPECT_EQ(sb->fields[2].density.size(), size_t(g.blocks[2].CellCount()));
+
+  // Every step's inner iterations converge 8 orders on both grids, so the
+  // histories agree to about that.
+  auto ua = RunCase(a->flow, a->plan, RunControls());
+  auto ub = RunCase(b->flow, b->plan, RunControls());
+  ASSERT_TRUE(ua.ok()) << ua.status();
+  ASSERT_TRUE(ub.ok()) << ub.status();
+  const std::vector<double>& cm_a = ua->history.Channel("Cm");
+  const std::vector<double>& cm_b = ub->history.Channel("Cm");
+  ASSERT_EQ(cm_a.size(), cm_b.size());
+  ASSERT_GE(cm_a.size(), 16u);
+  ASSERT_GT(std::abs(cm_a[0]), 0.05);
+  EXPECT_NEAR(cm_b[0], cm_a[0], 1e-8);  // the steady start
+  const std::vector<double>& cn_a = ua->history.Channel("CN");
+  const std::vector<double>& cn_b = ub->history.Channel("CN");
+  EXPECT_NEAR(cn_b[0], cn_a[0], 1e-8);
+  double worst = 0.0, scale = 0.0;
+  for (size_t n = 0; n < cm_a.size(); ++n) {
+    worst = std::max(worst, std::abs(cm_b[n] - cm_a[n]));
+    scale = std::max(scale, std::abs(cm_a[n]));
+  }
+  EXPECT_LT(worst, 1e-6 * scale);
 }
 
 }  // namespace
