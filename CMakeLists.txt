@@ -21,6 +21,9 @@ find_package(gRPC CONFIG REQUIRED)
 find_package(Eigen3 3.4 CONFIG REQUIRED)
 find_package(nlohmann_json 3.11 CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+# Debian's libcgns-dev ships neither a CMake package nor a pkg-config file.
+find_path(CGNS_INCLUDE_DIR cgnslib.h REQUIRED)
+find_library(CGNS_LIBRARY cgns REQUIRED)
 
 add_subdirectory(proto)
 add_subdirectory(solver)

@@ -17,6 +17,7 @@
 #include "client/option_hints.h"
 #include "client/output_directory.h"
 #include "solver/grid/block_metrics.h"
+#include "solver/grid/cgns_file.h"
 #include "solver/grid/grid_quality.h"
 #include "solver/grid/plot3d.h"
 #include "solver/grid/vtk_writer.h"
@@ -74,6 +75,12 @@ absl::Status WriteGridFiles(const GridFlags& flags,
     ASSIGN_OR_RETURN(auto files, grid::WriteVtkBlocks(blocks, volumes,
                                                       dir.string(), "grid"));
     report->files.insert(report->files.end(), files.begin(), files.end());
+  } else if (flags.format == "cgns") {
+    // Conditions and connectivity travel inside the file.
+    const std::string path = (dir / "grid.cgns").string();
+    RETURN_IF_ERROR(grid::WriteCgnsGrid(report->grid.grid, nullptr, path));
+    report->files.push_back(path);
+    return absl::OkStatus();
   } else {
     const std::string path = (dir / "grid.xyz").string();
     RETURN_IF_ERROR(grid::WritePlot3d(blocks, path,
@@ -96,10 +103,10 @@ absl::Status WriteGridFiles(const GridFlags& flags,
 
 absl::StatusOr<GridReport> MakeGrid(const GridFlags& flags) {
   if (flags.format != "plot3d-binary" && flags.format != "plot3d-ascii" &&
-      flags.format != "vtk") {
+      flags.format != "vtk" && flags.format != "cgns") {
     return absl::InvalidArgumentError(absl::StrCat(
         "--format '", flags.format,
-        "' is not known; allowed: plot3d-ascii, plot3d-binary, vtk"));
+        "' is not known; allowed: plot3d-ascii, plot3d-binary, vtk, cgns"));
   }
   if (flags.max_cells < 1) {
     return absl::InvalidArgumentError(
@@ -198,8 +205,10 @@ CLI::App* AddGridCommand(CLI::App& app, GridFlags& flags) {
       ->required()
       ->type_name(kDirectoryValue);
   cmd->add_option("--format", flags.format,
-                  "plot3d-binary (default), plot3d-ascii or vtk")
-      ->type_name(ChoiceValue({"plot3d-binary", "plot3d-ascii", "vtk"}));
+                  "plot3d-binary (default), plot3d-ascii, vtk or cgns "
+                  "(the boundary conditions and interfaces inside)")
+      ->type_name(
+          ChoiceValue({"plot3d-binary", "plot3d-ascii", "vtk", "cgns"}));
   cmd->add_flag("--quality", flags.quality, "Print the grid quality report");
   cmd->add_flag("--json", flags.json, "Machine-readable output");
   cmd->add_option("--max-cells", flags.max_cells,

@@ -15,6 +15,7 @@
 #include "client/option_hints.h"
 #include "client/output_directory.h"
 #include "client/result_json.h"
+#include "solver/grid/cgns_file.h"
 #include "solver/grid/vtk_writer.h"
 #include "solver/ident/history_csv.h"
 #include "solver/run/case_run.h"
@@ -87,10 +88,14 @@ absl::Status WriteSteadyOutputs(const fs::path& dir,
                             w.cf.x(), w.cf.y(), w.cf.z(), w.y_plus);
   }
   RETURN_IF_ERROR(WriteText(dir / "wall.csv", wall));
-  return grid::WriteVtkBlocks(setup.geometry_units_grid.blocks,
-                              run::VtkCellFields(result.fields), dir.string(),
-                              "flow")
-      .status();
+  const auto fields = run::VtkCellFields(result.fields);
+  RETURN_IF_ERROR(grid::WriteVtkBlocks(setup.geometry_units_grid.blocks, fields,
+                                       dir.string(), "flow")
+                      .status());
+  // The same fields for Tecplot and ParaView's CGNS reader, with the
+  // grid's conditions and connectivity.
+  return grid::WriteCgnsGrid(setup.geometry_units_grid, &fields,
+                             (dir / "flow.cgns").string());
 }
 
 absl::Status WriteHistory(const fs::path& dir, const v1::CaseSpec& spec,

@@ -13,6 +13,8 @@ packages=(
   # numerics, storage, JSON, CLI, HTTP
   libeigen3-dev libsqlite3-dev sqlite3 nlohmann-json3-dev libcli11-dev libcpp-httplib-dev
   libssl-dev zlib1g-dev
+  # multi-block grids in CGNS files (solver/grid/cgns_file.h)
+  libcgns-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # the Python package (client/python): its venv install, to_dataframe(),

@@ -46,13 +46,14 @@ absl::StatusOr<spec::ResolvedCase> CheckCase(const v1::CaseSpec& spec,
   for (int i = 0; i < spec.tags_size(); ++i) {
     CheckLabel(spec.tags(i), absl::StrCat("tags[", i, "]"), 64, violations);
   }
-  if (!spec.grid().plot3d_file().empty()) {
-    violations.Add(
-        "grid.plot3d_file",
-        absl::StrCat("\"", spec.grid().plot3d_file().substr(0, 128), "\""),
-        "the daemon generates its grids and reads no file named "
-        "by a request; run grids from files locally with "
-        "`dynderiv run`");
+  for (const auto& [field, path] :
+       {std::pair{"grid.plot3d_file", spec.grid().plot3d_file()},
+        std::pair{"grid.cgns_file", spec.grid().cgns_file()}}) {
+    if (path.empty()) continue;
+    violations.Add(field, absl::StrCat("\"", path.substr(0, 128), "\""),
+                   "the daemon generates its grids and reads no file named "
+                   "by a request; run grids from files locally with "
+                   "`dynderiv run`");
   }
   spec::ResolveOptions options;
   options.grid_limits.max_cells = limits.max_cells;

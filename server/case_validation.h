@@ -27,8 +27,8 @@ struct ValidatedCase {
 // identification, geometry, and the generated grid). INVALID_ARGUMENT with
 // a violation for every bad field (status/field_violation.h);
 // RESOURCE_EXHAUSTED for a grid or a run past `limits`. Grids from files
-// (grid.plot3d_file) are refused: a remote client must not name files on
-// the daemon's machine.
+// (grid.plot3d_file, grid.cgns_file) are refused: a remote client must not name
+// files on the daemon's machine.
 absl::StatusOr<ValidatedCase> ValidateCase(const v1::CaseSpec& spec,
                                            const CaseLimits& limits);
 

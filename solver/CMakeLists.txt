@@ -33,11 +33,13 @@ dynderiv_module(geometry
   DEPENDS dynderiv_numerics dynderiv_status)
 dynderiv_module(grid
   SOURCES grid/block_metrics.cc grid/body_of_revolution_grid.cc
-    grid/block_interface.cc grid/block_split.cc grid/boundary_kind.cc grid/elliptic_smoothing.cc grid/grid_quality.cc
+    grid/block_interface.cc grid/block_split.cc grid/boundary_kind.cc grid/cgns_file.cc grid/elliptic_smoothing.cc grid/grid_quality.cc
     grid/normal_line_mesh.cc grid/outer_boundary.cc grid/output_file.cc
     grid/flat_plate_grid.cc grid/plot3d.cc grid/section_grid.cc grid/structured_block.cc
     grid/vtk_writer.cc grid/wall_cell_height.cc grid/wall_clustering.cc
   DEPENDS dynderiv_geometry OpenMP::OpenMP_CXX)
+target_include_directories(dynderiv_grid PRIVATE ${CGNS_INCLUDE_DIR})
+target_link_libraries(dynderiv_grid PRIVATE ${CGNS_LIBRARY})
 dynderiv_module(flow
   SOURCES flow/boundary_conditions.cc flow/flow_block.cc
     flow/flux_jacobian.cc flow/implicit_operator.cc flow/looping_flight.cc

@@ -145,6 +145,47 @@ Matrix Transposed(const Matrix& a) {
 
 }  // namespace
 
+StructuredGrid PeriodicPatchesAsInterfaces(StructuredGrid grid) {
+  for (int b = 0; b < int(grid.blocks.size()); ++b) {
+    for (int d = 0; d < 3; ++d) PeriodicToInterfaces(grid, b, d);
+  }
+  return grid;
+}
+
+StructuredGrid SeamInterfacesAsPeriodicPatches(StructuredGrid grid) {
+  std::vector<BlockInterface> kept;
+  for (const BlockInterface& c : grid.interfaces) {
+    const StructuredBlock& block = grid.blocks[c.block];
+    const NodeIndex n = Nodes(block);
+    int d = -1;
+    for (int m = 0; m < 3; ++m) {
+      if (c.begin[m] == c.end[m]) d = m;
+    }
+    bool seam = c.block == c.donor && d >= 0 &&
+                c.transform == std::array<int, 3>{1, 2, 3};
+    for (int m = 0; m < 3 && seam; ++m) {
+      if (m == d) {
+        // One end of direction d to the other.
+        seam = std::min(c.begin[m], c.donor_begin[m]) == 0 &&
+               std::max(c.begin[m], c.donor_begin[m]) == n[m] - 1;
+      } else {
+        seam = c.begin[m] == 0 && c.end[m] == n[m] - 1 &&
+               c.donor_begin[m] == 0 && c.donor_end[m] == n[m] - 1;
+      }
+    }
+    if (!seam) {
+      kept.push_back(c);
+      continue;
+    }
+    grid.patches.push_back(
+        {c.block, static_cast<BlockFace>(2 * d), BoundaryKind::kPeriodic});
+    grid.patches.push_back(
+        {c.block, static_cast<BlockFace>(2 * d + 1), BoundaryKind::kPeriodic});
+  }
+  grid.interfaces = std::move(kept);
+  return grid;
+}
+
 std::vector<std::array<int, 3>> RightHandedTransforms() {
   std::vector<std::array<int, 3>> out;
   std::array<int, 3> p{1, 2, 3};

@@ -26,6 +26,17 @@ absl::StatusOr<StructuredGrid> SplitBlock(const StructuredGrid& grid, int b,
 absl::StatusOr<StructuredGrid> ReindexBlock(const StructuredGrid& grid, int b,
                                             const std::array<int, 3>& t);
 
+// Every pair of periodic patches of a block (the two faces of one
+// direction) as the interface between them: how a file format without a
+// periodic boundary kind (CGNS) holds a seam.
+StructuredGrid PeriodicPatchesAsInterfaces(StructuredGrid grid);
+
+// The reverse: a block's own interface between the whole of its two
+// faces of one direction, index for index (transform 1, 2, 3), as a pair
+// of periodic patches, which the implicit operator couples where it lags an
+// interface.
+StructuredGrid SeamInterfacesAsPeriodicPatches(StructuredGrid grid);
+
 // The 24 transforms of determinant +1 (the index orientations of a
 // right-handed block).
 std::vector<std::array<int, 3>> RightHandedTransforms();

@@ -16,7 +16,7 @@ namespace dynderiv::spec {
 //   name, tags                    labels for people and search;
 //   numerics.threads              results do not depend on the thread count;
 //   numerics.checkpoint_interval  a resume is bit for bit whatever it is.
-// A grid.plot3d_file enters by its path, not its content.
+// A grid.plot3d_file or grid.cgns_file enters by its path, not its content.
 //
 // REQUIRES: `defaulted` has its defaults applied (ResolveCase does it).
 std::string CanonicalBytes(const v1::CaseSpec& defaulted);

@@ -10,6 +10,7 @@
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
+#include "solver/spec/grid_from_spec.h"
 #include "solver/theory/flat_plate_friction.h"
 
 namespace dynderiv::spec {
@@ -19,7 +20,7 @@ using google::protobuf::FieldDescriptor;
 using google::protobuf::Message;
 using S = DefaultScope;
 
-bool Generated(const v1::CaseSpec& s) { return s.grid().plot3d_file().empty(); }
+bool Generated(const v1::CaseSpec& s) { return !LoadsGrid(s.grid()); }
 
 bool Applies(DefaultScope scope, const v1::CaseSpec& s) {
   const bool section = s.geometry().has_section();

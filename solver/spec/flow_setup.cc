@@ -221,7 +221,7 @@ absl::StatusOr<FlowSetup> MakeFlowSetup(const v1::CaseSpec& spec) {
   }
   // A generated half body is the y >= 0 half; a loaded grid is one when
   // BuildFlowGrid finds it so.
-  s.reference.half_body = spec.grid().plot3d_file().empty() &&
+  s.reference.half_body = !LoadsGrid(spec.grid()) &&
                           !IsTwoDimensional(spec.geometry()) &&
                           spec.grid().half_body();
   return s;
@@ -243,8 +243,7 @@ absl::Status BuildFlowGrid(const v1::CaseSpec& spec, const GridLimits& limits,
   // A loaded body grid is the y >= 0 half of a body symmetric about the
   // pitch plane when it has symmetry patches and no point below y = 0 (the
   // loads are then doubled, as for a generated half body).
-  if (!spec.grid().plot3d_file().empty() &&
-      !IsTwoDimensional(spec.geometry())) {
+  if (LoadsGrid(spec.grid()) && !IsTwoDimensional(spec.geometry())) {
     bool symmetry = false;
     for (const grid::BoundaryPatch& p : grid.grid.patches) {
       symmetry = symmetry || p.kind == grid::BoundaryKind::kSymmetry;

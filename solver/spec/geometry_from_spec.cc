@@ -129,7 +129,8 @@ absl::StatusOr<CaseGeometry> GeometryFromSpec(const v1::Geometry& geometry) {
   }
   return InvalidField("geometry", "(no shape)",
                       "give one of sharp_cone, blunt_cone, ogive_cylinder, "
-                      "profile, section or flat_plate (or grid.plot3d_file)");
+                      "profile, section or flat_plate (or grid.plot3d_file or "
+                      "grid.cgns_file)");
 }
 
 absl::Status CheckFlatPlateCase(const v1::CaseSpec& spec) {

@@ -13,9 +13,12 @@
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
 #include "solver/grid/block_interface.h"
 #include "solver/grid/block_metrics.h"
+#include "solver/grid/block_split.h"
 #include "solver/grid/body_of_revolution_grid.h"
+#include "solver/grid/cgns_file.h"
 #include "solver/grid/flat_plate_grid.h"
 #include "solver/grid/grid_quality.h"
 #include "solver/grid/plot3d.h"
@@ -214,6 +217,18 @@ absl::Status CheckFaceCoverage(const StructuredGrid& grid) {
   for (int b = 0; b < int(grid.blocks.size()); ++b) {
     for (int face = 0; face < 6; ++face) {
       const std::vector<int>& cells = cover[6 * b + face];
+      const auto twice =
+          std::find_if(cells.begin(), cells.end(), [](int c) { return c > 1; });
+      if (twice != cells.end()) {
+        const int n1 = FaceCells(grid.blocks[b], face)[0];
+        const int c = int(twice - cells.begin());
+        violations.Add("grid.boundaries", FaceName(b, face),
+                       absl::StrFormat("cell (%d, %d) of the face has %d "
+                                       "conditions (the file's and the "
+                                       "case's); give each cell one",
+                                       c % n1, c / n1, *twice));
+        continue;
+      }
       const auto gap = std::find(cells.begin(), cells.end(), 0);
       if (gap == cells.end()) continue;
       if (std::all_of(cells.begin(), cells.end(),
@@ -262,6 +277,54 @@ std::vector<BlockInterface> MatchedInterfaces(const StructuredGrid& grid) {
   return kept;
 }
 
+absl::StatusOr<CaseGrid> LoadCgnsGrid(const v1::GridSpec& g,
+                                      const GridLimits& limits,
+                                      const std::string& case_dir) {
+  std::filesystem::path path(g.cgns_file());
+  if (path.is_relative()) path = std::filesystem::path(case_dir) / path;
+  auto read =
+      grid::ReadCgnsGrid(path.string(), 2 * limits.max_cells + 1'000'000);
+  if (!read.ok()) {
+    if (absl::IsInvalidArgument(read.status())) {
+      return InvalidField("grid.cgns_file", path.string(),
+                          std::string(read.status().message()));
+    }
+    return absl::Status(
+        read.status().code(),
+        absl::StrCat("grid.cgns_file: ", read.status().message()));
+  }
+  CaseGrid result;
+  result.grid = std::move(read->grid);
+  if (result.grid.CellCount() > limits.max_cells) {
+    return absl::ResourceExhaustedError(absl::StrFormat(
+        "grid.cgns_file: %s has %d cells, more than the configured maximum "
+        "of %d cells per case",
+        path.string(), result.grid.CellCount(), limits.max_cells));
+  }
+  // The case's boundaries cover what the file leaves without a condition.
+  if (g.boundaries_size() > 0) {
+    ASSIGN_OR_RETURN(auto patches, PatchesFromSpec(g, result.grid.blocks));
+    result.grid.patches.insert(result.grid.patches.end(), patches.begin(),
+                               patches.end());
+  }
+  if (absl::Status s = CheckFaceCoverage(result.grid); !s.ok()) {
+    return absl::Status(s.code(),
+                        absl::StrCat(s.message(), " (", path.string(),
+                                     ": blocks are "
+                                     "its zones in order: ",
+                                     absl::StrJoin(read->zones, ", "), ")"));
+  }
+  RETURN_IF_ERROR(CheckVolumes(result.grid, "grid.cgns_file",
+                               absl::StrCat(path.string(), ": ")));
+  result.description = absl::StrFormat(
+      "CGNS file %s, %d zone(s), %d interface(s)%s", path.string(),
+      result.grid.blocks.size(), result.grid.interfaces.size(),
+      read->notes.empty()
+          ? ""
+          : absl::StrCat("; ", absl::StrJoin(read->notes, "; ")));
+  return result;
+}
+
 absl::StatusOr<CaseGrid> LoadPlot3dGrid(const v1::GridSpec& g,
                                         const GridLimits& limits,
                                         const std::string& case_dir) {
@@ -289,6 +352,7 @@ absl::StatusOr<CaseGrid> LoadPlot3dGrid(const v1::GridSpec& g,
   ASSIGN_OR_RETURN(auto patches, PatchesFromSpec(g, result.grid.blocks));
   result.grid.patches = std::move(patches);
   result.grid.interfaces = MatchedInterfaces(result.grid);
+  result.grid = grid::SeamInterfacesAsPeriodicPatches(std::move(result.grid));
   if (absl::Status s = CheckFaceCoverage(result.grid); !s.ok()) return s;
   RETURN_IF_ERROR(CheckVolumes(result.grid, "grid.plot3d_file",
                                absl::StrCat(path.string(), ": ")));
@@ -344,10 +408,11 @@ absl::Status CheckViscousWallSpacing(const v1::CaseSpec& spec,
                           "applies to viscous models (flow.model LAMINAR or "
                           "RANS_SA); an Euler grid takes grid.wall_spacing");
     }
-    if (!g.plot3d_file().empty()) {
-      return InvalidField("grid.target_y_plus", FieldValue(g.target_y_plus()),
-                          "applies to generated grids; a grid.plot3d_file "
-                          "has its own wall spacing");
+    if (LoadsGrid(g)) {
+      return InvalidField(
+          "grid.target_y_plus", FieldValue(g.target_y_plus()),
+          absl::StrCat("applies to generated grids; a ", LoadedGridField(g),
+                       " has its own wall spacing"));
     }
     if (!CheckRange(violations, "grid.target_y_plus", g.target_y_plus(),
                     OpenClosed(0, 30))) {
@@ -356,8 +421,7 @@ absl::Status CheckViscousWallSpacing(const v1::CaseSpec& spec,
   }
   const double re = spec.flow().reynolds();
   // The Reynolds number's own check names a bad one.
-  if (!viscous || !g.plot3d_file().empty() || !(re > 0.0) ||
-      !std::isfinite(re)) {
+  if (!viscous || LoadsGrid(g) || !(re > 0.0) || !std::isfinite(re)) {
     return absl::OkStatus();
   }
   if (g.target_y_plus() != 0.0) {
@@ -387,7 +451,7 @@ absl::Status CheckLoadedWallSpacing(const v1::CaseSpec& spec,
                                     double reference_length,
                                     std::vector<std::string>* warnings) {
   const v1::FlowSpec::Model model = spec.flow().model();
-  if (spec.grid().plot3d_file().empty() ||
+  if (!LoadsGrid(spec.grid()) ||
       (model != v1::FlowSpec::LAMINAR && model != v1::FlowSpec::RANS_SA)) {
     return absl::OkStatus();
   }
@@ -404,7 +468,7 @@ absl::Status CheckLoadedWallSpacing(const v1::CaseSpec& spec,
            reference_length;
   };
   return CheckEstimatedYPlus(
-      "grid.plot3d_file", spec.grid().plot3d_file(),
+      LoadedGridField(spec.grid()), LoadedGridPath(spec.grid()),
       absl::StrFormat(
           "the largest wall-cell height, %.3g (%.3g Lref) in block %d cell "
           "(%d, %d, %d),",
@@ -424,13 +488,13 @@ absl::StatusOr<double> ReferenceLength(const v1::CaseSpec& spec) {
     }
     return given;
   }
-  if (spec.grid().plot3d_file().empty() || spec.has_geometry()) {
+  if (!LoadsGrid(spec.grid()) || spec.has_geometry()) {
     ASSIGN_OR_RETURN(auto geometry, GeometryFromSpec(spec.geometry()));
     return geometry.natural_length;
   }
   return InvalidField("reference.length", "(absent)",
-                      "is required when the grid comes from a Plot3D file "
-                      "without a geometry");
+                      "is required when the grid comes from a Plot3D or "
+                      "CGNS file without a geometry");
 }
 
 absl::StatusOr<double> ReferenceArea(const v1::CaseSpec& spec, double lref) {
@@ -452,12 +516,18 @@ absl::StatusOr<CaseGrid> BuildCaseGrid(const v1::CaseSpec& spec,
                                        const GridLimits& limits,
                                        const std::string& case_dir) {
   const v1::GridSpec& g = spec.grid();
+  if (!g.plot3d_file().empty() && !g.cgns_file().empty()) {
+    return InvalidField("grid.cgns_file",
+                        absl::StrCat("\"", g.cgns_file(), "\""),
+                        "give grid.plot3d_file or grid.cgns_file, not both");
+  }
   if (!g.plot3d_file().empty()) return LoadPlot3dGrid(g, limits, case_dir);
+  if (!g.cgns_file().empty()) return LoadCgnsGrid(g, limits, case_dir);
   if (g.boundaries_size() > 0) {
     return InvalidField("grid.boundaries",
                         absl::StrFormat("%d patches", g.boundaries_size()),
-                        "applies only to a grid.plot3d_file; generated grids "
-                        "set their own boundary conditions");
+                        "applies only to a grid.plot3d_file or grid.cgns_file; "
+                        "generated grids set their own boundary conditions");
   }
   ASSIGN_OR_RETURN(auto geometry, GeometryFromSpec(spec.geometry()));
   ASSIGN_OR_RETURN(auto lref, ReferenceLength(spec));

@@ -23,10 +23,24 @@ struct CaseGrid {
   std::string description;
 };
 
+// Whether the case loads its grid from a file (grid.plot3d_file or
+// grid.cgns_file), and that field's path in the spec and its value, for
+// messages.
+inline bool LoadsGrid(const v1::GridSpec& g) {
+  return !g.plot3d_file().empty() || !g.cgns_file().empty();
+}
+inline const char* LoadedGridField(const v1::GridSpec& g) {
+  return g.cgns_file().empty() ? "grid.plot3d_file" : "grid.cgns_file";
+}
+inline const std::string& LoadedGridPath(const v1::GridSpec& g) {
+  return g.cgns_file().empty() ? g.plot3d_file() : g.cgns_file();
+}
+
 // REQUIRES: defaults applied (ApplyDefaults).
 // The grid of a case: generated from `geometry` and `grid`, or read from
 // `grid.plot3d_file` (relative to `case_dir`) with the boundary conditions of
-// `grid.boundaries`.
+// `grid.boundaries` and interfaces where block faces coincide, or from
+// `grid.cgns_file` with its own conditions and connectivity.
 //
 // Every bad field is an INVALID_ARGUMENT violation naming its path in the spec
 // ("grid.normal", "geometry.blunt_cone.nose_radius", …), the value and what

@@ -19,14 +19,17 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <memory>
 #include <string>
 
 #include "solver/flow/flow_block.h"
+#include "solver/flow/multi_block_flow.h"
 #include "solver/flow/residual.h"
 #include "solver/flow/wall_distance.h"
+#include "solver/grid/block_split.h"
 #include "solver/spec/flow_setup.h"
 #include "solver/time/lu_sgs.h"
 #include "solver/time/solver_registry.h"
@@ -43,20 +46,27 @@ struct Solver {
   std::vector<double> u;
 };
 
-std::unique_ptr<Solver> MakeSolver(const std::string& scheme, int method,
-                                   int model) {
+// The ANSR 9-caliber half body at Mach 2.5 on an axial × circumferential
+// × normal grid.
+v1::CaseSpec AnsrNineCalibers(int axial, int circumferential, int normal) {
   v1::CaseSpec spec;
   auto* body = spec.mutable_geometry()->mutable_ogive_cylinder();
   body->set_diameter(1.0);
   body->set_nose_length_calibers(3.0);
   body->set_total_length_calibers(9.0);
   auto* g = spec.mutable_grid();
-  g->set_axial(64);
-  g->set_circumferential(32);
-  g->set_normal(64);
+  g->set_axial(axial);
+  g->set_circumferential(circumferential);
+  g->set_normal(normal);
   g->set_half_body(true);
   g->set_wall_spacing(2e-3);
   spec.mutable_flow()->set_mach(2.5);
+  return spec;
+}
+
+std::unique_ptr<Solver> MakeSolver(const std::string& scheme, int method,
+                                   int model) {
+  v1::CaseSpec spec = AnsrNineCalibers(64, 32, 64);
   if (model > 0) {
     spec.mutable_flow()->set_model(model == 2 ? v1::FlowSpec::RANS_SA
                                               : v1::FlowSpec::LAMINAR);
@@ -163,6 +173,77 @@ BENCHMARK(BM_InnerIteration)
     ->Args({1, 2, 2, 2})
     ->Args({1, 1, 3, 2})
     ->Args({1, 2, 3, 2})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// A multi-block grid's inner iteration (issue 16): the ANSR 9-caliber
+// half body at 96 × 48 × 64 = 294 912 cells (CI's smoke run: 32 × 16 × 48),
+// whole or cut in two along each index direction into 8 blocks of 36 864
+// cells, line-implicit with the default operator refresh, Roe. Arguments:
+// blocks (1 or 8), threads. exchange_fraction is the time of one interface
+// exchange (the ghost copies alone) over one iteration; compare the rows'
+// times for the whole overhead of the blocks (the exchange, the copies of
+// the state into the blocks' parts and back, shorter lines).
+void BM_MultiBlockIteration(benchmark::State& state) {
+  const bool smoke = std::getenv("DYNDERIV_BENCH_SMOKE") != nullptr;
+  v1::CaseSpec spec =
+      smoke ? AnsrNineCalibers(32, 16, 48) : AnsrNineCalibers(96, 48, 64);
+  spec.mutable_numerics()->set_scheme("roe");
+  const spec::FlowSetup setup = *test::ResolvedFlow(spec);
+  grid::StructuredGrid grid = setup.grid.grid;
+  if (state.range(0) == 8) {
+    const auto half = [&](int b, int d) {
+      const grid::StructuredBlock& block = grid.blocks[b];
+      const int n[3] = {block.ni(), block.nj(), block.nk()};
+      grid = *grid::SplitBlock(grid, b, d, n[d] / 2);
+    };
+    half(0, 0);
+    for (int b = 0; b < 2; ++b) half(b, 1);
+    for (int b = 0; b < 4; ++b) half(b, 2);
+  }
+  omp_set_num_threads(int(state.range(1)));
+  const flow::Primitive inf =
+      flow::FreestreamState(2.5, setup.gas.gamma, 0.0, 0.0);
+  flow::MultiBlockFlow flow(grid, setup.moment_centre, setup.gas, setup.scheme,
+                            inf);
+  time::InnerSolverOptions options;
+  options.line = {2, 10, 0.2, false};
+  auto solver = time::MakePseudoTimeSolver(options, flow);
+  std::vector<double> u = flow.UniformState(setup.gas.ToConservative(inf));
+  for (int it = 0; it < (smoke ? 1 : 20); ++it) {
+    (void)solver->Iterate(u, 5.0, nullptr);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  for (auto _ : state) {
+    auto report = solver->Iterate(u, 5.0, nullptr);
+    benchmark::DoNotOptimize(report);
+  }
+  const double iteration =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count() /
+      double(std::max<int64_t>(1, state.iterations()));
+  std::vector<std::vector<double>> parts(flow.size());
+  for (int b = 0; b < flow.size(); ++b) flow.Unpack(u, b, parts[b]);
+  const int exchanges = smoke ? 1 : 50;
+  const auto exchange_start = std::chrono::steady_clock::now();
+  for (int n = 0; n < exchanges; ++n) flow.Exchange(parts);
+  const double exchange = std::chrono::duration<double>(
+                              std::chrono::steady_clock::now() - exchange_start)
+                              .count() /
+                          exchanges;
+  state.counters["cells"] = double(flow.CellCount());
+  state.counters["ghost_copies"] = double(flow.exchange().size());
+  state.counters["exchange_fraction"] = exchange / iteration;
+  state.counters["us_per_cell"] =
+      benchmark::Counter(double(flow.CellCount()) * 1e-6,
+                         benchmark::Counter::kIsIterationInvariantRate |
+                             benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_MultiBlockIteration)
+    ->Args({1, 1})
+    ->Args({8, 1})
+    ->Args({1, 2})
+    ->Args({8, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

@@ -1,13 +1,16 @@
 // Grid generation, metrics and I/O throughput. Read the numbers; tests never
 // assert them. The 0.3-million-cell case is the ANSR 9-caliber grid of
-// cases/ansr/ansr_9cal_cg5.32_pitch.json refined to 96 x 64 x 48.
+// cases/ansr/ansr_9cal_cg5.32_pitch.json refined to 96 x 64 x 48; the
+// 1-million-cell one the same at 192 x 128 x 48 (1 179 648 cells).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 
 #include "solver/geometry/analytic_bodies.h"
 #include "solver/grid/block_metrics.h"
+#include "solver/grid/block_split.h"
 #include "solver/grid/body_of_revolution_grid.h"
+#include "solver/grid/cgns_file.h"
 #include "solver/grid/grid_quality.h"
 #include "solver/grid/plot3d.h"
 
@@ -96,6 +99,38 @@ void BM_Plot3dBinaryRoundTrip(benchmark::State& state) {
   std::filesystem::remove(path);
 }
 BENCHMARK(BM_Plot3dBinaryRoundTrip)->Unit(benchmark::kMillisecond);
+
+// Reading a CGNS file of the ANSR grid at 96 (0.3 M cells) or 192
+// (1.2 M cells) axial cells, cut into 8 blocks (with its conditions and
+// interfaces, checked node by node on reading).
+void BM_ReadCgns(benchmark::State& state) {
+  grid::StructuredGrid g = *grid::GenerateBodyOfRevolutionGrid(
+      *Ansr(), AnsrOptions(int(state.range(0))));
+  const auto half = [&](int b, int d) {
+    const grid::StructuredBlock& block = g.blocks[b];
+    const int n[3] = {block.ni(), block.nj(), block.nk()};
+    g = *grid::SplitBlock(g, b, d, n[d] / 2);
+  };
+  half(0, 0);
+  for (int b = 0; b < 2; ++b) half(b, 1);
+  for (int b = 0; b < 4; ++b) half(b, 2);
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "dynderiv_bench_grid.cgns")
+          .string();
+  if (!grid::WriteCgnsGrid(g, nullptr, path).ok()) {
+    state.SkipWithError("writing the CGNS file failed");
+    return;
+  }
+  for (auto _ : state) {
+    auto back = grid::ReadCgnsGrid(path, 1 << 26);
+    if (!back.ok()) state.SkipWithError("reading the CGNS file failed");
+    benchmark::DoNotOptimize(back);
+  }
+  state.counters["cells"] = double(g.CellCount());
+  state.counters["bytes"] = double(std::filesystem::file_size(path));
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_ReadCgns)->Arg(96)->Arg(192)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace dynderiv

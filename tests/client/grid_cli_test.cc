@@ -224,9 +224,14 @@ TEST(GridCliTest, BadSpecsNameTheField) {
               HasSubstr("axial x circumferential x normal = 24 x 12 x 24 = "
                         "6912 cells exceeds the configured maximum of 1000"));
   const CliRun format = RunCli("grid " + good + " --out " +
-                               Scratch("f").string() + " --format cgns");
+                               Scratch("f").string() + " --format tecplot");
   EXPECT_EQ(format.exit_code, 2);
-  EXPECT_THAT(format.err, HasSubstr("--format 'cgns' is not known"));
+  EXPECT_THAT(format.err, HasSubstr("--format 'tecplot' is not known"));
+  // CGNS is known: the grid with its conditions inside.
+  const CliRun cgns = RunCli("grid " + good + " --out " +
+                             Scratch("c").string() + " --format cgns");
+  EXPECT_EQ(cgns.exit_code, 0) << cgns.err;
+  EXPECT_TRUE(std::filesystem::exists(Scratch("c") / "grid.cgns"));
   const CliRun missing =
       RunCli("grid /nonexistent.json --out " + Scratch("m").string());
   EXPECT_EQ(missing.exit_code, 2);

@@ -30,6 +30,21 @@ std::vector<grid::BoundaryPatch> OpenBoxPatches() {
           {0, BlockFace::kKMax, grid::BoundaryKind::kFarField}};
 }
 
+grid::StructuredGrid PatchedBox(int ci, int cj, int ck) {
+  using grid::BlockFace;
+  using grid::BoundaryKind;
+  grid::StructuredGrid g;
+  g.blocks.push_back(DistortedBox(ci, cj, ck));
+  g.patches = {{0, BlockFace::kIMin, BoundaryKind::kSupersonicInflow},
+               {0, BlockFace::kIMax, BoundaryKind::kSupersonicOutflow},
+               {0, BlockFace::kJMin, BoundaryKind::kPeriodic},
+               {0, BlockFace::kJMax, BoundaryKind::kPeriodic},
+               {0, BlockFace::kKMin, BoundaryKind::kWall, {0, 0}, {5, -1}},
+               {0, BlockFace::kKMin, BoundaryKind::kSymmetry, {5, 0}, {-1, -1}},
+               {0, BlockFace::kKMax, BoundaryKind::kFarField}};
+  return g;
+}
+
 grid::StructuredGrid Ramp(int ci, int ck, double ramp_deg) {
   grid::StructuredGrid g;
   g.blocks.emplace_back(ci + 1, 2, ck + 1);

@@ -15,6 +15,11 @@ grid::StructuredBlock DistortedBox(int ci, int cj, int ck);
 // in i, periodic in j, far field in k.
 std::vector<grid::BoundaryPatch> OpenBoxPatches();
 
+// DistortedBox(ci, cj, ck) as a grid: supersonic inflow and outflow in i,
+// periodic in j, the k_min face a wall for its first 5 cells in i and a
+// symmetry plane beyond (two patches of one face), far field at k_max.
+grid::StructuredGrid PatchedBox(int ci, int cj, int ck);
+
 // A 2-D compression ramp of angle `ramp_deg` starting at x = 0, in a
 // channel x ∈ [−0.5, 1.5], y from the wall to 1.6; one cell in z (j) with
 // symmetry planes. Patches: supersonic inflow / outflow in i, symmetry in

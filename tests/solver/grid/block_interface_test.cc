@@ -21,16 +21,7 @@ using ::testing::HasSubstr;
 // A distorted box, periodic in j (its j faces are the planes y = 0 and 1),
 // with two patches on one face.
 StructuredGrid Box(int ci, int cj, int ck) {
-  StructuredGrid g;
-  g.blocks.push_back(flow::testing::DistortedBox(ci, cj, ck));
-  g.patches = {{0, BlockFace::kIMin, BoundaryKind::kSupersonicInflow},
-               {0, BlockFace::kIMax, BoundaryKind::kSupersonicOutflow},
-               {0, BlockFace::kJMin, BoundaryKind::kPeriodic},
-               {0, BlockFace::kJMax, BoundaryKind::kPeriodic},
-               {0, BlockFace::kKMin, BoundaryKind::kWall, {0, 0}, {5, -1}},
-               {0, BlockFace::kKMin, BoundaryKind::kSymmetry, {5, 0}, {-1, -1}},
-               {0, BlockFace::kKMax, BoundaryKind::kFarField}};
-  return g;
+  return flow::testing::PatchedBox(ci, cj, ck);
 }
 
 void ExpectSound(StructuredGrid& g) {

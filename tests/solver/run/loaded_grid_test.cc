@@ -11,6 +11,7 @@
 
 #include "absl/strings/str_format.h"
 #include "solver/grid/block_split.h"
+#include "solver/grid/cgns_file.h"
 #include "solver/grid/plot3d.h"
 #include "solver/grid/wall_cell_height.h"
 #include "solver/run/case_run.h"
@@ -172,6 +173,16 @@ TEST(LoadedGridTest, FullBodyFromPlot3dGivesTheGeneratedLoads) {
   ExpectSameLoads(false);
 }
 
+// A body grid cut into four blocks: along the body, across the periodic
+// seam, through the layer of cells at the wall; one block reindexed.
+grid::StructuredGrid FourBlocks(grid::StructuredGrid g) {
+  const int nodes_i = g.blocks[0].ni();
+  g = *grid::SplitBlock(g, 0, 0, nodes_i / 2);
+  g = *grid::SplitBlock(g, 0, 1, 5);  // the seam becomes an interface
+  g = *grid::SplitBlock(g, 1, 2, 6);
+  return *grid::ReindexBlock(g, 2, {2, -1, 3});
+}
+
 // A multi-block Plot3D file: the same body grid cut into four blocks (along
 // the body, across the periodic seam, through the layer of cells at the
 // wall), one of them reindexed, with its boundary conditions and no word
@@ -196,12 +207,7 @@ TEST(LoadedGridTest, SplitPlot3dGridGivesTheSingleBlockLoads) {
       common));
   auto a = spec::ResolveCase(generated, spec::ResolveOptions());
   ASSERT_TRUE(a.ok()) << a.status();
-  grid::StructuredGrid g = a->flow.geometry_units_grid;
-  const int nodes_i = g.blocks[0].ni();
-  g = *grid::SplitBlock(g, 0, 0, nodes_i / 2);
-  g = *grid::SplitBlock(g, 0, 1, 5);  // the seam becomes an interface
-  g = *grid::SplitBlock(g, 1, 2, 6);
-  g = *grid::ReindexBlock(g, 2, {2, -1, 3});
+  const grid::StructuredGrid g = FourBlocks(a->flow.geometry_units_grid);
   ASSERT_EQ(g.blocks.size(), 4u);
   const auto file = testing::Scratch("split.xyz");
   ASSERT_TRUE(
@@ -245,6 +251,76 @@ TEST(LoadedGridTest, SplitPlot3dGridGivesTheSingleBlockLoads) {
     scale = std::max(scale, std::abs(cm_a[n]));
   }
   EXPECT_LT(worst, 1e-6 * scale);
+}
+
+// The four-block grid as a CGNS file, its conditions and connectivity
+// inside, needs no grid.boundaries and gives the Plot3D file's loads.
+TEST(LoadedGridTest, CgnsFileGivesThePlot3dFilesLoads) {
+  const std::string common = R"("flow": {"mach": 2.5, "alpha_deg": 3},
+      "reference": {"length": 2, "moment_center": {"x": 6}},
+      "numerics": {"cfl": 10, "steady_residual_drop": 12,
+                   "steady_max_iterations": 60})";
+  auto generated = spec::ResolveCase(Parse(absl::StrFormat(
+                                         R"({"name": "generated",
+              "geometry": {"ogive_cylinder": {"diameter": 2,
+                  "nose_length_calibers": 3, "total_length_calibers": 5}},
+              "grid": {"axial": 16, "circumferential": 12, "normal": 20,
+                       "wall_spacing": 0.02, "growth_limit": 1.25}, %s})",
+                                         common)),
+                                     spec::ResolveOptions());
+  ASSERT_TRUE(generated.ok()) << generated.status();
+  const grid::StructuredGrid g =
+      FourBlocks(generated->flow.geometry_units_grid);
+  const auto xyz = testing::Scratch("four.xyz");
+  const auto cgns = testing::Scratch("four.cgns");
+  ASSERT_TRUE(
+      grid::WritePlot3d(g.blocks, xyz.string(), grid::Plot3dFormat::kBinary)
+          .ok());
+  ASSERT_TRUE(grid::WriteCgnsGrid(g, nullptr, cgns.string()).ok());
+  auto from_plot3d = spec::ResolveCase(
+      Parse(absl::StrFormat(
+          R"({"name": "p3d", "grid": {"plot3d_file": "%s", "boundaries": [%s]},
+              %s})",
+          xyz.string(), PatchesJson(g), common)),
+      spec::ResolveOptions());
+  auto from_cgns = spec::ResolveCase(
+      Parse(absl::StrFormat(
+          R"({"name": "cgns", "grid": {"cgns_file": "%s"}, %s})", cgns.string(),
+          common)),
+      spec::ResolveOptions());
+  ASSERT_TRUE(from_plot3d.ok()) << from_plot3d.status();
+  ASSERT_TRUE(from_cgns.ok()) << from_cgns.status();
+  EXPECT_EQ(from_cgns->flow.grid.grid.blocks,
+            from_plot3d->flow.grid.grid.blocks);
+  EXPECT_EQ(from_cgns->flow.grid.grid.interfaces.size(),
+            from_plot3d->flow.grid.grid.interfaces.size());
+  auto ra = RunSteady(from_plot3d->flow);
+  auto rb = RunSteady(from_cgns->flow);
+  ASSERT_TRUE(ra.ok()) << ra.status();
+  ASSERT_TRUE(rb.ok()) << rb.status();
+  ASSERT_GT(std::abs(ra->coefficients.CN), 0.05);
+  EXPECT_NEAR(rb->coefficients.CN, ra->coefficients.CN, 1e-12);
+  EXPECT_NEAR(rb->coefficients.CA, ra->coefficients.CA, 1e-12);
+  EXPECT_NEAR(rb->coefficients.Cm, ra->coefficients.Cm, 1e-12);
+
+  // Both files at once, and a CGNS file that is not one.
+  auto both =
+      spec::ResolveCase(Parse(absl::StrFormat(
+                            R"({"name": "both", "grid": {"cgns_file": "%s",
+              "plot3d_file": "%s"}, %s})",
+                            cgns.string(), xyz.string(), common)),
+                        spec::ResolveOptions());
+  ASSERT_FALSE(both.ok());
+  EXPECT_THAT(both.status().message(),
+              ::testing::HasSubstr("give grid.plot3d_file or grid.cgns_file"));
+  auto not_cgns = spec::ResolveCase(
+      Parse(absl::StrFormat(R"({"name": "x", "grid": {"cgns_file": "%s"}, %s})",
+                            xyz.string(), common)),
+      spec::ResolveOptions());
+  ASSERT_FALSE(not_cgns.ok());
+  EXPECT_THAT(not_cgns.status().message(),
+              ::testing::AllOf(::testing::HasSubstr("grid.cgns_file"),
+                               ::testing::HasSubstr("not a CGNS file")));
 }
 
 }  // namespace
