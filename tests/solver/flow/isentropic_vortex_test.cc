@@ -9,9 +9,13 @@
 #include <cmath>
 
 #include "solver/flow/flow_block.h"
+#include "solver/flow/multi_block_flow.h"
 #include "solver/flow/residual.h"
+#include "solver/grid/block_interface.h"
+#include "solver/grid/block_split.h"
 #include "solver/time/dual_time_stepper.h"
 #include "solver/time/lu_sgs.h"
+#include "solver/time/solver_registry.h"
 #include "tests/solver/flow/flow_test_grids.h"
 
 namespace dynderiv::flow {
@@ -123,6 +127,94 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{true, SchemeOptions::Flux::kStegerWarming},
                       Case{false, SchemeOptions::Flux::kRoe},
                       Case{true, SchemeOptions::Flux::kRoe}));
+
+// The vortex on the periodic square cut into four blocks across both
+// periodic directions (the seams become interfaces a period apart), two of
+// them turned (i and k swapped and reversed), moving: it convects through
+// the turned interfaces as through the single block. Inner iterations
+// converge 10 orders on both, so the densities agree to about that.
+std::vector<double> VortexDensities(const grid::StructuredGrid& grid,
+                                    std::vector<Eigen::Vector3d>* centres) {
+  const IdealGas gas{kGamma};
+  SchemeOptions scheme;
+  scheme.flux = SchemeOptions::Flux::kRoe;
+  scheme.entropy_fix = 0.1;
+  scheme.limiter = SchemeOptions::Limiter::kNone;
+  const Primitive inf = FreestreamState(1.0 / std::sqrt(kGamma), kGamma, 0, 0);
+  MultiBlockFlow flow(grid, Eigen::Vector3d::Zero(), gas, scheme, inf);
+  time::InnerSolverOptions options;
+  options.method = time::InnerSolverOptions::Method::kLuSgs;
+  auto solver = time::MakePseudoTimeSolver(options, flow);
+  std::vector<double> u = flow.UniformState(gas.ToConservative(inf));
+  for (int b = 0; b < flow.size(); ++b) {
+    const FlowBlock& block = flow.block(b);
+    for (int k = 0; k < block.ck(); ++k) {
+      for (int i = 0; i < block.ci(); ++i) {
+        const Eigen::Vector3d& x = block.CentreReference(i, 0, k);
+        const Conservative q = gas.ToConservative(VortexAt(x.x(), x.y(), 0.0));
+        for (int m = 0; m < kVars; ++m) {
+          u[flow.Offset(b) + kVars * block.Cell(i, 0, k) + m] = q[m];
+        }
+      }
+    }
+  }
+  time::PseudoTimeControls inner;
+  inner.cfl = 20.0;
+  inner.max_iterations = 400;
+  inner.residual_drop = 10.0;
+  time::DualTimeStepper stepper(*solver, inner, /*extrapolate_start=*/true);
+  const double dt = 0.25;
+  for (int s = 1; s <= 8; ++s) {
+    flow.SetPose(Translating(s * dt, true));
+    auto report = stepper.Step(u, dt);
+    EXPECT_TRUE(report.ok() && report->converged) << s;
+  }
+  std::vector<double> density;
+  for (int b = 0; b < flow.size(); ++b) {
+    const FlowBlock& block = flow.block(b);
+    for (int k = 0; k < block.ck(); ++k) {
+      for (int i = 0; i < block.ci(); ++i) {
+        density.push_back(u[flow.Offset(b) + kVars * block.Cell(i, 0, k)]);
+        centres->push_back(block.CentreReference(i, 0, k));
+      }
+    }
+  }
+  return density;
+}
+
+TEST(IsentropicVortexTest, TurnedInterfacesAreInvisible) {
+  const grid::StructuredGrid single = testing::PeriodicSquare(32);
+  grid::StructuredGrid split = *grid::SplitBlock(single, 0, 0, 14);
+  split = *grid::SplitBlock(split, 0, 2, 18);
+  split = *grid::SplitBlock(split, 1, 2, 10);
+  split = *grid::ReindexBlock(split, 1, {3, 2, -1});
+  split = *grid::ReindexBlock(split, 3, {-3, 2, 1});
+  ASSERT_EQ(split.blocks.size(), 4u);
+  for (grid::BlockInterface& c : split.interfaces) {
+    ASSERT_TRUE(grid::CheckInterface(split, "interface", c).ok());
+  }
+  std::vector<Eigen::Vector3d> at_one, at_four;
+  const std::vector<double> one = VortexDensities(single, &at_one);
+  const std::vector<double> four = VortexDensities(split, &at_four);
+  ASSERT_EQ(one.size(), four.size());
+  double worst = 0.0, disturbance = 0.0;
+  for (size_t n = 0; n < four.size(); ++n) {
+    size_t best = 0;
+    for (size_t m = 1; m < at_one.size(); ++m) {
+      if ((at_one[m] - at_four[n]).norm() <
+          (at_one[best] - at_four[n]).norm()) {
+        best = m;
+      }
+    }
+    ASSERT_LT((at_one[best] - at_four[n]).norm(), 1e-12);
+    worst = std::max(worst, std::abs(four[n] - one[best]));
+    disturbance = std::max(disturbance, std::abs(1.0 - one[best]));
+  }
+  std::printf("vortex: density disturbance %.3f, split grid off by %.2e\n",
+              disturbance, worst);
+  EXPECT_GT(disturbance, 0.1);  // the vortex is there
+  EXPECT_LT(worst, 1e-9);
+}
 
 }  // namespace
 }  // namespace dynderiv::flow
