@@ -124,8 +124,9 @@ absl::StatusOr<GridReport> MakeGrid(const GridFlags& flags) {
   }
   spec::GridLimits limits;
   limits.max_cells = flags.max_cells;
-  auto grid = spec::BuildCaseGrid(
-      resolved->spec, limits, fs::path(flags.case_file).parent_path().string());
+  spec::GridFiles files;
+  files.case_dir = fs::path(flags.case_file).parent_path().string();
+  auto grid = spec::BuildCaseGrid(resolved->spec, limits, files);
   if (!grid.ok()) return WithMessagePrefix(grid.status(), flags.case_file);
   GridReport report;
   report.grid = std::move(*grid);

@@ -3,15 +3,19 @@
 #include <google/protobuf/util/json_util.h>
 #include <grpcpp/impl/client_unary_call.h>
 
+#include <filesystem>
 #include <fstream>
+#include <map>
 #include <random>
 
 #include "absl/strings/numbers.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
+#include "absl/strings/str_join.h"
 #include "absl/strings/str_split.h"
 #include "client/case_tables.h"
 #include "client/case_watch.h"
+#include "client/grid_upload.h"
 #include "client/option_hints.h"
 #include "dynderiv/v1/wire_compat.pb.h"
 #include "solver/spec/case_file.h"
@@ -75,7 +79,77 @@ int Health(ServerConnection& connection, bool json, std::ostream& out,
              : kExitNotServing;
 }
 
+void PrintGrid(const v1::Grid& g, std::ostream& out) {
+  out << absl::StrFormat("%s  %-6s %4d block(s) %9d cells %11d bytes  %s",
+                         g.sha256(), v1::GridFormat_Name(g.format()),
+                         g.blocks(), g.cells(), g.size_bytes(), g.name());
+  if (g.owners_size() > 1 || (g.owners_size() == 1 && g.existing())) {
+    out << "  (owners: " << absl::StrJoin(g.owners(), ", ") << ")";
+  }
+  out << "\n";
+}
+
 }  // namespace
+
+int RemoteCommands::Grids(ServerConnection& connection, bool json,
+                          std::ostream& out, std::ostream& err) {
+  if (grids_upload_->parsed()) {
+    v1::Grid grid;
+    const grpc::Status s = UploadGridFile(connection, grid_file_,
+                                          GuessGridFormat(grid_file_), &grid);
+    if (!s.ok()) return ReportRpcError(s, "grids upload", err);
+    if (json) {
+      out << ToJson(grid) << "\n";
+    } else {
+      PrintGrid(grid, out);
+    }
+    return kExitOk;
+  }
+  if (grids_show_->parsed()) {
+    v1::GetGridRequest request;
+    request.set_sha256(sha256_);
+    v1::Grid grid;
+    auto context = connection.Context();
+    const grpc::Status s =
+        connection.stub().GetGrid(context.get(), request, &grid);
+    if (!s.ok()) return ReportRpcError(s, "grids show", err);
+    if (json) {
+      out << ToJson(grid) << "\n";
+    } else {
+      PrintGrid(grid, out);
+    }
+    return kExitOk;
+  }
+  if (grids_delete_->parsed()) {
+    v1::DeleteGridRequest request;
+    request.set_sha256(sha256_);
+    v1::DeleteGridResponse response;
+    auto context = connection.Context();
+    const grpc::Status s =
+        connection.stub().DeleteGrid(context.get(), request, &response);
+    if (!s.ok()) return ReportRpcError(s, "grids delete", err);
+    if (json) {
+      out << ToJson(response) << "\n";
+    } else {
+      out << sha256_
+          << (response.removed() ? " deleted"
+                                 : " no longer yours (other owners keep it)")
+          << "\n";
+    }
+    return kExitOk;
+  }
+  v1::ListGridsResponse response;
+  auto context = connection.Context();
+  const grpc::Status s = connection.stub().ListGrids(
+      context.get(), v1::ListGridsRequest(), &response);
+  if (!s.ok()) return ReportRpcError(s, "grids", err);
+  if (json) {
+    out << ToJson(response) << "\n";
+  } else {
+    for (const v1::Grid& g : response.grids()) PrintGrid(g, out);
+  }
+  return kExitOk;
+}
 
 RemoteCommands::RemoteCommands(CLI::App& app) {
   // The connection flags are accepted before the subcommand too
@@ -96,9 +170,17 @@ RemoteCommands::RemoteCommands(CLI::App& app) {
   submit_->add_flag("--wait", wait_, "Watch each case to its end");
   submit_->add_flag("--force", force_,
                     "Queue even if an identical spec was submitted before");
+  submit_
+      ->add_option("--grid", grid_file_,
+                   "Upload this grid file (CGNS, or Plot3D with the case's "
+                   "grid.boundaries) and run the cases on it; without it, a "
+                   "grid.cgns_file or grid.plot3d_file the case names is "
+                   "uploaded")
+      ->check(CLI::ExistingFile);
   submit_->footer(
       "Examples:\n"
       "  dynderiv submit cases/demo.json --wait\n"
+      "  dynderiv submit case.json --grid wing.cgns --wait\n"
       "  dynderiv submit cases/sections/*.json --tag sweep --priority 10\n"
       "  dynderiv submit case.json --server cfd1:50051 --token \"$TOKEN\" "
       "--tls-ca ca.pem");
@@ -197,6 +279,26 @@ RemoteCommands::RemoteCommands(CLI::App& app) {
       "  dynderiv query --param ogive_cylinder.total_length_calibers=9 --mach "
       "2: --normalization L/2V --limit 500");
 
+  grids_ = add("grids", "Your grids uploaded to the daemon (list by default)");
+  grids_upload_ = grids_->add_subcommand("upload", "Upload a grid file");
+  grids_upload_->add_option("file", grid_file_, "CGNS or Plot3D file")
+      ->required()
+      ->check(CLI::ExistingFile);
+  grids_show_ = grids_->add_subcommand("show", "One grid of yours");
+  grids_show_->add_option("sha256", sha256_, "The grid's SHA-256")->required();
+  grids_delete_ = grids_->add_subcommand(
+      "delete", "Drop your grid (the file goes with its last owner)");
+  grids_delete_->add_option("sha256", sha256_, "The grid's SHA-256")
+      ->required();
+  for (CLI::App* sub : {grids_upload_, grids_show_, grids_delete_}) {
+    AddConnectionFlags(*sub, connection_);
+  }
+  grids_->footer(
+      "Examples:\n"
+      "  dynderiv grids\n"
+      "  dynderiv grids upload wing.cgns --json\n"
+      "  dynderiv grids delete 3f5a…(64 hex digits)");
+
   health_ = add("health", "Ask the daemon whether it is serving");
   health_->footer(
       "Examples:\n"
@@ -219,6 +321,7 @@ int RemoteCommands::RunParsed(std::ostream& out, std::ostream& err) {
   if (submit_->parsed()) {
     int worst = kExitOk;
     std::vector<std::string> ids;
+    std::map<std::string, v1::Grid> uploaded;
     for (const std::string& file : case_files_) {
       auto spec = spec::ReadCaseFile(file);
       if (!spec.ok()) {
@@ -226,6 +329,14 @@ int RemoteCommands::RunParsed(std::ostream& out, std::ostream& err) {
         return kExitBadRequest;
       }
       for (const std::string& t : tags_) spec->add_tags(t);
+      if (const grpc::Status s = UseUploadedGrid(
+              connection, grid_file_,
+              std::filesystem::path(file).parent_path().string(), *spec,
+              uploaded, err);
+          !s.ok()) {
+        err << file << ":\n";
+        return ReportRpcError(s, "submit", err);
+      }
       v1::SubmitCaseRequest request;
       *request.mutable_spec() = *spec;
       request.set_priority(priority_);
@@ -433,6 +544,7 @@ int RemoteCommands::RunParsed(std::ostream& out, std::ostream& err) {
     }
     return kExitOk;
   }
+  if (grids_->parsed()) return Grids(connection, json, out, err);
   if (health_->parsed()) return Health(connection, json, out, err);
   return -1;
 }

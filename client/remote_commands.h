@@ -11,7 +11,7 @@
 namespace dynderiv::client {
 
 // The subcommands that talk to dynderivd: submit, list, show, watch,
-// cancel, results, history, query, health. Human tables on stdout by
+// cancel, results, history, query, health, grids. Human tables on stdout by
 // default, --json for scripts, progress on stderr, exit codes of
 // server_connection.h.
 class RemoteCommands {
@@ -23,6 +23,9 @@ class RemoteCommands {
   bool json() const { return connection_.json; }
 
  private:
+  int Grids(ServerConnection& connection, bool json, std::ostream& out,
+            std::ostream& err);
+
   ConnectionFlags connection_;
   // submit
   std::vector<std::string> case_files_;
@@ -30,6 +33,9 @@ class RemoteCommands {
   std::vector<std::string> tags_;
   bool wait_ = false;
   bool force_ = false;
+  std::string grid_file_;
+  // grids
+  std::string sha256_;
   // list
   std::vector<std::string> states_;
   std::string name_contains_;
@@ -57,6 +63,10 @@ class RemoteCommands {
   CLI::App* history_ = nullptr;
   CLI::App* query_ = nullptr;
   CLI::App* health_ = nullptr;
+  CLI::App* grids_ = nullptr;
+  CLI::App* grids_upload_ = nullptr;
+  CLI::App* grids_show_ = nullptr;
+  CLI::App* grids_delete_ = nullptr;
 };
 
 }  // namespace dynderiv::client

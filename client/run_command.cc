@@ -261,7 +261,7 @@ int RunRun(const RunFlags& flags, std::ostream& out, std::ostream& err) {
   if (!case_spec.ok()) return fail(case_spec.status());
   spec::ResolveOptions options;
   options.grid_limits.max_cells = flags.max_cells;
-  options.case_dir = fs::path(flags.case_file).parent_path().string();
+  options.files.case_dir = fs::path(flags.case_file).parent_path().string();
   auto resolved = spec::ResolveCase(*case_spec, options);
   if (!resolved.ok()) {
     PrintError(err, "run", flags.case_file, resolved.status());

@@ -131,6 +131,7 @@ int RunWorker(const WorkerFlags& flags, std::ostream& err) {
   e.solver_version = run.solver_version();
   e.threads = e.max_threads = static_cast<int>(std::max(1u, run.threads()));
   e.max_cells = run.max_cells();
+  e.uploaded_grid_dir = run.uploaded_grid_dir();
   e.checkpoint_path = run.checkpoint_path();
   e.resume = run.resume();
   CheckpointStep checkpoint;

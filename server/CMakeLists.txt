@@ -33,6 +33,8 @@ add_library(dynderiv_server
   derivative_service.cc
   derivative_store.cc
   event_hub.cc
+  grid_store.cc
+  grid_upload.cc
   grpc_status.cc
   history_store.cc
   instance_lock.cc

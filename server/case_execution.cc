@@ -31,6 +31,7 @@ absl::StatusOr<v1::GetDerivativesResponse> ExecuteCase(
   if (resolved == nullptr) {
     spec::ResolveOptions resolve;
     resolve.grid_limits.max_cells = e.max_cells;
+    resolve.files.uploaded_dir = e.uploaded_grid_dir;
     ASSIGN_OR_RETURN(auto built, spec::ResolveCase(e.spec, resolve));
     resolved = std::make_shared<spec::ResolvedCase>(std::move(built));
   }

@@ -27,6 +27,8 @@ struct CaseExecution {
   int threads = 1;
   int max_threads = 1;
   uint64_t max_cells = 0;
+  // Where grid.uploaded_grid's files are.
+  std::string uploaded_grid_dir;
   // Unsteady runs write it (and continue from it with `resume`).
   std::string checkpoint_path;
   bool resume = false;

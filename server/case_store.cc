@@ -7,23 +7,13 @@
 #include "absl/strings/str_cat.h"
 #include "server/case_id.h"
 #include "server/derivative_store.h"
+#include "server/store_time.h"
 #include "solver/status/status_macros.h"
 
 namespace dynderiv::server {
 namespace {
 
 using google::protobuf::Timestamp;
-
-double NowSeconds() {
-  return std::chrono::duration<double>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
-
-Timestamp ToTimestamp(double seconds) {
-  return google::protobuf::util::TimeUtil::NanosecondsToTimestamp(
-      static_cast<int64_t>(seconds * 1e9));
-}
 
 constexpr const char* kCaseColumns =
     "id, spec, spec_hash, state, priority, submit_time, start_time, "

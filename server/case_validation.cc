@@ -1,39 +1,12 @@
 #include "server/case_validation.h"
 
-#include "absl/strings/ascii.h"
-#include "absl/strings/escaping.h"
 #include "absl/strings/str_cat.h"
+#include "server/request_checks.h"
+#include "solver/spec/grid_from_spec.h"
 #include "solver/status/field_violation.h"
 #include "solver/status/status_macros.h"
 
 namespace dynderiv::server {
-namespace {
-
-bool NameCharacter(char c) {
-  return absl::ascii_isalnum(c) || c == ' ' || c == '_' || c == '.' ||
-         c == '+' || c == '-' || c == ':' || c == ',' || c == '(' || c == ')';
-}
-
-void CheckLabel(const std::string& value, const std::string& field,
-                size_t max_length, FieldViolationList& violations) {
-  if (value.empty() || value.size() > max_length) {
-    violations.Add(field, absl::StrCat(value.size(), " characters"),
-                   absl::StrCat("1..", max_length, " are allowed"));
-    return;
-  }
-  for (char c : value) {
-    if (!NameCharacter(c)) {
-      violations.Add(
-          field, absl::StrCat("\"", value.substr(0, 64), "\""),
-          absl::StrCat("contains '", absl::CEscape(std::string(1, c)),
-                       "'; allowed are letters, digits, space and "
-                       "_ . + - : , ( )"));
-      return;
-    }
-  }
-}
-
-}  // namespace
 
 absl::StatusOr<spec::ResolvedCase> CheckCase(const v1::CaseSpec& spec,
                                              const CaseLimits& limits) {
@@ -51,9 +24,16 @@ absl::StatusOr<spec::ResolvedCase> CheckCase(const v1::CaseSpec& spec,
         std::pair{"grid.cgns_file", spec.grid().cgns_file()}}) {
     if (path.empty()) continue;
     violations.Add(field, absl::StrCat("\"", path.substr(0, 128), "\""),
-                   "the daemon generates its grids and reads no file named "
-                   "by a request; run grids from files locally with "
-                   "`dynderiv run`");
+                   "the daemon reads no file named by a request; upload "
+                   "the grid (`dynderiv submit --grid FILE`, UploadGrid) "
+                   "and name it by grid.uploaded_grid");
+  }
+  if (const std::string& sha = spec.grid().uploaded_grid();
+      !sha.empty() && !spec::IsSha256Hex(sha)) {
+    violations.Add("grid.uploaded_grid",
+                   absl::StrCat("\"", sha.substr(0, 80), "\""),
+                   "must be the SHA-256 of a grid uploaded to this daemon, 64 "
+                   "lower-case hex digits");
   }
   spec::ResolveOptions options;
   options.grid_limits.max_cells = limits.max_cells;
@@ -77,7 +57,9 @@ absl::StatusOr<ValidatedCase> PrepareCase(spec::ResolvedCase checked,
                                           const CaseLimits& limits) {
   spec::GridLimits grid_limits;
   grid_limits.max_cells = limits.max_cells;
-  RETURN_IF_ERROR(spec::BuildGrid(checked, grid_limits, ""));
+  spec::GridFiles files;
+  files.uploaded_dir = limits.uploaded_grid_dir;
+  RETURN_IF_ERROR(spec::BuildGrid(checked, grid_limits, files));
   auto index =
       IndexCase(checked.spec, checked.plan, checked.flow.grid.grid.CellCount());
   if (!index.ok()) return index.status();

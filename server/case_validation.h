@@ -2,6 +2,7 @@
 #define DYNDERIV_SERVER_CASE_VALIDATION_H_
 
 #include <cstdint>
+#include <string>
 
 #include "absl/status/statusor.h"
 #include "dynderiv/v1/case.pb.h"
@@ -15,6 +16,10 @@ struct CaseLimits {
   int64_t max_cells = 2'000'000;
   int max_steps = 20'000;
   int max_tags = 32;
+  // Largest grid file UploadGrid takes.
+  int64_t max_grid_bytes = 256 << 20;
+  // Where the uploaded grids are (the daemon's data_dir/grids); "": none.
+  std::string uploaded_grid_dir;
 };
 
 struct ValidatedCase {
@@ -27,8 +32,9 @@ struct ValidatedCase {
 // identification, geometry, and the generated grid). INVALID_ARGUMENT with
 // a violation for every bad field (status/field_violation.h);
 // RESOURCE_EXHAUSTED for a grid or a run past `limits`. Grids from files
-// (grid.plot3d_file, grid.cgns_file) are refused: a remote client must not name
-// files on the daemon's machine.
+// (grid.plot3d_file, grid.cgns_file) are refused: a remote client must not
+// name files on the daemon's machine; it uploads them (grid_store.h) and
+// names them by grid.uploaded_grid, whose owner the service checks.
 absl::StatusOr<ValidatedCase> ValidateCase(const v1::CaseSpec& spec,
                                            const CaseLimits& limits);
 

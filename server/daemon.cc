@@ -49,6 +49,10 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(
   RETURN_IF_ERROR(ValidateDaemonConfig(config));
   std::unique_ptr<Daemon> d(new Daemon());
   d->config_ = config;
+  // Every part that builds a case's grid finds the uploads here.
+  d->config_.limits.uploaded_grid_dir =
+      (std::filesystem::path(config.data_dir) / "grids").string();
+  const DaemonConfig& c = d->config_;
   std::error_code ec;
   std::filesystem::create_directories(config.data_dir, ec);
   if (ec) {
@@ -63,6 +67,8 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(
   d->cases_ = std::make_unique<CaseStore>(*d->pool_);
   d->history_ = std::make_unique<HistoryStore>(*d->pool_);
   d->derivatives_ = std::make_unique<DerivativeStore>(*d->pool_);
+  d->grids_ =
+      std::make_unique<GridStore>(*d->pool_, c.limits.uploaded_grid_dir);
   d->hub_ = std::make_unique<EventHub>();
   d->queue_ = std::make_unique<CaseQueue>(config.max_queue);
   WorkerOptions workers;
@@ -83,18 +89,17 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(
                "the ", cores, " cores here; using ", workers.threads_per_case);
   }
   workers.data_dir = config.data_dir;
-  workers.limits = config.limits;
+  workers.limits = c.limits;
   workers.solver_version = DYNDERIV_VERSION;
   // The grids of up to 8 cases, and no more cells than 4 of the largest
   // allowed, wait for their workers (PreparedCases).
-  d->prepared_ =
-      std::make_unique<PreparedCases>(8, 4 * config.limits.max_cells);
+  d->prepared_ = std::make_unique<PreparedCases>(8, 4 * c.limits.max_cells);
   SlurmExecutor* slurm_executor = nullptr;
   if (config.executor == "slurm") {
     SlurmOptions slurm = config.slurm;
     if (slurm.worker_tls_ca.empty()) slurm.worker_tls_ca = config.tls_cert;
     slurm.data_dir = config.data_dir;
-    slurm.limits = config.limits;
+    slurm.limits = c.limits;
     slurm.solver_version = DYNDERIV_VERSION;
     d->cluster_jobs_ = std::make_unique<ClusterJobStore>(*d->pool_);
     d->slurm_ = std::make_unique<SlurmCommands>();
@@ -108,15 +113,18 @@ absl::StatusOr<std::unique_ptr<Daemon>> Daemon::Start(
         *d->queue_, *d->cases_, *d->history_, *d->hub_, *d->prepared_, workers);
   }
   SchedulerOptions scheduling;
-  scheduling.limits = config.limits;
+  scheduling.limits = c.limits;
   d->scheduler_ =
       std::make_unique<CaseScheduler>(*d->cases_, *d->queue_, *d->executor_,
                                       *d->hub_, *d->prepared_, scheduling);
   RETURN_IF_ERROR(d->scheduler_->Recover());
   d->auth_ = std::make_unique<TokenAuthenticator>(config.tokens);
+  GridUploadLimits uploads;
+  uploads.max_bytes = c.limits.max_grid_bytes;
+  uploads.max_cells = c.limits.max_cells;
   d->service_ = std::make_unique<DerivativeServiceImpl>(
-      *d->scheduler_, *d->cases_, *d->history_, *d->derivatives_, *d->hub_,
-      *d->auth_);
+      *d->scheduler_, *d->cases_, *d->history_, *d->derivatives_, *d->grids_,
+      *d->hub_, *d->auth_, uploads);
 
   ASSIGN_OR_RETURN(auto credentials, Credentials(config));
   grpc::EnableDefaultHealthCheckService(true);

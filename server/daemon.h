@@ -17,6 +17,7 @@
 #include "server/derivative_service.h"
 #include "server/derivative_store.h"
 #include "server/event_hub.h"
+#include "server/grid_store.h"
 #include "server/history_store.h"
 #include "server/instance_lock.h"
 #include "server/slurm_client.h"
@@ -62,6 +63,7 @@ class Daemon {
   std::unique_ptr<CaseStore> cases_;
   std::unique_ptr<HistoryStore> history_;
   std::unique_ptr<DerivativeStore> derivatives_;
+  std::unique_ptr<GridStore> grids_;
   std::unique_ptr<EventHub> hub_;
   std::unique_ptr<CaseQueue> queue_;
   std::unique_ptr<PreparedCases> prepared_;

@@ -186,11 +186,13 @@ absl::StatusOr<DaemonConfig> LoadDaemonConfig(const std::string& path) {
   if (doc.is_object() && doc.contains("limits")) {
     const json& l = doc["limits"];
     r.Keys(l, "limits",
-           {"max_queue", "max_cells", "max_steps", "max_request_bytes"});
+           {"max_queue", "max_cells", "max_steps", "max_request_bytes",
+            "max_grid_bytes"});
     r.Number(l, "limits", "max_queue", c.max_queue);
     r.Number(l, "limits", "max_cells", c.limits.max_cells);
     r.Number(l, "limits", "max_steps", c.limits.max_steps);
     r.Number(l, "limits", "max_request_bytes", c.max_request_bytes);
+    r.Number(l, "limits", "max_grid_bytes", c.limits.max_grid_bytes);
   }
   if (doc.is_object() && doc.contains("tokens")) {
     if (!doc["tokens"].is_array()) r.Fail("tokens", "must be an array");
@@ -334,6 +336,11 @@ absl::Status ValidateDaemonConfig(const DaemonConfig& c) {
   if (c.max_request_bytes < 4096 || c.max_request_bytes > (int64_t{1} << 30)) {
     return invalid("limits.max_request_bytes = ", c.max_request_bytes,
                    " is outside [4096, 2^30]");
+  }
+  if (c.limits.max_grid_bytes < 1024 ||
+      c.limits.max_grid_bytes > (int64_t{1} << 36)) {
+    return invalid("limits.max_grid_bytes = ", c.limits.max_grid_bytes,
+                   " is outside [1024, 2^36]");
   }
   if (c.db.empty()) return invalid("db must name a database file");
   if (c.tls_cert.empty() != c.tls_key.empty()) {

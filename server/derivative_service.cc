@@ -6,16 +6,6 @@
 #include "server/stream_reactors.h"
 
 namespace dynderiv::server {
-namespace {
-
-grpc::ServerUnaryReactor* Reply(grpc::CallbackServerContext* context,
-                                const absl::Status& status) {
-  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
-  reactor->Finish(ToGrpcStatus(status));
-  return reactor;
-}
-
-}  // namespace
 
 absl::StatusOr<Principal> DerivativeServiceImpl::Authorize(
     grpc::CallbackServerContext* context, Role needed,
@@ -34,6 +24,13 @@ grpc::ServerUnaryReactor* DerivativeServiceImpl::SubmitCase(
     v1::SubmitCaseResponse* response) {
   auto who = Authorize(context, Role::kSubmit, "SubmitCase");
   if (!who.ok()) return Reply(context, who.status());
+  if (const std::string& grid = request->spec().grid().uploaded_grid();
+      !grid.empty()) {
+    if (auto s = grids_.CheckUse(grid, *who, "spec.grid.uploaded_grid");
+        !s.ok()) {
+      return Reply(context, s);
+    }
+  }
   SubmitRequest submit;
   submit.spec = request->spec();
   submit.request_id = request->request_id();
@@ -163,6 +160,56 @@ grpc::ServerUnaryReactor* DerivativeServiceImpl::QueryDerivatives(
   auto rows = derivatives_.Query(*request, *page_size);
   if (!rows.ok()) return Reply(context, rows.status());
   *response = *std::move(rows);
+  return Reply(context, absl::OkStatus());
+}
+
+grpc::ServerReadReactor<v1::UploadGridRequest>*
+DerivativeServiceImpl::UploadGrid(grpc::CallbackServerContext* context,
+                                  v1::Grid* response) {
+  auto who = Authorize(context, Role::kSubmit, "UploadGrid");
+  if (!who.ok()) {
+    // Nothing is read: the client's writes fail and it sees this status.
+    class Refused : public grpc::ServerReadReactor<v1::UploadGridRequest> {
+     public:
+      explicit Refused(const grpc::Status& s) { Finish(s); }
+      void OnDone() override { delete this; }
+    };
+    return new Refused(ToGrpcStatus(who.status()));
+  }
+  return new UploadGridReactor(context, grids_, *std::move(who), upload_limits_,
+                               response);
+}
+
+grpc::ServerUnaryReactor* DerivativeServiceImpl::GetGrid(
+    grpc::CallbackServerContext* context, const v1::GetGridRequest* request,
+    v1::Grid* response) {
+  auto who = Authorize(context, Role::kSubmit, "GetGrid");
+  if (!who.ok()) return Reply(context, who.status());
+  auto grid = grids_.Get(request->sha256(), *who);
+  if (!grid.ok()) return Reply(context, grid.status());
+  *response = *std::move(grid);
+  return Reply(context, absl::OkStatus());
+}
+
+grpc::ServerUnaryReactor* DerivativeServiceImpl::ListGrids(
+    grpc::CallbackServerContext* context,
+    const v1::ListGridsRequest* /*request*/, v1::ListGridsResponse* response) {
+  auto who = Authorize(context, Role::kSubmit, "ListGrids");
+  if (!who.ok()) return Reply(context, who.status());
+  auto grids = grids_.List(*who);
+  if (!grids.ok()) return Reply(context, grids.status());
+  for (v1::Grid& g : *grids) *response->add_grids() = std::move(g);
+  return Reply(context, absl::OkStatus());
+}
+
+grpc::ServerUnaryReactor* DerivativeServiceImpl::DeleteGrid(
+    grpc::CallbackServerContext* context, const v1::DeleteGridRequest* request,
+    v1::DeleteGridResponse* response) {
+  auto who = Authorize(context, Role::kSubmit, "DeleteGrid");
+  if (!who.ok()) return Reply(context, who.status());
+  auto removed = grids_.Delete(request->sha256(), *who);
+  if (!removed.ok()) return Reply(context, removed.status());
+  response->set_removed(*removed);
   return Reply(context, absl::OkStatus());
 }
 

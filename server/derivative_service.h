@@ -6,6 +6,8 @@
 #include "server/case_store.h"
 #include "server/derivative_store.h"
 #include "server/event_hub.h"
+#include "server/grid_store.h"
+#include "server/grid_upload.h"
 #include "server/history_store.h"
 #include "server/token_auth.h"
 
@@ -13,20 +15,24 @@ namespace dynderiv::server {
 
 // dynderiv.v1.DerivativeService on gRPC's callback API. It only
 // translates: it authorizes, checks the request's own fields, calls the
-// scheduler or a store and maps the status (grpc_status.h). The two
-// streams are small reactors (watch_reactor.h, history_reactor.h).
+// scheduler or a store and maps the status (grpc_status.h). The streams
+// are small reactors (stream_reactors.h).
 class DerivativeServiceImpl final
     : public v1::DerivativeService::CallbackService {
  public:
   DerivativeServiceImpl(CaseScheduler& scheduler, CaseStore& cases,
                         HistoryStore& history, DerivativeStore& derivatives,
-                        EventHub& hub, const TokenAuthenticator& auth)
+                        GridStore& grids, EventHub& hub,
+                        const TokenAuthenticator& auth,
+                        GridUploadLimits upload_limits)
       : scheduler_(scheduler),
         cases_(cases),
         history_(history),
         derivatives_(derivatives),
+        grids_(grids),
         hub_(hub),
-        auth_(auth) {}
+        auth_(auth),
+        upload_limits_(upload_limits) {}
 
   grpc::ServerUnaryReactor* SubmitCase(
       grpc::CallbackServerContext* context,
@@ -55,6 +61,18 @@ class DerivativeServiceImpl final
       grpc::CallbackServerContext* context,
       const v1::QueryDerivativesRequest* request,
       v1::QueryDerivativesResponse* response) override;
+  grpc::ServerReadReactor<v1::UploadGridRequest>* UploadGrid(
+      grpc::CallbackServerContext* context, v1::Grid* response) override;
+  grpc::ServerUnaryReactor* GetGrid(grpc::CallbackServerContext* context,
+                                    const v1::GetGridRequest* request,
+                                    v1::Grid* response) override;
+  grpc::ServerUnaryReactor* ListGrids(grpc::CallbackServerContext* context,
+                                      const v1::ListGridsRequest* request,
+                                      v1::ListGridsResponse* response) override;
+  grpc::ServerUnaryReactor* DeleteGrid(
+      grpc::CallbackServerContext* context,
+      const v1::DeleteGridRequest* request,
+      v1::DeleteGridResponse* response) override;
 
  private:
   absl::StatusOr<Principal> Authorize(grpc::CallbackServerContext* context,
@@ -64,8 +82,10 @@ class DerivativeServiceImpl final
   CaseStore& cases_;
   HistoryStore& history_;
   DerivativeStore& derivatives_;
+  GridStore& grids_;
   EventHub& hub_;
   const TokenAuthenticator& auth_;
+  const GridUploadLimits upload_limits_;
 };
 
 }  // namespace dynderiv::server

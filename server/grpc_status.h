@@ -1,6 +1,7 @@
 #ifndef DYNDERIV_SERVER_GRPC_STATUS_H_
 #define DYNDERIV_SERVER_GRPC_STATUS_H_
 
+#include <grpcpp/grpcpp.h>
 #include <grpcpp/support/status.h>
 
 #include "absl/status/status.h"
@@ -15,6 +16,11 @@ namespace dynderiv::server {
 // own), the description "path = value: allowed". A status without
 // violations gets one violation with no field and its message.
 grpc::Status ToGrpcStatus(const absl::Status& status);
+
+// A unary call answered at once with `status`: what a callback service's
+// method returns when it has nothing to wait for.
+grpc::ServerUnaryReactor* Reply(grpc::CallbackServerContext* context,
+                                const absl::Status& status);
 
 }  // namespace dynderiv::server
 

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "absl/strings/ascii.h"
+#include "absl/strings/escaping.h"
 #include "absl/strings/str_cat.h"
 #include "solver/spec/enum_names.h"
 #include "solver/status/field_violation.h"
@@ -11,6 +13,11 @@ namespace dynderiv::server {
 namespace {
 
 using absl::StrCat;
+
+bool NameCharacter(char c) {
+  return absl::ascii_isalnum(c) || c == ' ' || c == '_' || c == '.' ||
+         c == '+' || c == '-' || c == ':' || c == ',' || c == '(' || c == ')';
+}
 
 absl::StatusOr<uint32_t> PageSize(uint32_t value, uint32_t fallback,
                                   uint32_t max, const char* field) {
@@ -58,6 +65,25 @@ absl::Status CheckStrings(
 }
 
 }  // namespace
+
+void CheckLabel(const std::string& value, const std::string& field,
+                size_t max_length, FieldViolationList& violations) {
+  if (value.empty() || value.size() > max_length) {
+    violations.Add(field, absl::StrCat(value.size(), " characters"),
+                   absl::StrCat("1..", max_length, " are allowed"));
+    return;
+  }
+  for (char c : value) {
+    if (!NameCharacter(c)) {
+      violations.Add(
+          field, absl::StrCat("\"", value.substr(0, 64), "\""),
+          absl::StrCat("contains '", absl::CEscape(std::string(1, c)),
+                       "'; allowed are letters, digits, space and "
+                       "_ . + - : , ( )"));
+      return;
+    }
+  }
+}
 
 absl::Status CheckNormalization(v1::Normalization n, const char* field) {
   if (!v1::Normalization_IsValid(n)) {

@@ -295,6 +295,27 @@ CREATE TABLE cluster_jobs (
 );
 )sql",
      nullptr},
+    // 10: uploaded grids (issue 16): each file once by its SHA-256, with
+    // its owners and the name each gave it.
+    {R"sql(
+CREATE TABLE grids (
+  sha256 TEXT PRIMARY KEY,
+  format INTEGER NOT NULL,          -- dynderiv.v1.GridFormat
+  size_bytes INTEGER NOT NULL,
+  blocks INTEGER NOT NULL,
+  cells INTEGER NOT NULL,
+  upload_time REAL NOT NULL
+) WITHOUT ROWID;
+CREATE TABLE grid_owners (
+  sha256 TEXT NOT NULL REFERENCES grids (sha256) ON DELETE CASCADE,
+  owner TEXT NOT NULL,
+  name TEXT NOT NULL,
+  upload_time REAL NOT NULL,
+  PRIMARY KEY (sha256, owner)
+) WITHOUT ROWID;
+CREATE INDEX grid_owners_by_owner ON grid_owners (owner, upload_time);
+)sql",
+     nullptr},
 };
 
 constexpr int kMigrationCount = sizeof(kMigrations) / sizeof(kMigrations[0]);

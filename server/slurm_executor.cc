@@ -210,6 +210,7 @@ void SlurmExecutor::SubmitJob(int64_t id, int attempt, const std::string& why) {
   if (resolved == nullptr) {
     spec::ResolveOptions resolve;
     resolve.grid_limits.max_cells = options_.limits.max_cells;
+    resolve.files.uploaded_dir = options_.limits.uploaded_grid_dir;
     auto built = spec::ResolveCase(c->spec(), resolve);
     if (!built.ok()) return fail(std::string(built.status().message()));
     resolved = std::make_shared<spec::ResolvedCase>(*std::move(built));
@@ -500,6 +501,7 @@ absl::StatusOr<v1::StartRunResponse> SlurmExecutor::StartRun(
   response.set_resume(resume);
   response.set_solver_version(options_.solver_version);
   response.set_max_cells(options_.limits.max_cells);
+  response.set_uploaded_grid_dir(options_.limits.uploaded_grid_dir);
   return response;
 }
 

@@ -1,6 +1,11 @@
 #include "server/stream_reactors.h"
 
+#include <utility>
+
 #include "server/grpc_status.h"
+#include "server/server_log.h"
+#include "solver/status/field_violation.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::server {
 namespace {
@@ -135,6 +140,73 @@ void HistoryReactor::OnWriteDone(bool ok) {
     return;
   }
   Next();
+}
+
+UploadGridReactor::UploadGridReactor(grpc::CallbackServerContext* context,
+                                     GridStore& grids, Principal who,
+                                     GridUploadLimits limits,
+                                     v1::Grid* response)
+    : context_(context),
+      grids_(grids),
+      who_(std::move(who)),
+      limits_(limits),
+      response_(response) {
+  StartRead(&request_);
+}
+
+absl::Status UploadGridReactor::Take() {
+  if (request_.has_header()) {
+    if (upload_ != nullptr) {
+      return InvalidField("header", request_.header().name(),
+                          "comes once, in the first message");
+    }
+    ASSIGN_OR_RETURN(
+        upload_, GridUpload::Begin(request_.header(), grids_.dir(), limits_));
+    return absl::OkStatus();
+  }
+  if (upload_ == nullptr) {
+    return InvalidField("part", request_.has_chunk() ? "chunk" : "(none)",
+                        "the first message must be the header");
+  }
+  if (!request_.has_chunk()) {
+    return InvalidField("part", "(none)",
+                        "a message after the header "
+                        "carries a chunk of the file");
+  }
+  return upload_->Append(request_.chunk());
+}
+
+absl::Status UploadGridReactor::Complete() {
+  if (context_->IsCancelled()) {
+    return absl::CancelledError("the upload was cancelled; nothing stored");
+  }
+  if (upload_ == nullptr) {
+    return InvalidField("header", "(none)",
+                        "the stream ended before the header");
+  }
+  ASSIGN_OR_RETURN(CheckedGridFile file, upload_->Finish());
+  ASSIGN_OR_RETURN(*response_, grids_.Add(file, who_));
+  LogInfo("grid ", response_->sha256(), " (\"", file.header.name(), "\", ",
+          file.cells, " cells) ",
+          response_->existing() ? "uploaded again by " : "stored for ",
+          who_.name);
+  return absl::OkStatus();
+}
+
+void UploadGridReactor::OnReadDone(bool ok) {
+  if (!ok) {
+    // The client has sent everything (or gone): the upload is judged whole.
+    const absl::Status done = Complete();
+    upload_.reset();
+    Finish(ToGrpcStatus(done));
+    return;
+  }
+  if (absl::Status taken = Take(); !taken.ok()) {
+    upload_.reset();
+    Finish(ToGrpcStatus(taken));
+    return;
+  }
+  StartRead(&request_);
 }
 
 }  // namespace dynderiv::server

@@ -12,7 +12,10 @@
 #include "dynderiv/v1/service.pb.h"
 #include "server/case_store.h"
 #include "server/event_hub.h"
+#include "server/grid_store.h"
+#include "server/grid_upload.h"
 #include "server/history_store.h"
+#include "server/token_auth.h"
 
 namespace dynderiv::server {
 
@@ -76,6 +79,31 @@ class HistoryReactor : public grpc::ServerWriteReactor<v1::TimeHistoryChunk> {
   const uint32_t chunk_size_;
   bool sent_any_ = false;
   v1::TimeHistoryChunk chunk_;
+};
+
+// UploadGrid: the header, then each chunk appended as it arrives
+// (GridUpload), and the grid stored only once the stream has ended whole.
+// The first error finishes the call; the upload's temporary file goes with
+// the reactor.
+class UploadGridReactor
+    : public grpc::ServerReadReactor<v1::UploadGridRequest> {
+ public:
+  UploadGridReactor(grpc::CallbackServerContext* context, GridStore& grids,
+                    Principal who, GridUploadLimits limits, v1::Grid* response);
+  void OnReadDone(bool ok) override;
+  void OnDone() override { delete this; }
+
+ private:
+  absl::Status Take();
+  absl::Status Complete();
+
+  grpc::CallbackServerContext* context_;
+  GridStore& grids_;
+  const Principal who_;
+  const GridUploadLimits limits_;
+  v1::Grid* response_;
+  v1::UploadGridRequest request_;
+  std::unique_ptr<GridUpload> upload_;
 };
 
 }  // namespace dynderiv::server

@@ -140,6 +140,7 @@ void WorkerPool::RunOne(int64_t id) {
     e.threads = options_.threads_per_case;
     e.max_threads = options_.max_threads_per_case;
     e.max_cells = options_.limits.max_cells;
+    e.uploaded_grid_dir = options_.limits.uploaded_grid_dir;
     e.checkpoint_path = (dir / "checkpoint.bin").string();
     // The grid built at submission, when this is the case it was built
     // for; otherwise (after a restart, or dropped from the bounded cache)

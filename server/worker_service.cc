@@ -8,13 +8,6 @@
 namespace dynderiv::server {
 namespace {
 
-grpc::ServerUnaryReactor* Reply(grpc::CallbackServerContext* context,
-                                const absl::Status& status) {
-  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
-  reactor->Finish(ToGrpcStatus(status));
-  return reactor;
-}
-
 // The bearer token of the call ("" when there is none).
 std::string WorkerToken(grpc::CallbackServerContext* context) {
   const auto& metadata = context->client_metadata();

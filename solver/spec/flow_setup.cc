@@ -228,8 +228,8 @@ absl::StatusOr<FlowSetup> MakeFlowSetup(const v1::CaseSpec& spec) {
 }
 
 absl::Status BuildFlowGrid(const v1::CaseSpec& spec, const GridLimits& limits,
-                           const std::string& case_dir, FlowSetup& setup) {
-  ASSIGN_OR_RETURN(auto grid, BuildCaseGrid(spec, limits, case_dir));
+                           const GridFiles& files, FlowSetup& setup) {
+  ASSIGN_OR_RETURN(auto grid, BuildCaseGrid(spec, limits, files));
   if (setup.viscous &&
       (grid.grid.blocks.size() > 1 || !grid.grid.interfaces.empty())) {
     return InvalidField(

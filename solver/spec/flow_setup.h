@@ -56,7 +56,7 @@ absl::StatusOr<FlowSetup> MakeFlowSetup(const v1::CaseSpec& spec);
 // single-block grids with the Euler model). The expensive part of
 // resolving a case.
 absl::Status BuildFlowGrid(const v1::CaseSpec& spec, const GridLimits& limits,
-                           const std::string& case_dir, FlowSetup& setup);
+                           const GridFiles& files, FlowSetup& setup);
 
 }  // namespace dynderiv::spec
 

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "absl/status/status.h"
+#include "absl/strings/ascii.h"
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "absl/strings/str_join.h"
@@ -277,29 +278,29 @@ std::vector<BlockInterface> MatchedInterfaces(const StructuredGrid& grid) {
   return kept;
 }
 
+// `field`: the spec field that names the file (grid.cgns_file, or
+// grid.uploaded_grid for the daemon's copy of an upload).
 absl::StatusOr<CaseGrid> LoadCgnsGrid(const v1::GridSpec& g,
                                       const GridLimits& limits,
-                                      const std::string& case_dir) {
-  std::filesystem::path path(g.cgns_file());
-  if (path.is_relative()) path = std::filesystem::path(case_dir) / path;
+                                      const std::filesystem::path& path,
+                                      const std::string& field) {
   auto read =
       grid::ReadCgnsGrid(path.string(), 2 * limits.max_cells + 1'000'000);
   if (!read.ok()) {
     if (absl::IsInvalidArgument(read.status())) {
-      return InvalidField("grid.cgns_file", path.string(),
+      return InvalidField(field, path.string(),
                           std::string(read.status().message()));
     }
-    return absl::Status(
-        read.status().code(),
-        absl::StrCat("grid.cgns_file: ", read.status().message()));
+    return absl::Status(read.status().code(),
+                        absl::StrCat(field, ": ", read.status().message()));
   }
   CaseGrid result;
   result.grid = std::move(read->grid);
   if (result.grid.CellCount() > limits.max_cells) {
     return absl::ResourceExhaustedError(absl::StrFormat(
-        "grid.cgns_file: %s has %d cells, more than the configured maximum "
+        "%s: %s has %d cells, more than the configured maximum "
         "of %d cells per case",
-        path.string(), result.grid.CellCount(), limits.max_cells));
+        field, path.string(), result.grid.CellCount(), limits.max_cells));
   }
   // The case's boundaries cover what the file leaves without a condition.
   if (g.boundaries_size() > 0) {
@@ -314,8 +315,8 @@ absl::StatusOr<CaseGrid> LoadCgnsGrid(const v1::GridSpec& g,
                                      "its zones in order: ",
                                      absl::StrJoin(read->zones, ", "), ")"));
   }
-  RETURN_IF_ERROR(CheckVolumes(result.grid, "grid.cgns_file",
-                               absl::StrCat(path.string(), ": ")));
+  RETURN_IF_ERROR(
+      CheckVolumes(result.grid, field, absl::StrCat(path.string(), ": ")));
   result.description = absl::StrFormat(
       "CGNS file %s, %d zone(s), %d interface(s)%s", path.string(),
       result.grid.blocks.size(), result.grid.interfaces.size(),
@@ -327,39 +328,67 @@ absl::StatusOr<CaseGrid> LoadCgnsGrid(const v1::GridSpec& g,
 
 absl::StatusOr<CaseGrid> LoadPlot3dGrid(const v1::GridSpec& g,
                                         const GridLimits& limits,
-                                        const std::string& case_dir) {
-  std::filesystem::path path(g.plot3d_file());
-  if (path.is_relative()) path = std::filesystem::path(case_dir) / path;
+                                        const std::filesystem::path& path,
+                                        const std::string& field) {
   // Points bound the allocation before the cells can be counted.
   auto blocks =
       grid::ReadPlot3d(path.string(), 2 * limits.max_cells + 1'000'000);
   if (!blocks.ok()) {
     if (absl::IsInvalidArgument(blocks.status())) {
-      return PrefixFieldPaths(blocks.status(), "grid.plot3d_file");
+      return PrefixFieldPaths(blocks.status(), field);
     }
-    return absl::Status(
-        blocks.status().code(),
-        absl::StrCat("grid.plot3d_file: ", blocks.status().message()));
+    return absl::Status(blocks.status().code(),
+                        absl::StrCat(field, ": ", blocks.status().message()));
   }
   CaseGrid result;
   result.grid.blocks = std::move(*blocks);
   if (result.grid.CellCount() > limits.max_cells) {
     return absl::ResourceExhaustedError(absl::StrFormat(
-        "grid.plot3d_file: %s has %d cells, more than the configured maximum "
+        "%s: %s has %d cells, more than the configured maximum "
         "of %d cells per case",
-        path.string(), result.grid.CellCount(), limits.max_cells));
+        field, path.string(), result.grid.CellCount(), limits.max_cells));
   }
   ASSIGN_OR_RETURN(auto patches, PatchesFromSpec(g, result.grid.blocks));
   result.grid.patches = std::move(patches);
   result.grid.interfaces = MatchedInterfaces(result.grid);
   result.grid = grid::SeamInterfacesAsPeriodicPatches(std::move(result.grid));
   if (absl::Status s = CheckFaceCoverage(result.grid); !s.ok()) return s;
-  RETURN_IF_ERROR(CheckVolumes(result.grid, "grid.plot3d_file",
-                               absl::StrCat(path.string(), ": ")));
+  RETURN_IF_ERROR(
+      CheckVolumes(result.grid, field, absl::StrCat(path.string(), ": ")));
   result.description = absl::StrFormat(
       "Plot3D file %s, %d block(s), %d interface(s)", path.string(),
       result.grid.blocks.size(), result.grid.interfaces.size());
   return result;
+}
+
+// The daemon's copy of an upload: CGNS or Plot3D as it was uploaded.
+absl::StatusOr<CaseGrid> LoadUploadedGrid(const v1::GridSpec& g,
+                                          const GridLimits& limits,
+                                          const GridFiles& files) {
+  constexpr const char* kField = "grid.uploaded_grid";
+  if (!IsSha256Hex(g.uploaded_grid())) {
+    return InvalidField(kField, absl::StrCat("\"", g.uploaded_grid(), "\""),
+                        "must be the SHA-256 of an uploaded grid, 64 "
+                        "lower-case hex digits");
+  }
+  if (files.uploaded_dir.empty()) {
+    return InvalidField(kField, g.uploaded_grid(),
+                        "names a grid uploaded to dynderivd and runs there "
+                        "only; run the grid's own file locally with "
+                        "grid.cgns_file or grid.plot3d_file");
+  }
+  for (const bool cgns : {true, false}) {
+    const std::filesystem::path path =
+        UploadedGridFile(files.uploaded_dir, g.uploaded_grid(), cgns);
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) continue;
+    return cgns ? LoadCgnsGrid(g, limits, path, kField)
+                : LoadPlot3dGrid(g, limits, path, kField);
+  }
+  return absl::NotFoundError(absl::StrCat(
+      kField, " = ", g.uploaded_grid(),
+      ": no grid with this SHA-256 is stored (deleted, or never uploaded); "
+      "upload it with `dynderiv submit --grid FILE`"));
 }
 
 // The y⁺ thresholds of a viscous grid, from the flat-plate estimate of the
@@ -512,17 +541,44 @@ absl::StatusOr<double> ReferenceArea(const v1::CaseSpec& spec, double lref) {
              : std::numbers::pi * lref * lref / 4.0;
 }
 
+bool IsSha256Hex(const std::string& text) {
+  return text.size() == 64 && std::all_of(text.begin(), text.end(), [](char c) {
+           return absl::ascii_isdigit(c) || (c >= 'a' && c <= 'f');
+         });
+}
+
+std::string UploadedGridFile(const std::string& dir, const std::string& sha256,
+                             bool cgns) {
+  return (std::filesystem::path(dir) / (sha256 + (cgns ? ".cgns" : ".xyz")))
+      .string();
+}
+
 absl::StatusOr<CaseGrid> BuildCaseGrid(const v1::CaseSpec& spec,
                                        const GridLimits& limits,
-                                       const std::string& case_dir) {
+                                       const GridFiles& files) {
   const v1::GridSpec& g = spec.grid();
-  if (!g.plot3d_file().empty() && !g.cgns_file().empty()) {
-    return InvalidField("grid.cgns_file",
-                        absl::StrCat("\"", g.cgns_file(), "\""),
-                        "give grid.plot3d_file or grid.cgns_file, not both");
+  const int sources = !g.plot3d_file().empty() + !g.cgns_file().empty() +
+                      !g.uploaded_grid().empty();
+  if (sources > 1) {
+    return InvalidField(LoadedGridField(g),
+                        absl::StrCat("\"", LoadedGridPath(g), "\""),
+                        "give one of grid.plot3d_file, grid.cgns_file and "
+                        "grid.uploaded_grid");
   }
-  if (!g.plot3d_file().empty()) return LoadPlot3dGrid(g, limits, case_dir);
-  if (!g.cgns_file().empty()) return LoadCgnsGrid(g, limits, case_dir);
+  auto from_case_dir = [&](const std::string& file) {
+    std::filesystem::path path(file);
+    return path.is_relative() ? std::filesystem::path(files.case_dir) / path
+                              : path;
+  };
+  if (!g.plot3d_file().empty()) {
+    return LoadPlot3dGrid(g, limits, from_case_dir(g.plot3d_file()),
+                          "grid.plot3d_file");
+  }
+  if (!g.cgns_file().empty()) {
+    return LoadCgnsGrid(g, limits, from_case_dir(g.cgns_file()),
+                        "grid.cgns_file");
+  }
+  if (!g.uploaded_grid().empty()) return LoadUploadedGrid(g, limits, files);
   if (g.boundaries_size() > 0) {
     return InvalidField("grid.boundaries",
                         absl::StrFormat("%d patches", g.boundaries_size()),

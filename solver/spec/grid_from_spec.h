@@ -17,6 +17,23 @@ struct GridLimits {
   int64_t max_cells = 10'000'000;
 };
 
+// Where a case's grid files are.
+struct GridFiles {
+  // Relative grid.plot3d_file and grid.cgns_file paths start here.
+  std::string case_dir;
+  // The daemon's uploaded grids (grid.uploaded_grid), each named by its
+  // SHA-256 and its format (UploadedGridFile); empty where there are none,
+  // as in a local run.
+  std::string uploaded_dir;
+};
+
+// 64 lower-case hex digits: a SHA-256 as grid.uploaded_grid names it.
+bool IsSha256Hex(const std::string& text);
+
+// The file an uploaded grid is kept in: <dir>/<sha256>.cgns or .xyz.
+std::string UploadedGridFile(const std::string& dir, const std::string& sha256,
+                             bool cgns);
+
 struct CaseGrid {
   grid::StructuredGrid grid;
   // One line for people: "body of revolution, half body (180°), …".
@@ -27,20 +44,25 @@ struct CaseGrid {
 // grid.cgns_file), and that field's path in the spec and its value, for
 // messages.
 inline bool LoadsGrid(const v1::GridSpec& g) {
-  return !g.plot3d_file().empty() || !g.cgns_file().empty();
+  return !g.plot3d_file().empty() || !g.cgns_file().empty() ||
+         !g.uploaded_grid().empty();
 }
 inline const char* LoadedGridField(const v1::GridSpec& g) {
+  if (!g.uploaded_grid().empty()) return "grid.uploaded_grid";
   return g.cgns_file().empty() ? "grid.plot3d_file" : "grid.cgns_file";
 }
 inline const std::string& LoadedGridPath(const v1::GridSpec& g) {
+  if (!g.uploaded_grid().empty()) return g.uploaded_grid();
   return g.cgns_file().empty() ? g.plot3d_file() : g.cgns_file();
 }
 
 // REQUIRES: defaults applied (ApplyDefaults).
 // The grid of a case: generated from `geometry` and `grid`, or read from
-// `grid.plot3d_file` (relative to `case_dir`) with the boundary conditions of
-// `grid.boundaries` and interfaces where block faces coincide, or from
-// `grid.cgns_file` with its own conditions and connectivity.
+// `grid.plot3d_file` (relative to `files.case_dir`) with the boundary
+// conditions of `grid.boundaries` and interfaces where block faces coincide,
+// from `grid.cgns_file` with its own conditions and connectivity, or from
+// the uploaded grid `grid.uploaded_grid` in `files.uploaded_dir`, as its
+// format says.
 //
 // Every bad field is an INVALID_ARGUMENT violation naming its path in the spec
 // ("grid.normal", "geometry.blunt_cone.nose_radius", …), the value and what
@@ -50,7 +72,7 @@ inline const std::string& LoadedGridPath(const v1::GridSpec& g) {
 // A grid with a cell volume <= 0 is never returned.
 absl::StatusOr<CaseGrid> BuildCaseGrid(const v1::CaseSpec& spec,
                                        const GridLimits& limits,
-                                       const std::string& case_dir);
+                                       const GridFiles& files);
 
 // The viscous checks of a generated grid's wall spacing, from the
 // flat-plate estimate of theory/flat_plate_friction.h at flow.reynolds:

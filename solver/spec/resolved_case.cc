@@ -47,16 +47,15 @@ absl::StatusOr<ResolvedCase> ResolveCase(const v1::CaseSpec& spec,
   r.canonical_bytes = CanonicalBytes(r.spec);
   r.fingerprint = CanonicalFingerprint(r.canonical_bytes);
   if (options.build_grid) {
-    RETURN_IF_ERROR(BuildGrid(r, options.grid_limits, options.case_dir));
+    RETURN_IF_ERROR(BuildGrid(r, options.grid_limits, options.files));
   }
   return r;
 }
 
 absl::Status BuildGrid(ResolvedCase& resolved, const GridLimits& limits,
-                       const std::string& case_dir) {
+                       const GridFiles& files) {
   if (resolved.grid_built) return absl::OkStatus();
-  RETURN_IF_ERROR(
-      BuildFlowGrid(resolved.spec, limits, case_dir, resolved.flow));
+  RETURN_IF_ERROR(BuildFlowGrid(resolved.spec, limits, files, resolved.flow));
   RETURN_IF_ERROR(CheckLoadedWallSpacing(
       resolved.spec, resolved.flow.geometry_units_grid,
       resolved.flow.reference_length, &resolved.plan.warnings));

@@ -18,8 +18,8 @@ struct ResolveOptions {
   // Cells a grid may have (the CLI's --max-cells, the daemon's per-case
   // limit).
   GridLimits grid_limits;
-  // Directory that relative grid.plot3d_file paths start from.
-  std::string case_dir;
+  // Where relative grid file paths start, and the daemon's uploaded grids.
+  GridFiles files;
   // False: everything but the grid (ResolveCase stays cheap, for a
   // daemon's RPC thread); BuildGrid adds it later.
   bool build_grid = true;
@@ -57,7 +57,7 @@ absl::StatusOr<ResolvedCase> ResolveCase(const v1::CaseSpec& spec,
 
 // The expensive part of ResolveCase, for one resolved without its grid.
 absl::Status BuildGrid(ResolvedCase& resolved, const GridLimits& limits,
-                       const std::string& case_dir);
+                       const GridFiles& files);
 
 }  // namespace dynderiv::spec
 

@@ -1,11 +1,28 @@
 #include "solver/time/multi_block_solver.h"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <numeric>
 
 #include "absl/strings/str_cat.h"
+#include "solver/status/status_macros.h"
 
 namespace dynderiv::time {
+
+bool ThreadsOverBlocks(const std::vector<int64_t>& cells, int threads) {
+  if (threads <= 1 || cells.size() < 2) return false;
+  std::vector<int64_t> sorted = cells;
+  std::sort(sorted.begin(), sorted.end(), std::greater<>());
+  std::vector<int64_t> load(static_cast<size_t>(threads), 0);
+  for (int64_t c : sorted) *std::min_element(load.begin(), load.end()) += c;
+  const double total =
+      double(std::accumulate(cells.begin(), cells.end(), int64_t{0}));
+  const double longest = double(*std::max_element(load.begin(), load.end()));
+  return longest <= 1.1 * total / threads;
+}
 
 MultiBlockSolver::MultiBlockSolver(
     flow::MultiBlockFlow& flow,
@@ -15,7 +32,37 @@ MultiBlockSolver::MultiBlockSolver(
       parts_(solvers_.size()),
       u_n_(solvers_.size()),
       u_nm1_(solvers_.size()),
-      physical_(solvers_.size()) {}
+      physical_(solvers_.size()) {
+  for (int b = 0; b < flow_.size(); ++b) {
+    cells_.push_back(flow_.block(b).CellCount());
+    largest_first_.push_back(b);
+  }
+  std::stable_sort(largest_first_.begin(), largest_first_.end(),
+                   [&](int a, int b) { return cells_[a] > cells_[b]; });
+}
+
+absl::Status MultiBlockSolver::ForEachBlock(
+    const std::function<absl::Status(int)>& solve) {
+  const int n = flow_.size();
+  std::vector<absl::Status> status(static_cast<size_t>(n));
+  const int threads = omp_get_max_threads();
+  if (ThreadsOverBlocks(cells_, threads)) {
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+    for (int i = 0; i < n; ++i) {
+      // This thread's own parallel regions (the block's kernels) run on
+      // it alone.
+      omp_set_num_threads(1);
+      const int b = largest_first_[i];
+      status[b] = solve(b);
+    }
+  } else {
+    for (int b = 0; b < n; ++b) status[b] = solve(b);
+  }
+  for (int b = 0; b < n; ++b) {
+    if (!status[b].ok()) return InBlock(b, status[b]);
+  }
+  return absl::OkStatus();
+}
 
 void MultiBlockSolver::Scatter(const std::vector<double>& u,
                                const PhysicalTimeTerms* physical) {
@@ -54,17 +101,22 @@ absl::Status MultiBlockSolver::InBlock(int b,
 absl::StatusOr<IterationReport> MultiBlockSolver::Iterate(
     std::vector<double>& u, double cfl, const PhysicalTimeTerms* physical) {
   Scatter(u, physical);
+  std::vector<IterationReport> reports(solvers_.size());
+  RETURN_IF_ERROR(ForEachBlock([&](int b) -> absl::Status {
+    ASSIGN_OR_RETURN(
+        reports[b],
+        solvers_[b]->Iterate(parts_[b], cfl,
+                             physical != nullptr ? &physical_[b] : nullptr));
+    return absl::OkStatus();
+  }));
   IterationReport total;
   double sum = 0.0;
   for (int b = 0; b < flow_.size(); ++b) {
-    auto report = solvers_[b]->Iterate(
-        parts_[b], cfl, physical != nullptr ? &physical_[b] : nullptr);
-    if (!report.ok()) return InBlock(b, report.status());
-    const double cells = double(flow_.block(b).CellCount());
-    sum += cells * report->residual * report->residual;
-    total.limited_cells += report->limited_cells;
+    const IterationReport& report = reports[b];
+    sum += double(cells_[b]) * report.residual * report.residual;
+    total.limited_cells += report.limited_cells;
     total.linear_iterations =
-        std::max(total.linear_iterations, report->linear_iterations);
+        std::max(total.linear_iterations, report.linear_iterations);
   }
   total.residual = std::sqrt(sum / double(flow_.CellCount()));
   Gather(u);
@@ -74,12 +126,17 @@ absl::StatusOr<IterationReport> MultiBlockSolver::Iterate(
 absl::StatusOr<double> MultiBlockSolver::ResidualNorm(
     std::vector<double>& u, const PhysicalTimeTerms* physical) {
   Scatter(u, physical);
+  std::vector<double> norms(solvers_.size());
+  RETURN_IF_ERROR(ForEachBlock([&](int b) -> absl::Status {
+    ASSIGN_OR_RETURN(
+        norms[b],
+        solvers_[b]->ResidualNorm(
+            parts_[b], physical != nullptr ? &physical_[b] : nullptr));
+    return absl::OkStatus();
+  }));
   double sum = 0.0;
   for (int b = 0; b < flow_.size(); ++b) {
-    auto norm = solvers_[b]->ResidualNorm(
-        parts_[b], physical != nullptr ? &physical_[b] : nullptr);
-    if (!norm.ok()) return InBlock(b, norm.status());
-    sum += double(flow_.block(b).CellCount()) * *norm * *norm;
+    sum += double(cells_[b]) * norms[b] * norms[b];
   }
   Gather(u);
   return std::sqrt(sum / double(flow_.CellCount()));

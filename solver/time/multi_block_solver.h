@@ -1,6 +1,8 @@
 #ifndef DYNDERIV_SOLVER_TIME_MULTI_BLOCK_SOLVER_H_
 #define DYNDERIV_SOLVER_TIME_MULTI_BLOCK_SOLVER_H_
 
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -20,8 +22,19 @@ namespace dynderiv::time {
 // block per iteration. All blocks start from the same exchanged state, so
 // the result does not depend on the order of the blocks or on the threads.
 //
+// Threads go over the blocks, each block solved by one thread, where the
+// blocks share out evenly among the threads (ThreadsOverBlocks), and within
+// each block otherwise. Whole blocks at once spare the barrier that ends
+// every sweep inside a block; the bits are the same either way.
+//
 // The whole state is MultiBlockFlow's one vector; the blocks' solvers work
 // on their parts.
+// Whether `threads` threads finish blocks of `cells` sooner each taking
+// whole blocks (largest first, to whichever thread is free) than all of
+// them working inside each block in turn: true when that schedule's
+// longest thread carries at most 10 % more than an even share.
+bool ThreadsOverBlocks(const std::vector<int64_t>& cells, int threads);
+
 class MultiBlockSolver : public PseudoTimeSolver {
  public:
   // REQUIRES: solvers[b] was made on flow.residual(b); `flow` outlives
@@ -51,8 +64,16 @@ class MultiBlockSolver : public PseudoTimeSolver {
   void Gather(std::vector<double>& u);
   absl::Status InBlock(int b, const absl::Status& status) const;
 
+  // Runs `solve(b)` for every block, over the blocks or within each as
+  // ThreadsOverBlocks says for the threads at hand; the first error, in
+  // block order, named by its block.
+  absl::Status ForEachBlock(const std::function<absl::Status(int)>& solve);
+
   flow::MultiBlockFlow& flow_;
   std::vector<std::unique_ptr<PseudoTimeSolver>> solvers_;
+  // The blocks, largest first: the order they are handed to threads.
+  std::vector<int> largest_first_;
+  std::vector<int64_t> cells_;
   std::vector<std::vector<double>> parts_, u_n_, u_nm1_;
   std::vector<PhysicalTimeTerms> physical_;
   std::vector<double> residual_;

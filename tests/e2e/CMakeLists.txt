@@ -1,7 +1,7 @@
 # End-to-end tests of a real dynderivd on loopback, driven by the Python
 # script client (client/python) and the dynderiv CLI.
 set(DYNDERIV_E2E_SCRATCH ${CMAKE_CURRENT_BINARY_DIR}/scratch)
-foreach(name service_e2e_test bad_input_e2e_test)
+foreach(name service_e2e_test bad_input_e2e_test grid_upload_e2e_test)
   add_test(NAME ${name}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/${name}.py
             $<TARGET_FILE:dynderivd> $<TARGET_FILE:dynderiv>
@@ -37,7 +37,7 @@ add_test(NAME slurm_e2e_test
 set_tests_properties(slurm_e2e_test PROPERTIES SKIP_RETURN_CODE 77
   COST 10000)
 set_tests_properties(service_e2e_test bad_input_e2e_test durability_e2e_test
-  slurm_e2e_test
+  grid_upload_e2e_test slurm_e2e_test
   store_safety_e2e_test disk_full_e2e_test
   web_api_e2e_test concurrency_e2e_test PROPERTIES LABELS e2e TIMEOUT 600
   ENVIRONMENT "DYNDERIV_PYTHON_STUBS=${CMAKE_BINARY_DIR}/python")

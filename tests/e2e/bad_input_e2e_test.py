@@ -179,7 +179,7 @@ def main():
            tiny_case(flow={"mach": 0}))
     expect("INVALID_ARGUMENT", ["grid.plot3d_file", "reads no file"],
            alice.submit, tiny_case(grid={"plot3d_file": "/etc/passwd"}),
-           field="spec.grid.plot3d_file")
+           field="spec.grid.plot3d_file", upload_grid_files=False)
     expect("INVALID_ARGUMENT", ["name", "contains"], alice.submit,
            tiny_case(name="bad\nname"), field="spec.name")
     expect("INVALID_ARGUMENT", ["priority = 500"], alice.submit, tiny_case(),

@@ -31,7 +31,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string json(reinterpret_cast<const char*>(data), size);
   absl::StatusOr<v1::CaseSpec> spec = spec::ParseCaseJson(json, "fuzz");
   if (!spec.ok()) return 0;
-  if (!spec->grid().plot3d_file().empty()) return 0;
+  // Grids from files are the file readers' fuzzers' business.
+  if (!spec->grid().plot3d_file().empty() ||
+      !spec->grid().cgns_file().empty()) {
+    return 0;
+  }
   absl::StatusOr<spec::ResolvedCase> resolved =
       spec::ResolveCase(*spec, Options());
   if (!resolved.ok()) {

@@ -16,7 +16,7 @@ namespace dynderiv::test {
 inline absl::StatusOr<spec::FlowSetup> ResolvedFlow(
     const v1::CaseSpec& spec, const std::string& case_dir = "") {
   spec::ResolveOptions options;
-  options.case_dir = case_dir;
+  options.files.case_dir = case_dir;
   auto r = spec::ResolveCase(spec, options);
   if (!r.ok()) return r.status();
   return std::move(r->flow);

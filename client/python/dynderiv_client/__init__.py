@@ -19,7 +19,7 @@ from ._errors import (AuthenticationError, DeadlineExceededError,
                       PermissionDeniedError, ResourceExhaustedError,
                       UnavailableError)
 from ._types import (CHANNEL_UNITS, DERIVATIVE_UNITS, FINISHED_STATES, Case,
-                     Derivative, Derivatives, Event, History, Progress,
+                     Derivative, Derivatives, Event, Grid, History, Progress,
                      Provenance, QueryResult, QueryRow)
 from ._client import Client
 
@@ -36,7 +36,7 @@ __all__ = [
     "AuthenticationError", "CHANNEL_UNITS", "Case", "Client",
     "DERIVATIVE_UNITS", "DeadlineExceededError", "Derivative", "Derivatives",
     "DynderivError", "Event", "FINISHED_STATES", "FailedPreconditionError",
-    "FieldViolation", "History", "InvalidArgumentError", "NotFoundError",
+    "FieldViolation", "Grid", "History", "InvalidArgumentError", "NotFoundError",
     "PermissionDeniedError", "Progress", "Provenance", "QueryResult",
     "QueryRow", "ResourceExhaustedError", "UnavailableError", "__version__",
 ]

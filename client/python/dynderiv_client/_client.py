@@ -1,4 +1,5 @@
 """The connection to dynderivd (dynderiv.v1.DerivativeService over gRPC)."""
+import hashlib
 import json
 import os
 import pathlib
@@ -11,7 +12,7 @@ from google.protobuf import json_format
 from ._errors import (DeadlineExceededError, InvalidArgumentError, error_for)
 from ._progress import progress_bar
 from ._stubs import case_pb2, service_pb2, service_pb2_grpc, wire_compat_pb2
-from ._types import (Case, Derivatives, Event, History, QueryResult,
+from ._types import (Case, Derivatives, Event, Grid, History, QueryResult,
                      QueryRow)
 
 _NORMALIZATIONS = {"L_OVER_V": case_pb2.L_OVER_V, "L/V": case_pb2.L_OVER_V,
@@ -153,13 +154,33 @@ class Client:
 
     # ------------------------------------------------------------ cases
 
-    def submit(self, spec, priority=0, tags=(), request_id=None, force=False):
+    def submit(self, spec, priority=0, tags=(), request_id=None, force=False,
+               grid=None, upload_grid_files=True):
         """Queues a case. `spec` is a dict, a JSON text, a path to a case
         file or a CaseSpec message. A repeated `request_id`, or a spec
         submitted before (unless `force`), returns that case with
-        `existing=True`."""
+        `existing=True`. `grid`, a path to a local CGNS or Plot3D file, is
+        uploaded (upload_grid) and the case runs on it; without it, a
+        grid.cgns_file or grid.plot3d_file the spec names is uploaded
+        (relative to the case file, or to the working directory) unless
+        `upload_grid_files` is False (the daemon then refuses the path)."""
+        base = (pathlib.Path(spec).parent
+                if isinstance(spec, (str, os.PathLike))
+                and not str(spec).lstrip().startswith("{") else pathlib.Path())
         message = _spec_message(spec)
         message.tags.extend(t for t in tags if t not in message.tags)
+        g = message.grid
+        if grid is None and upload_grid_files and (g.cgns_file
+                                                   or g.plot3d_file):
+            grid = base / (g.cgns_file or g.plot3d_file)
+            fmt = "CGNS" if g.cgns_file else "PLOT3D"
+        else:
+            fmt = None
+        if grid is not None:
+            uploaded = self.upload_grid(grid, format=fmt)
+            g.ClearField("cgns_file")
+            g.ClearField("plot3d_file")
+            g.uploaded_grid = uploaded.sha256
         request = service_pb2.SubmitCaseRequest(
             spec=message, priority=priority, force=force,
             request_id=request_id or uuid.uuid4().hex)
@@ -231,6 +252,60 @@ class Client:
             if bar:
                 bar.close()
         return self.get(case_id)
+
+    # ------------------------------------------------------------ grids
+
+    def upload_grid(self, path, format=None, name=None, chunk_bytes=64 << 10):
+        """Uploads a grid file (Grid); case specs then name it by its
+        sha256 in grid.uploaded_grid. `format` "CGNS" or "PLOT3D" (default:
+        CGNS for a .cgns name or an HDF5/ADF file). The same bytes are
+        stored once however often, and by whomever, they are uploaded."""
+        path = pathlib.Path(path)
+        try:
+            data = path.read_bytes()
+        except OSError as e:
+            raise InvalidArgumentError(
+                "INVALID_ARGUMENT", f"grid: cannot read {path}: {e.strerror}",
+                [("grid", f"{path}: {e.strerror}")]) from None
+        if format is None:
+            format = "CGNS" if (path.suffix.lower() == ".cgns"
+                                or data.startswith(b"\x89HDF\r\n\x1a\n")
+                                or b"ADF Database Version" in data[:32]) \
+                else "PLOT3D"
+        header = service_pb2.UploadGridRequest.Header(
+            name=name or path.name[:128],
+            format=_enum(service_pb2.GridFormat, format, "format"),
+            size_bytes=len(data), sha256=hashlib.sha256(data).hexdigest())
+
+        def messages():
+            yield service_pb2.UploadGridRequest(header=header)
+            for start in range(0, len(data), chunk_bytes):
+                yield service_pb2.UploadGridRequest(
+                    chunk=data[start:start + chunk_bytes])
+        try:
+            response = self._stub.UploadGrid(messages(),
+                                             metadata=self._metadata)
+        except grpc.RpcError as e:
+            _raise(e)
+        return Grid.from_proto(response)
+
+    def grid(self, sha256):
+        """One of your uploaded grids (any, with the admin role)."""
+        return Grid.from_proto(self._call(
+            self._stub.GetGrid, service_pb2.GetGridRequest(sha256=sha256)))
+
+    def grids(self):
+        """Your uploaded grids (every one, with the admin role), newest
+        first."""
+        r = self._call(self._stub.ListGrids, service_pb2.ListGridsRequest())
+        return [Grid.from_proto(g) for g in r.grids]
+
+    def delete_grid(self, sha256):
+        """Drops your ownership of the grid; True when the file went with
+        it (no owner left)."""
+        return self._call(
+            self._stub.DeleteGrid,
+            service_pb2.DeleteGridRequest(sha256=sha256)).removed
 
     # ------------------------------------------------------------ results
 

@@ -83,6 +83,28 @@ class Progress:
 
 
 @dataclass(frozen=True)
+class Grid:
+    """A grid uploaded to the daemon, named in case specs by `sha256`
+    (grid.uploaded_grid). `existing`: an upload found the content stored
+    already."""
+    sha256: str
+    name: str
+    format: str
+    size_bytes: int
+    blocks: int
+    cells: int
+    owners: tuple
+    upload_time: datetime.datetime | None
+    existing: bool = False
+
+    @classmethod
+    def from_proto(cls, g):
+        return cls(g.sha256, g.name, service_pb2.GridFormat.Name(g.format),
+                   g.size_bytes, g.blocks, g.cells, tuple(g.owners),
+                   _time(g.upload_time), g.existing)
+
+
+@dataclass(frozen=True)
 class Case:
     """A case in the daemon's queue or store. `spec` is the stored spec as a
     dict in the proto JSON mapping; `existing` is True when a submit found

@@ -30,7 +30,7 @@ TEST(CaseFilesTest, EveryBundledCaseIsValid) {
     ASSERT_TRUE(spec.ok()) << spec.status();
     EXPECT_FALSE(spec->name().empty());
     spec::ResolveOptions options;
-    options.case_dir = entry.path().parent_path().string();
+    options.files.case_dir = entry.path().parent_path().string();
     auto resolved = spec::ResolveCase(*spec, options);
     ASSERT_TRUE(resolved.ok()) << resolved.status();
     // A flat plate runs steady at zero incidence: no derivative to

@@ -311,8 +311,9 @@ TEST(LoadedGridTest, CgnsFileGivesThePlot3dFilesLoads) {
                             cgns.string(), xyz.string(), common)),
                         spec::ResolveOptions());
   ASSERT_FALSE(both.ok());
-  EXPECT_THAT(both.status().message(),
-              ::testing::HasSubstr("give grid.plot3d_file or grid.cgns_file"));
+  EXPECT_THAT(
+      both.status().message(),
+      ::testing::HasSubstr("give one of grid.plot3d_file, grid.cgns_file"));
   auto not_cgns = spec::ResolveCase(
       Parse(absl::StrFormat(R"({"name": "x", "grid": {"cgns_file": "%s"}, %s})",
                             xyz.string(), common)),

@@ -295,7 +295,7 @@ TEST(ResolvedCaseTest, TheGridIsBuiltOnlyWhenAsked) {
   ASSERT_TRUE(cheap.ok());
   EXPECT_FALSE(cheap->grid_built);
   EXPECT_TRUE(cheap->flow.grid.grid.blocks.empty());
-  ASSERT_TRUE(BuildGrid(*cheap, GridLimits(), "").ok());
+  ASSERT_TRUE(BuildGrid(*cheap, GridLimits(), GridFiles()).ok());
   EXPECT_TRUE(cheap->grid_built);
   EXPECT_EQ(cheap->flow.grid.grid.CellCount(), 32 * 16);
   auto full = ResolveCase(spec, ResolveOptions());

@@ -7,6 +7,7 @@
 #include "solver/time/multi_block_solver.h"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <cstdio>
@@ -22,6 +23,19 @@
 namespace dynderiv::time {
 namespace {
 
+// The case defaults (spec/case_defaults.cc, spec/flow_setup.cc).
+InnerSolverOptions CaseDefaults(InnerSolverOptions::Method method) {
+  InnerSolverOptions options;
+  options.method = method;
+  options.line = {2, 10, 0.2, false};
+  options.newton_krylov.krylov_dimension = 10;
+  options.newton_krylov.cfl_growth = 1.0;
+  options.newton_krylov.cfl_max = 1000.0;
+  options.newton_krylov.linear_tolerance = 0.1;
+  options.newton_krylov.newton_switch = 0.9;
+  return options;
+}
+
 struct Solution {
   loads::Coefficients loads;
   ConvergenceReport report;
@@ -35,16 +49,7 @@ Solution Solve(const grid::StructuredGrid& grid,
   scheme.entropy_fix = 0.1;
   const flow::Primitive inf = flow::FreestreamState(2.0, gas.gamma, 0.0, 0.0);
   flow::MultiBlockFlow flow(grid, Eigen::Vector3d::Zero(), gas, scheme, inf);
-  // The case defaults (spec/case_defaults.cc, spec/flow_setup.cc).
-  InnerSolverOptions options;
-  options.method = method;
-  options.line = {2, 10, 0.2, false};
-  options.newton_krylov.krylov_dimension = 10;
-  options.newton_krylov.cfl_growth = 1.0;
-  options.newton_krylov.cfl_max = 1000.0;
-  options.newton_krylov.linear_tolerance = 0.1;
-  options.newton_krylov.newton_switch = 0.9;
-  auto solver = MakePseudoTimeSolver(options, flow);
+  auto solver = MakePseudoTimeSolver(CaseDefaults(method), flow);
   std::vector<double> u = flow.UniformState(gas.ToConservative(inf));
   PseudoTimeControls controls;
   controls.cfl = method == InnerSolverOptions::Method::kLuSgs ? 5.0 : 20.0;
@@ -96,6 +101,57 @@ TEST_P(MultiBlockSolverTest, SplitRampConvergesToTheSingleBlockLoads) {
   EXPECT_NEAR(four.loads.Cn, one.loads.Cn, 1e-9 * std::abs(one.loads.Cn));
   // The ramp is loaded: a wrong interface would not cancel out.
   EXPECT_GT(std::abs(one.loads.CY), 0.02);
+}
+
+TEST(ThreadsOverBlocksTest, WholeBlocksWhereTheyShareOutEvenly) {
+  EXPECT_TRUE(ThreadsOverBlocks(std::vector<int64_t>(8, 1000), 2));
+  EXPECT_TRUE(ThreadsOverBlocks({4, 3, 3, 2}, 2));  // 4 + 2 against 3 + 3
+  EXPECT_FALSE(ThreadsOverBlocks({90, 10}, 2));
+  EXPECT_FALSE(ThreadsOverBlocks({1, 1, 1}, 2));  // 2 of 3 on one thread
+  EXPECT_FALSE(ThreadsOverBlocks({5, 5}, 1));
+  EXPECT_FALSE(ThreadsOverBlocks({5}, 4));
+}
+
+// Threads over the blocks give the bits of one thread: four equal blocks
+// on two threads, each inner solver, 40 iterations from the freestream.
+TEST_P(MultiBlockSolverTest, ThreadsOverBlocksGiveTheBitsOfOneThread) {
+  const grid::StructuredGrid single = flow::testing::Ramp(32, 16, 10.0);
+  grid::StructuredGrid split = *grid::SplitBlock(single, 0, 0, 16);
+  split = *grid::SplitBlock(split, 0, 2, 5);
+  split = *grid::SplitBlock(split, 1, 2, 5);
+  ASSERT_EQ(split.blocks.size(), 4u);
+  std::vector<int64_t> cells;
+  for (const auto& b : split.blocks) cells.push_back(b.CellCount());
+  ASSERT_TRUE(ThreadsOverBlocks(cells, 2));
+  auto run = [&](int threads) {
+    const flow::IdealGas gas;
+    flow::SchemeOptions scheme;
+    scheme.flux = flow::SchemeOptions::Flux::kRoe;
+    scheme.entropy_fix = 0.1;
+    const flow::Primitive inf = flow::FreestreamState(2.0, gas.gamma, 0.0, 0.0);
+    flow::MultiBlockFlow flow(split, Eigen::Vector3d::Zero(), gas, scheme, inf);
+    auto solver = MakePseudoTimeSolver(CaseDefaults(GetParam()), flow);
+    const std::vector<double> start =
+        flow.UniformState(gas.ToConservative(inf));
+    std::vector<double> u = start;
+    const int before = omp_get_max_threads();
+    omp_set_num_threads(threads);
+    for (int n = 0; n < 40; ++n) {
+      auto report = solver->Iterate(u, 5.0, nullptr);
+      EXPECT_TRUE(report.ok()) << report.status();
+      if (!report.ok()) break;
+    }
+    omp_set_num_threads(before);
+    // The iterations moved the flow: the comparison is not of freestreams.
+    EXPECT_NE(u, start);
+    return u;
+  };
+  const std::vector<double> one = run(1);
+  const std::vector<double> two = run(2);
+  ASSERT_EQ(one.size(), two.size());
+  size_t differ = 0;
+  for (size_t i = 0; i < one.size(); ++i) differ += one[i] != two[i];
+  EXPECT_EQ(differ, 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(
