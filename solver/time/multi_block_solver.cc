@@ -46,7 +46,7 @@ absl::Status MultiBlockSolver::ForEachBlock(
   const int n = flow_.size();
   std::vector<absl::Status> status(static_cast<size_t>(n));
   const int threads = omp_get_max_threads();
-  if (ThreadsOverBlocks(cells_, threads)) {
+  if (over_blocks_ && ThreadsOverBlocks(cells_, threads)) {
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
     for (int i = 0; i < n; ++i) {
       // This thread's own parallel regions (the block's kernels) run on

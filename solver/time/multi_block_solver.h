@@ -56,6 +56,10 @@ class MultiBlockSolver : public PseudoTimeSolver {
   double last_cfl() const override;
   void SetGoal(double target_residual, int iterations_left) override;
 
+  // False keeps the threads within the blocks whatever ThreadsOverBlocks
+  // says (the benchmark's comparison).
+  void set_threads_over_blocks(bool allowed) { over_blocks_ = allowed; }
+
  private:
   // Splits u (and the physical levels) into the blocks' parts and
   // exchanges the interfaces.
@@ -74,6 +78,7 @@ class MultiBlockSolver : public PseudoTimeSolver {
   // The blocks, largest first: the order they are handed to threads.
   std::vector<int> largest_first_;
   std::vector<int64_t> cells_;
+  bool over_blocks_ = true;
   std::vector<std::vector<double>> parts_, u_n_, u_nm1_;
   std::vector<PhysicalTimeTerms> physical_;
   std::vector<double> residual_;

@@ -32,6 +32,7 @@
 #include "solver/grid/block_split.h"
 #include "solver/spec/flow_setup.h"
 #include "solver/time/lu_sgs.h"
+#include "solver/time/multi_block_solver.h"
 #include "solver/time/solver_registry.h"
 #include "tests/support/resolve_for_test.h"
 
@@ -180,7 +181,8 @@ BENCHMARK(BM_InnerIteration)
 // half body at 96 × 48 × 64 = 294 912 cells (CI's smoke run: 32 × 16 × 48),
 // whole or cut in two along each index direction into 8 blocks of 36 864
 // cells, line-implicit with the default operator refresh, Roe. Arguments:
-// blocks (1 or 8), threads. exchange_fraction is the time of one interface
+// blocks (1 or 8), threads, and whether the threads may go over the blocks
+// (MultiBlockSolver::set_threads_over_blocks; else within each). exchange_fraction is the time of one interface
 // exchange (the ghost copies alone) over one iteration; compare the rows'
 // times for the whole overhead of the blocks (the exchange, the copies of
 // the state into the blocks' parts and back, shorter lines).
@@ -209,6 +211,9 @@ void BM_MultiBlockIteration(benchmark::State& state) {
   time::InnerSolverOptions options;
   options.line = {2, 10, 0.2, false};
   auto solver = time::MakePseudoTimeSolver(options, flow);
+  if (auto* blocks = dynamic_cast<time::MultiBlockSolver*>(solver.get())) {
+    blocks->set_threads_over_blocks(state.range(2) != 0);
+  }
   std::vector<double> u = flow.UniformState(setup.gas.ToConservative(inf));
   for (int it = 0; it < (smoke ? 1 : 20); ++it) {
     (void)solver->Iterate(u, 5.0, nullptr);
@@ -240,10 +245,11 @@ void BM_MultiBlockIteration(benchmark::State& state) {
                              benchmark::Counter::kInvert);
 }
 BENCHMARK(BM_MultiBlockIteration)
-    ->Args({1, 1})
-    ->Args({8, 1})
-    ->Args({1, 2})
-    ->Args({8, 2})
+    ->Args({1, 1, 0})
+    ->Args({8, 1, 0})
+    ->Args({1, 2, 0})
+    ->Args({8, 2, 0})
+    ->Args({8, 2, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
