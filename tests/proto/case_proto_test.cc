@@ -65,11 +65,15 @@ TEST(CaseProtoTest, ServiceHasTheRpcsOfTheDesign) {
   for (int i = 0; i < service->method_count(); ++i) {
     names.push_back(service->method(i)->name());
   }
-  EXPECT_THAT(names, ::testing::UnorderedElementsAre(
-                         "SubmitCase", "GetCase", "ListCases", "CancelCase",
-                         "WatchCase", "GetTimeHistory", "GetDerivatives",
-                         "QueryDerivatives"));
+  // DESIGN.md's eight, and issue 16's grid uploads.
+  EXPECT_THAT(names,
+              ::testing::UnorderedElementsAre(
+                  "SubmitCase", "GetCase", "ListCases", "CancelCase",
+                  "WatchCase", "GetTimeHistory", "GetDerivatives",
+                  "QueryDerivatives", "UploadGrid", "GetGrid", "ListGrids",
+                  "DeleteGrid"));
   EXPECT_TRUE(service->FindMethodByName("WatchCase")->server_streaming());
+  EXPECT_TRUE(service->FindMethodByName("UploadGrid")->client_streaming());
   EXPECT_TRUE(service->FindMethodByName("GetTimeHistory")->server_streaming());
 }
 

@@ -7,8 +7,10 @@ from google.protobuf import json_format
 
 from dynderiv.v1 import case_pb2, service_pb2, service_pb2_grpc
 
+# DESIGN.md's eight, and issue 16's grid uploads.
 RPCS = {"SubmitCase", "GetCase", "ListCases", "CancelCase", "WatchCase",
-        "GetTimeHistory", "GetDerivatives", "QueryDerivatives"}
+        "GetTimeHistory", "GetDerivatives", "QueryDerivatives", "UploadGrid",
+        "GetGrid", "ListGrids", "DeleteGrid"}
 
 
 def main(cases_dir):
