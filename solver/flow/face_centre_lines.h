@@ -12,7 +12,9 @@ namespace dynderiv::flow {
 // The line between the two cell centres of every face, what the face
 // gradients of the diffusive fluxes correct along (viscous_flux.h): its unit
 // direction ê in reference axes and 1/|d|. A ghost mirrors the inside cell
-// across a boundary face, so there ê is the face normal and |d| = 2·depth.
+// across a boundary face, so there ê is the face normal and |d| = 2·depth;
+// across an interface the ghost is the donor cell, and the line runs to its
+// centre (FlowBlock::InterfaceGhostCentre).
 // Degenerate faces (the axis) get ê = 0 and 1/|d| = 0.
 struct FaceCentreLines {
   explicit FaceCentreLines(const FlowBlock& block);

@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -105,6 +106,25 @@ class FlowBlock {
   const std::vector<grid::BoundaryPatch>& patches() const { return patches_; }
   const Eigen::Vector3d& pivot_reference() const { return pivot0_; }
 
+  // The first ghost layer across the block's interfaces is other blocks'
+  // cells: their centres in this block's reference axes, by stored cell
+  // index (MultiBlockFlow sets them). The diffusive fluxes take the line
+  // between true centres there, and the donors' gradients, where a
+  // boundary's ghost mirrors the inside cell.
+  void SetInterfaceGhostCentres(
+      std::unordered_map<int64_t, Eigen::Vector3d> centres) {
+    interface_ghosts_ = std::move(centres);
+  }
+  // Null unless stored cell c is such a ghost.
+  const Eigen::Vector3d* InterfaceGhostCentre(int64_t c) const {
+    if (interface_ghosts_.empty()) return nullptr;
+    auto it = interface_ghosts_.find(c);
+    return it == interface_ghosts_.end() ? nullptr : &it->second;
+  }
+  const std::unordered_map<int64_t, Eigen::Vector3d>& interface_ghosts() const {
+    return interface_ghosts_;
+  }
+
   const RigidPose& pose() const { return pose_; }
   // Rotates the normals and recomputes the grid speeds for `pose`.
   void SetPose(const RigidPose& pose);
@@ -125,6 +145,7 @@ class FlowBlock {
   std::vector<grid::BoundaryPatch> patches_;
   Eigen::Vector3d pivot0_;
   RigidPose pose_;
+  std::unordered_map<int64_t, Eigen::Vector3d> interface_ghosts_;
 };
 
 }  // namespace dynderiv::flow

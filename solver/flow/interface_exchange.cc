@@ -11,7 +11,7 @@ namespace {
 void AddSide(const grid::StructuredGrid& grid,
              const std::vector<const FlowBlock*>& blocks,
              const grid::BlockInterface& c, std::vector<int64_t>& ghosts,
-             std::vector<int64_t>& donors) {
+             std::vector<int64_t>& donors, std::vector<bool>& first) {
   const FlowBlock& block = *blocks[c.block];
   const FlowBlock& donor = *blocks[c.donor];
   const grid::StructuredBlock& nodes = grid.blocks[c.block];
@@ -40,6 +40,7 @@ void AddSide(const grid::StructuredGrid& grid,
         }
         ghosts.push_back(block.Cell(lo[0], lo[1], lo[2]));
         donors.push_back(donor.Cell(cell[0], cell[1], cell[2]));
+        first.push_back(l == 0);
       }
     }
   }
@@ -54,9 +55,11 @@ InterfaceExchange::InterfaceExchange(
   for (const grid::BlockInterface& c : grid.interfaces) {
     for (const grid::BlockInterface& side : {c, grid::Reversed(c)}) {
       std::vector<int64_t> ghosts, donors;
-      AddSide(grid, blocks, side, ghosts, donors);
+      std::vector<bool> first;
+      AddSide(grid, blocks, side, ghosts, donors, first);
       for (size_t n = 0; n < ghosts.size(); ++n) {
-        copies_.push_back({side.block, ghosts[n], side.donor, donors[n]});
+        copies_.push_back({side.block, ghosts[n], side.donor, donors[n],
+                           side.translation, first[n]});
       }
     }
   }
@@ -67,7 +70,7 @@ void InterfaceExchange::Exchange(
   const int64_t count = static_cast<int64_t>(copies_.size());
 #pragma omp parallel for schedule(static) if (count > 4096)
   for (int64_t n = 0; n < count; ++n) {
-    const Copy& copy = copies_[n];
+    const GhostCopy& copy = copies_[n];
     std::vector<double>& to = *states[copy.block];
     const std::vector<double>& from = *states[copy.donor];
     for (int m = 0; m < kVars; ++m) {

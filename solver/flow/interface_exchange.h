@@ -1,6 +1,7 @@
 #ifndef DYNDERIV_SOLVER_FLOW_INTERFACE_EXCHANGE_H_
 #define DYNDERIV_SOLVER_FLOW_INTERFACE_EXCHANGE_H_
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
 
@@ -35,14 +36,22 @@ class InterfaceExchange {
   // Ghost cells filled per Exchange.
   size_t size() const { return copies_.size(); }
 
- private:
-  struct Copy {
+  // One interface ghost and the donor cell whose state it takes. The
+  // ghost is the donor cell moved by −shift (a periodic connection's
+  // translation; zero for abutting blocks); `first_layer`: it touches the
+  // block's interior (the layer the diffusive fluxes read).
+  struct GhostCopy {
     int block;
     int64_t ghost;
     int donor;
     int64_t cell;
+    Eigen::Vector3d shift;
+    bool first_layer;
   };
-  std::vector<Copy> copies_;
+  const std::vector<GhostCopy>& copies() const { return copies_; }
+
+ private:
+  std::vector<GhostCopy> copies_;
   std::vector<int64_t> stored_;  // stored cells per block
 };
 

@@ -1,6 +1,7 @@
 #include "solver/flow/multi_block_flow.h"
 
 #include <algorithm>
+#include <unordered_map>
 
 #include "solver/grid/block_interface.h"
 
@@ -33,9 +34,23 @@ MultiBlockFlow::MultiBlockFlow(const grid::StructuredGrid& grid,
     : grid_(grid),
       blocks_(MakeBlocks(grid, pivot)),
       exchange_(grid, Views(blocks_)) {
-  for (const auto& b : blocks_) {
-    residuals_.push_back(
-        std::make_unique<ResidualEvaluator>(*b, gas, scheme, freestream));
+  // Where each interface's first ghost layer sits: its donor cells,
+  // moved back by a periodic connection's translation.
+  std::vector<std::unordered_map<int64_t, Eigen::Vector3d>> centres(
+      blocks_.size());
+  for (const InterfaceExchange::GhostCopy& c : exchange_.copies()) {
+    if (!c.first_layer) continue;
+    const FlowBlock& donor = *blocks_[c.donor];
+    const int64_t ni = donor.ci() + 2 * kGhost, nj = donor.cj() + 2 * kGhost;
+    const int i = int(c.cell % ni) - kGhost;
+    const int j = int((c.cell / ni) % nj) - kGhost;
+    const int k = int(c.cell / (ni * nj)) - kGhost;
+    centres[c.block][c.ghost] = donor.CentreReference(i, j, k) - c.shift;
+  }
+  for (size_t b = 0; b < blocks_.size(); ++b) {
+    blocks_[b]->SetInterfaceGhostCentres(std::move(centres[b]));
+    residuals_.push_back(std::make_unique<ResidualEvaluator>(
+        *blocks_[b], gas, scheme, freestream));
   }
   parts_.resize(blocks_.size());
   part_r_.resize(blocks_.size());
@@ -92,6 +107,24 @@ void MultiBlockFlow::Exchange(std::vector<std::vector<double>>& parts) const {
   exchange_.Exchange(states);
 }
 
+void MultiBlockFlow::ExchangeGradients(
+    std::vector<std::vector<double>>& parts) {
+  if (exchange_.size() == 0 || residuals_[0]->viscous() == nullptr) return;
+  for (int b = 0; b < size(); ++b) residuals_[b]->UpdateGradients(parts[b]);
+  for (const InterfaceExchange::GhostCopy& c : exchange_.copies()) {
+    if (!c.first_layer) continue;
+    ResidualEvaluator& to = *residuals_[c.block];
+    const ResidualEvaluator& from = *residuals_[c.donor];
+    std::copy_n(from.viscous()->CellGradient(c.cell), ViscousFluxes::kGradients,
+                to.viscous()->MutableCellGradient(c.ghost));
+    if (to.turbulence() != nullptr) {
+      std::copy_n(from.turbulence()->CellGradient(c.cell),
+                  SpalartAllmaras::kGradients,
+                  to.turbulence()->MutableCellGradient(c.ghost));
+    }
+  }
+}
+
 void MultiBlockFlow::Evaluate(std::vector<double>& u, std::vector<double>& r) {
   r.resize(u.size());
   if (size() == 1 && exchange_.size() == 0) {
@@ -100,6 +133,7 @@ void MultiBlockFlow::Evaluate(std::vector<double>& u, std::vector<double>& r) {
   }
   for (int b = 0; b < size(); ++b) Unpack(u, b, parts_[b]);
   Exchange(parts_);
+  ExchangeGradients(parts_);
   for (int b = 0; b < size(); ++b) {
     part_r_[b].resize(parts_[b].size());
     residuals_[b]->Evaluate(parts_[b], part_r_[b]);

@@ -55,19 +55,27 @@ class MultiBlockFlow {
             std::vector<double>& u) const;
 
   // Fills every ghost of `u` (interfaces from the donors, then each
-  // block's boundary conditions) and writes R of every block into `r`
+  // block's boundary conditions; the interface gradients of a viscous flow)
+  // and writes R of every block into `r`
   // (FlowBlock::Cell indexing at each block's offset).
   void Evaluate(std::vector<double>& u, std::vector<double>& r);
 
   // Copies the donors' cells into the interface ghosts of the blocks'
   // own states (parts[b] block b's).
   void Exchange(std::vector<std::vector<double>>& parts) const;
+  // Viscous and turbulent flows, after Exchange: every block's cell
+  // gradients from its part (its boundary ghosts filled on the way), then
+  // the donors' into the first layer of interface ghosts, which each
+  // block's evaluations then keep (ViscousFluxes, SpalartAllmaras). With
+  // the ghosts' centres (FlowBlock::InterfaceGhostCentre) the diffusive
+  // fluxes across an interface are those inside one block. Nothing for
+  // Euler.
+  void ExchangeGradients(std::vector<std::vector<double>>& parts);
 
  private:
   const grid::StructuredGrid& grid_;
   std::vector<std::unique_ptr<FlowBlock>> blocks_;
   std::vector<std::unique_ptr<ResidualEvaluator>> residuals_;
-  std::vector<size_t> offsets_;
   InterfaceExchange exchange_;
   // Scratch for Evaluate.
   std::vector<std::vector<double>> parts_, part_r_;

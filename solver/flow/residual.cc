@@ -113,6 +113,14 @@ void ResidualEvaluator::UpdateGhostsAndPrimitive(std::vector<double>& u) {
   }
 }
 
+void ResidualEvaluator::UpdateGradients(std::vector<double>& u) {
+  UpdateGhostsAndPrimitive(u);
+  if (viscous_) viscous_->CellGradients(w_);
+  if (turbulence_) {
+    turbulence_->CellGradients(w_, u.data() + kVars * block_.StoredCells());
+  }
+}
+
 void ResidualEvaluator::ApplyBoundaryConditions(std::vector<double>& u) {
   flow::ApplyBoundaryConditions(block_, gas_, freestream_, kinds_, rows_, u,
                                 &walls_);

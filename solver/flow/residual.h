@@ -84,6 +84,7 @@ class ResidualEvaluator {
   void SetWallCondition(size_t patch, const WallCondition& wall);
   // Null for Euler.
   const ViscousFluxes* viscous() const { return viscous_.get(); }
+  ViscousFluxes* viscous() { return viscous_.get(); }
 
   // RANS with Spalart–Allmaras from then on: the state gains ν̃, one double
   // per stored cell after the flow's five (StateSize), whose eddy viscosity
@@ -107,6 +108,10 @@ class ResidualEvaluator {
   // Fills every ghost of `u` and refreshes primitive() without the fluxes:
   // what a segregated turbulence solver needs after the flow's update.
   void UpdateGhostsAndPrimitive(std::vector<double>& u);
+  // UpdateGhostsAndPrimitive, then the viscous fluxes' and the turbulence
+  // model's cell gradients (none for Euler): what a neighbour block's
+  // interface ghosts take from this one (MultiBlockFlow::ExchangeGradients).
+  void UpdateGradients(std::vector<double>& u);
   // Each patch's wall condition (slip for Euler).
   const std::vector<WallCondition>& wall_conditions() const { return walls_; }
 

@@ -208,8 +208,8 @@ void SpalartAllmaras::FaceEddyViscosity(
   }
 }
 
-void SpalartAllmaras::Evaluate(const std::vector<double>& w, const double* nu,
-                               std::vector<double>& r) {
+void SpalartAllmaras::CellGradients(const std::vector<double>& w,
+                                    const double* nu) {
   const double* wp = w.data();
   GreenGaussGradients<kFields>(
       block_,
@@ -220,6 +220,12 @@ void SpalartAllmaras::Evaluate(const std::vector<double>& w, const double* nu,
         phi[3] = nu[c];
       },
       grad_.data());
+}
+
+void SpalartAllmaras::Evaluate(const std::vector<double>& w, const double* nu,
+                               std::vector<double>& r) {
+  const double* wp = w.data();
+  CellGradients(w, nu);
   const double inv_sigma_re = 1.0 / (kSigma * model_.reynolds);
   const int cells[3] = {block_.ci(), block_.cj(), block_.ck()};
   const Eigen::Matrix3d& rotation = block_.pose().rotation;
@@ -227,7 +233,8 @@ void SpalartAllmaras::Evaluate(const std::vector<double>& w, const double* nu,
   // Face values: q = (ū·n − ẋ·n)·A; G = c·(∇ν̃·n)·A with
   // c = (ν + (fn + cb2)ν̃)/(σRe) at the face; H = (∇ν̃·n)·A; k = c·A/|d|;
   // ν̃_f reconstructed from the upwind cell with its gradient, limited by
-  // van Albada's slope (first order where the upwind cell is a ghost).
+  // van Albada's slope (first order where the upwind cell is a boundary's
+  // ghost; an interface's ghost is its donor, reconstructed like a cell).
   for (int d = 0; d < 3; ++d) {
     const FaceSet& faces = block_.Faces(d);
     const int64_t s = block_.Stride(d);
@@ -250,9 +257,17 @@ void SpalartAllmaras::Evaluate(const std::vector<double>& w, const double* nu,
           const Eigen::Vector3d& n = faces.normal[e];
           const Eigen::Vector3d u(0.5 * (wl[1] + wr[1]), 0.5 * (wl[2] + wr[2]),
                                   0.5 * (wl[3] + wr[3]));
-          const double* gl = grad + 3 * kFields * (along >= 1 ? cl : cr) + 9;
-          const double* gr =
-              grad + 3 * kFields * (along <= cells[d] - 1 ? cr : cl) + 9;
+          // An interface's ghost is its donor: its gradient and centre
+          // are known (InterfaceGhostCentre), as inside one block.
+          const Eigen::Vector3d* ghost_low =
+              along == 0 ? block_.InterfaceGhostCentre(cl) : nullptr;
+          const Eigen::Vector3d* ghost_high =
+              along == cells[d] ? block_.InterfaceGhostCentre(cr) : nullptr;
+          const bool low_known = along >= 1 || ghost_low != nullptr;
+          const bool high_known =
+              along <= cells[d] - 1 || ghost_high != nullptr;
+          const double* gl = grad + 3 * kFields * (low_known ? cl : cr) + 9;
+          const double* gr = grad + 3 * kFields * (high_known ? cr : cl) + 9;
           const Eigen::Vector3d mean(0.5 * (gl[0] + gr[0]),
                                      0.5 * (gl[1] + gr[1]),
                                      0.5 * (gl[2] + gr[2]));
@@ -278,12 +293,16 @@ void SpalartAllmaras::Evaluate(const std::vector<double>& w, const double* nu,
           const bool from_low = f[0] > 0.0;
           const int64_t up = from_low ? cl : cr;
           double face_value = nu[up];
-          if (from_low ? along >= 1 : along <= cells[d] - 1) {
+          if (from_low ? low_known : high_known) {
             int ijk[3] = {i, j, k};
             if (from_low) ijk[d] -= 1;
+            const Eigen::Vector3d* ghost = from_low ? ghost_low : ghost_high;
+            const bool inside = from_low ? along >= 1 : along <= cells[d] - 1;
+            const Eigen::Vector3d& centre =
+                inside ? block_.CentreReference(ijk[0], ijk[1], ijk[2])
+                       : *ghost;
             const Eigen::Vector3d offset =
-                rotation * (faces.centre0[e] -
-                            block_.CentreReference(ijk[0], ijk[1], ijk[2]));
+                rotation * (faces.centre0[e] - centre);
             const double* gu = grad + 3 * kFields * up + 9;
             // Van Albada's slope (euler_flux.h) of the upwind cell's own
             // difference and the one across the face: smooth, unlike a clamp

@@ -94,6 +94,19 @@ class SpalartAllmaras {
   // inside cell. REQUIRES: ghosts filled.
   void Evaluate(const std::vector<double>& w, const double* nu,
                 std::vector<double>& r);
+  // The cell gradients of u, v, w and ν̃ that Evaluate computes first: for
+  // the interface exchange, before Evaluate. An interface ghost's (12
+  // doubles at MutableCellGradient) are its donor's, written by the
+  // multi-block flow; Evaluate keeps them, and takes the ghost's centre
+  // from FlowBlock::InterfaceGhostCentre to reconstruct from it.
+  void CellGradients(const std::vector<double>& w, const double* nu);
+  static constexpr int kGradients = 12;
+  const double* CellGradient(int64_t c) const {
+    return grad_.data() + kGradients * c;
+  }
+  double* MutableCellGradient(int64_t c) {
+    return grad_.data() + kGradients * c;
+  }
   const std::vector<double>& Diagonal() const { return diagonal_; }
   const std::vector<double>& LowToHigh(int d) const { return low_high_[d]; }
   const std::vector<double>& HighToLow(int d) const { return high_low_[d]; }

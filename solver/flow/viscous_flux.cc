@@ -9,7 +9,7 @@
 namespace dynderiv::flow {
 namespace {
 
-constexpr int kGradients = 12;  // ∇u, ∇v, ∇w, ∇θ
+constexpr int kGradients = ViscousFluxes::kGradients;  // ∇u, ∇v, ∇w, ∇θ
 
 // u, v, w, θ of a primitive state.
 inline void Transported(const double* w, double* phi) {
@@ -160,10 +160,13 @@ void ViscousFluxes::FaceFluxes(int d, const std::vector<double>& w,
         const int64_t cr = block_.Cell(i, j, k), cl = cr - s;
         const double* wl = wp + kVars * cl;
         const double* wr = wp + kVars * cr;
-        // A ghost side takes the inside cell's gradient.
-        const double* gl = grad + kGradients * (along >= 1 ? cl : cr);
-        const double* gr =
-            grad + kGradients * (along <= cells[d] - 1 ? cr : cl);
+        // A ghost side takes the inside cell's gradient; an interface's
+        // ghost, its donor's (SetInterfaceGradients).
+        const bool low_known = along >= 1 || block_.InterfaceGhostCentre(cl);
+        const bool high_known =
+            along <= cells[d] - 1 || block_.InterfaceGhostCentre(cr);
+        const double* gl = grad + kGradients * (low_known ? cl : cr);
+        const double* gr = grad + kGradients * (high_known ? cr : cl);
         const Eigen::Vector3d ed = rotation * lines_.direction0[d][e];
         const double inv = lines_.inverse_distance[d][e];
         double pl[4], pr[4];

@@ -29,7 +29,9 @@ namespace dynderiv::flow {
 //
 // Ghost cells stand where the boundary condition mirrors the inside cell
 // across the face, so the centre line of a boundary face is its normal,
-// |d| = 2·depth, and the ghost side's gradient is the inside cell's. On a
+// |d| = 2·depth, and the ghost side's gradient is the inside cell's. Across
+// a block interface the ghost is the donor cell: the line runs to its centre
+// and its gradient is the donor's, as inside one block. On a
 // no-slip wall the face values are then the wall's velocity and, if
 // isothermal, its temperature; on an adiabatic wall the heat flux is zero
 // by construction and is set so.
@@ -68,6 +70,20 @@ class ViscousFluxes {
     eddy_ = faces;
   }
 
+  // The cell gradients of the primitive state `w` (ghosts filled), which
+  // Apply computes too: for the interface exchange, before Apply.
+  void CellGradients(const std::vector<double>& w);
+  // Stored cell c's gradients, kGradients doubles: ∇u, ∇v, ∇w, ∇θ. An
+  // interface ghost's are written by the multi-block flow from its donor
+  // (MultiBlockFlow), and Apply keeps them.
+  static constexpr int kGradients = 12;
+  const double* CellGradient(int64_t c) const {
+    return grad_.data() + kGradients * c;
+  }
+  double* MutableCellGradient(int64_t c) {
+    return grad_.data() + kGradients * c;
+  }
+
   const ViscousModel& model() const { return model_; }
   const FaceCentreLines& lines() const { return lines_; }
   size_t MemoryBytes() const;
@@ -79,7 +95,6 @@ class ViscousFluxes {
   void ThinLayerCoefficients(int d, int64_t e, const double* ql,
                              const double* qr, double* mu_inv_d,
                              double* heat) const;
-  void CellGradients(const std::vector<double>& w);
   void FaceFluxes(int d, const std::vector<double>& w,
                   std::vector<double>& flux, std::vector<double>& lambda);
 
@@ -89,7 +104,8 @@ class ViscousFluxes {
   FaceCentreLines lines_;
   const std::array<std::vector<double>, 3>* eddy_ = nullptr;
   std::array<std::vector<uint8_t>, 3> adiabatic_;
-  // ∇u, ∇v, ∇w, ∇θ (12 per stored cell; the interior's are filled).
+  // ∇u, ∇v, ∇w, ∇θ (12 per stored cell; the interior's are computed, the
+  // interface ghosts' set from their donors).
   std::vector<double> grad_;
 };
 

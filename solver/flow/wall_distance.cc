@@ -66,9 +66,11 @@ double PointTriangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
   return (p - (a + v * ab + w * ac)).norm();
 }
 
-std::vector<double> WallDistance(const grid::StructuredBlock& grid,
-                                 const FlowBlock& block) {
-  std::vector<WallQuad> walls;
+namespace {
+
+// The wall faces of `block` (built from `grid`), as quadrilaterals.
+void AddWalls(const grid::StructuredBlock& grid, const FlowBlock& block,
+              std::vector<WallQuad>& walls) {
   for (const grid::BoundaryPatch& patch : block.patches()) {
     if (patch.kind != grid::BoundaryKind::kWall) continue;
     for (const BoundaryRow& row : BoundaryRows(block, patch)) {
@@ -81,6 +83,11 @@ std::vector<double> WallDistance(const grid::StructuredBlock& grid,
       walls.push_back(QuadOf(grid, row.d, i, j, k));
     }
   }
+}
+
+// The distance of every interior cell centre of `block` to `walls`.
+std::vector<double> DistanceTo(const std::vector<WallQuad>& walls,
+                               const FlowBlock& block) {
   const int ci = block.ci(), cj = block.cj(), ck = block.ck();
   std::vector<double> distance(size_t(block.CellCount()),
                                std::numeric_limits<double>::infinity());
@@ -108,6 +115,25 @@ std::vector<double> WallDistance(const grid::StructuredBlock& grid,
     }
   }
   return distance;
+}
+
+}  // namespace
+
+std::vector<double> WallDistance(const grid::StructuredBlock& grid,
+                                 const FlowBlock& block) {
+  std::vector<WallQuad> walls;
+  AddWalls(grid, block, walls);
+  return DistanceTo(walls, block);
+}
+
+std::vector<double> WallDistance(const grid::StructuredGrid& grid,
+                                 const std::vector<const FlowBlock*>& blocks,
+                                 int b) {
+  std::vector<WallQuad> walls;
+  for (size_t m = 0; m < blocks.size(); ++m) {
+    AddWalls(grid.blocks[m], *blocks[m], walls);
+  }
+  return DistanceTo(walls, *blocks[b]);
 }
 
 }  // namespace dynderiv::flow

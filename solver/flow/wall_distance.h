@@ -27,6 +27,13 @@ double PointTriangleDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& a,
 // one wall face of nonzero area.
 std::vector<double> WallDistance(const grid::StructuredBlock& grid,
                                  const FlowBlock& block);
+// The same for block b of a multi-block grid, to the wall faces of every
+// block (`blocks[m]` built from grid.blocks[m]): a wall across an interface
+// is as near as one in the block. REQUIRES: a wall face of nonzero area in
+// some block.
+std::vector<double> WallDistance(const grid::StructuredGrid& grid,
+                                 const std::vector<const FlowBlock*>& blocks,
+                                 int b);
 
 }  // namespace dynderiv::flow
 

@@ -15,7 +15,20 @@ void ApplyFlowModel(const spec::FlowSetup& setup,
 }
 
 void ApplyFlowModel(const spec::FlowSetup& setup, flow::MultiBlockFlow& flow) {
-  for (int b = 0; b < flow.size(); ++b) ApplyFlowModel(setup, flow.residual(b));
+  if (flow.size() == 1) {
+    ApplyFlowModel(setup, flow.residual(0));
+    return;
+  }
+  if (!setup.viscous) return;
+  std::vector<const flow::FlowBlock*> blocks;
+  for (int b = 0; b < flow.size(); ++b) blocks.push_back(&flow.block(b));
+  for (int b = 0; b < flow.size(); ++b) {
+    flow::ResidualEvaluator& residual = flow.residual(b);
+    residual.SetViscous(*setup.viscous);
+    if (setup.turbulent) {
+      residual.SetTurbulence(flow::WallDistance(flow.grid(), blocks, b));
+    }
+  }
 }
 
 }  // namespace dynderiv::run

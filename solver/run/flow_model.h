@@ -15,8 +15,7 @@ namespace dynderiv::run {
 // segregated turbulence solver.
 void ApplyFlowModel(const spec::FlowSetup& setup,
                     flow::ResidualEvaluator& residual);
-// Every block's. REQUIRES: a single block for a viscous model (the setup
-// refuses viscous multi-block grids: flow_setup.cc).
+// Every block's, the wall distance to the walls of every block.
 void ApplyFlowModel(const spec::FlowSetup& setup, flow::MultiBlockFlow& flow);
 
 }  // namespace dynderiv::run

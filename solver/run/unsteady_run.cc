@@ -62,11 +62,16 @@ class UnsteadyRun {
                           plan.initial_rate);
       coupling_.emplace(*oscillator_);
     }
-    // A turbulence model's ν̃ follows the flow's five per stored cell (a
-    // single block: the setup refuses viscous multi-block grids).
-    stepper_.set_flow_size(
-        flow_.size() == 1 ? size_t(flow::kVars * flow_.block(0).StoredCells())
-                          : flow_.StateSize());
+    // In each block's part a turbulence model's ν̃ follows the flow's five
+    // per stored cell.
+    std::vector<time::DualTimeStepper::StatePart> parts;
+    for (int b = 0; b < flow_.size(); ++b) {
+      const size_t begin = flow_.Offset(b);
+      parts.push_back({begin,
+                       size_t(flow::kVars * flow_.block(b).StoredCells()),
+                       begin + flow_.residual(b).StateSize()});
+    }
+    stepper_.set_state_parts(std::move(parts));
     // Within a step too: one step of a large grid is seconds.
     stepper_.set_iteration_observer([this](int, double) {
       governor_.Update();

@@ -230,16 +230,6 @@ absl::StatusOr<FlowSetup> MakeFlowSetup(const v1::CaseSpec& spec) {
 absl::Status BuildFlowGrid(const v1::CaseSpec& spec, const GridLimits& limits,
                            const GridFiles& files, FlowSetup& setup) {
   ASSIGN_OR_RETURN(auto grid, BuildCaseGrid(spec, limits, files));
-  if (setup.viscous &&
-      (grid.grid.blocks.size() > 1 || !grid.grid.interfaces.empty())) {
-    return InvalidField(
-        "flow.model", v1::FlowSpec::Model_Name(spec.flow().model()),
-        absl::StrFormat(
-            "EULER on this grid of %d block(s) with %d interface(s): the "
-            "viscous fluxes' gradients do not cross block interfaces yet, so "
-            "LAMINAR and RANS_SA run single-block grids without interfaces",
-            grid.grid.blocks.size(), grid.grid.interfaces.size()));
-  }
   // A loaded body grid is the y >= 0 half of a body symmetric about the
   // pitch plane when it has symmetry patches and no point below y = 0 (the
   // loads are then doubled, as for a generated half body).

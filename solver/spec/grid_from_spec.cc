@@ -475,6 +475,37 @@ absl::Status CheckViscousWallSpacing(const v1::CaseSpec& spec,
       warnings);
 }
 
+void WarnOfInterfacesInWallLayers(const v1::CaseSpec& spec,
+                                  const grid::StructuredGrid& grid,
+                                  std::vector<std::string>* warnings) {
+  const v1::FlowSpec::Model model = spec.flow().model();
+  if (model != v1::FlowSpec::LAMINAR && model != v1::FlowSpec::RANS_SA) return;
+  for (const grid::BlockInterface& c : grid.interfaces) {
+    for (const grid::BlockInterface& side : {c, grid::Reversed(c)}) {
+      auto face = grid::FaceOfBox(grid.blocks[side.block],
+                                  grid::NodeBox{side.begin, side.end});
+      if (!face.ok()) continue;
+      const int d = static_cast<int>(*face) / 2;
+      for (const grid::BoundaryPatch& p : grid.patches) {
+        if (p.block != side.block || p.kind != grid::BoundaryKind::kWall ||
+            static_cast<int>(p.face) / 2 != d || p.face == *face) {
+          continue;
+        }
+        warnings->push_back(absl::StrFormat(
+            "grid: block %d's %s face is an interface across the "
+            "wall-normal lines of its wall (%s): the inner iterations lag "
+            "interfaces, and lagged inside a viscous layer they can stall at "
+            "the default numerics.cfl (docs/multi_block.md); cut the blocks "
+            "along the walls, or use numerics.inner_solver line_implicit "
+            "with numerics.cfl 5",
+            side.block, grid::BlockFaceName(*face),
+            grid::BlockFaceName(p.face)));
+        return;
+      }
+    }
+  }
+}
+
 absl::Status CheckLoadedWallSpacing(const v1::CaseSpec& spec,
                                     const grid::StructuredGrid& grid,
                                     double reference_length,

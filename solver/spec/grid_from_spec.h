@@ -88,6 +88,15 @@ absl::Status CheckViscousWallSpacing(const v1::CaseSpec& spec,
 // largest height of its wall cells (grid/wall_cell_height.h): the
 // INVALID_ARGUMENT names grid.plot3d_file, the cell and the height to aim
 // for. `grid` is in the file's units, `reference_length` too.
+// Viscous models on a grid with interfaces: a warning when an interface
+// lies across the wall-normal lines of a block's wall (on a face of the same
+// direction as a wall patch of its block). The inner iterations lag
+// interfaces (time/multi_block_solver.h); lagged inside a viscous layer they
+// can stall at the default CFL (docs/multi_block.md).
+void WarnOfInterfacesInWallLayers(const v1::CaseSpec& spec,
+                                  const grid::StructuredGrid& grid,
+                                  std::vector<std::string>* warnings);
+
 absl::Status CheckLoadedWallSpacing(const v1::CaseSpec& spec,
                                     const grid::StructuredGrid& grid,
                                     double reference_length,

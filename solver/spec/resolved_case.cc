@@ -59,6 +59,8 @@ absl::Status BuildGrid(ResolvedCase& resolved, const GridLimits& limits,
   RETURN_IF_ERROR(CheckLoadedWallSpacing(
       resolved.spec, resolved.flow.geometry_units_grid,
       resolved.flow.reference_length, &resolved.plan.warnings));
+  WarnOfInterfacesInWallLayers(resolved.spec, resolved.flow.grid.grid,
+                               &resolved.plan.warnings);
   resolved.grid_built = true;
   return absl::OkStatus();
 }

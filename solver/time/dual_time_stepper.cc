@@ -11,17 +11,19 @@ namespace {
 // u = Uⁿ + r·(Uⁿ − Uⁿ⁻¹), r = Δt/Δtⁿ⁻¹, the linear extrapolation in time,
 // cell by cell where it keeps density and internal energy positive (Uⁿ
 // elsewhere): with the start O(Δt²) from the solution instead of O(Δt), the
-// inner iterations have less to remove. The doubles past `flow_size` (a
-// turbulence model's ν̃, which SA-neg lets go negative) are extrapolated
-// everywhere.
+// inner iterations have less to remove. The doubles of the part past its
+// flow (a turbulence model's ν̃, which SA-neg lets go negative) are
+// extrapolated everywhere.
 void ExtrapolateStart(const std::vector<double>& u_n,
                       const std::vector<double>& u_nm1, double r,
-                      size_t flow_size, std::vector<double>& u) {
+                      const DualTimeStepper::StatePart& part,
+                      std::vector<double>& u) {
   constexpr int n = flow::kVars;
-  for (size_t c = flow_size; c < u.size(); ++c) {
+  const size_t flow_end = part.begin + part.flow;
+  for (size_t c = flow_end; c < part.end; ++c) {
     u[c] = u_n[c] + r * (u_n[c] - u_nm1[c]);
   }
-  for (size_t c = 0; c + n <= flow_size; c += n) {
+  for (size_t c = part.begin; c + n <= flow_end; c += n) {
     double q[n];
     for (int m = 0; m < n; ++m) {
       q[m] = u_n[c + m] + r * (u_n[c + m] - u_nm1[c + m]);
@@ -48,9 +50,12 @@ absl::StatusOr<StepReport> DualTimeStepper::Step(std::vector<double>& u,
   const bool extrapolate = extrapolate_start_ && steps_ > 0 && last_dt_ > 0.0 &&
                            u_nm1_.size() == u.size();
   if (extrapolate) {
-    ExtrapolateStart(u_n_, u_nm1_, dt / last_dt_,
-                     flow_size_ > 0 ? std::min(flow_size_, u.size()) : u.size(),
-                     u);
+    if (parts_.empty()) {
+      ExtrapolateStart(u_n_, u_nm1_, dt / last_dt_, {0, u.size(), u.size()}, u);
+    }
+    for (const StatePart& part : parts_) {
+      ExtrapolateStart(u_n_, u_nm1_, dt / last_dt_, part, u);
+    }
   }
   PhysicalTimeTerms terms;
   terms.dt = dt;

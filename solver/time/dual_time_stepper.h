@@ -69,10 +69,16 @@ class DualTimeStepper {
   void set_iteration_observer(IterationObserver observer) {
     observer_ = std::move(observer);
   }
-  // The doubles of the state that are the flow's (5 per stored cell); the
-  // rest, a turbulence model's, extrapolates without the flow's positivity
-  // rule. 0: all of it.
-  void set_flow_size(size_t doubles) { flow_size_ = doubles; }
+  // Where the state's flow doubles are, block by block: each part's first
+  // `flow` doubles from `begin` (5 per stored cell); the rest of the part,
+  // up to `end`, a turbulence model's, extrapolates without the flow's
+  // positivity rule. None given: all of the state is flow.
+  struct StatePart {
+    size_t begin = 0, flow = 0, end = 0;
+  };
+  void set_state_parts(std::vector<StatePart> parts) {
+    parts_ = std::move(parts);
+  }
   double last_dt() const { return last_dt_; }
   // Continues from a checkpoint of the accessors above.
   void Restore(std::vector<double> previous, std::vector<double> before,
@@ -92,7 +98,7 @@ class DualTimeStepper {
   std::vector<double> u_n_, u_nm1_;
   double last_dt_ = 0.0;
   int steps_ = 0;
-  size_t flow_size_ = 0;
+  std::vector<StatePart> parts_;
 };
 
 }  // namespace dynderiv::time

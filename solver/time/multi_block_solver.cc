@@ -81,6 +81,7 @@ void MultiBlockSolver::Scatter(const std::vector<double>& u,
     }
   }
   flow_.Exchange(parts_);
+  flow_.ExchangeGradients(parts_);
 }
 
 void MultiBlockSolver::Gather(std::vector<double>& u) {

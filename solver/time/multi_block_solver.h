@@ -12,9 +12,10 @@
 namespace dynderiv::time {
 
 // The pseudo-time iteration of a multi-block grid, block-Jacobi over its
-// blocks: each iteration exchanges the interface ghosts once, then every
-// block's own solver (numerics.inner_solver) takes its iteration with the
-// neighbours' cells held, the interface coupling lagged by one iteration
+// blocks: each iteration exchanges the interface ghosts once (and, for a
+// viscous flow, the donors' gradients), then every block's own solver
+// (numerics.inner_solver) takes its iteration with the neighbours' cells
+// held, the interface coupling lagged by one iteration
 // (the block iteration of CFL3D and OVERFLOW; Thomas, Krist & Anderson,
 // AIAA J. 28(2), 1990, for the structured multi-block form). The
 // implicit operators stop at the block's faces, so a block's Newton or

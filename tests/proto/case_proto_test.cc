@@ -66,12 +66,11 @@ TEST(CaseProtoTest, ServiceHasTheRpcsOfTheDesign) {
     names.push_back(service->method(i)->name());
   }
   // DESIGN.md's eight, and issue 16's grid uploads.
-  EXPECT_THAT(names,
-              ::testing::UnorderedElementsAre(
-                  "SubmitCase", "GetCase", "ListCases", "CancelCase",
-                  "WatchCase", "GetTimeHistory", "GetDerivatives",
-                  "QueryDerivatives", "UploadGrid", "GetGrid", "ListGrids",
-                  "DeleteGrid"));
+  EXPECT_THAT(names, ::testing::UnorderedElementsAre(
+                         "SubmitCase", "GetCase", "ListCases", "CancelCase",
+                         "WatchCase", "GetTimeHistory", "GetDerivatives",
+                         "QueryDerivatives", "UploadGrid", "GetGrid",
+                         "ListGrids", "DeleteGrid"));
   EXPECT_TRUE(service->FindMethodByName("WatchCase")->server_streaming());
   EXPECT_TRUE(service->FindMethodByName("UploadGrid")->client_streaming());
   EXPECT_TRUE(service->FindMethodByName("GetTimeHistory")->server_streaming());

@@ -11,7 +11,10 @@
 
 #include "solver/flow/flow_block.h"
 #include "solver/flow/interface_exchange.h"
+#include "solver/flow/multi_block_flow.h"
 #include "solver/flow/residual.h"
+#include "solver/flow/spalart_allmaras.h"
+#include "solver/flow/wall_distance.h"
 #include "solver/grid/block_interface.h"
 #include "solver/grid/block_split.h"
 #include "tests/solver/flow/flow_test_grids.h"
@@ -142,8 +145,9 @@ grid::StructuredGrid Single() {
 
 // Cut in i, then across the periodic seam in j, then in k: 2, 4, 8 blocks,
 // the later blocks reoriented.
-grid::StructuredGrid Split(int blocks, const std::array<int, 3>& t) {
-  grid::StructuredGrid g = *grid::SplitBlock(Single(), 0, 0, 4);
+grid::StructuredGrid Split(int blocks, const std::array<int, 3>& t,
+                           const grid::StructuredGrid& single = Single()) {
+  grid::StructuredGrid g = *grid::SplitBlock(single, 0, 0, 4);
   if (blocks >= 4) {
     g = *grid::SplitBlock(g, 0, 1, 3);
     g = *grid::SplitBlock(g, 1, 1, 5);
@@ -209,6 +213,160 @@ TEST(MultiBlockResidualTest, AUniformFlowStaysUniformOnAMovingSplitGrid) {
       }
     }
     EXPECT_LT(worst, 1e-12);
+  }
+}
+
+// The patched box with symmetry planes in j (a periodic seam's ghost takes
+// the inside cell's gradient, which no split reproduces): a no-slip wall
+// along part of k_min, in- and outflow in i, far field at k_max.
+grid::StructuredGrid ViscousBox() {
+  grid::StructuredGrid g = testing::PatchedBox(10, 8, 6);
+  for (grid::BoundaryPatch& p : g.patches) {
+    if (p.kind == grid::BoundaryKind::kPeriodic) {
+      p.kind = grid::BoundaryKind::kSymmetry;
+    }
+  }
+  return g;
+}
+
+// Mean-flow and (with SA) ν̃ residuals of a viscous multi-block flow, per
+// block, interior order for ν̃, with a smooth state and ν̃ field.
+struct ViscousResiduals {
+  std::unique_ptr<MultiBlockFlow> flow;
+  std::vector<double> r;
+  std::vector<std::vector<double>> nu_r;
+};
+
+ViscousResiduals EvaluateViscous(const grid::StructuredGrid& g, bool turbulent,
+                                 const RigidPose& pose) {
+  const IdealGas gas;
+  const Primitive freestream = FreestreamState(2.0, gas.gamma, 0.1, 0.05);
+  SchemeOptions roe;
+  roe.flux = SchemeOptions::Flux::kRoe;
+  roe.limiter = SchemeOptions::Limiter::kVanAlbada;
+  ViscousResiduals out;
+  out.flow = std::make_unique<MultiBlockFlow>(g, kPivot, gas, roe, freestream);
+  MultiBlockFlow& flow = *out.flow;
+  ViscousModel model;
+  model.reynolds = 500.0;
+  model.theta_inf = 1.0 / gas.gamma;
+  model.wall_temperature_ratio = 1.2;
+  std::vector<const FlowBlock*> blocks;
+  for (int b = 0; b < flow.size(); ++b) blocks.push_back(&flow.block(b));
+  for (int b = 0; b < flow.size(); ++b) {
+    flow.residual(b).SetViscous(model);
+    if (turbulent) {
+      flow.residual(b).SetTurbulence(WallDistance(g, blocks, b));
+    }
+  }
+  flow.SetPose(pose);
+  std::vector<double> u = flow.UniformState(gas.ToConservative(freestream));
+  for (int b = 0; b < flow.size(); ++b) {
+    const FlowBlock& fb = flow.block(b);
+    double* part = u.data() + flow.Offset(b);
+    for (int k = 0; k < fb.ck(); ++k) {
+      for (int j = 0; j < fb.cj(); ++j) {
+        for (int i = 0; i < fb.ci(); ++i) {
+          const Eigen::Vector3d x = fb.CentreReference(i, j, k);
+          const Conservative q = StateAt(gas, x);
+          const int64_t c = fb.Cell(i, j, k);
+          std::copy(q.begin(), q.end(), part + kVars * c);
+          if (turbulent) {
+            part[kVars * fb.StoredCells() + c] =
+                3.0 + 2.0 * std::sin(x.x() + 1.3 * x.y() - 0.7 * x.z());
+          }
+        }
+      }
+    }
+  }
+  flow.Evaluate(u, out.r);
+  if (!turbulent) return out;
+  for (int b = 0; b < flow.size(); ++b) {
+    ResidualEvaluator& residual = flow.residual(b);
+    out.nu_r.emplace_back(size_t(flow.block(b).CellCount()), 0.0);
+    residual.turbulence()->Evaluate(
+        residual.primitive(),
+        u.data() + flow.Offset(b) + kVars * flow.block(b).StoredCells(),
+        out.nu_r.back());
+  }
+  return out;
+}
+
+// The largest mismatch, relative to the largest value, of the split grid's
+// mean-flow (and ν̃) residuals against the single block's.
+std::pair<double, double> ViscousMismatch(const grid::StructuredGrid& single,
+                                          const grid::StructuredGrid& split,
+                                          bool turbulent,
+                                          const RigidPose& pose) {
+  const ViscousResiduals one = EvaluateViscous(single, turbulent, pose);
+  const ViscousResiduals many = EvaluateViscous(split, turbulent, pose);
+  const FlowBlock& whole = one.flow->block(0);
+  double worst = 0.0, scale = 0.0, nu_worst = 0.0, nu_scale = 0.0;
+  for (int b = 0; b < many.flow->size(); ++b) {
+    const FlowBlock& fb = many.flow->block(b);
+    for (int k = 0; k < fb.ck(); ++k) {
+      for (int j = 0; j < fb.cj(); ++j) {
+        for (int i = 0; i < fb.ci(); ++i) {
+          const Eigen::Vector3d x = fb.CentreReference(i, j, k);
+          int best[3] = {-1, -1, -1};
+          double nearest = 1e9;
+          for (int kk = 0; kk < whole.ck(); ++kk) {
+            for (int jj = 0; jj < whole.cj(); ++jj) {
+              for (int ii = 0; ii < whole.ci(); ++ii) {
+                const double d = (whole.CentreReference(ii, jj, kk) - x).norm();
+                if (d < nearest) {
+                  nearest = d;
+                  best[0] = ii;
+                  best[1] = jj;
+                  best[2] = kk;
+                }
+              }
+            }
+          }
+          EXPECT_LT(nearest, 1e-12);
+          const int64_t c = fb.Cell(i, j, k);
+          const int64_t e = whole.Cell(best[0], best[1], best[2]);
+          for (int m = 0; m < kVars; ++m) {
+            const double a = many.r[many.flow->Offset(b) + kVars * c + m];
+            const double ref = one.r[kVars * e + m];
+            worst = std::max(worst, std::abs(a - ref));
+            scale = std::max(scale, std::abs(ref));
+          }
+          if (!turbulent) continue;
+          const double a =
+              many.nu_r[b][i + int64_t{fb.ci()} * (j + int64_t{fb.cj()} * k)];
+          const double ref =
+              one.nu_r[0]
+                      [best[0] + int64_t{whole.ci()} *
+                                     (best[1] + int64_t{whole.cj()} * best[2])];
+          nu_worst = std::max(nu_worst, std::abs(a - ref));
+          nu_scale = std::max(nu_scale, std::abs(ref));
+        }
+      }
+    }
+  }
+  return {worst / scale, turbulent ? nu_worst / nu_scale : 0.0};
+}
+
+// The viscous fluxes across an interface are those inside a block: the
+// donors' gradients and centres, the wall distance to every block's walls.
+TEST(MultiBlockResidualTest, ViscousSplitGridsGiveTheSingleBlockResiduals) {
+  const grid::StructuredGrid single = ViscousBox();
+  for (const auto& t : grid::RightHandedTransforms()) {
+    for (int blocks : {2, 8}) {
+      const grid::StructuredGrid split = Split(blocks, t, single);
+      for (bool turbulent : {false, true}) {
+        for (const RigidPose& pose : {RigidPose(), Pitching()}) {
+          const auto [flow, nu] =
+              ViscousMismatch(single, split, turbulent, pose);
+          EXPECT_LT(flow, 1e-12)
+              << blocks << " blocks, " << (turbulent ? "SA" : "laminar")
+              << ", transform " << t[0] << " " << t[1] << " " << t[2];
+          EXPECT_LT(nu, 1e-12) << blocks << " blocks, transform " << t[0] << " "
+                               << t[1] << " " << t[2];
+        }
+      }
+    }
   }
 }
 

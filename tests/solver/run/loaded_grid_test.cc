@@ -7,8 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+#include <functional>
 
+#include "absl/strings/match.h"
 #include "absl/strings/str_format.h"
 #include "solver/grid/block_split.h"
 #include "solver/grid/cgns_file.h"
@@ -251,6 +254,99 @@ TEST(LoadedGridTest, SplitPlot3dGridGivesTheSingleBlockLoads) {
     scale = std::max(scale, std::abs(cm_a[n]));
   }
   EXPECT_LT(worst, 1e-6 * scale);
+}
+
+// Viscous flow across interfaces: a laminar steady ogive at Mach 2.5 on a
+// split grid gives the single block's loads, friction and y⁺ (the interface
+// fluxes take the donors' gradients and centres). Cut along the body, one
+// half reindexed, on the case defaults (Newton–Krylov); cut through the
+// wall layer, line-implicit at CFL 5: lagged across the wall-normal lines,
+// the block-Jacobi iteration stalls at the default CFL 20
+// (docs/multi_block.md), and the run warns of it.
+TEST(LoadedGridTest, SplitLaminarGridGivesTheSingleBlockLoads) {
+  struct Split {
+    const char* what;
+    const char* numerics;
+    std::function<grid::StructuredGrid(grid::StructuredGrid)> cut;
+    bool warned;
+  };
+  const Split splits[] = {
+      {"along the body", "",
+       [](grid::StructuredGrid g) {
+         g = *grid::SplitBlock(g, 0, 0, g.blocks[0].ni() / 2);
+         return *grid::ReindexBlock(g, 1, {2, -1, 3});
+       },
+       false},
+      {"through the wall layer",
+       R"(, "inner_solver": "line_implicit", "cfl": 5)",
+       [](grid::StructuredGrid g) { return *grid::SplitBlock(g, 0, 2, 6); },
+       true},
+  };
+  for (const Split& split : splits) {
+    const std::string common = absl::StrFormat(
+        R"("flow": {"mach": 2.5, "alpha_deg": 3, "model": "LAMINAR",
+                    "reynolds": 20000},
+           "numerics": {"steady_residual_drop": 9,
+                        "steady_max_iterations": 3000%s})",
+        split.numerics);
+    const v1::CaseSpec generated = Parse(absl::StrFormat(
+        R"({"name": "generated",
+            "geometry": {"ogive_cylinder": {"diameter": 2,
+                "nose_length_calibers": 3, "total_length_calibers": 5}},
+            "grid": {"axial": 16, "circumferential": 12, "normal": 24,
+                     "wall_spacing": 0.005, "growth_limit": 1.3},
+            "reference": {"moment_center": {"x": 6}}, %s})",
+        common));
+    auto a = spec::ResolveCase(generated, spec::ResolveOptions());
+    ASSERT_TRUE(a.ok()) << a.status();
+    const grid::StructuredGrid g = split.cut(a->flow.geometry_units_grid);
+    ASSERT_EQ(g.blocks.size(), 2u);
+    const auto file = testing::Scratch("laminar_split.xyz");
+    ASSERT_TRUE(
+        grid::WritePlot3d(g.blocks, file.string(), grid::Plot3dFormat::kBinary)
+            .ok());
+    auto b = spec::ResolveCase(
+        Parse(absl::StrFormat(
+            R"({"name": "loaded", "grid": {"plot3d_file": "%s",
+                "boundaries": [%s]}, "reference": {"length": 2,
+                "moment_center": {"x": 6}}, %s})",
+            file.string(), PatchesJson(g), common)),
+        spec::ResolveOptions());
+    ASSERT_TRUE(b.ok()) << b.status();
+    bool warned = false;
+    for (const std::string& w : b->plan.warnings) {
+      warned = warned || absl::StrContains(w, "wall-normal lines");
+    }
+    EXPECT_EQ(warned, split.warned) << split.what;
+    auto one = RunSteady(a->flow);
+    auto two = RunSteady(b->flow);
+    ASSERT_TRUE(one.ok()) << one.status();
+    ASSERT_TRUE(two.ok()) << two.status();
+    std::printf(
+        "laminar ogive cut %s, %d cells: %d iterations on one block, "
+        "%d on two\n",
+        split.what, int(a->flow.grid.grid.CellCount()),
+        one->convergence.iterations, two->convergence.iterations);
+    ASSERT_TRUE(one->convergence.converged) << split.what;
+    ASSERT_TRUE(two->convergence.converged) << split.what;
+    ASSERT_TRUE(one->viscous_coefficients && two->viscous_coefficients);
+    // Friction is a large part of the axial force here: a wrong interface
+    // gradient would show.
+    ASSERT_GT(std::abs(one->viscous_coefficients->CA),
+              0.1 * std::abs(one->coefficients.CA));
+    for (const auto& [x, y] :
+         {std::pair{one->coefficients.CN, two->coefficients.CN},
+          std::pair{one->coefficients.CA, two->coefficients.CA},
+          std::pair{one->coefficients.Cm, two->coefficients.Cm},
+          std::pair{one->viscous_coefficients->CA,
+                    two->viscous_coefficients->CA},
+          std::pair{one->viscous_coefficients->CN,
+                    two->viscous_coefficients->CN}}) {
+      EXPECT_NEAR(y, x, 1e-7 * std::max(1.0, std::abs(x))) << split.what;
+    }
+    ASSERT_TRUE(one->y_plus && two->y_plus);
+    EXPECT_NEAR(two->y_plus->max, one->y_plus->max, 1e-7 * one->y_plus->max);
+  }
 }
 
 // The four-block grid as a CGNS file, its conditions and connectivity

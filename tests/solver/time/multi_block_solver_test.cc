@@ -42,13 +42,19 @@ struct Solution {
 };
 
 Solution Solve(const grid::StructuredGrid& grid,
-               InnerSolverOptions::Method method) {
+               InnerSolverOptions::Method method, bool viscous = false) {
   const flow::IdealGas gas;
   flow::SchemeOptions scheme;
   scheme.flux = flow::SchemeOptions::Flux::kRoe;
   scheme.entropy_fix = 0.1;
   const flow::Primitive inf = flow::FreestreamState(2.0, gas.gamma, 0.0, 0.0);
   flow::MultiBlockFlow flow(grid, Eigen::Vector3d::Zero(), gas, scheme, inf);
+  if (viscous) {
+    flow::ViscousModel model;
+    model.reynolds = 2000.0;
+    model.theta_inf = 1.0 / gas.gamma;
+    for (int b = 0; b < flow.size(); ++b) flow.residual(b).SetViscous(model);
+  }
   auto solver = MakePseudoTimeSolver(CaseDefaults(method), flow);
   std::vector<double> u = flow.UniformState(gas.ToConservative(inf));
   PseudoTimeControls controls;
@@ -101,6 +107,20 @@ TEST_P(MultiBlockSolverTest, SplitRampConvergesToTheSingleBlockLoads) {
   EXPECT_NEAR(four.loads.Cn, one.loads.Cn, 1e-9 * std::abs(one.loads.Cn));
   // The ramp is loaded: a wrong interface would not cancel out.
   EXPECT_GT(std::abs(one.loads.CY), 0.02);
+}
+
+TEST_P(MultiBlockSolverTest, ViscousSplitRampConverges) {
+  const grid::StructuredGrid single = flow::testing::Ramp(32, 16, 10.0);
+  const grid::StructuredGrid split = SplitRamp(single);
+  const Solution one = Solve(single, GetParam(), true);
+  const Solution four = Solve(split, GetParam(), true);
+  std::printf(
+      "viscous ramp: one block %d iterations %.2f orders; four %d "
+      "iterations %.2f orders\n",
+      one.report.iterations, one.report.orders_dropped, four.report.iterations,
+      four.report.orders_dropped);
+  EXPECT_TRUE(four.report.converged);
+  EXPECT_NEAR(four.loads.CY, one.loads.CY, 1e-8 * std::abs(one.loads.CY));
 }
 
 TEST(ThreadsOverBlocksTest, WholeBlocksWhereTheyShareOutEvenly) {
