@@ -11,7 +11,8 @@
   does not match, a truncated or cancelled stream and a file that is no
   grid are refused and store nothing;
 - another user cannot read, delete or run a grid without the admin role,
-  and becomes an owner of the same bytes by uploading them;
+  and becomes an owner of the same bytes by uploading them; the read role
+  and an unknown token cannot upload;
 - a grid used by a queued case cannot be deleted, and the case runs from
   the stored file after a restart.
 """
@@ -37,7 +38,8 @@ SCRATCH.mkdir(parents=True)
 
 TOKENS = {"alice": ("alice-token-0123456789", "submit"),
           "bob": ("bob-token-0123456789", "submit"),
-          "root": ("root-token-0123456789", "admin")}
+          "root": ("root-token-0123456789", "admin"),
+          "carol": ("carol-token-0123456789", "read")}
 
 
 def run(*args, expect=0):
@@ -216,6 +218,16 @@ with Daemon(DYNDERIVD, SCRATCH / "daemon", tokens=TOKENS,
              "the cancelled upload to leave nothing behind")
     check(len(alice.grids()) == 2, "a refused upload was stored")
     print("refused uploads stored nothing:", stored_files(SCRATCH / "daemon"))
+
+    # ------------------------------------------------ roles
+    expect_error("PermissionDeniedError",
+                 lambda: d.client(TOKENS["carol"][0]).upload_grid(grid),
+                 "an upload with the read role", "UploadGrid")
+    expect_error("AuthenticationError",
+                 lambda: d.client("no-such-token").upload_grid(grid),
+                 "an upload with an unknown token")
+    check(stored_files(SCRATCH / "daemon") == before,
+          "a refused caller's upload left a file")
 
     # ------------------------------------------------ owners
     expect_error("PermissionDeniedError", lambda: bob.grid(sha),
