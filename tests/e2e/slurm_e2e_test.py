@@ -356,8 +356,10 @@ def check_refused_workers(d, long_id):
                    ).fetchone()[0]
     db.close()
     check(n == 0, "a refused worker's sample was stored")
-    log = "".join(d.log)
-    check(log.count("worker refused") >= 3, "refused workers are not logged")
+    # The daemon logs before it answers, but the harness reads its stderr
+    # on a thread of its own: wait for the lines rather than race them.
+    wait_for(lambda: "".join(d.log).count("worker refused") >= 3, 10,
+             "the refused workers' log lines")
     print("workers with no token, a wrong token or another case's token: "
           "refused, logged, nothing stored")
 
