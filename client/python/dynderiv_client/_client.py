@@ -3,6 +3,7 @@ import hashlib
 import json
 import os
 import pathlib
+import re
 import time
 import uuid
 
@@ -272,8 +273,10 @@ class Client:
                                 or data.startswith(b"\x89HDF\r\n\x1a\n")
                                 or b"ADF Database Version" in data[:32]) \
                 else "PLOT3D"
+        # A label the daemon takes: what a name may not hold replaced.
+        label = re.sub(r"[^A-Za-z0-9 _.+\-:,()]", "_", path.name[:128])
         header = service_pb2.UploadGridRequest.Header(
-            name=name or path.name[:128],
+            name=name or label or "grid",
             format=_enum(service_pb2.GridFormat, format, "format"),
             size_bytes=len(data), sha256=hashlib.sha256(data).hexdigest())
 
