@@ -4,7 +4,7 @@
 #include <utility>
 
 #include "absl/strings/str_cat.h"
-#include "absl/strings/str_format.h"
+#include "server/case_id.h"
 #include "server/store_time.h"
 #include "solver/spec/grid_from_spec.h"
 #include "solver/status/field_violation.h"
@@ -204,11 +204,10 @@ absl::StatusOr<bool> GridStore::Delete(const std::string& sha256,
     format = g.format();
     ASSIGN_OR_RETURN(auto users, CasesUsing(db, sha256));
     if (!users.empty()) {
-      return absl::FailedPreconditionError(
-          absl::StrCat("grid ", sha256, " is used by ", users.size(),
-                       " queued or running case(s), the first c-",
-                       absl::StrFormat("%06d", users.front()),
-                       "; cancel them or let them finish first"));
+      return absl::FailedPreconditionError(absl::StrCat(
+          "grid ", sha256, " is used by ", users.size(),
+          " queued or running case(s), the first ", FormatCaseId(users.front()),
+          "; cancel them or let them finish first"));
     }
     ASSIGN_OR_RETURN(
         auto drop,
