@@ -10,8 +10,8 @@ namespace {
 // The ghost cells of one interface side, each with its donor cell.
 void AddSide(const grid::StructuredGrid& grid,
              const std::vector<const FlowBlock*>& blocks,
-             const grid::BlockInterface& c, std::vector<int64_t>& ghosts,
-             std::vector<int64_t>& donors, std::vector<bool>& first) {
+             const grid::BlockInterface& c,
+             std::vector<InterfaceExchange::GhostCopy>& copies) {
   const FlowBlock& block = *blocks[c.block];
   const FlowBlock& donor = *blocks[c.donor];
   const grid::StructuredBlock& nodes = grid.blocks[c.block];
@@ -38,9 +38,11 @@ void AddSide(const grid::StructuredGrid& grid,
           // A donor one cell thick has a single layer for both ghosts.
           cell[m] = std::clamp(std::min(p[m], q[m]), 0, donor_cells[m] - 1);
         }
-        ghosts.push_back(block.Cell(lo[0], lo[1], lo[2]));
-        donors.push_back(donor.Cell(cell[0], cell[1], cell[2]));
-        first.push_back(l == 0);
+        copies.push_back(
+            {c.block, block.Cell(lo[0], lo[1], lo[2]), c.donor,
+             donor.Cell(cell[0], cell[1], cell[2]),
+             donor.CentreReference(cell[0], cell[1], cell[2]) - c.translation,
+             l == 0});
       }
     }
   }
@@ -54,13 +56,7 @@ InterfaceExchange::InterfaceExchange(
   for (const FlowBlock* b : blocks) stored_.push_back(b->StoredCells());
   for (const grid::BlockInterface& c : grid.interfaces) {
     for (const grid::BlockInterface& side : {c, grid::Reversed(c)}) {
-      std::vector<int64_t> ghosts, donors;
-      std::vector<bool> first;
-      AddSide(grid, blocks, side, ghosts, donors, first);
-      for (size_t n = 0; n < ghosts.size(); ++n) {
-        copies_.push_back({side.block, ghosts[n], side.donor, donors[n],
-                           side.translation, first[n]});
-      }
+      AddSide(grid, blocks, side, copies_);
     }
   }
 }

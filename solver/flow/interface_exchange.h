@@ -36,16 +36,17 @@ class InterfaceExchange {
   // Ghost cells filled per Exchange.
   size_t size() const { return copies_.size(); }
 
-  // One interface ghost and the donor cell whose state it takes. The
-  // ghost is the donor cell moved by −shift (a periodic connection's
-  // translation; zero for abutting blocks); `first_layer`: it touches the
-  // block's interior (the layer the diffusive fluxes read).
+  // One interface ghost and the donor cell whose state it takes.
+  // `centre`: where the ghost sits in its block's reference axes, the donor
+  // cell's centre moved back by a periodic connection's translation;
+  // `first_layer`: it touches the block's interior (the layer the diffusive
+  // fluxes read).
   struct GhostCopy {
     int block;
     int64_t ghost;
     int donor;
     int64_t cell;
-    Eigen::Vector3d shift;
+    Eigen::Vector3d centre;
     bool first_layer;
   };
   const std::vector<GhostCopy>& copies() const { return copies_; }

@@ -39,13 +39,7 @@ MultiBlockFlow::MultiBlockFlow(const grid::StructuredGrid& grid,
   std::vector<std::unordered_map<int64_t, Eigen::Vector3d>> centres(
       blocks_.size());
   for (const InterfaceExchange::GhostCopy& c : exchange_.copies()) {
-    if (!c.first_layer) continue;
-    const FlowBlock& donor = *blocks_[c.donor];
-    const int64_t ni = donor.ci() + 2 * kGhost, nj = donor.cj() + 2 * kGhost;
-    const int i = int(c.cell % ni) - kGhost;
-    const int j = int((c.cell / ni) % nj) - kGhost;
-    const int k = int(c.cell / (ni * nj)) - kGhost;
-    centres[c.block][c.ghost] = donor.CentreReference(i, j, k) - c.shift;
+    if (c.first_layer) centres[c.block][c.ghost] = c.centre;
   }
   for (size_t b = 0; b < blocks_.size(); ++b) {
     blocks_[b]->SetInterfaceGhostCentres(std::move(centres[b]));

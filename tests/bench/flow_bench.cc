@@ -182,10 +182,11 @@ BENCHMARK(BM_InnerIteration)
 // whole or cut in two along each index direction into 8 blocks of 36 864
 // cells, line-implicit with the default operator refresh, Roe. Arguments:
 // blocks (1 or 8), threads, and whether the threads may go over the blocks
-// (MultiBlockSolver::set_threads_over_blocks; else within each). exchange_fraction is the time of one interface
-// exchange (the ghost copies alone) over one iteration; compare the rows'
-// times for the whole overhead of the blocks (the exchange, the copies of
-// the state into the blocks' parts and back, shorter lines).
+// (MultiBlockSolver::set_threads_over_blocks; else within each).
+// exchange_fraction is the time of one interface exchange (the ghost copies
+// alone) over one iteration; compare the rows' times for the whole overhead of
+// the blocks (the exchange, the copies of the state into the blocks' parts and
+// back, shorter lines).
 void BM_MultiBlockIteration(benchmark::State& state) {
   const bool smoke = std::getenv("DYNDERIV_BENCH_SMOKE") != nullptr;
   v1::CaseSpec spec =

@@ -30,7 +30,8 @@ std::string BoxPlot3d(const fs::path& dir) {
   grid::StructuredBlock b(5, 4, 3);
   for (int k = 0; k < 3; ++k) {
     for (int j = 0; j < 4; ++j) {
-      for (int i = 0; i < 5; ++i) b.SetPoint(i, j, k, {0.1 * i, 0.2 * j, 1.0 * k});
+      for (int i = 0; i < 5; ++i)
+        b.SetPoint(i, j, k, {0.1 * i, 0.2 * j, 1.0 * k});
     }
   }
   const fs::path path = dir / "box.xyz";

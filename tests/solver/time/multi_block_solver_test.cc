@@ -41,14 +41,30 @@ struct Solution {
   ConvergenceReport report;
 };
 
+// The ramp's Mach 2 flow with Roe's flux, and its uniform start.
+struct RampFlow {
+  explicit RampFlow(const grid::StructuredGrid& grid)
+      : inf(flow::FreestreamState(2.0, gas.gamma, 0.0, 0.0)),
+        flow(grid, Eigen::Vector3d::Zero(), gas, Scheme(), inf) {}
+  static flow::SchemeOptions Scheme() {
+    flow::SchemeOptions scheme;
+    scheme.flux = flow::SchemeOptions::Flux::kRoe;
+    scheme.entropy_fix = 0.1;
+    return scheme;
+  }
+  std::vector<double> Start() const {
+    return flow.UniformState(gas.ToConservative(inf));
+  }
+  const flow::IdealGas gas;
+  const flow::Primitive inf;
+  flow::MultiBlockFlow flow;
+};
+
 Solution Solve(const grid::StructuredGrid& grid,
                InnerSolverOptions::Method method, bool viscous = false) {
-  const flow::IdealGas gas;
-  flow::SchemeOptions scheme;
-  scheme.flux = flow::SchemeOptions::Flux::kRoe;
-  scheme.entropy_fix = 0.1;
-  const flow::Primitive inf = flow::FreestreamState(2.0, gas.gamma, 0.0, 0.0);
-  flow::MultiBlockFlow flow(grid, Eigen::Vector3d::Zero(), gas, scheme, inf);
+  RampFlow ramp(grid);
+  const flow::IdealGas& gas = ramp.gas;
+  flow::MultiBlockFlow& flow = ramp.flow;
   if (viscous) {
     flow::ViscousModel model;
     model.reynolds = 2000.0;
@@ -56,7 +72,7 @@ Solution Solve(const grid::StructuredGrid& grid,
     for (int b = 0; b < flow.size(); ++b) flow.residual(b).SetViscous(model);
   }
   auto solver = MakePseudoTimeSolver(CaseDefaults(method), flow);
-  std::vector<double> u = flow.UniformState(gas.ToConservative(inf));
+  std::vector<double> u = ramp.Start();
   PseudoTimeControls controls;
   controls.cfl = method == InnerSolverOptions::Method::kLuSgs ? 5.0 : 20.0;
   controls.cfl_start = 1.0;
@@ -119,6 +135,7 @@ TEST_P(MultiBlockSolverTest, ViscousSplitRampConverges) {
       "iterations %.2f orders\n",
       one.report.iterations, one.report.orders_dropped, four.report.iterations,
       four.report.orders_dropped);
+  ASSERT_TRUE(one.report.converged);
   EXPECT_TRUE(four.report.converged);
   EXPECT_NEAR(four.loads.CY, one.loads.CY, 1e-8 * std::abs(one.loads.CY));
 }
@@ -144,15 +161,9 @@ TEST_P(MultiBlockSolverTest, ThreadsOverBlocksGiveTheBitsOfOneThread) {
   for (const auto& b : split.blocks) cells.push_back(b.CellCount());
   ASSERT_TRUE(ThreadsOverBlocks(cells, 2));
   auto run = [&](int threads) {
-    const flow::IdealGas gas;
-    flow::SchemeOptions scheme;
-    scheme.flux = flow::SchemeOptions::Flux::kRoe;
-    scheme.entropy_fix = 0.1;
-    const flow::Primitive inf = flow::FreestreamState(2.0, gas.gamma, 0.0, 0.0);
-    flow::MultiBlockFlow flow(split, Eigen::Vector3d::Zero(), gas, scheme, inf);
-    auto solver = MakePseudoTimeSolver(CaseDefaults(GetParam()), flow);
-    const std::vector<double> start =
-        flow.UniformState(gas.ToConservative(inf));
+    RampFlow ramp(split);
+    auto solver = MakePseudoTimeSolver(CaseDefaults(GetParam()), ramp.flow);
+    const std::vector<double> start = ramp.Start();
     std::vector<double> u = start;
     const int before = omp_get_max_threads();
     omp_set_num_threads(threads);
