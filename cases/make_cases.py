@@ -113,6 +113,49 @@ def blunt_cone_rans_case():
     write(HERE / "blunt_cone_10deg_free_rans.json", case)
 
 
+# The Army-Navy Basic Finner of the free-flight range data
+# (../shared/reference/basic_finner_range.csv: Dupuis & Hathaway 1997): a
+# 10 deg cone 2.84 calibers long on a cylinder to 10 calibers, four 1 x 1
+# caliber rectangular fins ending in the base plane, the CG at 5.5
+# calibers, Lref = d, Sref = pi d^2/4. The fins are zero-thickness plates
+# (the range model's are 0.08 caliber thick with bevelled leading edges).
+# Forced pitch 1 deg at k = omega d/V = 0.05 and 0.1 at the range's Mach
+# numbers (the damping must not depend on k), and a sweep from Mach 1.5 to
+# 4.5 at k = 0.05 beside the range points and the estimates. Euler: the
+# forebody grid ends in the base plane with supersonic outflow.
+FINNER_GEOMETRY = {"finned_body": {
+    "cone_cylinder": {"diameter": 1.0, "nose_length_calibers": 2.84,
+                      "total_length_calibers": 10.0},
+    "fins": {"count": 4, "roll": "PLUS", "root_chord": 1.0, "span": 1.0}}}
+FINNER_GRID = {"axial": 96, "circumferential": 48, "normal": 56,
+               "half_body": True, "wall_spacing": 0.002,
+               "growth_limit": 1.15}
+
+
+def basic_finner_cases():
+    runs = [(2.375, 0.05), (2.375, 0.1), (3.147, 0.05), (3.147, 0.1)]
+    runs += [(m, 0.05) for m in (1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5)]
+    for mach, k in runs:
+        tags = ["basic-finner", "finned", "pitch", "validation"]
+        tags.append("range-data" if mach in (2.375, 3.147) else "mach-sweep")
+        case = {
+            "name": f"Basic Finner, M {mach:g}, pitch 1 deg about 5.5 cal, "
+                    f"k = {k:g}",
+            "tags": tags,
+            "geometry": FINNER_GEOMETRY,
+            "grid": FINNER_GRID,
+            "flow": {"mach": mach},
+            "reference": {"moment_center": {"x": 5.5}},
+            "motion": {"pitch": {"amplitude_deg": 1.0,
+                                 "reduced_frequency": k}},
+            "numerics": {"steps_per_cycle": 48},
+            "identification": {"min_cycles": 2, "max_cycles": 8,
+                               "convergence_tolerance": 0.005},
+        }
+        write(HERE / "basic_finner" /
+              f"basic_finner_m{mach:g}_k{k:g}_pitch.json", case)
+
+
 def section_cases():
     base = {
         "geometry": {"section": {"shape": "BICONVEX",
@@ -167,7 +210,9 @@ def section_cases():
 if __name__ == "__main__":
     (HERE / "ansr").mkdir(exist_ok=True)
     (HERE / "sections").mkdir(exist_ok=True)
+    (HERE / "basic_finner").mkdir(exist_ok=True)
     ansr_cases()
     ansr_rans_cases()
     blunt_cone_rans_case()
     section_cases()
+    basic_finner_cases()

@@ -16,6 +16,8 @@ v1::GeometryFamily FamilyOf(const std::string& key) {
   if (key == "ogive_cylinder") return v1::OGIVE_CYLINDER;
   if (key == "profile") return v1::PROFILE;
   if (key == "section") return v1::SECTION;
+  if (key == "cone_cylinder") return v1::CONE_CYLINDER;
+  if (key == "finned_body") return v1::FINNED_BODY;
   return v1::GEOMETRY_FAMILY_UNSPECIFIED;
 }
 

@@ -29,13 +29,13 @@ dynderiv_module(numerics
   SOURCES numerics/arc_length.cc numerics/cubic_spline.cc)
 dynderiv_module(geometry
   SOURCES geometry/analytic_bodies.cc geometry/profile_body.cc
-    geometry/section_shape.cc geometry/segmented_body.cc
+    geometry/fin_set.cc geometry/section_shape.cc geometry/segmented_body.cc
   DEPENDS dynderiv_numerics dynderiv_status)
 dynderiv_module(grid
   SOURCES grid/block_metrics.cc grid/body_of_revolution_grid.cc
-    grid/block_interface.cc grid/block_split.cc grid/boundary_kind.cc grid/cgns_file.cc grid/elliptic_smoothing.cc grid/grid_quality.cc
+    grid/block_interface.cc grid/block_split.cc grid/wall_cut.cc grid/boundary_kind.cc grid/cgns_file.cc grid/elliptic_smoothing.cc grid/grid_quality.cc
     grid/normal_line_mesh.cc grid/outer_boundary.cc grid/output_file.cc
-    grid/flat_plate_grid.cc grid/plot3d.cc grid/section_grid.cc grid/structured_block.cc
+    grid/fin_on_wall_grid.cc grid/finned_body_grid.cc grid/flat_plate_grid.cc grid/plot3d.cc grid/section_grid.cc grid/structured_block.cc
     grid/vtk_writer.cc grid/wall_cell_height.cc grid/wall_clustering.cc
   DEPENDS dynderiv_geometry OpenMP::OpenMP_CXX)
 target_include_directories(dynderiv_grid PRIVATE ${CGNS_INCLUDE_DIR})
@@ -73,7 +73,7 @@ dynderiv_module(ident
   DEPENDS dynderiv_numerics)
 dynderiv_module(theory
   SOURCES theory/estimate.cc theory/newtonian_theory.cc
-    theory/flat_plate_friction.cc theory/slender_body_theory.cc
+    theory/finned_body_theory.cc theory/flat_plate_friction.cc theory/slender_body_theory.cc
     theory/thin_section_theory.cc
   DEPENDS dynderiv_geometry dynderiv_ident)
 dynderiv_module(spec

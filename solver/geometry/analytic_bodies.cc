@@ -80,22 +80,30 @@ absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeBluntCone(
                            .flank_angle = theta});
 }
 
-absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeOgiveCylinder(
-    const OgiveCylinderParams& params) {
-  RETURN_IF_ERROR(RequirePositive("diameter", params.diameter));
-  if (auto s =
-          RequirePositive("nose_length_calibers", params.nose_length_calibers);
-      !s.ok()) {
-    return s;
-  }
-  if (!std::isfinite(params.total_length_calibers) ||
-      params.total_length_calibers < params.nose_length_calibers) {
+namespace {
+
+// A nose on a cylinder: the diameter and the lengths in calibers.
+absl::Status CheckNoseCylinder(double diameter, double nose_calibers,
+                               double total_calibers) {
+  RETURN_IF_ERROR(RequirePositive("diameter", diameter));
+  RETURN_IF_ERROR(RequirePositive("nose_length_calibers", nose_calibers));
+  if (!std::isfinite(total_calibers) || total_calibers < nose_calibers) {
     return InvalidField(
-        "total_length_calibers", FieldValue(params.total_length_calibers),
+        "total_length_calibers", FieldValue(total_calibers),
         absl::StrFormat("must be >= nose_length_calibers = %g (the nose "
                         "cannot be longer than the body)",
-                        params.nose_length_calibers));
+                        nose_calibers));
   }
+  return absl::OkStatus();
+}
+
+}  // namespace
+
+absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeOgiveCylinder(
+    const OgiveCylinderParams& params) {
+  RETURN_IF_ERROR(CheckNoseCylinder(params.diameter,
+                                    params.nose_length_calibers,
+                                    params.total_length_calibers));
   const double radius = params.diameter / 2.0;
   const double nose_length = params.nose_length_calibers * params.diameter;
   const double total_length = params.total_length_calibers * params.diameter;
@@ -114,6 +122,26 @@ absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeOgiveCylinder(
       std::move(segments),
       SegmentedBody::Shape{.nose_radius = 0.0,
                            .flank_angle = phi_tip - kPi / 2.0});
+}
+
+absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeConeCylinder(
+    const ConeCylinderParams& params) {
+  RETURN_IF_ERROR(CheckNoseCylinder(params.diameter,
+                                    params.nose_length_calibers,
+                                    params.total_length_calibers));
+  const double radius = params.diameter / 2.0;
+  const double nose_length = params.nose_length_calibers * params.diameter;
+  const double total_length = params.total_length_calibers * params.diameter;
+  std::vector<MeridianSegment> segments = {
+      MeridianSegment::Line(0.0, 0.0, nose_length, radius)};
+  if (total_length > nose_length) {
+    segments.push_back(
+        MeridianSegment::Line(nose_length, radius, total_length, radius));
+  }
+  return std::make_unique<SegmentedBody>(
+      std::move(segments),
+      SegmentedBody::Shape{.nose_radius = 0.0,
+                           .flank_angle = std::atan2(radius, nose_length)});
 }
 
 absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeSphereConeThrough(

@@ -30,12 +30,22 @@ struct OgiveCylinderParams {
   double total_length_calibers = 0.0;  // >= nose_length_calibers
 };
 
+// A pointed conical nose on a cylinder, with a corner where they meet
+// (the Army-Navy Basic Finner's body: a 10° cone 2.84 calibers long).
+struct ConeCylinderParams {
+  double diameter = 0.0;               // > 0
+  double nose_length_calibers = 0.0;   // > 0
+  double total_length_calibers = 0.0;  // >= nose_length_calibers
+};
+
 absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeSharpCone(
     const SharpConeParams& params);
 absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeBluntCone(
     const BluntConeParams& params);
 absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeOgiveCylinder(
     const OgiveCylinderParams& params);
+absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeConeCylinder(
+    const ConeCylinderParams& params);
 
 // The sphere-cone through the axis point (x_front, 0) with a spherical cap of
 // `nose_radius` whose tangent flank ends exactly at (x_base, r_base): the

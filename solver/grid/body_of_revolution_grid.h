@@ -1,6 +1,10 @@
 #ifndef DYNDERIV_SOLVER_GRID_BODY_OF_REVOLUTION_GRID_H_
 #define DYNDERIV_SOLVER_GRID_BODY_OF_REVOLUTION_GRID_H_
 
+#include <limits>
+#include <optional>
+#include <vector>
+
 #include "absl/status/statusor.h"
 #include "solver/geometry/body_of_revolution.h"
 #include "solver/grid/normal_line_mesh.h"
@@ -25,6 +29,16 @@ struct BodyGridOptions {
   double mach = 0.0;
   double gamma = 0.0;
   double reference_length = 1.0;
+  // What a finned body's fins need of the meridian mesh (left empty for a
+  // plain body): a station at each x of `stations_at_x`; from
+  // `radial_from_x` to the base, straight radial lines ending on the outer
+  // boundary at their own x, blended in over `radial_blend` ahead of it;
+  // and the pinned node at one distance from the wall on the radial lines,
+  // fading out with the blend ahead of them.
+  std::vector<double> stations_at_x;
+  double radial_from_x = std::numeric_limits<double>::infinity();
+  double radial_blend = 0.0;
+  std::optional<PinnedNode> pinned;
 };
 
 // The meridian-plane mesh: i from the nose (i = 0 is the axis line ahead of
@@ -53,6 +67,15 @@ absl::StatusOr<Mesh2d> BuildMeridianMesh(const geometry::BodyOfRevolution& body,
 // and when the wall clustering cannot fill the lines.
 absl::StatusOr<StructuredGrid> GenerateBodyOfRevolutionGrid(
     const geometry::BodyOfRevolution& body, const BodyGridOptions& options);
+
+// INVALID_ARGUMENT when a count, spacing, growth limit or gamma was left
+// out (the generators' first check).
+absl::Status CheckBodyGridOptions(const BodyGridOptions& options);
+
+// The meridian mesh revolved into GenerateBodyOfRevolutionGrid's block and
+// patches (options.circumferential and half_body).
+StructuredGrid RevolveMeridianMesh(const Mesh2d& meridian,
+                                   const BodyGridOptions& options);
 
 }  // namespace dynderiv::grid
 

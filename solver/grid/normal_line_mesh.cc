@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "absl/strings/str_format.h"
 #include "solver/numerics/arc_length.h"
 #include "solver/status/status_macros.h"
 
@@ -26,8 +27,44 @@ struct QuadraticBezier {
 
 }  // namespace
 
-absl::StatusOr<Mesh2d> BuildNormalLineMesh(const std::vector<GridLine>& lines,
-                                           const WallClustering& clustering) {
+absl::StatusOr<std::vector<double>> LineDistribution(
+    double length, const WallClustering& clustering,
+    const std::optional<PinnedNode>& pinned, double weight) {
+  if (!pinned.has_value() || weight <= 0.0) {
+    return GeometricDistribution(length, clustering);
+  }
+  const int inner_cells = pinned->index;
+  const int outer_cells = clustering.cells - inner_cells;
+  if (inner_cells < 1 || outer_cells < 1 || !(pinned->distance < length)) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "node %d pinned at %g from the wall does not fit a line of %d cells "
+        "and length %g",
+        pinned->index, pinned->distance, clustering.cells, length));
+  }
+  ASSIGN_OR_RETURN(auto inner,
+                   GeometricDistribution(pinned->distance,
+                                         {inner_cells, clustering.first_spacing,
+                                          clustering.growth_limit}));
+  const double last = inner[inner_cells] - inner[inner_cells - 1];
+  ASSIGN_OR_RETURN(
+      auto outer,
+      GeometricDistribution(length - pinned->distance,
+                            {outer_cells, last, clustering.growth_limit}));
+  for (int k = 1; k <= outer_cells; ++k) {
+    inner.push_back(pinned->distance + outer[k]);
+  }
+  inner.back() = length;
+  if (weight >= 1.0) return inner;
+  ASSIGN_OR_RETURN(auto plain, GeometricDistribution(length, clustering));
+  for (size_t k = 0; k < inner.size(); ++k) {
+    inner[k] = weight * inner[k] + (1.0 - weight) * plain[k];
+  }
+  return inner;
+}
+
+absl::StatusOr<Mesh2d> BuildNormalLineMesh(
+    const std::vector<GridLine>& lines, const WallClustering& clustering,
+    const std::optional<PinnedNode>& pinned) {
   Mesh2d mesh;
   mesh.ni = static_cast<int>(lines.size());
   mesh.nk = clustering.cells + 1;
@@ -56,8 +93,12 @@ absl::StatusOr<Mesh2d> BuildNormalLineMesh(const std::vector<GridLine>& lines,
     }
   }
   for (int i = 0; i < mesh.ni; ++i) {
-    ASSIGN_OR_RETURN(auto distances,
-                     GeometricDistribution(arcs[i].Total(), clustering));
+    ASSIGN_OR_RETURN(
+        auto distances,
+        LineDistribution(arcs[i].Total(), clustering, pinned,
+                         !pinned.has_value() || pinned->weight.empty()
+                             ? 1.0
+                             : pinned->weight[i]));
     for (int k = 0; k < mesh.nk; ++k) {
       mesh.at(i, k) = curves[i](arcs[i].ParameterAt((distances)[k]));
     }

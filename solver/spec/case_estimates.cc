@@ -4,6 +4,7 @@
 #include "solver/spec/geometry_from_spec.h"
 #include "solver/spec/grid_from_spec.h"
 #include "solver/status/status_macros.h"
+#include "solver/theory/finned_body_theory.h"
 #include "solver/theory/newtonian_theory.h"
 #include "solver/theory/slender_body_theory.h"
 #include "solver/theory/thin_section_theory.h"
@@ -43,7 +44,12 @@ absl::StatusOr<std::vector<theory::TheoryEstimate>> EstimatesForCase(
   std::vector<theory::TheoryEstimate> out;
   // No theory for a flat plate at zero incidence (it runs steady only).
   if (freestream.mach <= 1.0 || geometry.flat_plate) return out;
-  if (geometry.body) {
+  if (geometry.fins.has_value()) {
+    // The body-alone theories would leave the fins out: the one estimate
+    // that holds them.
+    out.push_back(theory::FinnedBodyEstimate(*geometry.body, *geometry.fins,
+                                             freestream.mach, frame));
+  } else if (geometry.body) {
     out.push_back(theory::SlenderBodyEstimate(*geometry.body, frame));
     out.push_back(theory::NewtonianEstimate(*geometry.body, freestream.mach,
                                             freestream.gamma, frame));

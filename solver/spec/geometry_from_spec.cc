@@ -5,6 +5,7 @@
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
 #include "solver/geometry/analytic_bodies.h"
 #include "solver/geometry/profile_body.h"
 #include "solver/spec/enum_names.h"
@@ -24,9 +25,9 @@ absl::StatusOr<T> WithPath(absl::StatusOr<T> result, absl::string_view path) {
 
 absl::StatusOr<CaseGeometry> FromBody(
     absl::StatusOr<std::unique_ptr<geometry::BodyOfRevolution>> body,
-    absl::string_view family, double natural_length) {
-  ASSIGN_OR_RETURN(
-      auto named, WithPath(std::move(body), absl::StrCat("geometry.", family)));
+    absl::string_view prefix, absl::string_view family, double natural_length) {
+  ASSIGN_OR_RETURN(auto named,
+                   WithPath(std::move(body), absl::StrCat(prefix, family)));
   CaseGeometry g;
   g.body = std::move(named);
   g.family = std::string(family);
@@ -34,42 +35,131 @@ absl::StatusOr<CaseGeometry> FromBody(
   return g;
 }
 
+// The bodies of revolution, in Geometry or FinnedBody (the same fields);
+// nullopt for another shape.
+template <typename Shapes>
+std::optional<absl::StatusOr<CaseGeometry>> BodyFromSpec(
+    const Shapes& shapes, absl::string_view prefix) {
+  if (shapes.has_sharp_cone()) {
+    const auto& c = shapes.sharp_cone();
+    auto body = geometry::MakeSharpCone(
+        {.half_angle_deg = c.half_angle_deg(), .length = c.length()});
+    const double d = body.ok() ? 2.0 * (*body)->BaseRadius() : 0.0;
+    return FromBody(std::move(body), prefix, "sharp_cone", d);
+  }
+  if (shapes.has_blunt_cone()) {
+    const auto& c = shapes.blunt_cone();
+    return FromBody(
+        geometry::MakeBluntCone({.half_angle_deg = c.half_angle_deg(),
+                                 .nose_radius = c.nose_radius(),
+                                 .base_radius = c.base_radius()}),
+        prefix, "blunt_cone", 2.0 * c.base_radius());
+  }
+  if (shapes.has_ogive_cylinder()) {
+    const auto& c = shapes.ogive_cylinder();
+    return FromBody(geometry::MakeOgiveCylinder(
+                        {.diameter = c.diameter(),
+                         .nose_length_calibers = c.nose_length_calibers(),
+                         .total_length_calibers = c.total_length_calibers()}),
+                    prefix, "ogive_cylinder", c.diameter());
+  }
+  if (shapes.has_cone_cylinder()) {
+    const auto& c = shapes.cone_cylinder();
+    return FromBody(geometry::MakeConeCylinder(
+                        {.diameter = c.diameter(),
+                         .nose_length_calibers = c.nose_length_calibers(),
+                         .total_length_calibers = c.total_length_calibers()}),
+                    prefix, "cone_cylinder", c.diameter());
+  }
+  if (shapes.has_profile()) {
+    std::vector<geometry::ProfilePoint> points;
+    double r_max = 0.0;
+    for (const auto& p : shapes.profile().points()) {
+      points.push_back({p.x(), p.r()});
+      r_max = std::max(r_max, p.r());
+    }
+    return FromBody(geometry::ProfileBody::Create(points), prefix, "profile",
+                    2.0 * r_max);
+  }
+  return std::nullopt;
+}
+
+// The fins of a finned body, every field checked against what the grid
+// generator builds.
+absl::StatusOr<geometry::FinSet> FinsFromSpec(
+    const v1::Fins& f, const geometry::BodyOfRevolution& body) {
+  const std::string path = "geometry.finned_body.fins.";
+  FieldViolationList violations;
+  if (f.count() != 3 && f.count() != 4 && f.count() != 6 && f.count() != 8) {
+    violations.Add(path + "count", FieldValue(double(f.count())),
+                   "must be 3, 4, 6 or 8");
+  }
+  CheckRange(violations, path + "root_chord", f.root_chord(),
+             Open(0, INFINITY));
+  CheckRange(violations, path + "span", f.span(), Open(0, INFINITY));
+  if (f.tip_chord() != 0.0 && f.tip_chord() != f.root_chord()) {
+    violations.Add(path + "tip_chord", FieldValue(f.tip_chord()),
+                   "must be 0 or root_chord: only rectangular fins are "
+                   "generated yet (tapered planforms are not)");
+  }
+  if (f.leading_edge_sweep_deg() != 0.0) {
+    violations.Add(path + "leading_edge_sweep_deg",
+                   FieldValue(f.leading_edge_sweep_deg()),
+                   "must be 0: swept fins are not generated yet");
+  }
+  if (f.thickness() != 0.0) {
+    violations.Add(path + "thickness", FieldValue(f.thickness()),
+                   "must be 0: fins are zero-thickness plates (finite "
+                   "thickness is not generated yet)");
+  }
+  const double te =
+      f.trailing_edge_x() == 0.0 ? body.BaseX() : f.trailing_edge_x();
+  if (!std::isfinite(te) || te > body.BaseX()) {
+    violations.Add(path + "trailing_edge_x", FieldValue(f.trailing_edge_x()),
+                   absl::StrFormat("the fins would end behind the base; must "
+                                   "be at most the base's x = %g (0: at the "
+                                   "base)",
+                                   body.BaseX()));
+  } else if (f.root_chord() > 0.0 && te - f.root_chord() <= body.NoseX()) {
+    violations.Add(path + "root_chord", FieldValue(f.root_chord()),
+                   absl::StrFormat("puts the leading edge at x = %g, ahead "
+                                   "of the nose (x = %g)",
+                                   te - f.root_chord(), body.NoseX()));
+  }
+  if (f.roll() != v1::Fins::ROLL_UNSPECIFIED && f.roll() != v1::Fins::PLUS &&
+      f.roll() != v1::Fins::CROSS) {
+    violations.Add(path + "roll", FieldValue(double(f.roll())),
+                   "must be PLUS or CROSS");
+  }
+  if (!violations.empty()) return violations.ToStatus();
+  return geometry::FinSet{.count = int(f.count()),
+                          .cross = f.roll() == v1::Fins::CROSS,
+                          .chord = f.root_chord(),
+                          .span = f.span(),
+                          .trailing_edge_x = te};
+}
+
 }  // namespace
 
 absl::StatusOr<CaseGeometry> GeometryFromSpec(const v1::Geometry& geometry) {
+  if (auto body = BodyFromSpec(geometry, "geometry."); body.has_value()) {
+    return std::move(*body);
+  }
   switch (geometry.shape_case()) {
-    case v1::Geometry::kSharpCone: {
-      const auto& c = geometry.sharp_cone();
-      auto body = geometry::MakeSharpCone(
-          {.half_angle_deg = c.half_angle_deg(), .length = c.length()});
-      const double d = body.ok() ? 2.0 * (*body)->BaseRadius() : 0.0;
-      return FromBody(std::move(body), "sharp_cone", d);
-    }
-    case v1::Geometry::kBluntCone: {
-      const auto& c = geometry.blunt_cone();
-      return FromBody(
-          geometry::MakeBluntCone({.half_angle_deg = c.half_angle_deg(),
-                                   .nose_radius = c.nose_radius(),
-                                   .base_radius = c.base_radius()}),
-          "blunt_cone", 2.0 * c.base_radius());
-    }
-    case v1::Geometry::kOgiveCylinder: {
-      const auto& c = geometry.ogive_cylinder();
-      return FromBody(geometry::MakeOgiveCylinder(
-                          {.diameter = c.diameter(),
-                           .nose_length_calibers = c.nose_length_calibers(),
-                           .total_length_calibers = c.total_length_calibers()}),
-                      "ogive_cylinder", c.diameter());
-    }
-    case v1::Geometry::kProfile: {
-      std::vector<geometry::ProfilePoint> points;
-      double r_max = 0.0;
-      for (const auto& p : geometry.profile().points()) {
-        points.push_back({p.x(), p.r()});
-        r_max = std::max(r_max, p.r());
+    case v1::Geometry::kFinnedBody: {
+      const auto& f = geometry.finned_body();
+      auto body = BodyFromSpec(f, "geometry.finned_body.");
+      if (!body.has_value()) {
+        return InvalidField("geometry.finned_body", "(no body)",
+                            "give one of sharp_cone, blunt_cone, "
+                            "ogive_cylinder, cone_cylinder or profile");
       }
-      return FromBody(geometry::ProfileBody::Create(points), "profile",
-                      2.0 * r_max);
+      if (!body->ok()) return body->status();
+      CaseGeometry g = std::move(**body);
+      ASSIGN_OR_RETURN(g.fins, FinsFromSpec(f.fins(), *g.body));
+      g.body_family = g.family;
+      g.family = "finned_body";
+      return g;
     }
     case v1::Geometry::kSection: {
       const auto& s = geometry.section();
@@ -125,12 +215,13 @@ absl::StatusOr<CaseGeometry> GeometryFromSpec(const v1::Geometry& geometry) {
       return g;
     }
     case v1::Geometry::SHAPE_NOT_SET:
+    default:  // the bodies of revolution, above
       break;
   }
   return InvalidField("geometry", "(no shape)",
                       "give one of sharp_cone, blunt_cone, ogive_cylinder, "
-                      "profile, section or flat_plate (or grid.plot3d_file or "
-                      "grid.cgns_file)");
+                      "cone_cylinder, profile, finned_body, section or "
+                      "flat_plate (or grid.plot3d_file or grid.cgns_file)");
 }
 
 absl::Status CheckFlatPlateCase(const v1::CaseSpec& spec) {

@@ -8,6 +8,7 @@
 #include "absl/status/statusor.h"
 #include "dynderiv/v1/case.pb.h"
 #include "solver/geometry/body_of_revolution.h"
+#include "solver/geometry/fin_set.h"
 #include "solver/geometry/section_shape.h"
 
 namespace dynderiv::spec {
@@ -21,14 +22,19 @@ struct FlatPlateShape {
   double leading_edge_spacing = 0.0;
 };
 
-// Exactly one of body, section and flat_plate is set.
+// Exactly one of body, section and flat_plate is set (a finned body sets
+// body and fins).
 struct CaseGeometry {
   std::unique_ptr<geometry::BodyOfRevolution> body;
   std::unique_ptr<geometry::SectionShape> section;
   std::optional<FlatPlateShape> flat_plate;
+  // A finned body's fins (beside its `body`).
+  std::optional<geometry::FinSet> fins;
   // The spec's oneof key: "sharp_cone", "blunt_cone", "ogive_cylinder",
-  // "profile", "section" or "flat_plate".
+  // "cone_cylinder", "profile", "finned_body", "section" or "flat_plate".
   std::string family;
+  // A finned body's own body's key ("cone_cylinder", …); empty otherwise.
+  std::string body_family;
   // Base diameter (bodies; the largest diameter of a profile), chord or
   // plate length.
   double natural_length = 0.0;

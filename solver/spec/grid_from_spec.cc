@@ -20,6 +20,7 @@
 #include "solver/grid/block_split.h"
 #include "solver/grid/body_of_revolution_grid.h"
 #include "solver/grid/cgns_file.h"
+#include "solver/grid/finned_body_grid.h"
 #include "solver/grid/flat_plate_grid.h"
 #include "solver/grid/grid_quality.h"
 #include "solver/grid/plot3d.h"
@@ -669,11 +670,21 @@ absl::StatusOr<CaseGrid> BuildCaseGrid(const v1::CaseSpec& spec,
     o.mach = flow.mach;
     o.gamma = flow.gamma;
     o.reference_length = lref;
-    grid = grid::GenerateBodyOfRevolutionGrid(*geometry.body, o);
+    std::string fins;
+    if (geometry.fins.has_value()) {
+      grid = grid::GenerateFinnedBodyGrid(*geometry.body, *geometry.fins, o);
+      fins = absl::StrFormat(
+          " with %d %s fins (zero-thickness walls on block cuts, %d blocks)",
+          geometry.fins->count, geometry.fins->cross ? "x" : "+",
+          grid.ok() ? int(grid->blocks.size()) : 0);
+    } else {
+      grid = grid::GenerateBodyOfRevolutionGrid(*geometry.body, o);
+    }
     result.description = absl::StrFormat(
-        "%s body of revolution, %s, %d x %d x %d cells (axial x "
+        "%s body of revolution%s, %s, %d x %d x %d cells (axial x "
         "circumferential x normal)",
-        geometry.family,
+        geometry.fins.has_value() ? geometry.body_family : geometry.family,
+        fins,
         g.half_body() ? "half body (180 deg, symmetry planes)"
                       : "full body (360 deg, periodic seam)",
         r.axial, r.circumferential, r.normal);

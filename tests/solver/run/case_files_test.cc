@@ -37,9 +37,13 @@ TEST(CaseFilesTest, EveryBundledCaseIsValid) {
     // estimate.
     EXPECT_EQ(resolved->estimates.empty(), spec->geometry().has_flat_plate());
     const grid::StructuredGrid& g = resolved->flow.grid.grid;
-    ASSERT_EQ(g.blocks.size(), 1u);
-    const grid::GridQuality q =
-        grid::AssessQuality(g, {grid::ComputeMetrics(g.blocks[0])});
+    // One block, but for a finned body's cuts.
+    if (!spec->geometry().has_finned_body()) ASSERT_EQ(g.blocks.size(), 1u);
+    std::vector<grid::BlockMetrics> metrics;
+    for (const auto& block : g.blocks) {
+      metrics.push_back(grid::ComputeMetrics(block));
+    }
+    const grid::GridQuality q = grid::AssessQuality(g, metrics);
     EXPECT_EQ(q.non_positive_volumes, 0);
   }
   EXPECT_GE(count, 30);

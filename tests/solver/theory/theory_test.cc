@@ -9,6 +9,8 @@
 #include <numbers>
 
 #include "solver/geometry/analytic_bodies.h"
+#include "solver/numerics/gauss_legendre.h"
+#include "solver/theory/finned_body_theory.h"
 #include "solver/theory/newtonian_theory.h"
 #include "solver/theory/slender_body_theory.h"
 #include "solver/theory/thin_section_theory.h"
@@ -131,6 +133,84 @@ TEST(ThinSectionTest, ScalesToAnotherReferenceLength) {
   // Cm = M/(q S L): S and L halve → ×4; the rate per q·L/V halves → ×2.
   EXPECT_NEAR(per_unit.at("Cm_alpha"), 4.0 * per_chord.at("Cm_alpha"), 1e-12);
   EXPECT_NEAR(per_unit.at("Cm_q"), 8.0 * per_chord.at("Cm_q"), 1e-12);
+}
+
+}  // namespace
+}  // namespace dynderiv::theory
+
+namespace dynderiv::theory {
+namespace {
+
+// K_W(B) against slender-body theory's own integral: the body of radius a
+// with panels to s_m maps by W = σ + a²/σ onto a slit of half-width s' =
+// s_m + a²/s_m, whose cross-flow potential jumps by 2Vα√(s'² − W²) across
+// the panels; their lift ρV∫Δφ dy over the slender wing of the panels
+// joined, πρV²α(s_m − a)².
+TEST(FinnedBodyTheoryTest, InterferenceFactorMatchesTheCrossFlowIntegral) {
+  for (double tau : {0.1, 1.0 / 3.0, 0.5, 0.8}) {
+    const double a = tau, sm = 1.0, slit = sm + a * a / sm;
+    // y = s_m − u²: the square-root end becomes smooth.
+    const double panels = numerics::CompositeGaussLegendre5(
+        0.0, std::sqrt(sm - a), 200, [&](double u) {
+          const double y = sm - u * u, w = y + a * a / y;
+          return 2.0 * u * 4.0 * std::sqrt(std::max(0.0, slit * slit - w * w));
+        });
+    const double k_wb = panels / (std::numbers::pi * (sm - a) * (sm - a));
+    const InterferenceFactors k = SlenderBodyInterference(tau);
+    EXPECT_NEAR(k.wing_in_body, k_wb, 1e-6) << "tau " << tau;
+    EXPECT_NEAR(k.wing_in_body + k.body_by_wing, (1 + tau) * (1 + tau), 1e-12);
+  }
+  EXPECT_DOUBLE_EQ(SlenderBodyInterference(0.0).wing_in_body, 1.0);
+}
+
+// The rectangular wing's tip-cone loss and centre of pressure against a
+// direct integration of linear theory's tip-cone load (the load within the
+// cone from the leading-edge tip is (2/π)·asin√(t) of the two-dimensional
+// one, t the conical coordinate from the tip edge (t = 0) to the cone (1)).
+TEST(FinnedBodyTheoryTest, RectangularWingMatchesTheTipConeIntegral) {
+  const double mach = 2.375, aspect = 2.0, beta = std::sqrt(mach * mach - 1);
+  // One panel of span 1, chord 1 (A = 2 joined): the cone reaches 1/β
+  // inboard at the trailing edge. Load per 2-D load, integrated over x and
+  // the conical coordinate t = β·(distance from the tip)/x.
+  double load = 0.0, moment = 0.0;
+  const int n = 400;
+  for (int a = 0; a < n; ++a) {
+    const double x = (a + 0.5) / n;
+    for (int b = 0; b < n; ++b) {
+      const double y = (b + 0.5) / n;  // from the tip inboard
+      const double t = beta * y / x;
+      const double p =
+          t >= 1.0 ? 1.0 : 2.0 / std::numbers::pi * std::asin(std::sqrt(t));
+      load += p / (n * n);
+      moment += p * x / (n * n);
+    }
+  }
+  const RectangularWing w = RectangularWingTheory(mach, aspect);
+  EXPECT_NEAR(w.cn_alpha, 4.0 / beta * load, 2e-3 * w.cn_alpha);
+  EXPECT_NEAR(w.centre_of_pressure, moment / load, 2e-3);
+}
+
+// The Basic Finner (d = 1, CG at 5.5 calibers) at Mach 2.375 against the
+// range (Dupuis & Hathaway 1997): an engineering estimate, within 25 % on
+// CNα and Cmα and within 15 % on the damping sum (per q·d/V; the range's
+// −306.5 per q·d/(2V) is −153 per q·d/V).
+TEST(FinnedBodyTheoryTest, BasicFinnerNearTheRangeValues) {
+  auto body = geometry::MakeConeCylinder({.diameter = 1.0,
+                                          .nose_length_calibers = 2.84,
+                                          .total_length_calibers = 10.0});
+  ASSERT_TRUE(body.ok());
+  geometry::FinSet fins{
+      .count = 4, .chord = 1.0, .span = 1.0, .trailing_edge_x = 10.0};
+  ReferenceFrame f{1.0, kPi / 4.0, 5.5};
+  const auto e = ByName(FinnedBodyEstimate(**body, fins, 2.375, f));
+  EXPECT_NEAR(e.at("CN_alpha") / 10.52, 1.0, 0.25);
+  EXPECT_NEAR(e.at("Cm_alpha") / -18.904, 1.0, 0.25);
+  EXPECT_NEAR(e.at("Cm_q_plus_alphadot") / (-306.5 / 2.0), 1.0, 0.15);
+  // "×" and "+" are alike in linear theory.
+  fins.cross = true;
+  EXPECT_DOUBLE_EQ(
+      ByName(FinnedBodyEstimate(**body, fins, 2.375, f)).at("CN_alpha"),
+      e.at("CN_alpha"));
 }
 
 }  // namespace

@@ -1,0 +1,42 @@
+#ifndef DYNDERIV_SOLVER_GRID_FIN_ON_WALL_GRID_H_
+#define DYNDERIV_SOLVER_GRID_FIN_ON_WALL_GRID_H_
+
+#include "absl/status/statusor.h"
+#include "solver/grid/structured_block.h"
+
+namespace dynderiv::grid {
+
+// A verification geometry: a zero-thickness rectangular fin standing on a
+// plane symmetry wall, which makes it half of a rectangular wing of aspect
+// ratio 2·span/chord (linear supersonic wing theory's case). Lengths in
+// chords.
+struct FinOnWallGridOptions {
+  double span = 0.0;               // of the fin, from the wall (y = 0)
+  double upstream_length = 0.0;    // inflow region ahead of the leading edge
+  double outboard_length = 0.0;    // beyond the tip
+  double height = 0.0;             // of the domain each side of the fin
+  int cells_per_chord = 0;         // the spacing along x and y is 1/this
+  int normal = 0;                  // cells each side of the fin (z)
+  double normal_stretching = 0.0;  // a of z = h·(e^{aξ} − 1)/(e^a − 1), > 0
+};
+
+// The fin is the plane z = 0, 0 <= x <= 1, 0 <= y <= span; the flow runs
+// along +x and the fin's normal force is along z. The domain ends at the
+// trailing edge, x = 1, with supersonic outflow: behind a supersonic
+// trailing edge nothing reaches back to the fin. Uniform spacing in x and
+// y (the span and the outboard length rounded to whole cells, the first
+// exactly), stretched from the fin in z by one smooth map on every level,
+// so that refining keeps the family of grids. Two blocks, below and above
+// the fin's plane; the cut between them is the fin (a wall patch on each
+// side) and three interfaces around it. Patches: i_min
+// supersonic_inflow, i_max supersonic_outflow, j_min symmetry (the wall
+// the fin stands on), j_max, k_min and k_max far_field.
+//
+// INVALID_ARGUMENT naming the option for a length <= 0, fewer than 2 cells
+// per chord or normal, or a span that is not a whole number of cells.
+absl::StatusOr<StructuredGrid> GenerateFinOnWallGrid(
+    const FinOnWallGridOptions& options);
+
+}  // namespace dynderiv::grid
+
+#endif  // DYNDERIV_SOLVER_GRID_FIN_ON_WALL_GRID_H_

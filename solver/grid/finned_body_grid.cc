@@ -1,0 +1,237 @@
+#include "solver/grid/finned_body_grid.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "absl/strings/str_format.h"
+#include "solver/grid/block_interface.h"
+#include "solver/grid/block_split.h"
+#include "solver/grid/wall_cut.h"
+#include "solver/status/status_macros.h"
+
+namespace dynderiv::grid {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+absl::Status Refuse(const std::string& message) {
+  return absl::InvalidArgumentError(message);
+}
+
+// The radius of the body at axial station x (its meridian runs forward in
+// x along the arc).
+double RadiusAt(const geometry::BodyOfRevolution& body, double x) {
+  double lo = 0.0, hi = body.ArcLength();
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (body.AtArc(mid).x < x ? lo : hi) = mid;
+  }
+  return body.AtArc(0.5 * (lo + hi)).r;
+}
+
+absl::Status CheckFins(const geometry::BodyOfRevolution& body,
+                       const FinSet& fins, const BodyGridOptions& options) {
+  const std::string path = "geometry.finned_body.fins.";
+  if (fins.count != 3 && fins.count != 4 && fins.count != 6 &&
+      fins.count != 8) {
+    return Refuse(absl::StrFormat("%scount = %d: must be 3, 4, 6 or 8", path,
+                                  fins.count));
+  }
+  if (!(fins.chord > 0.0) || !std::isfinite(fins.chord)) {
+    return Refuse(
+        absl::StrFormat("%sroot_chord = %g: must be > 0", path, fins.chord));
+  }
+  if (!(fins.span > 0.0) || !std::isfinite(fins.span)) {
+    return Refuse(absl::StrFormat("%sspan = %g: must be > 0", path, fins.span));
+  }
+  const double base = body.BaseX(), nose = body.NoseX();
+  if (fins.trailing_edge_x > base + 1e-12 * body.Length()) {
+    return Refuse(absl::StrFormat(
+        "%strailing_edge_x = %g: the fins end behind the base (x = %g); "
+        "they must end at or ahead of it",
+        path, fins.trailing_edge_x, base));
+  }
+  const double le = fins.LeadingEdgeX();
+  if (le <= nose) {
+    return Refuse(absl::StrFormat(
+        "%sroot_chord = %g: the leading edge (x = %g) lies ahead of the "
+        "nose (x = %g)",
+        path, fins.chord, le, nose));
+  }
+  // The root must lie on a cylinder: the radial lines that carry the fins'
+  // edges leave the wall at right angles only there.
+  const double r_le = RadiusAt(body, le),
+               r_te = RadiusAt(body, fins.trailing_edge_x);
+  const double r_mid = RadiusAt(body, le + 0.5 * fins.chord);
+  if (std::abs(r_le - r_te) > 1e-9 * r_te ||
+      std::abs(r_mid - r_te) > 1e-9 * r_te) {
+    return Refuse(absl::StrFormat(
+        "geometry.finned_body: the fins' root (x = %g to %g) must lie on a "
+        "cylindrical part of the body, where its radius is constant; it "
+        "runs from r = %g to %g",
+        le, fins.trailing_edge_x, r_le, r_te));
+  }
+  if (options.smoothing_iterations > 0) {
+    return Refuse(absl::StrFormat(
+        "grid.smoothing_iterations = %d: a finned body's grid is not "
+        "smoothed (smoothing would move the fins' edges off their grid "
+        "lines); use 0",
+        options.smoothing_iterations));
+  }
+  const int multiple = FinCircumferentialMultiple(fins, options.half_body);
+  if (options.circumferential % multiple != 0) {
+    return Refuse(absl::StrFormat(
+        "grid.circumferential = %d: %d %s fins on a %s body need a multiple "
+        "of %d cells around, so that every fin lies on a grid plane",
+        options.circumferential, fins.count, fins.cross ? "x" : "+",
+        options.half_body ? "half" : "full", multiple));
+  }
+  return absl::OkStatus();
+}
+
+// The index of the first interface or patch that is the given face of
+// block b (-1 when none).
+int InterfaceOnFace(const StructuredGrid& g, int b, BlockFace face) {
+  for (size_t n = 0; n < g.interfaces.size(); ++n) {
+    const BlockInterface& c = g.interfaces[n];
+    if (c.block == b && *FaceOfBox(g.blocks[b], {c.begin, c.end}) == face) {
+      return int(n);
+    }
+  }
+  return -1;
+}
+
+int PatchOnFace(const StructuredGrid& g, int b, BlockFace face) {
+  for (size_t n = 0; n < g.patches.size(); ++n) {
+    if (g.patches[n].block == b && g.patches[n].face == face) return int(n);
+  }
+  return -1;
+}
+
+}  // namespace
+
+int FinCircumferentialMultiple(const FinSet& fins, bool half_body) {
+  // Fins every 2π/N (offset by π/N for "×"): nodes every π/N do it, which is
+  // nc/N of a half body's nc cells and nc/(2N) of a full body's.
+  return half_body ? fins.count : 2 * fins.count;
+}
+
+absl::StatusOr<StructuredGrid> GenerateFinnedBodyGrid(
+    const geometry::BodyOfRevolution& body, const FinSet& fins,
+    const BodyGridOptions& options) {
+  RETURN_IF_ERROR(CheckBodyGridOptions(options));
+  RETURN_IF_ERROR(CheckFins(body, fins, options));
+  const double le = fins.LeadingEdgeX();
+  BodyGridOptions o = options;
+  o.stations_at_x = {le, fins.trailing_edge_x};
+  // Radial a chord ahead of the fins, blended in over the chord before that
+  // (both clipped to the body).
+  o.radial_from_x =
+      std::max(body.NoseX() + 0.5 * (le - body.NoseX()), le - fins.chord);
+  o.radial_blend = std::min(fins.chord, o.radial_from_x - body.NoseX());
+  // The tip node: where the plain grid's clustering puts the node nearest
+  // the span on the trailing edge's line, then its neighbours until both
+  // pieces fill every line.
+  ASSIGN_OR_RETURN(const Mesh2d plain, BuildMeridianMesh(body, [&] {
+                     BodyGridOptions p = o;
+                     p.pinned.reset();
+                     return p;
+                   }()));
+  int nearest = 1;
+  {
+    int te = 0;
+    for (int i = 0; i < plain.ni; ++i) {
+      if (std::abs(plain.at(i, 0).x() - fins.trailing_edge_x) <
+          std::abs(plain.at(te, 0).x() - fins.trailing_edge_x)) {
+        te = i;
+      }
+    }
+    for (int k = 1; k + 1 < plain.nk; ++k) {
+      const double d = (plain.at(te, k) - plain.at(te, 0)).norm();
+      const double best = (plain.at(te, nearest) - plain.at(te, 0)).norm();
+      if (std::abs(d - fins.span) < std::abs(best - fins.span)) nearest = k;
+    }
+  }
+  absl::StatusOr<Mesh2d> meridian = absl::UnknownError("no tip node tried");
+  for (int step = 0; step < 2 * options.normal && !meridian.ok(); ++step) {
+    const int index = nearest + (step % 2 == 0 ? step / 2 : -(step + 1) / 2);
+    if (index < 1 || index >= options.normal) continue;
+    o.pinned = PinnedNode{index, fins.span};
+    meridian = BuildMeridianMesh(body, o);
+  }
+  if (!meridian.ok()) {
+    return Refuse(absl::StrFormat(
+        "geometry.finned_body.fins.span = %g: grid.normal = %d cells with "
+        "grid.wall_spacing and grid.growth_limit cannot place a node at the "
+        "fins' tips on every line (%s); use more grid.normal cells",
+        fins.span, options.normal, meridian.status().message()));
+  }
+  // The fins' edges: the stations at the leading and trailing edges.
+  int i_le = 0, i_te = 0;
+  for (int i = 0; i < meridian->ni; ++i) {
+    const double x = meridian->at(i, 0).x();
+    if (std::abs(x - le) < std::abs(meridian->at(i_le, 0).x() - le)) i_le = i;
+    if (std::abs(x - fins.trailing_edge_x) <
+        std::abs(meridian->at(i_te, 0).x() - fins.trailing_edge_x)) {
+      i_te = i;
+    }
+  }
+  const int k_tip = o.pinned->index;
+  StructuredGrid grid = RevolveMeridianMesh(*meridian, options);
+
+  const int nc = options.circumferential;
+  const double sweep = options.half_body ? kPi : 2.0 * kPi;
+  std::vector<int> interior;  // fins inside the block, by node j
+  bool at_start = false, at_end = false;
+  for (double phi : geometry::FinRollAngles(fins)) {
+    if (phi > sweep + 1e-12) continue;  // mirrored in a half body
+    const int j = int(std::lround(phi / sweep * nc));
+    if (j == 0) {
+      at_start = true;
+    } else if (j == nc) {
+      at_end = true;
+    } else {
+      interior.push_back(j);
+    }
+  }
+  std::sort(interior.rbegin(), interior.rend());
+  for (int j : interior) {
+    ASSIGN_OR_RETURN(grid, SplitBlock(grid, 0, 1, j));
+    const NodeBox fin{{i_le, j, 0}, {i_te, j, k_tip}};
+    ASSIGN_OR_RETURN(
+        grid, CutWallIntoInterface(grid, int(grid.interfaces.size()) - 1, fin));
+  }
+  // The block that ends at j = nc: the first split's new block, or the
+  // one block when nothing was split.
+  const int last = interior.empty() ? 0 : 1;
+  const int nj_last = grid.blocks[last].nj() - 1;
+  if (options.half_body) {
+    if (at_start) {
+      ASSIGN_OR_RETURN(
+          grid, CutWallIntoPatch(grid, PatchOnFace(grid, 0, BlockFace::kJMin),
+                                 {{i_le, 0, 0}, {i_te, 0, k_tip}}));
+    }
+    if (at_end) {
+      ASSIGN_OR_RETURN(
+          grid,
+          CutWallIntoPatch(grid, PatchOnFace(grid, last, BlockFace::kJMax),
+                           {{i_le, nj_last, 0}, {i_te, nj_last, k_tip}}));
+    }
+  } else if (at_start) {
+    // The seam: an interface since the first split (SplitBlock joins the
+    // periodic pair), held by either of its sides.
+    if (interior.empty()) grid = PeriodicPatchesAsInterfaces(grid);
+    int seam = InterfaceOnFace(grid, 0, BlockFace::kJMin);
+    if (seam < 0) {
+      seam = InterfaceOnFace(grid, last, BlockFace::kJMax);
+      if (seam >= 0) grid.interfaces[seam] = Reversed(grid.interfaces[seam]);
+    }
+    if (seam < 0) return absl::InternalError("the seam has no interface");
+    ASSIGN_OR_RETURN(grid, CutWallIntoInterface(
+                               grid, seam, {{i_le, 0, 0}, {i_te, 0, k_tip}}));
+  }
+  return grid;
+}
+
+}  // namespace dynderiv::grid
