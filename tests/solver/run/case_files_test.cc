@@ -38,7 +38,9 @@ TEST(CaseFilesTest, EveryBundledCaseIsValid) {
     EXPECT_EQ(resolved->estimates.empty(), spec->geometry().has_flat_plate());
     const grid::StructuredGrid& g = resolved->flow.grid.grid;
     // One block, but for a finned body's cuts.
-    if (!spec->geometry().has_finned_body()) ASSERT_EQ(g.blocks.size(), 1u);
+    if (!spec->geometry().has_finned_body()) {
+      ASSERT_EQ(g.blocks.size(), 1u);
+    }
     std::vector<grid::BlockMetrics> metrics;
     for (const auto& block : g.blocks) {
       metrics.push_back(grid::ComputeMetrics(block));
