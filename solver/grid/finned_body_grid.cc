@@ -154,18 +154,20 @@ absl::StatusOr<StructuredGrid> GenerateFinnedBodyGrid(
     }
   }
   absl::StatusOr<Mesh2d> meridian = absl::UnknownError("no tip node tried");
+  absl::Status nearest_error;
   for (int step = 0; step < 2 * options.normal && !meridian.ok(); ++step) {
     const int index = nearest + (step % 2 == 0 ? step / 2 : -(step + 1) / 2);
     if (index < 1 || index >= options.normal) continue;
     o.pinned = PinnedNode{index, fins.span};
     meridian = BuildMeridianMesh(body, o);
+    if (step == 0) nearest_error = meridian.status();
   }
   if (!meridian.ok()) {
     return Refuse(absl::StrFormat(
-        "geometry.finned_body.fins.span = %g: grid.normal = %d cells with "
-        "grid.wall_spacing and grid.growth_limit cannot place a node at the "
-        "fins' tips on every line (%s); use more grid.normal cells",
-        fins.span, options.normal, meridian.status().message()));
+        "geometry.finned_body.fins.span = %g: grid.normal = %d cells cannot "
+        "hold a node at the fins' tips with grid.wall_spacing and "
+        "grid.growth_limit (with the tip at node %d, %s)",
+        fins.span, options.normal, nearest, nearest_error.message()));
   }
   // The fins' edges: the stations at the leading and trailing edges.
   int i_le = 0, i_te = 0;
