@@ -146,6 +146,9 @@ nlohmann::json ResultJson(const v1::CaseSpec& spec, const spec::RunPlan& plan,
   if (r.viscous_coefficients) {
     doc["viscous_coefficients"] = CoefficientsJson(*r.viscous_coefficients);
   }
+  if (r.base_coefficients) {
+    doc["base_coefficients"] = CoefficientsJson(*r.base_coefficients);
+  }
   if (r.y_plus) {
     doc["y_plus"] = {{"min", r.y_plus->min},
                      {"mean", r.y_plus->mean},

@@ -35,7 +35,7 @@ dynderiv_module(grid
   SOURCES grid/block_metrics.cc grid/body_of_revolution_grid.cc
     grid/block_interface.cc grid/block_split.cc grid/wall_cut.cc grid/boundary_kind.cc grid/cgns_file.cc grid/elliptic_smoothing.cc grid/grid_quality.cc
     grid/normal_line_mesh.cc grid/outer_boundary.cc grid/output_file.cc
-    grid/fin_on_wall_grid.cc grid/finned_body_grid.cc grid/flat_plate_grid.cc grid/plot3d.cc grid/section_grid.cc grid/structured_block.cc
+    grid/fin_on_wall_grid.cc grid/finned_body_grid.cc grid/flat_plate_grid.cc grid/plot3d.cc grid/wake_block.cc grid/section_grid.cc grid/structured_block.cc
     grid/vtk_writer.cc grid/wall_cell_height.cc grid/wall_clustering.cc
   DEPENDS dynderiv_geometry OpenMP::OpenMP_CXX)
 target_include_directories(dynderiv_grid PRIVATE ${CGNS_INCLUDE_DIR})

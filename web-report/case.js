@@ -5,7 +5,7 @@
 
 const caseId = new URLSearchParams(location.search).get("id");
 const THEORIES = new Set(["slender_body", "newtonian", "linear_supersonic",
-                          "piston"]);
+                          "piston", "slender_body_fins"]);
 let timer = null;
 
 function harmonic(spec) {

@@ -5,8 +5,9 @@
 // their own, so Euler and RANS results sit side by side.
 "use strict";
 
-const THEORIES = ["slender_body", "newtonian", "linear_supersonic", "piston"];
-const COLORS = ["#b3261e", "#8a5a00", "#6a3fa0", "#00796b"];
+const THEORIES = ["slender_body", "newtonian", "linear_supersonic", "piston",
+                  "slender_body_fins"];
+const COLORS = ["#b3261e", "#8a5a00", "#6a3fa0", "#00796b", "#5d4037"];
 const MODELS = ["EULER", "LAMINAR", "RANS_SA"];
 const MODEL_COLORS = { EULER: "#1f5fbf", LAMINAR: "#2e7d32", RANS_SA: "#c2185b" };
 let rows = [];

@@ -8,6 +8,7 @@
 #include "absl/strings/str_format.h"
 #include "solver/grid/elliptic_smoothing.h"
 #include "solver/grid/outer_boundary.h"
+#include "solver/grid/wake_block.h"
 #include "solver/status/status_macros.h"
 
 namespace dynderiv::grid {
@@ -201,7 +202,11 @@ absl::StatusOr<StructuredGrid> GenerateBodyOfRevolutionGrid(
     const geometry::BodyOfRevolution& body, const BodyGridOptions& options) {
   RETURN_IF_ERROR(CheckBodyGridOptions(options));
   ASSIGN_OR_RETURN(auto meridian, BuildMeridianMesh(body, options));
-  return RevolveMeridianMesh(meridian, options);
+  StructuredGrid grid = RevolveMeridianMesh(meridian, options);
+  if (options.wake_length > 0.0) {
+    RETURN_IF_ERROR(AddWakeBlock(meridian, options, grid));
+  }
+  return grid;
 }
 
 StructuredGrid RevolveMeridianMesh(const Mesh2d& meridian,

@@ -29,6 +29,10 @@ struct BodyGridOptions {
   double mach = 0.0;
   double gamma = 0.0;
   double reference_length = 1.0;
+  // > 0: the region behind the base to an outflow plane this far behind it
+  // (geometry units) as a wake block (grid/wake_block.h); 0: the grid ends
+  // at the base plane with supersonic outflow.
+  double wake_length = 0.0;
   // What a finned body's fins need of the meridian mesh (left empty for a
   // plain body): a station at each x of `stations_at_x`; from
   // `radial_from_x` to the base, straight radial lines ending on the outer

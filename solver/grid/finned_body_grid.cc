@@ -7,6 +7,7 @@
 #include "absl/strings/str_format.h"
 #include "solver/grid/block_interface.h"
 #include "solver/grid/block_split.h"
+#include "solver/grid/wake_block.h"
 #include "solver/grid/wall_cut.h"
 #include "solver/status/status_macros.h"
 
@@ -232,6 +233,9 @@ absl::StatusOr<StructuredGrid> GenerateFinnedBodyGrid(
     if (seam < 0) return absl::InternalError("the seam has no interface");
     ASSIGN_OR_RETURN(grid, CutWallIntoInterface(
                                grid, seam, {{i_le, 0, 0}, {i_te, 0, k_tip}}));
+  }
+  if (options.wake_length > 0.0) {
+    RETURN_IF_ERROR(AddWakeBlock(*meridian, options, grid));
   }
   return grid;
 }

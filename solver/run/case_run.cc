@@ -77,6 +77,7 @@ absl::StatusOr<CaseResult> RunSteadyCase(const spec::FlowSetup& setup,
   out.cancelled = solve.cancelled;
   out.coefficients = solve.result.coefficients;
   out.viscous_coefficients = solve.result.viscous_coefficients;
+  out.base_coefficients = solve.result.base_coefficients;
   out.y_plus = solve.result.y_plus;
   out.converged = solve.result.convergence.converged;
   AddSteadyWarnings(solve.result, out);

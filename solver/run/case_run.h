@@ -36,6 +36,8 @@ struct CaseResult {
   loads::Coefficients coefficients;
   // The friction part of a steady viscous case's `coefficients`.
   std::optional<loads::Coefficients> viscous_coefficients;
+  // Steady cases on a grid with a wake block: the base's part.
+  std::optional<loads::Coefficients> base_coefficients;
   // y⁺ of the first cell over the walls, viscous models: of the steady
   // solution (rotary: the +q one), or of the last physical step.
   std::optional<loads::WallYPlus> y_plus;

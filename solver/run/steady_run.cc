@@ -86,6 +86,11 @@ absl::StatusOr<SteadyResult> Solve(const spec::FlowSetup& setup,
         loads::IntegrateLoads(flow, setup.reference, setup.alpha, setup.beta,
                               loads::LoadPart::kViscous);
   }
+  if (setup.grid.base_block >= 0) {
+    result.base_coefficients =
+        loads::IntegrateLoads(flow.residual(setup.grid.base_block),
+                              setup.reference, setup.alpha, setup.beta);
+  }
   result.y_plus = loads::SummarizeWallYPlus(flow);
   result.fields = CellFields(flow, u);
   FillWallSamples(flow, &result);

@@ -19,6 +19,9 @@ struct SteadyResult {
   loads::Coefficients coefficients;
   // The friction part of `coefficients` (viscous models only).
   std::optional<loads::Coefficients> viscous_coefficients;
+  // The base's part of `coefficients` (grids with a wake block only); the
+  // forebody's is the rest.
+  std::optional<loads::Coefficients> base_coefficients;
   // y⁺ of the first cell over the walls (viscous models only).
   std::optional<loads::WallYPlus> y_plus;
   time::ConvergenceReport convergence;

@@ -52,6 +52,7 @@ using grid::StructuredGrid;
 struct Resolved {
   int axial = 0, circumferential = 0, normal = 0;
   double wall_spacing = 0.0, growth_limit = 0.0, outer_distance = 0.0;
+  double wake_length = 0.0;
   int smoothing = 0;
 };
 
@@ -75,6 +76,12 @@ absl::StatusOr<Resolved> ResolveGridSpec(const v1::GridSpec& g, bool section,
              Closed(0, 1000));
   CheckCount(violations, "grid.smoothing_iterations", g.smoothing_iterations(),
              0, kMaxSmoothing);
+  CheckRange(violations, "grid.wake_length", g.wake_length(), Closed(0, 1000));
+  if (section && g.wake_length() != 0.0) {
+    violations.Add("grid.wake_length", FieldValue(g.wake_length()),
+                   "applies only to bodies of revolution and finned bodies "
+                   "(a section's and a plate's grids hold their own wake)");
+  }
   if (!violations.empty()) return violations.ToStatus();
   Resolved r;
   r.axial = static_cast<int>(g.axial());
@@ -84,6 +91,7 @@ absl::StatusOr<Resolved> ResolveGridSpec(const v1::GridSpec& g, bool section,
   r.growth_limit = g.growth_limit();
   r.outer_distance = g.outer_distance();
   r.smoothing = static_cast<int>(g.smoothing_iterations());
+  r.wake_length = g.wake_length();
   const int64_t cells = int64_t{r.axial} * r.circumferential * r.normal;
   if (cells > limits.max_cells) {
     // Too large, not malformed: RESOURCE_EXHAUSTED, as the service reports
@@ -602,6 +610,12 @@ absl::StatusOr<CaseGrid> BuildCaseGrid(const v1::CaseSpec& spec,
     return path.is_relative() ? std::filesystem::path(files.case_dir) / path
                               : path;
   };
+  if (LoadsGrid(g) && g.wake_length() != 0.0) {
+    return InvalidField(
+        "grid.wake_length", FieldValue(g.wake_length()),
+        absl::StrCat("applies only to generated bodies; ", LoadedGridField(g),
+                     " holds its own blocks"));
+  }
   if (!g.plot3d_file().empty()) {
     return LoadPlot3dGrid(g, limits, from_case_dir(g.plot3d_file()),
                           "grid.plot3d_file");
@@ -670,6 +684,7 @@ absl::StatusOr<CaseGrid> BuildCaseGrid(const v1::CaseSpec& spec,
     o.mach = flow.mach;
     o.gamma = flow.gamma;
     o.reference_length = lref;
+    o.wake_length = r.wake_length * lref;
     std::string fins;
     if (geometry.fins.has_value()) {
       grid = grid::GenerateFinnedBodyGrid(*geometry.body, *geometry.fins, o);
@@ -682,15 +697,24 @@ absl::StatusOr<CaseGrid> BuildCaseGrid(const v1::CaseSpec& spec,
     }
     result.description = absl::StrFormat(
         "%s body of revolution%s, %s, %d x %d x %d cells (axial x "
-        "circumferential x normal)",
+        "circumferential x normal)%s",
         geometry.fins.has_value() ? geometry.body_family : geometry.family,
         fins,
         g.half_body() ? "half body (180 deg, symmetry planes)"
                       : "full body (360 deg, periodic seam)",
-        r.axial, r.circumferential, r.normal);
+        r.axial, r.circumferential, r.normal,
+        grid.ok() && r.wake_length > 0.0
+            ? absl::StrFormat(", and a wake block %g Lref long, %d x %d x %d",
+                              r.wake_length, grid->blocks.back().ni() - 1,
+                              grid->blocks.back().nj() - 1,
+                              grid->blocks.back().nk() - 1)
+            : "");
   }
   if (!grid.ok()) return grid.status();
   result.grid = std::move(*grid);
+  if (geometry.body != nullptr && r.wake_length > 0.0) {
+    result.base_block = int(result.grid.blocks.size()) - 1;
+  }
   RETURN_IF_ERROR(
       CheckVolumes(result.grid, "grid",
                    "the generated grid folds over (refine grid.axial "

@@ -38,6 +38,9 @@ struct CaseGrid {
   grid::StructuredGrid grid;
   // One line for people: "body of revolution, half body (180°), …".
   std::string description;
+  // The wake block (grid.wake_length), whose one wall is the base: its
+  // loads are the base's part; -1 without one.
+  int base_block = -1;
 };
 
 // Whether the case loads its grid from a file (grid.plot3d_file or

@@ -4,13 +4,16 @@
 // 1-million-cell one the same at 192 x 128 x 48 (1 179 648 cells).
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <filesystem>
+#include <string>
 
 #include "solver/geometry/analytic_bodies.h"
 #include "solver/grid/block_metrics.h"
 #include "solver/grid/block_split.h"
 #include "solver/grid/body_of_revolution_grid.h"
 #include "solver/grid/cgns_file.h"
+#include "solver/grid/finned_body_grid.h"
 #include "solver/grid/grid_quality.h"
 #include "solver/grid/plot3d.h"
 
@@ -53,6 +56,44 @@ BENCHMARK(BM_GenerateBodyGrid)
     ->Arg(48)
     ->Arg(96)
     ->Arg(192)
+    ->Unit(benchmark::kMillisecond);
+
+// The Basic Finner's three levels of docs/basic_finner_study.py (a half
+// body with four "+" fins; level 0, 1, 2: 30 720, 103 680, 349 920 cells).
+void BM_GenerateBasicFinnerGrid(benchmark::State& state) {
+  const auto body =
+      *geometry::MakeConeCylinder({.diameter = 1.0,
+                                   .nose_length_calibers = 2.84,
+                                   .total_length_calibers = 10.0});
+  const double scale = std::pow(1.5, double(state.range(0)));
+  grid::BodyGridOptions o;
+  o.axial = int(std::lround(48 * scale));
+  o.circumferential = int(std::lround(16 * scale));
+  o.normal = int(std::lround(40 * scale));
+  o.half_body = true;
+  o.wall_spacing = 0.004 / scale;
+  o.growth_limit = 1.2;
+  o.mach = 2.375;
+  o.gamma = 1.4;
+  const geometry::FinSet fins{
+      .count = 4, .chord = 1.0, .span = 1.0, .trailing_edge_x = 10.0};
+  int64_t cells = 0;
+  for (auto _ : state) {
+    auto g = grid::GenerateFinnedBodyGrid(*body, fins, o);
+    if (!g.ok()) {
+      state.SkipWithError(std::string(g.status().message()).c_str());
+      return;
+    }
+    cells = g->CellCount();
+    benchmark::DoNotOptimize(g);
+  }
+  state.counters["cells"] = double(cells);
+  state.SetItemsProcessed(state.iterations() * cells);
+}
+BENCHMARK(BM_GenerateBasicFinnerGrid)
+    ->Arg(0)
+    ->Arg(1)
+    ->Arg(2)
     ->Unit(benchmark::kMillisecond);
 
 void BM_GenerateSmoothedBodyGrid(benchmark::State& state) {

@@ -9,6 +9,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <optional>
 #include <string>
@@ -202,6 +204,58 @@ BENCHMARK(BM_DemoStepsOnASharedMachine)
     ->Args({2, 0})
     ->Args({1, 1})
     ->Args({2, 1})
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
+
+// Time to derivative of the Basic Finner at Mach 2.375 (issue 17): the
+// whole case, steady start included, on a grid level of
+// docs/basic_finner_study.py (0: 48 × 16 × 40, 30 720 cells; 1: 72 × 24 ×
+// 60, 103 680 cells), 32 steps per cycle, two or three cycles. Arguments:
+// grid, threads. Counters: the damping sum and Cmα of the run. CI's smoke
+// run takes grid 0 for four steps only (no derivative).
+void BM_BasicFinnerTimeToDerivative(benchmark::State& state) {
+  auto spec = spec::ReadCaseFile(
+      std::string(DYNDERIV_SOURCE_DIR) +
+      "/cases/basic_finner/basic_finner_m2.375_k0.1_pitch.json");
+  if (!spec.ok()) {
+    state.SkipWithError(std::string(spec.status().message()).c_str());
+    return;
+  }
+  const double scale = state.range(0) == 0 ? 1.0 : 1.5;
+  v1::GridSpec& g = *spec->mutable_grid();
+  g.set_axial(uint32_t(std::lround(48 * scale)));
+  g.set_circumferential(uint32_t(std::lround(16 * scale)));
+  g.set_normal(uint32_t(std::lround(40 * scale)));
+  g.set_wall_spacing(0.004 / scale);
+  g.set_growth_limit(1.2);
+  spec->mutable_numerics()->set_steps_per_cycle(32);
+  spec->mutable_identification()->set_max_cycles(3);
+  auto setup = test::ResolvedFlow(*spec);
+  auto plan = test::ResolvedPlan(*spec);
+  if (!setup.ok() || !plan.ok()) {
+    state.SkipWithError("case setup failed");
+    return;
+  }
+  setup->threads = static_cast<int>(state.range(1));
+  const bool smoke = std::getenv("DYNDERIV_BENCH_SMOKE") != nullptr;
+  if (smoke) plan->max_steps = 4;
+  for (auto _ : state) {
+    auto result = RunOrSkip(state, *setup, *plan);
+    if (!result) return;
+    state.counters["steps"] = double(result->history.size());
+    for (const auto& d : result->identification.derivatives) {
+      if (d.method != "integral") continue;
+      if (d.name == "Cm_q_plus_alphadot") state.counters["Cmq_Cmad"] = d.value;
+      if (d.name == "Cm_alpha") state.counters["Cm_alpha"] = d.value;
+    }
+  }
+  state.counters["cells"] = double(setup->grid.grid.CellCount());
+}
+BENCHMARK(BM_BasicFinnerTimeToDerivative)
+    ->ArgNames({"grid", "threads"})
+    ->Args({0, 2})
+    ->Args({1, 2})
     ->Unit(benchmark::kSecond)
     ->UseRealTime()
     ->Iterations(1);

@@ -40,12 +40,15 @@ inline uint64_t ResolvedFingerprint(const v1::CaseSpec& spec) {
 
 // Parses a case in the JSON mapping, resolves it and runs it without
 // observers: what `dynderiv run` does, for tests of whole cases.
+inline absl::StatusOr<run::CaseResult> RunCase(const v1::CaseSpec& spec) {
+  auto r = spec::ResolveCase(spec, spec::ResolveOptions());
+  if (!r.ok()) return r.status();
+  return run::RunCase(r->flow, r->plan, run::RunControls());
+}
 inline absl::StatusOr<run::CaseResult> RunCaseJson(const std::string& json) {
   auto spec = spec::ParseCaseJson(json, "test case");
   if (!spec.ok()) return spec.status();
-  auto r = spec::ResolveCase(*spec, spec::ResolveOptions());
-  if (!r.ok()) return r.status();
-  return run::RunCase(r->flow, r->plan, run::RunControls());
+  return RunCase(*spec);
 }
 
 }  // namespace dynderiv::test

@@ -60,3 +60,13 @@ target_link_libraries(blunt_cone_rans_start_test PRIVATE dynderiv_test_support
   GTest::gtest_main dynderiv_options)
 gtest_discover_tests(blunt_cone_rans_start_test PROPERTIES LABELS verification
   TIMEOUT 900)
+
+# The coarse version of docs/basic_finner_study.py: the Basic Finner
+# against the free-flight range on the study's coarsest grid.
+add_executable(basic_finner_test basic_finner_test.cc)
+target_link_libraries(basic_finner_test PRIVATE dynderiv_test_support
+  GTest::gtest_main dynderiv_options)
+target_compile_definitions(basic_finner_test PRIVATE
+  DYNDERIV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(basic_finner_test PROPERTIES LABELS verification
+  TIMEOUT 900)

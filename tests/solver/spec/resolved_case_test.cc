@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "solver/spec/case_file.h"
 #include "solver/status/field_violation.h"
@@ -435,6 +436,83 @@ TEST(ResolvedCaseTest, TargetYPlusSetsTheWallSpacing) {
               HasSubstr("grid.wall_spacing = 0.01: gives an estimated "
                         "first-cell y+ of 182"));
   EXPECT_THAT(refused.status().message(), HasSubstr("y+ <= 30"));
+}
+
+}  // namespace
+}  // namespace dynderiv::spec
+
+namespace dynderiv::spec {
+namespace {
+
+const char kFinner[] = R"({"name": "finner",
+    "geometry": {"finned_body": {
+      "cone_cylinder": {"diameter": 1, "nose_length_calibers": 2.84,
+                        "total_length_calibers": 10},
+      "fins": {"count": 4, "root_chord": 1, "span": 1}}},
+    "grid": {"axial": 48, "circumferential": 16, "normal": 40,
+             "half_body": true, "wall_spacing": 0.004, "growth_limit": 1.2},
+    "flow": {"mach": 2.375}, "reference": {"moment_center": {"x": 5.5}}})";
+
+TEST(FinnedBodyCaseTest, ResolvesWithItsFinsAndTheirEstimate) {
+  auto r = ResolveCase(Parse(kFinner), ResolveOptions());
+  ASSERT_TRUE(r.ok()) << r.status();
+  // One cut (the fin at 90°; those at 0 and 180° lie on the symmetry
+  // planes): two blocks.
+  EXPECT_EQ(r->flow.grid.grid.blocks.size(), 2u);
+  EXPECT_THAT(r->flow.grid.description, HasSubstr("with 4 + fins"));
+  ASSERT_EQ(r->estimates.size(), 1u);
+  EXPECT_EQ(r->estimates[0].theory, "slender_body_fins");
+}
+
+TEST(FinnedBodyCaseTest, BadFinsAreNamedTogether) {
+  v1::CaseSpec spec = Parse(kFinner);
+  v1::Fins& fins =
+      *spec.mutable_geometry()->mutable_finned_body()->mutable_fins();
+  fins.set_count(5);
+  fins.set_span(0);
+  fins.set_trailing_edge_x(10.5);
+  fins.set_leading_edge_sweep_deg(30);
+  fins.set_tip_chord(0.5);
+  fins.set_thickness(0.08);
+  auto r = ResolveCase(spec, NoGrid());
+  ASSERT_FALSE(r.ok());
+  std::set<std::string> paths;
+  for (const auto& x : FieldViolationsOf(r.status())) paths.insert(x.path);
+  const std::string f = "geometry.finned_body.fins.";
+  EXPECT_EQ(paths, (std::set<std::string>{f + "count", f + "span",
+                                          f + "trailing_edge_x",
+                                          f + "leading_edge_sweep_deg",
+                                          f + "tip_chord", f + "thickness"}));
+  EXPECT_THAT(r.status().message(), HasSubstr("must be 3, 4, 6 or 8"));
+  EXPECT_THAT(r.status().message(), HasSubstr("behind the base"));
+  // The leading edge ahead of the nose.
+  spec = Parse(kFinner);
+  spec.mutable_geometry()
+      ->mutable_finned_body()
+      ->mutable_fins()
+      ->set_root_chord(12);
+  EXPECT_THAT(ResolveCase(spec, NoGrid()).status().message(),
+              HasSubstr("ahead of the nose"));
+  // A finned body without its body.
+  spec = Parse(kFinner);
+  spec.mutable_geometry()->mutable_finned_body()->clear_body();
+  EXPECT_THAT(ResolveCase(spec, NoGrid()).status().message(),
+              HasSubstr("geometry.finned_body"));
+}
+
+TEST(FinnedBodyCaseTest, GridRefusalsNameTheirFields) {
+  v1::CaseSpec spec = Parse(kFinner);
+  spec.mutable_grid()->set_circumferential(18);
+  EXPECT_THAT(ResolveCase(spec, ResolveOptions()).status().message(),
+              HasSubstr("grid.circumferential = 18"));
+  spec = Parse(kFinner);
+  // The root on the cone.
+  spec.mutable_geometry()
+      ->mutable_finned_body()
+      ->mutable_fins()
+      ->set_root_chord(8);
+  EXPECT_THAT(ResolveCase(spec, ResolveOptions()).status().message(),
+              HasSubstr("cylindrical part"));
 }
 
 }  // namespace

@@ -1,0 +1,131 @@
+#!/usr/bin/env python3
+"""The Army-Navy Basic Finner against the free-flight range (issue 17):
+Euler forced pitch, 1 deg about the CG at 5.5 calibers, on three grid
+levels at the range's Mach numbers 2.375 and 3.147 (observed order,
+Richardson value and fine-grid GCI of Celik et al., J. Fluids Eng. 130,
+078001, 2008), the damping at k = 0.05 beside k = 0.1 on the medium grid
+(it must not depend on the frequency), and a Mach sweep from 1.5 to 4.5
+on the coarse grid beside the range points and the slender-body/
+linear-theory estimate. Writes docs/basic_finner_study.json;
+docs/validation.md quotes the figures.
+
+    python3 docs/basic_finner_study.py build/ci/client/dynderiv [threads] [levels] [sweep]
+
+The cases are cases/basic_finner/*.json with these grids: each level
+multiplies the cells by 1.5 in every direction (a half body with "+" fins:
+16, 24 and 36 cells around, multiples of the 4 a "+" set needs) and
+divides the wall spacing by 1.5. 32 steps per cycle, two to three cycles;
+the derivatives are the last cycle's first Fourier coefficients (the
+periodic state's). The range's damping sum is per q d/(2V) as transcribed
+(../shared/reference/basic_finner_range.csv): dynderiv's, per q Lref/V with
+Lref = d, is compared at half the range value.
+"""
+import csv
+import json
+import math
+import pathlib
+import sys
+import time
+
+from grid_convergence import celik, run_level
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+CLI = sys.argv[1]
+THREADS = sys.argv[2] if len(sys.argv) > 2 else "0"
+LEVELS = int(sys.argv[3]) if len(sys.argv) > 3 else 3
+SWEEP = len(sys.argv) <= 4 or sys.argv[4] != "nosweep"
+WORK = ROOT / "build" / "basic_finner"
+RATIO = 1.5
+NAMES = ("CN_alpha", "Cm_alpha", "Cm_q_plus_alphadot", "CN_q_plus_alphadot")
+STEPS = 32
+
+
+def range_data():
+    path = ROOT.parent / "shared" / "reference" / "basic_finner_range.csv"
+    rows = csv.DictReader(l for l in open(path) if not l.startswith("#"))
+    return {float(r["mach"]): {
+        "CN_alpha": float(r["CN_alpha"]), "Cm_alpha": float(r["Cm_alpha"]),
+        # per q d/(2V) in the file; per q d/V here.
+        "Cm_q_plus_alphadot": float(r["Cmq_plus_Cmadot"]) / 2.0,
+        "pe_pct": float(r["pe_pct"])} for r in rows}
+
+
+def last_cycle(history_csv, amplitude_deg, k):
+    rows = list(csv.DictReader(
+        line for line in open(history_csv) if not line.startswith("#")))
+    last = rows[-STEPS:]
+    t = [float(r["t"]) for r in last]
+    omega = 2 * math.pi / (STEPS * (t[1] - t[0]))
+    a = math.radians(amplitude_deg)
+    out = {}
+    for load in ("Cm", "CN"):
+        c = [float(r[load]) for r in last]
+        sin = sum(v * math.sin(omega * x) for v, x in zip(c, t))
+        cos = sum(v * math.cos(omega * x) for v, x in zip(c, t))
+        out[f"{load}_alpha"] = 2 * sin / STEPS / a
+        out[f"{load}_q_plus_alphadot"] = 2 * cos / STEPS / (a * k)
+    return out
+
+
+def run(mach, k, level):
+    scale = RATIO ** level
+    case = json.loads((ROOT / "cases" / "basic_finner" /
+                       "basic_finner_m2.375_k0.1_pitch.json").read_text())
+    case["name"] = f"Basic Finner, M {mach:g}, k {k:g}, grid level {level}"
+    case["flow"]["mach"] = mach
+    case["motion"]["pitch"]["reduced_frequency"] = k
+    case["grid"] = {"axial": round(48 * scale),
+                    "circumferential": round(16 * scale),
+                    "normal": round(40 * scale), "half_body": True,
+                    "wall_spacing": 0.004 / scale, "growth_limit": 1.2}
+    case["numerics"] = {"steps_per_cycle": STEPS}
+    case["identification"] = {"min_cycles": 2, "max_cycles": 3,
+                              "convergence_tolerance": 0.005}
+    tag = f"m{mach:g}_k{k:g}"
+    r, out, wall = run_level(CLI, THREADS, WORK / tag, level, case)
+    estimate = {d["name"]: d["value"] for e in r["estimates"]
+                for d in e["derivatives"]}
+    return {"mach": mach, "k": k, "level": level, "cells": r["cells"],
+            "grid": case["grid"], "steps": r["steps"],
+            "unconverged_solves": r["unconverged_solves"],
+            "quality": r["quality"], "wall_s": round(wall, 1),
+            "derivatives": last_cycle(out / "history.csv", 1.0, k),
+            "estimate": {n: estimate[n] for n in NAMES if n in estimate}}
+
+
+def main():
+    measured = range_data()
+    result = {"date": time.strftime("%Y-%m-%d"),
+              "machine": "the project machine (2 cores, shared)",
+              "threads": THREADS, "ratio": RATIO, "range": measured,
+              "studies": []}
+    for mach in (2.375, 3.147):
+        levels = [run(mach, 0.1, n) for n in range(LEVELS)]
+        study = {"mach": mach, "k": 0.1, "levels": levels}
+        if LEVELS >= 3:
+            for name in NAMES:
+                f, m, c = (lv["derivatives"][name] for lv in levels[-1:-4:-1])
+                study[f"{name}_celik"] = celik(f, m, c, RATIO)
+        fine = levels[-1]["derivatives"]
+        study["fine_vs_range_pct"] = {
+            n: 100 * (fine[n] / measured[mach][n] - 1)
+            for n in ("CN_alpha", "Cm_alpha", "Cm_q_plus_alphadot")}
+        result["studies"].append(study)
+        write(result)
+    medium = min(1, LEVELS - 1)
+    result["k_independence"] = [run(m, 0.05, medium) for m in (2.375, 3.147)]
+    write(result)
+    if SWEEP:
+        result["mach_sweep"] = [run(m, 0.05, 0) for m in
+                                (1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5)]
+        write(result)
+    print(json.dumps(result, indent=2))
+
+
+def write(result):
+    (ROOT / "docs" / "basic_finner_study.json").write_text(
+        json.dumps(result, indent=2) + "\n")
+
+
+if __name__ == "__main__":
+    main()
