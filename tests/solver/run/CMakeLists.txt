@@ -70,3 +70,10 @@ target_compile_definitions(basic_finner_test PRIVATE
   DYNDERIV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(basic_finner_test PROPERTIES LABELS verification
   TIMEOUT 900)
+
+# The wake block in Euler flow against the forebody-only grid.
+add_executable(wake_flow_test wake_flow_test.cc)
+target_link_libraries(wake_flow_test PRIVATE dynderiv_test_support
+  GTest::gtest_main dynderiv_options)
+gtest_discover_tests(wake_flow_test PROPERTIES LABELS verification
+  TIMEOUT 900)
