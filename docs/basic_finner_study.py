@@ -3,13 +3,18 @@
 Euler forced pitch, 1 deg about the CG at 5.5 calibers, on three grid
 levels at the range's Mach numbers 2.375 and 3.147 (observed order,
 Richardson value and fine-grid GCI of Celik et al., J. Fluids Eng. 130,
-078001, 2008), the damping at k = 0.05 beside k = 0.1 on the medium grid
+078001, 2008), the damping at k = 0.05 beside k = 0.1 on the coarse grid
 (it must not depend on the frequency), and a Mach sweep from 1.5 to 4.5
 on the coarse grid beside the range points and the slender-body/
 linear-theory estimate. Writes docs/basic_finner_study.json;
 docs/validation.md quotes the figures.
 
-    python3 docs/basic_finner_study.py build/ci/client/dynderiv [threads] [levels] [sweep]
+    python3 docs/basic_finner_study.py build/ci/client/dynderiv [threads] [levels] [levels_m3] [reuse]
+
+`levels` grid levels at Mach 2.375 (default 3), `levels_m3` at Mach 3.147
+(default the same); with `reuse`, levels whose output is already under
+build/basic_finner/ are read back rather than run again (their wall time
+from the files' times).
 
 The cases are cases/basic_finner/*.json with these grids: each level
 multiplies the cells by 1.5 in every direction (a half body with "+" fins:
@@ -33,7 +38,8 @@ ROOT = pathlib.Path(__file__).resolve().parent.parent
 CLI = sys.argv[1]
 THREADS = sys.argv[2] if len(sys.argv) > 2 else "0"
 LEVELS = int(sys.argv[3]) if len(sys.argv) > 3 else 3
-SWEEP = len(sys.argv) <= 4 or sys.argv[4] != "nosweep"
+LEVELS_M3 = int(sys.argv[4]) if len(sys.argv) > 4 else LEVELS
+REUSE = len(sys.argv) > 5 and sys.argv[5] == "reuse"
 WORK = ROOT / "build" / "basic_finner"
 RATIO = 1.5
 NAMES = ("CN_alpha", "Cm_alpha", "Cm_q_plus_alphadot", "CN_q_plus_alphadot")
@@ -82,7 +88,13 @@ def run(mach, k, level):
     case["identification"] = {"min_cycles": 2, "max_cycles": 3,
                               "convergence_tolerance": 0.005}
     tag = f"m{mach:g}_k{k:g}"
-    r, out, wall = run_level(CLI, THREADS, WORK / tag, level, case)
+    out = WORK / tag / f"level{level}"
+    if REUSE and (out / "result.json").exists():
+        r = json.loads((out / "result.json").read_text())
+        wall = ((out / "result.json").stat().st_mtime -
+                (WORK / tag / f"level{level}.json").stat().st_mtime)
+    else:
+        r, out, wall = run_level(CLI, THREADS, WORK / tag, level, case)
     estimate = {d["name"]: d["value"] for e in r["estimates"]
                 for d in e["derivatives"]}
     return {"mach": mach, "k": k, "level": level, "cells": r["cells"],
@@ -99,10 +111,10 @@ def main():
               "machine": "the project machine (2 cores, shared)",
               "threads": THREADS, "ratio": RATIO, "range": measured,
               "studies": []}
-    for mach in (2.375, 3.147):
-        levels = [run(mach, 0.1, n) for n in range(LEVELS)]
+    for mach, count in ((2.375, LEVELS), (3.147, LEVELS_M3)):
+        levels = [run(mach, 0.1, n) for n in range(count)]
         study = {"mach": mach, "k": 0.1, "levels": levels}
-        if LEVELS >= 3:
+        if count >= 3:
             for name in NAMES:
                 f, m, c = (lv["derivatives"][name] for lv in levels[-1:-4:-1])
                 study[f"{name}_celik"] = celik(f, m, c, RATIO)
@@ -112,13 +124,12 @@ def main():
             for n in ("CN_alpha", "Cm_alpha", "Cm_q_plus_alphadot")}
         result["studies"].append(study)
         write(result)
-    medium = min(1, LEVELS - 1)
-    result["k_independence"] = [run(m, 0.05, medium) for m in (2.375, 3.147)]
+    # Beside the k = 0.1 runs of the same (coarse) grid.
+    result["k_independence"] = [run(m, 0.05, 0) for m in (2.375, 3.147)]
     write(result)
-    if SWEEP:
-        result["mach_sweep"] = [run(m, 0.05, 0) for m in
-                                (1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5)]
-        write(result)
+    result["mach_sweep"] = [run(m, 0.05, 0) for m in
+                            (1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5)]
+    write(result)
     print(json.dumps(result, indent=2))
 
 
