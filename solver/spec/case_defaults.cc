@@ -230,6 +230,9 @@ const std::vector<FieldDefault>& CaseDefaults() {
       {kCheckpointInterval, S::kHarmonic, 1, "", "× numerics.steps_per_cycle"},
       {kCheckpointInterval, S::kFree, 100, "", ""},
       {"identification.normalization", S::kAlways, v1::L_OVER_V, "", ""},
+      // A finned body's fins (the oneof member only where it is set): left
+      // out and PLUS are the same fins, and so the same case.
+      {"geometry.finned_body.fins.roll", S::kAlways, v1::Fins::PLUS, "", ""},
       {"identification.convergence_tolerance", S::kAlways, 0.005, "", ""},
       {"identification.min_cycles", S::kAlways, 2, "", ""},
       {kMaxCycles, S::kAlways, 8, "", "at least identification.min_cycles"},

@@ -464,6 +464,16 @@ TEST(FinnedBodyCaseTest, ResolvesWithItsFinsAndTheirEstimate) {
   EXPECT_EQ(r->estimates[0].theory, "slender_body_fins");
 }
 
+TEST(FinnedBodyCaseTest, ALeftOutRollIsPlus) {
+  v1::CaseSpec plus = Parse(kFinner);
+  plus.mutable_geometry()->mutable_finned_body()->mutable_fins()->set_roll(
+      v1::Fins::PLUS);
+  auto left_out = ResolveCase(Parse(kFinner), NoGrid());
+  auto given = ResolveCase(plus, NoGrid());
+  ASSERT_TRUE(left_out.ok() && given.ok());
+  EXPECT_EQ(left_out->fingerprint, given->fingerprint);
+}
+
 TEST(FinnedBodyCaseTest, BadFinsAreNamedTogether) {
   v1::CaseSpec spec = Parse(kFinner);
   v1::Fins& fins =
