@@ -44,6 +44,8 @@ const char* ScopeName(spec::DefaultScope scope) {
       return "inner solver newton_krylov";
     case spec::DefaultScope::kRansNewtonKrylov:
       return "newton_krylov with RANS_SA";
+    case spec::DefaultScope::kFinnedBody:
+      return "finned bodies";
   }
   return "";
 }

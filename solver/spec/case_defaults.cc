@@ -65,6 +65,10 @@ bool Applies(DefaultScope scope, const v1::CaseSpec& s) {
     case S::kRansNewtonKrylov:
       return s.numerics().inner_solver() == "newton_krylov" &&
              s.flow().model() == v1::FlowSpec::RANS_SA;
+    case S::kFinnedBody:
+      // Not kAlways: the path would create an empty geometry message on a
+      // loaded grid's case.
+      return s.geometry().has_finned_body();
   }
   return false;
 }
@@ -230,9 +234,9 @@ const std::vector<FieldDefault>& CaseDefaults() {
       {kCheckpointInterval, S::kHarmonic, 1, "", "× numerics.steps_per_cycle"},
       {kCheckpointInterval, S::kFree, 100, "", ""},
       {"identification.normalization", S::kAlways, v1::L_OVER_V, "", ""},
-      // A finned body's fins (the oneof member only where it is set): left
-      // out and PLUS are the same fins, and so the same case.
-      {"geometry.finned_body.fins.roll", S::kAlways, v1::Fins::PLUS, "", ""},
+      // Left out and PLUS are the same fins, and so the same case.
+      {"geometry.finned_body.fins.roll", S::kFinnedBody, v1::Fins::PLUS, "",
+       ""},
       {"identification.convergence_tolerance", S::kAlways, 0.005, "", ""},
       {"identification.min_cycles", S::kAlways, 2, "", ""},
       {kMaxCycles, S::kAlways, 8, "", "at least identification.min_cycles"},

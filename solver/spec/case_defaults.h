@@ -27,6 +27,7 @@ enum class DefaultScope {
   kLuSgs,             // numerics.inner_solver "lu_sgs"
   kNewtonKrylov,      // numerics.inner_solver "newton_krylov"
   kRansNewtonKrylov,  // newton_krylov with flow.model RANS_SA
+  kFinnedBody,        // geometry.finned_body is set
 };
 
 // One row of the defaults table: the value a field takes when the spec
