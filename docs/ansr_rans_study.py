@@ -21,14 +21,12 @@ multiplies the cells by 1.5 in every direction and divides the wall spacing
 by 1.5 (first-cell y+ about 1.5, 1 and 0.67); the growth ratio follows from
 the count and the spacing (1.39, 1.25, 1.16), so the family is geometric.
 """
-import csv
 import json
-import math
 import pathlib
 import sys
 import time
 
-from grid_convergence import celik, run_level
+from grid_convergence import celik, last_cycle, run_level
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 CLI = sys.argv[1]
@@ -43,29 +41,6 @@ NAMES = ("Cm_alpha", "Cm_q_plus_alphadot", "CN_alpha", "CN_q_plus_alphadot")
 EULER = {"Cm_alpha": {"fine": 2.60131, "richardson": 2.6367},
          "Cm_q_plus_alphadot": {"fine": -10.9100, "richardson": None},
          "CN_alpha": {"fine": 3.13424, "richardson": 3.1045}}
-
-
-def last_cycle(history_csv, steps_per_cycle, amplitude_deg, k):
-    """The derivatives of the last cycle alone, from its first Fourier
-    coefficients (the rectangle rule is exact for them on a whole cycle of
-    equal steps): the periodic state's values. The CLI's identification
-    window also holds the first cycle, whose damping is 0.3 % (Cm) and
-    0.9 % (CN) off the later ones; its standard error covers that, but it
-    is not the grid's error."""
-    rows = list(csv.DictReader(
-        line for line in open(history_csv) if not line.startswith("#")))
-    last = rows[-steps_per_cycle:]
-    t = [float(r["t"]) for r in last]
-    omega = 2 * math.pi / (steps_per_cycle * (t[1] - t[0]))
-    a = math.radians(amplitude_deg)
-    out = {}
-    for load in ("Cm", "CN"):
-        c = [float(r[load]) for r in last]
-        sin = sum(v * math.sin(omega * x) for v, x in zip(c, t))
-        cos = sum(v * math.cos(omega * x) for v, x in zip(c, t))
-        out[f"{load}_alpha"] = 2 * sin / steps_per_cycle / a
-        out[f"{load}_q_plus_alphadot"] = 2 * cos / steps_per_cycle / (a * k)
-    return out
 
 
 def previous_wall(level, out):

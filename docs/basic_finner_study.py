@@ -27,12 +27,11 @@ Lref = d, is compared at half the range value.
 """
 import csv
 import json
-import math
 import pathlib
 import sys
 import time
 
-from grid_convergence import celik, run_level
+from grid_convergence import celik, last_cycle, run_level
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 CLI = sys.argv[1]
@@ -54,23 +53,6 @@ def range_data():
         # per q d/(2V) in the file; per q d/V here.
         "Cm_q_plus_alphadot": float(r["Cmq_plus_Cmadot"]) / 2.0,
         "pe_pct": float(r["pe_pct"])} for r in rows}
-
-
-def last_cycle(history_csv, amplitude_deg, k):
-    rows = list(csv.DictReader(
-        line for line in open(history_csv) if not line.startswith("#")))
-    last = rows[-STEPS:]
-    t = [float(r["t"]) for r in last]
-    omega = 2 * math.pi / (STEPS * (t[1] - t[0]))
-    a = math.radians(amplitude_deg)
-    out = {}
-    for load in ("Cm", "CN"):
-        c = [float(r[load]) for r in last]
-        sin = sum(v * math.sin(omega * x) for v, x in zip(c, t))
-        cos = sum(v * math.cos(omega * x) for v, x in zip(c, t))
-        out[f"{load}_alpha"] = 2 * sin / STEPS / a
-        out[f"{load}_q_plus_alphadot"] = 2 * cos / STEPS / (a * k)
-    return out
 
 
 def run(mach, k, level):
@@ -101,7 +83,7 @@ def run(mach, k, level):
             "grid": case["grid"], "steps": r["steps"],
             "unconverged_solves": r["unconverged_solves"],
             "quality": r["quality"], "wall_s": round(wall, 1),
-            "derivatives": last_cycle(out / "history.csv", 1.0, k),
+            "derivatives": last_cycle(out / "history.csv", STEPS, 1.0, k),
             "estimate": {n: estimate[n] for n in NAMES if n in estimate}}
 
 

@@ -97,6 +97,22 @@ absl::Status CheckNoseCylinder(double diameter, double nose_calibers,
   return absl::OkStatus();
 }
 
+// The pointed nose's segment, then the cylinder to total_length (none when
+// the nose is the whole body).
+std::unique_ptr<BodyOfRevolution> OnCylinder(MeridianSegment nose,
+                                             double radius, double nose_length,
+                                             double total_length,
+                                             double flank_angle) {
+  std::vector<MeridianSegment> segments = {nose};
+  if (total_length > nose_length) {
+    segments.push_back(
+        MeridianSegment::Line(nose_length, radius, total_length, radius));
+  }
+  return std::make_unique<SegmentedBody>(
+      std::move(segments),
+      SegmentedBody::Shape{.nose_radius = 0.0, .flank_angle = flank_angle});
+}
+
 }  // namespace
 
 absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeOgiveCylinder(
@@ -112,16 +128,9 @@ absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeOgiveCylinder(
       (radius * radius + nose_length * nose_length) / (2.0 * radius);
   const double rc = radius - rho;
   const double phi_tip = std::atan2(-rc, -nose_length);
-  std::vector<MeridianSegment> segments = {
-      MeridianSegment::Arc(nose_length, rc, rho, phi_tip, kPi / 2.0)};
-  if (total_length > nose_length) {
-    segments.push_back(
-        MeridianSegment::Line(nose_length, radius, total_length, radius));
-  }
-  return std::make_unique<SegmentedBody>(
-      std::move(segments),
-      SegmentedBody::Shape{.nose_radius = 0.0,
-                           .flank_angle = phi_tip - kPi / 2.0});
+  return OnCylinder(
+      MeridianSegment::Arc(nose_length, rc, rho, phi_tip, kPi / 2.0), radius,
+      nose_length, total_length, phi_tip - kPi / 2.0);
 }
 
 absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeConeCylinder(
@@ -132,16 +141,9 @@ absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeConeCylinder(
   const double radius = params.diameter / 2.0;
   const double nose_length = params.nose_length_calibers * params.diameter;
   const double total_length = params.total_length_calibers * params.diameter;
-  std::vector<MeridianSegment> segments = {
-      MeridianSegment::Line(0.0, 0.0, nose_length, radius)};
-  if (total_length > nose_length) {
-    segments.push_back(
-        MeridianSegment::Line(nose_length, radius, total_length, radius));
-  }
-  return std::make_unique<SegmentedBody>(
-      std::move(segments),
-      SegmentedBody::Shape{.nose_radius = 0.0,
-                           .flank_angle = std::atan2(radius, nose_length)});
+  return OnCylinder(MeridianSegment::Line(0.0, 0.0, nose_length, radius),
+                    radius, nose_length, total_length,
+                    std::atan2(radius, nose_length));
 }
 
 absl::StatusOr<std::unique_ptr<BodyOfRevolution>> MakeSphereConeThrough(

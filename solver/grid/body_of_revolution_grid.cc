@@ -32,18 +32,6 @@ Eigen::Vector2d Blend(const Eigen::Vector2d& a, const Eigen::Vector2d& b,
   return ((1.0 - w) * a + w * b).normalized();
 }
 
-// The arc length at which a curve that runs forward in x reaches x (its
-// end when it does not).
-double ArcAtX(const geometry::BodyOfRevolution& curve, double x) {
-  double lo = 0.0, hi = curve.ArcLength();
-  if (curve.AtArc(hi).x <= x) return hi;
-  for (int it = 0; it < 200 && hi - lo > 1e-15 * curve.ArcLength(); ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (curve.AtArc(mid).x < x ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
-}
-
 // The stations' arc fractions: StationFraction, remapped piecewise
 // linearly so that the station nearest each required fraction lands on it
 // (the remap moves a station by less than half a spacing, so the spacings
@@ -87,6 +75,16 @@ absl::StatusOr<std::vector<double>> Stations(int axial,
 }
 
 }  // namespace
+
+double ArcAtX(const geometry::BodyOfRevolution& curve, double x) {
+  double lo = 0.0, hi = curve.ArcLength();
+  if (curve.AtArc(hi).x <= x) return hi;
+  for (int it = 0; it < 200 && hi - lo > 1e-15 * curve.ArcLength(); ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (curve.AtArc(mid).x < x ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
 
 absl::StatusOr<Mesh2d> BuildMeridianMesh(const geometry::BodyOfRevolution& body,
                                          const BodyGridOptions& options) {

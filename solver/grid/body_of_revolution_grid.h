@@ -72,6 +72,10 @@ absl::StatusOr<Mesh2d> BuildMeridianMesh(const geometry::BodyOfRevolution& body,
 absl::StatusOr<StructuredGrid> GenerateBodyOfRevolutionGrid(
     const geometry::BodyOfRevolution& body, const BodyGridOptions& options);
 
+// The arc length at which a curve that runs forward in x (a body's or an
+// outer boundary's meridian) reaches station x; its end when it does not.
+double ArcAtX(const geometry::BodyOfRevolution& curve, double x);
+
 // INVALID_ARGUMENT when a count, spacing, growth limit or gamma was left
 // out (the generators' first check).
 absl::Status CheckBodyGridOptions(const BodyGridOptions& options);

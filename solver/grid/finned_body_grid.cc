@@ -20,15 +20,9 @@ absl::Status Refuse(const std::string& message) {
   return absl::InvalidArgumentError(message);
 }
 
-// The radius of the body at axial station x (its meridian runs forward in
-// x along the arc).
+// The radius of the body at axial station x.
 double RadiusAt(const geometry::BodyOfRevolution& body, double x) {
-  double lo = 0.0, hi = body.ArcLength();
-  for (int it = 0; it < 200; ++it) {
-    const double mid = 0.5 * (lo + hi);
-    (body.AtArc(mid).x < x ? lo : hi) = mid;
-  }
-  return body.AtArc(0.5 * (lo + hi)).r;
+  return body.AtArc(ArcAtX(body, x)).r;
 }
 
 absl::Status CheckFins(const geometry::BodyOfRevolution& body,

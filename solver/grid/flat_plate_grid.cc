@@ -9,16 +9,6 @@
 #include "solver/status/status_macros.h"
 
 namespace dynderiv::grid {
-namespace {
-
-// The fewest cells growing from h at ratio q that reach `length`.
-int CellsToReach(double length, double h, double q) {
-  return static_cast<int>(
-      std::ceil(std::log1p(length * (q - 1.0) / h) / std::log(q)));
-}
-
-}  // namespace
-
 int FlatPlateUpstreamCells(const FlatPlateGridOptions& o) {
   return std::max(2, CellsToReach(o.upstream_length, o.leading_edge_spacing,
                                   o.growth_limit));

@@ -9,16 +9,6 @@
 #include "solver/status/status_macros.h"
 
 namespace dynderiv::grid {
-namespace {
-
-// The fewest cells growing from h at ratio q that reach `length`.
-int CellsToReach(double length, double h, double q) {
-  return std::max(2, static_cast<int>(std::ceil(
-                         std::log1p(length * (q - 1.0) / h) / std::log(q))));
-}
-
-}  // namespace
-
 absl::Status AddWakeBlock(const Mesh2d& meridian,
                           const BodyGridOptions& options,
                           StructuredGrid& grid) {
@@ -32,12 +22,12 @@ absl::Status AddWakeBlock(const Mesh2d& meridian,
   const double radius = shoulder.y(), q = options.growth_limit;
   // Across the base: from the shoulder's wall spacing to the axis.
   const double h_r = (meridian.at(base, 1) - shoulder).norm();
-  const int across = CellsToReach(radius, h_r, q);
+  const int across = std::max(2, CellsToReach(radius, h_r, q));
   ASSIGN_OR_RETURN(auto from_shoulder,
                    GeometricDistribution(radius, {across, h_r, q}));
   // Aft: from the body's last axial spacing at the shoulder.
   const double h_x = (shoulder - meridian.at(base - 1, 0)).norm();
-  const int aft = CellsToReach(options.wake_length, h_x, q);
+  const int aft = std::max(2, CellsToReach(options.wake_length, h_x, q));
   ASSIGN_OR_RETURN(auto behind,
                    GeometricDistribution(options.wake_length, {aft, h_x, q}));
 

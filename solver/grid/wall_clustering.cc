@@ -16,6 +16,11 @@ double Covered(double h, double q, int n) {
 
 }  // namespace
 
+int CellsToReach(double length, double first_spacing, double growth) {
+  return static_cast<int>(std::ceil(
+      std::log1p(length * (growth - 1.0) / first_spacing) / std::log(growth)));
+}
+
 absl::StatusOr<std::vector<double>> GeometricDistribution(
     double length, const WallClustering& c) {
   const int n = c.cells;
@@ -28,9 +33,7 @@ absl::StatusOr<std::vector<double>> GeometricDistribution(
         h, n, length, length / n));
   }
   if (Covered(h, c.growth_limit, n) < length) {
-    const int needed = static_cast<int>(
-        std::ceil(std::log1p(length * (c.growth_limit - 1.0) / h) /
-                  std::log(c.growth_limit)));
+    const int needed = CellsToReach(length, h, c.growth_limit);
     return absl::InvalidArgumentError(absl::StrFormat(
         "grid.normal = %d cells cannot span the wall-normal line of length %g "
         "from a first spacing of %g with growth <= grid.growth_limit = %g "

@@ -24,6 +24,10 @@ struct WallClustering {
 absl::StatusOr<std::vector<double>> GeometricDistribution(
     double length, const WallClustering& clustering);
 
+// The fewest cells growing from `first_spacing` at ratio `growth` (> 1)
+// that reach `length`.
+int CellsToReach(double length, double first_spacing, double growth);
+
 }  // namespace dynderiv::grid
 
 #endif  // DYNDERIV_SOLVER_GRID_WALL_CLUSTERING_H_

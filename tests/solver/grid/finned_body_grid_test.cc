@@ -7,13 +7,13 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 
 #include "solver/geometry/analytic_bodies.h"
 #include "solver/grid/block_interface.h"
 #include "solver/grid/grid_quality.h"
+#include "tests/solver/grid/patch_area.h"
 
 namespace dynderiv::grid {
 namespace {
@@ -83,7 +83,7 @@ TEST_P(FinnedBodyGridTest, FinsAreExactWallsOnMatchedCuts) {
     ++fin_walls;
     const StructuredBlock& b = grid->blocks[p.block];
     const NodeBox box = PatchBox(b, p);
-    double area = 0.0, x_lo = 1e300, x_hi = -1e300, r_lo = 1e300, r_hi = -1e300;
+    double x_lo = 1e300, x_hi = -1e300, r_lo = 1e300, r_hi = -1e300;
     for (int k = box.lo[2]; k <= box.hi[2]; ++k) {
       for (int i = box.lo[0]; i <= box.hi[0]; ++i) {
         const Eigen::Vector3d q = b.Point(i, box.lo[1], k);
@@ -100,15 +100,9 @@ TEST_P(FinnedBodyGridTest, FinsAreExactWallsOnMatchedCuts) {
               off, std::abs(std::remainder(phi - a, 2 * std::numbers::pi)));
         }
         EXPECT_LT(off * r, 1e-12) << "node " << i << ", " << k;
-        if (i < box.hi[0] && k < box.hi[2]) {
-          const Eigen::Vector3d a = b.Point(i + 1, box.lo[1], k + 1) - q;
-          const Eigen::Vector3d d =
-              b.Point(i, box.lo[1], k + 1) - b.Point(i + 1, box.lo[1], k);
-          area += 0.5 * a.cross(d).norm();
-        }
       }
     }
-    EXPECT_NEAR(area, 1.0, 1e-10);
+    EXPECT_NEAR(testing::PatchArea(*grid, p), 1.0, 1e-10);
     EXPECT_NEAR(x_lo, 9.0, 1e-12);
     EXPECT_NEAR(x_hi, 10.0, 1e-12);
     EXPECT_NEAR(r_lo, 0.5, 1e-12);

@@ -6,7 +6,6 @@
 
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
 
@@ -14,6 +13,7 @@
 #include "solver/grid/block_interface.h"
 #include "solver/grid/finned_body_grid.h"
 #include "solver/grid/grid_quality.h"
+#include "tests/solver/grid/patch_area.h"
 
 namespace dynderiv::grid {
 namespace {
@@ -30,32 +30,6 @@ BodyGridOptions Options(bool half) {
   o.gamma = 1.4;
   o.wake_length = 3.0;
   return o;
-}
-
-// The area of a patch's faces.
-double PatchArea(const StructuredGrid& g, const BoundaryPatch& p) {
-  const StructuredBlock& b = g.blocks[p.block];
-  const NodeBox box = PatchBox(b, p);
-  const int d = static_cast<int>(p.face) / 2, t1 = (d + 1) % 3,
-            t2 = (d + 2) % 3;
-  double area = 0.0;
-  for (int m = box.lo[t2]; m < box.hi[t2]; ++m) {
-    for (int l = box.lo[t1]; l < box.hi[t1]; ++l) {
-      NodeIndex n = box.lo, a, c, q;
-      n[t1] = l;
-      n[t2] = m;
-      a = c = q = n;
-      ++a[t1];
-      ++c[t2];
-      ++q[t1];
-      ++q[t2];
-      const auto P = [&](const NodeIndex& x) {
-        return b.Point(x[0], x[1], x[2]);
-      };
-      area += 0.5 * ((P(q) - P(n)).cross(P(c) - P(a))).norm();
-    }
-  }
-  return area;
 }
 
 void ExpectSound(const StructuredGrid& grid, int forebody_blocks, bool half) {
@@ -80,7 +54,7 @@ void ExpectSound(const StructuredGrid& grid, int forebody_blocks, bool half) {
     // The polygon of 16 sides over the sweep, radius 0.5.
     const double sweep = half ? std::numbers::pi : 2 * std::numbers::pi;
     const double exact = 16 * 0.5 * 0.25 * std::sin(sweep / 16);
-    EXPECT_NEAR(PatchArea(grid, p), exact, 1e-12);
+    EXPECT_NEAR(testing::PatchArea(grid, p), exact, 1e-12);
     const Eigen::Vector3d corner = grid.blocks[w].Point(0, 0, 0);
     EXPECT_NEAR(corner.x(), 10.0, 1e-12);  // on the base plane
   }

@@ -6,11 +6,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <Eigen/Geometry>
 #include <cmath>
 
 #include "solver/grid/block_split.h"
 #include "solver/grid/fin_on_wall_grid.h"
+#include "tests/solver/grid/patch_area.h"
 
 namespace dynderiv::grid {
 namespace {
@@ -29,36 +29,21 @@ FinOnWallGridOptions Fin() {
   return o;
 }
 
-// The area of a patch's faces and the bounds of its face nodes.
-struct PatchExtent {
-  double area = 0.0;
+// The bounds of a patch's nodes.
+struct PatchBounds {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300);
   Eigen::Vector3d hi = Eigen::Vector3d::Constant(-1e300);
 };
 
-PatchExtent Extent(const StructuredGrid& g, const BoundaryPatch& p) {
+PatchBounds Bounds(const StructuredGrid& g, const BoundaryPatch& p) {
   const StructuredBlock& b = g.blocks[p.block];
   const NodeBox box = PatchBox(b, p);
-  PatchExtent e;
-  const int d = static_cast<int>(p.face) / 2;
-  const int t1 = (d + 1) % 3, t2 = (d + 2) % 3;
-  for (int m = box.lo[t2]; m < box.hi[t2]; ++m) {
-    for (int l = box.lo[t1]; l < box.hi[t1]; ++l) {
-      NodeIndex n = box.lo;
-      n[t1] = l;
-      n[t2] = m;
-      NodeIndex a = n, c = n, q = n;
-      ++a[t1];
-      ++c[t2];
-      ++q[t1];
-      ++q[t2];
-      const auto P = [&](const NodeIndex& x) {
-        return b.Point(x[0], x[1], x[2]);
-      };
-      e.area += 0.5 * ((P(q) - P(n)).cross(P(c) - P(a))).norm();
-      for (const NodeIndex& x : {n, q}) {
-        e.lo = e.lo.cwiseMin(P(x));
-        e.hi = e.hi.cwiseMax(P(x));
+  PatchBounds e;
+  for (int k = box.lo[2]; k <= box.hi[2]; ++k) {
+    for (int j = box.lo[1]; j <= box.hi[1]; ++j) {
+      for (int i = box.lo[0]; i <= box.hi[0]; ++i) {
+        e.lo = e.lo.cwiseMin(b.Point(i, j, k));
+        e.hi = e.hi.cwiseMax(b.Point(i, j, k));
       }
     }
   }
@@ -80,8 +65,8 @@ TEST(FinOnWallGridTest, CoversEveryFaceOnceAndTheWallIsTheFin) {
   for (const BoundaryPatch& p : grid->patches) {
     if (p.kind != BoundaryKind::kWall) continue;
     ++walls;
-    const PatchExtent e = Extent(*grid, p);
-    EXPECT_NEAR(e.area, 0.75, 1e-12);
+    EXPECT_NEAR(testing::PatchArea(*grid, p), 0.75, 1e-12);
+    const PatchBounds e = Bounds(*grid, p);
     EXPECT_NEAR(e.lo.x(), 0.0, 1e-12);
     EXPECT_NEAR(e.hi.x(), 1.0, 1e-12);
     EXPECT_NEAR(e.lo.y(), 0.0, 1e-12);

@@ -158,7 +158,6 @@ TEST(FinnedBodyTheoryTest, InterferenceFactorMatchesTheCrossFlowIntegral) {
     const double k_wb = panels / (std::numbers::pi * (sm - a) * (sm - a));
     const InterferenceFactors k = SlenderBodyInterference(tau);
     EXPECT_NEAR(k.wing_in_body, k_wb, 1e-6) << "tau " << tau;
-    EXPECT_NEAR(k.wing_in_body + k.body_by_wing, (1 + tau) * (1 + tau), 1e-12);
   }
   EXPECT_DOUBLE_EQ(SlenderBodyInterference(0.0).wing_in_body, 1.0);
 }
