@@ -101,18 +101,20 @@ void PrintQueryRows(const v1::QueryDerivativesResponse& rows,
     return;
   }
   out << absl::StrFormat(
-      "%-10s %-22s %-13s %-7s %12s  %10s %6s %6s %6s %7s  %s\n", "case",
-      "derivative", "method", "model", "value", "std_error", "mach", "k", "amp",
-      "cg_x/L", "name");
+      "%-10s %-22s %-13s %-7s %-4s %12s  %10s %6s %6s %6s %7s  %s\n", "case",
+      "derivative", "method", "model", "time", "value", "std_error", "mach",
+      "k", "amp", "cg_x/L", "name");
   bool unconverged = false;
   for (const auto& r : rows.rows()) {
     const v1::Derivative& d = r.derivative();
     out << absl::StrFormat(
-        "%-10s %-22s %-13s %-7s %12.6f%s %10.2e %6.3g %6.3g %6.3g %7.4f  %s\n",
+        "%-10s %-22s %-13s %-7s %-4s %12.6f%s %10.2e %6.3g %6.3g %6.3g %7.4f  "
+        "%s\n",
         d.provenance().case_id(), d.name(), d.method(),
-        v1::FlowSpec::Model_Name(r.flow_model()), d.value(), QualityMark(d),
-        d.std_error(), r.mach(), r.reduced_frequency(), r.amplitude_deg(),
-        r.cg_x_fraction(), r.case_name());
+        v1::FlowSpec::Model_Name(r.flow_model()),
+        r.time_method() == v1::HARMONIC_BALANCE ? "HB" : "DT", d.value(),
+        QualityMark(d), d.std_error(), r.mach(), r.reduced_frequency(),
+        r.amplitude_deg(), r.cg_x_fraction(), r.case_name());
     unconverged = unconverged || *QualityMark(d) == '!';
   }
   PrintQualityLegend(unconverged, out);

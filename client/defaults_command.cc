@@ -32,6 +32,10 @@ const char* ScopeName(spec::DefaultScope scope) {
       return "scheme roe";
     case spec::DefaultScope::kHarmonic:
       return "pitch, plunge, flap";
+    case spec::DefaultScope::kDualTimeHarmonic:
+      return "pitch, plunge, flap by dual_time";
+    case spec::DefaultScope::kHarmonicBalance:
+      return "pitch, plunge, flap by harmonic_balance";
     case spec::DefaultScope::kFree:
       return "free motion";
     case spec::DefaultScope::kViscous:

@@ -264,6 +264,10 @@ RemoteCommands::RemoteCommands(CLI::App& app) {
       ->add_option("--model", models_,
                    "Flow model EULER, LAMINAR or RANS_SA (repeatable)")
       ->type_name(ChoiceValue({"EULER", "LAMINAR", "RANS_SA"}));
+  query_
+      ->add_option("--time-method", time_methods_,
+                   "Time method DUAL_TIME or HARMONIC_BALANCE (repeatable)")
+      ->type_name(ChoiceValue({"DUAL_TIME", "HARMONIC_BALANCE"}));
   query_->add_flag("--converged-only", converged_only_,
                    "Only results whose iterations converged (quality "
                    "ITERATIONS_CONVERGED)");
@@ -529,6 +533,16 @@ int RemoteCommands::RunParsed(std::ostream& out, std::ostream& err) {
         return kExitBadRequest;
       }
       request.add_flow_models(model);
+    }
+    for (const std::string& m : time_methods_) {
+      v1::TimeMethod method;
+      if (!v1::TimeMethod_Parse(m, &method) ||
+          method == v1::TIME_METHOD_UNSPECIFIED) {
+        err << "dynderiv query: --time-method \"" << m
+            << "\" is not DUAL_TIME or HARMONIC_BALANCE\n";
+        return kExitBadRequest;
+      }
+      request.add_time_methods(method);
     }
     request.set_normalization(normalization);
     request.set_page_size(limit_);

@@ -51,7 +51,7 @@ class RemoteCommands {
   std::string family_;
   std::string mach_, alpha_, k_, amplitude_, cg_;
   std::vector<std::string> parameters_;
-  std::vector<std::string> names_, methods_, models_;
+  std::vector<std::string> names_, methods_, models_, time_methods_;
   bool converged_only_ = false;
 
   CLI::App* submit_ = nullptr;

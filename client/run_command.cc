@@ -171,6 +171,19 @@ nlohmann::json ResultJson(const v1::CaseSpec& spec, const spec::RunPlan& plan,
     }
     doc["time_step"] = plan.time_step;
   }
+  doc["time_method"] = plan.time_method == spec::TimeMethod::kHarmonicBalance
+                           ? "harmonic_balance"
+                           : "dual_time";
+  if (!r.harmonic_balance.empty()) {
+    nlohmann::json levels = nlohmann::json::array();
+    for (const run::HarmonicBalanceSolve& l : r.harmonic_balance) {
+      levels.push_back({{"harmonics", l.harmonics},
+                        {"iterations", l.iterations},
+                        {"residual_drop", l.orders_dropped},
+                        {"converged", l.converged}});
+    }
+    doc["harmonic_balance"] = levels;
+  }
   return doc;
 }
 
@@ -303,7 +316,11 @@ int RunRun(const RunFlags& flags, std::ostream& out, std::ostream& err) {
   if (!flags.quiet) {
     err << setup->grid.description << "\n"
         << absl::StrFormat("motion %s", spec::MotionKindName(plan->kind));
-    if (unsteady) {
+    if (plan->time_method == spec::TimeMethod::kHarmonicBalance) {
+      err << absl::StrFormat(
+          ", harmonic balance with %d harmonics (%d instants of the period)",
+          plan->harmonics, 2 * plan->harmonics + 1);
+    } else if (unsteady) {
       err << absl::StrFormat(", time step %.6g, at most %d steps",
                              plan->time_step, plan->max_steps);
     }

@@ -82,6 +82,7 @@ absl::StatusOr<CaseIndex> IndexCase(const v1::CaseSpec& spec,
   }
   index.grid_cells = grid_cells;
   index.flow_model = StoredFlowModel(spec.flow().model());
+  index.time_method = StoredTimeMethod(spec);
   const auto* reflection = spec.geometry().GetReflection();
   const auto* oneof = spec.geometry().GetDescriptor()->FindOneofByName("shape");
   const auto* shape =

@@ -29,6 +29,9 @@ struct CaseIndex {
   int64_t grid_cells = 0;
   // flow.model, MODEL_UNSPECIFIED stored as the EULER it means.
   v1::FlowSpec::Model flow_model = v1::FlowSpec::EULER;
+  // numerics.time_method (DUAL_TIME for every motion but a harmonic
+  // balance).
+  v1::TimeMethod time_method = v1::DUAL_TIME;
   // Every numeric field of the geometry, by spec path
   // ("ogive_cylinder.total_length_calibers").
   std::map<std::string, double> geometry_parameters;
@@ -38,6 +41,13 @@ struct CaseIndex {
 // MODEL_UNSPECIFIED, which means it.
 inline v1::FlowSpec::Model StoredFlowModel(v1::FlowSpec::Model model) {
   return model == v1::FlowSpec::MODEL_UNSPECIFIED ? v1::FlowSpec::EULER : model;
+}
+
+// The time method a case is stored and searched by.
+inline v1::TimeMethod StoredTimeMethod(const v1::CaseSpec& spec) {
+  return spec.numerics().time_method() == "harmonic_balance"
+             ? v1::HARMONIC_BALANCE
+             : v1::DUAL_TIME;
 }
 
 // REQUIRES: `spec` passed MakeRunPlan and MakeFlowSetup (`plan` is its

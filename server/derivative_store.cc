@@ -219,7 +219,8 @@ absl::StatusOr<v1::QueryDerivativesResponse> DerivativeStore::Query(
   std::string sql = absl::StrCat(
       "SELECT ", kDerivativeColumns,
       ", c.mach, c.alpha_deg, c.reduced_frequency, c.amplitude_deg, "
-      "c.cg_x_fraction, c.name, c.flow_model FROM derivatives d JOIN cases c "
+      "c.cg_x_fraction, c.name, c.flow_model, c.time_method FROM derivatives "
+      "d JOIN cases c "
       "ON c.id = "
       "d.case_id WHERE d.id > ?");
   std::vector<double> numbers;
@@ -258,6 +259,7 @@ absl::StatusOr<v1::QueryDerivativesResponse> DerivativeStore::Query(
   add_in(r.methods(), "d.method", texts);
   add_in(r.qualities(), "d.quality", numbers_after);
   add_in(r.flow_models(), "c.flow_model", numbers_after);
+  add_in(r.time_methods(), "c.time_method", numbers_after);
   sql += " ORDER BY d.id LIMIT ?";
 
   v1::QueryDerivativesResponse response;
@@ -293,6 +295,7 @@ absl::StatusOr<v1::QueryDerivativesResponse> DerivativeStore::Query(
       out->set_cg_x_fraction(st.Double(c + 4));
       out->set_case_name(st.Text(c + 5));
       out->set_flow_model(static_cast<v1::FlowSpec::Model>(st.Int(c + 6)));
+      out->set_time_method(static_cast<v1::TimeMethod>(st.Int(c + 7)));
     }
     return absl::OkStatus();
   });

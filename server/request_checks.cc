@@ -161,6 +161,19 @@ absl::StatusOr<uint32_t> CheckQuery(const v1::QueryDerivativesRequest& r) {
                           "one of EULER (1), LAMINAR (2), RANS_SA (3)");
     }
   }
+  if (r.time_methods_size() > 4) {
+    return InvalidField("time_methods",
+                        StrCat(r.time_methods_size(), " entries"),
+                        "at most 4 are allowed");
+  }
+  for (int i = 0; i < r.time_methods_size(); ++i) {
+    const int method = r.time_methods(i);
+    if (method == v1::TIME_METHOD_UNSPECIFIED ||
+        !v1::TimeMethod_IsValid(method)) {
+      return InvalidField(StrCat("time_methods[", i, "]"), StrCat(method),
+                          "one of DUAL_TIME (1), HARMONIC_BALANCE (2)");
+    }
+  }
   return PageSize(r.page_size(), 1000, 10000, "page_size");
 }
 

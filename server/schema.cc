@@ -316,6 +316,13 @@ CREATE TABLE grid_owners (
 CREATE INDEX grid_owners_by_owner ON grid_owners (owner, upload_time);
 )sql",
      nullptr},
+    // 11: numerics.time_method (issue 18) as a column to search by; every
+    // stored case was marched in time, and the method's default now enters
+    // the canonical form, so every hash is made again.
+    {R"sql(
+ALTER TABLE cases ADD COLUMN time_method INTEGER NOT NULL DEFAULT 1;
+)sql",
+     &RehashSpecs},
 };
 
 constexpr int kMigrationCount = sizeof(kMigrations) / sizeof(kMigrations[0]);

@@ -291,7 +291,7 @@ WebReply WebApi::Query(const Params& q) {
       "family",     "mach_min", "mach_max",      "alpha_min",     "alpha_max",
       "k_min",      "k_max",    "amplitude_min", "amplitude_max", "cg_min",
       "cg_max",     "name",     "method",        "normalization", "page_size",
-      "page_token", "quality",  "model"};
+      "page_token", "quality",  "model",         "time_method"};
   for (const auto& [key, value] : q) {
     if (!known.count(key) && key.rfind("param.", 0) != 0) {
       return ErrorReply(absl::InvalidArgumentError(
@@ -317,6 +317,15 @@ WebReply WebApi::Query(const Params& q) {
       return ErrorReply(Invalid("model", name, "EULER, LAMINAR or RANS_SA"));
     }
     r.add_flow_models(model);
+  }
+  for (const std::string& name : All(q, "time_method")) {
+    v1::TimeMethod method;
+    if (!v1::TimeMethod_Parse(name, &method) ||
+        method == v1::TIME_METHOD_UNSPECIFIED) {
+      return ErrorReply(
+          Invalid("time_method", name, "DUAL_TIME or HARMONIC_BALANCE"));
+    }
+    r.add_time_methods(method);
   }
   auto normalization = NormalizationOf(q);
   if (!normalization.ok()) return ErrorReply(normalization.status());

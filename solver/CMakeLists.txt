@@ -51,6 +51,7 @@ dynderiv_module(time
     time/newton_krylov_solver.cc time/segregated_turbulence.cc
     time/line_relaxation.cc time/lu_sgs.cc time/pseudo_time.cc time/solver_registry.cc
     time/time_terms.cc time/cauchy_test.cc time/multi_block_solver.cc
+    time/time_spectral_operator.cc time/harmonic_balance_solver.cc
   DEPENDS dynderiv_flow)
 dynderiv_module(motion
   SOURCES motion/free_coupling.cc motion/free_pitch_oscillator.cc
@@ -90,7 +91,7 @@ dynderiv_module(run
     run/cycle_convergence.cc run/flow_fields.cc run/flow_model.cc
     run/non_finite_load_guard.cc
     run/progress_printer.cc run/run_history.cc run/steady_run.cc
-    run/thread_governor.cc run/unsteady_run.cc run/vtk_snapshot_writer.cc
+    run/thread_governor.cc run/unsteady_run.cc run/harmonic_balance_run.cc run/vtk_snapshot_writer.cc
   DEPENDS dynderiv_spec OpenMP::OpenMP_CXX)
 
 # The whole core, for the server, the clients and the tests.

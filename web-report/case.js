@@ -64,6 +64,15 @@ function rotation(pts) {
 
 function drawHistories(h, c, frequency) {
   const t = h.channels.t || [];
+  // A harmonic balance has no physical steps: its history is the periodic
+  // response over one cycle, reconstructed from its instants.
+  const n = (c.spec.numerics || {});
+  document.getElementById("history-note").textContent =
+    n.time_method === "harmonic_balance"
+      ? "Harmonic balance: the periodic response over one cycle, " +
+        "reconstructed from the " + (2 * (n.harmonics || 0) + 1) +
+        " instants of the period (no physical steps, no transient)."
+      : "";
   const line = (name, values, color) => ({
     label: name, data: t.map((x, i) => ({ x, y: values[i] })), borderColor: color,
     pointRadius: 0, borderWidth: 1.5, showLine: true });

@@ -2,7 +2,8 @@
 // CFD values, the engineering estimates as a second series, and reference
 // points from a JSON file in cases/reference/ (the paper's derivative-vs-CG
 // figures); the table as CSV. Each flow model's CFD values are a series of
-// their own, so Euler and RANS results sit side by side.
+// their own, so Euler and RANS results sit side by side; the time method
+// (dual time, harmonic balance) is a column and a filter.
 "use strict";
 
 const THEORIES = ["slender_body", "newtonian", "linear_supersonic", "piston",
@@ -32,7 +33,9 @@ async function refresh() {
   const q = new URLSearchParams({ family: value("family"), name: value("name"),
                                   normalization: value("normalization"),
                                   page_size: "10000" });
-  for (const k of ["mach_min", "mach_max", "model"]) if (value(k)) q.set(k, value(k));
+  for (const k of ["mach_min", "mach_max", "model", "time_method"]) {
+    if (value(k)) q.set(k, value(k));
+  }
   let data;
   try {
     data = await api("/api/derivatives?" + q);
@@ -99,6 +102,7 @@ async function refresh() {
     el("td", {}, el("a", { href: "case.html?id=" + r.derivative.provenance.case_id,
                            text: r.derivative.provenance.case_id })),
     el("td", { text: r.case_name }), el("td", { text: r.flow_model || "" }),
+    el("td", { text: r.time_method || "" }),
     el("td", { text: r.derivative.method }),
     el("td", { class: "num", text: fmt(r.derivative.value) +
       (r.derivative.provenance.quality === "ITERATIONS_UNCONVERGED" ? " !" : "") }),
@@ -113,14 +117,15 @@ function csv() {
                   "std_error", "normalization", "mach", "alpha_deg",
                   "reduced_frequency", "amplitude_deg", "cg_x_fraction",
                   "spec_hash", "solver_version", "grid_cells", "cycles_used",
-                  "quality", "flow_model"];
+                  "quality", "flow_model", "time_method"];
   const quote = (s) => /[",\n]/.test(String(s)) ? '"' + String(s).replace(/"/g, '""') + '"' : String(s);
   const lines = [header.join(",")].concat(rows.map((r) => {
     const d = r.derivative, p = d.provenance;
     return [p.case_id, r.case_name, d.name, d.method, d.value, d.std_error,
             d.normalization, r.mach, r.alpha_deg, r.reduced_frequency,
             r.amplitude_deg, r.cg_x_fraction, p.spec_hash, p.solver_version,
-            p.grid_cells, p.cycles_used, p.quality, r.flow_model].map(quote).join(",");
+            p.grid_cells, p.cycles_used, p.quality, r.flow_model,
+            r.time_method].map(quote).join(",");
   }));
   const blob = new Blob([lines.join("\n") + "\n"], { type: "text/csv" });
   const a = el("a", { href: URL.createObjectURL(blob), download: "derivatives.csv" });

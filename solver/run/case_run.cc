@@ -5,6 +5,7 @@
 
 #include "absl/strings/str_format.h"
 #include "solver/motion/prescribed_motion.h"
+#include "solver/run/harmonic_balance_run.h"
 #include "solver/run/unsteady_run.h"
 #include "solver/status/status_macros.h"
 
@@ -146,6 +147,9 @@ absl::StatusOr<CaseResult> RunCase(const spec::FlowSetup& setup,
     case spec::MotionKind::kRotary:
       return RunRotaryCase(setup, plan, controls);
     default:
+      if (plan.time_method == spec::TimeMethod::kHarmonicBalance) {
+        return RunHarmonicBalance(setup, plan, controls);
+      }
       return RunUnsteady(setup, plan, controls);
   }
 }

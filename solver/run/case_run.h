@@ -28,6 +28,18 @@ struct RunControls {
   uint64_t spec_fingerprint = 0;
 };
 
+// One harmonic-balance solve of a case (numerics.time_method
+// harmonic_balance): its harmonics and how its iterations ended.
+struct HarmonicBalanceSolve {
+  int harmonics = 0;
+  int iterations = 0;
+  double orders_dropped = 0.0;
+  bool converged = false;
+  // Identified from this solve's instants (the final solve's are the
+  // result's, with the standard errors widened).
+  std::vector<ident::IdentifiedDerivative> derivatives;
+};
+
 // What a case produced.
 struct CaseResult {
   spec::MotionKind kind = spec::MotionKind::kSteady;
@@ -59,7 +71,11 @@ struct CaseResult {
   // stopped short of their residual drop.
   int solves = 0;
   int unconverged_solves = 0;
-  ident::TimeHistory history;  // unsteady: every physical step
+  // Unsteady: every physical step; harmonic balance: the periodic
+  // response over one cycle reconstructed from the instants.
+  ident::TimeHistory history;
+  // Harmonic balance: its solves, N − 1 (the start) then N harmonics.
+  std::vector<HarmonicBalanceSolve> harmonic_balance;
   // Steady and rotary: the (last) steady solution, fields for output.
   SteadyResult steady;
 };

@@ -22,6 +22,10 @@ using S = DefaultScope;
 
 bool Generated(const v1::CaseSpec& s) { return !LoadsGrid(s.grid()); }
 
+bool HarmonicBalance(const v1::CaseSpec& s) {
+  return s.numerics().time_method() == "harmonic_balance";
+}
+
 bool Applies(DefaultScope scope, const v1::CaseSpec& s) {
   const bool section = s.geometry().has_section();
   const bool plate = s.geometry().has_flat_plate();
@@ -49,6 +53,10 @@ bool Applies(DefaultScope scope, const v1::CaseSpec& s) {
       return s.numerics().scheme() == "roe";
     case S::kHarmonic:
       return m.has_pitch() || m.has_plunge() || m.has_flap();
+    case S::kDualTimeHarmonic:
+      return Applies(S::kHarmonic, s) && !HarmonicBalance(s);
+    case S::kHarmonicBalance:
+      return Applies(S::kHarmonic, s) && HarmonicBalance(s);
     case S::kFree:
       return m.has_free();
     case S::kViscous:
@@ -218,7 +226,13 @@ const std::vector<FieldDefault>& CaseDefaults() {
       {"numerics.cfl", S::kLuSgs, 5, "", ""},
       {"numerics.cfl_start", S::kAlways, 1, "", ""},
       {"numerics.cfl_ramp_iterations", S::kAlways, 50, "", ""},
-      {"numerics.steps_per_cycle", S::kHarmonic, 60, "", ""},
+      {"numerics.steps_per_cycle", S::kDualTimeHarmonic, 60, "", ""},
+      {"numerics.time_method", S::kAlways, 0, "dual_time", ""},
+      // Two harmonics, solved from the one-harmonic solution: the change
+      // from one to two is the truncation part of the standard errors
+      // (docs/harmonic_balance.md).
+      {"numerics.harmonics", S::kHarmonicBalance, 2, "", ""},
+      {"numerics.harmonic_diagonal", S::kHarmonicBalance, 1, "", ""},
       {kTimeStep, S::kFree, 1e-3, "", "× motion.free.duration"},
       // With the extrapolated start, the cycle-wide reference and the load
       // test, the 0.5 % biconvex at Mach 3, k = 0.05 gives Cm_q + Cm_α̇ and
@@ -231,7 +245,8 @@ const std::vector<FieldDefault>& CaseDefaults() {
       {"numerics.step_start", S::kAlways, 0, "extrapolate", ""},
       {"numerics.steady_max_iterations", S::kAlways, 2000, "", ""},
       {"numerics.steady_residual_drop", S::kAlways, 6, "", ""},
-      {kCheckpointInterval, S::kHarmonic, 1, "", "× numerics.steps_per_cycle"},
+      {kCheckpointInterval, S::kDualTimeHarmonic, 1, "",
+       "× numerics.steps_per_cycle"},
       {kCheckpointInterval, S::kFree, 100, "", ""},
       {"identification.normalization", S::kAlways, v1::L_OVER_V, "", ""},
       // Left out and PLUS are the same fins, and so the same case.
@@ -268,7 +283,8 @@ void ApplyDefaults(v1::CaseSpec* spec) {
           d.number * theory::WallSpacingForYPlus(
                          spec->grid().target_y_plus(), re,
                          spec->flow().model() == v1::FlowSpec::RANS_SA);
-    } else if (d.path == kCheckpointInterval && d.scope == S::kHarmonic) {
+    } else if (d.path == kCheckpointInterval &&
+               d.scope == S::kDualTimeHarmonic) {
       value.number = d.number * spec->numerics().steps_per_cycle();
     }
     Set(parent, leaf, value);

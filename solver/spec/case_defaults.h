@@ -21,6 +21,8 @@ enum class DefaultScope {
   kNnd,               // numerics.scheme "nnd"
   kRoe,               // numerics.scheme "roe"
   kHarmonic,          // pitch, plunge, flap
+  kDualTimeHarmonic,  // pitch, plunge, flap marched in time (dual_time)
+  kHarmonicBalance,   // pitch, plunge, flap by harmonic_balance
   kFree,              // free vibration
   kViscous,           // flow.model LAMINAR or RANS_SA
   kLineImplicit,      // numerics.inner_solver "line_implicit" (not "lu_sgs")

@@ -18,6 +18,7 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr uint32_t kMinStepsPerCycle = 16;
 constexpr int kMaxSteps = 1'000'000;
+constexpr uint32_t kMaxHarmonics = 10;
 
 void PlanIdentification(const v1::IdentificationSpec& id, RunPlan& plan,
                         FieldViolationList& violations) {
@@ -51,11 +52,42 @@ void PlanIdentification(const v1::IdentificationSpec& id, RunPlan& plan,
   plan.normalization = NormalizationOf(id);
 }
 
+// The periodic state directly: no physical steps, so nothing of the time
+// marching may be given.
+void PlanHarmonicBalance(const v1::CaseSpec& spec, RunPlan& plan,
+                         FieldViolationList& violations) {
+  const v1::NumericsSpec& n = spec.numerics();
+  if (CheckCount(violations, "numerics.harmonics", n.harmonics(), 1,
+                 kMaxHarmonics)) {
+    plan.harmonics = int(n.harmonics());
+  }
+  if (CheckRange(violations, "numerics.harmonic_diagonal",
+                 n.harmonic_diagonal(), Closed(0, 100))) {
+    plan.harmonic_diagonal = n.harmonic_diagonal();
+  }
+  if (n.steps_per_cycle() != 0) {
+    violations.Add("numerics.steps_per_cycle",
+                   absl::StrCat(n.steps_per_cycle()),
+                   "is a dual_time control; numerics.time_method = "
+                   "harmonic_balance solves 2·numerics.harmonics + 1 instants "
+                   "of the period instead: leave it out");
+  }
+  if (n.time_step() != 0.0) {
+    plan.warnings.push_back(
+        "numerics.time_step is ignored by harmonic_balance (it has no "
+        "physical steps)");
+  }
+}
+
 void PlanHarmonic(const v1::CaseSpec& spec, const v1::HarmonicMotion& h,
                   RunPlan& plan, FieldViolationList& violations) {
   plan.reduced_frequency = h.reduced_frequency();
   plan.amplitude_deg = h.amplitude_deg();
   plan.mean_deg = h.mean_deg();
+  if (plan.time_method == TimeMethod::kHarmonicBalance) {
+    PlanHarmonicBalance(spec, plan, violations);
+    return;
+  }
   const uint32_t spc = spec.numerics().steps_per_cycle();
   if (spc < kMinStepsPerCycle) {
     violations.Add("numerics.steps_per_cycle", absl::StrCat(spc),
@@ -191,6 +223,26 @@ absl::StatusOr<RunPlan> MakeRunPlan(const v1::CaseSpec& spec) {
   const bool harmonic = plan.kind == MotionKind::kPitch ||
                         plan.kind == MotionKind::kPlunge ||
                         plan.kind == MotionKind::kFlap;
+  const std::string& method = spec.numerics().time_method();
+  if (method == "harmonic_balance") {
+    plan.time_method = TimeMethod::kHarmonicBalance;
+    if (!harmonic) {
+      violations.Add(
+          "numerics.time_method", "\"harmonic_balance\"",
+          absl::StrCat("solves forced periodic motions (pitch, "
+                       "plunge, flap); a ",
+                       MotionKindName(plan.kind), " case needs \"dual_time\""));
+    }
+  } else if (method != "dual_time") {
+    violations.Add("numerics.time_method", absl::StrCat("\"", method, "\""),
+                   "is not known; allowed \"dual_time\", "
+                   "\"harmonic_balance\"");
+  } else if (spec.numerics().has_harmonics() ||
+             spec.numerics().has_harmonic_diagonal()) {
+    plan.warnings.push_back(
+        "numerics.harmonics and numerics.harmonic_diagonal are ignored by "
+        "numerics.time_method = dual_time");
+  }
   if (plan.kind == MotionKind::kFree) {
     PlanFree(spec, plan, violations);
     CheckMethods(ident::FreeMethods(), plan, violations);

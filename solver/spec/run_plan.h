@@ -14,6 +14,8 @@
 namespace dynderiv::spec {
 
 enum class MotionKind { kSteady, kRotary, kPitch, kPlunge, kFlap, kFree };
+// numerics.time_method.
+enum class TimeMethod { kDualTime, kHarmonicBalance };
 
 // "steady", "rotary", "pitch", "plunge", "flap", "free".
 const char* MotionKindName(MotionKind kind);
@@ -30,7 +32,12 @@ struct RunPlan {
   double reduced_frequency = 0.0;
   double amplitude_deg = 0.0;
   double mean_deg = 0.0;
-  int steps_per_cycle = 0;
+  int steps_per_cycle = 0;  // dual_time
+  TimeMethod time_method = TimeMethod::kDualTime;
+  // harmonic_balance: N (2N + 1 instants) and the stabilizing diagonal in
+  // units of N·ω.
+  int harmonics = 0;
+  double harmonic_diagonal = 0.0;
   int min_cycles = 0;
   int max_cycles = 0;
   int transient_cycles = -1;  // −1: detect

@@ -6,6 +6,7 @@
 // threads. Read the numbers; tests never assert them.
 #include <benchmark/benchmark.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -256,6 +257,82 @@ BENCHMARK(BM_BasicFinnerTimeToDerivative)
     ->ArgNames({"grid", "threads"})
     ->Args({0, 2})
     ->Args({1, 2})
+    ->Unit(benchmark::kSecond)
+    ->UseRealTime()
+    ->Iterations(1);
+
+// Time to derivative by harmonic balance against dual time (issue 18), the
+// same case file, steady start included: grid 0 is the ANSR demo
+// (cases/demo.json, 40 × 16 × 32 = 20 480 cells), grid 1 the 172k-cell
+// ANSR case (cases/ansr/ansr_5cal_cg3_pitch.json). Method 0 is dual time
+// converged to the harmonic balance's accuracy — 64 steps a cycle, inner
+// iterations 5 orders down, the first cycle discarded, two more analysed
+// (at the case's 32 steps BDF2's phase error alone is 1–3 % of the
+// damping, docs/harmonic_balance.md) — methods 1 and 2 the harmonic
+// balance with N = 1 and 2 (2 solves N − 1 then N). Counters: the damping
+// sum and Cmα of the run, and the peak resident memory per cell of the
+// process (run one benchmark per process for it to be that one's).
+void BM_TimeToDerivativeByMethod(benchmark::State& state) {
+  const bool ansr = state.range(0) == 1;
+  auto spec = spec::ReadCaseFile(
+      std::string(DYNDERIV_SOURCE_DIR) +
+      (ansr ? "/cases/ansr/ansr_5cal_cg3_pitch.json" : "/cases/demo.json"));
+  if (!spec.ok()) {
+    state.SkipWithError(std::string(spec.status().message()).c_str());
+    return;
+  }
+  const int method = int(state.range(1));
+  const bool smoke = std::getenv("DYNDERIV_BENCH_SMOKE") != nullptr;
+  v1::NumericsSpec& n = *spec->mutable_numerics();
+  if (method == 0) {
+    n.set_steps_per_cycle(64);
+    n.set_inner_residual_drop(5);
+    n.set_max_inner_iterations(200);
+    v1::IdentificationSpec& id = *spec->mutable_identification();
+    id.set_transient_cycles(1);
+    id.set_min_cycles(1);
+    id.set_max_cycles(3);
+  } else {
+    n.clear_steps_per_cycle();
+    n.set_time_method("harmonic_balance");
+    n.set_harmonics(uint32_t(method));
+  }
+  if (smoke) n.set_steady_max_iterations(3);
+  auto setup = test::ResolvedFlow(*spec);
+  auto plan = test::ResolvedPlan(*spec);
+  if (!setup.ok() || !plan.ok()) {
+    state.SkipWithError("case setup failed");
+    return;
+  }
+  setup->threads = static_cast<int>(state.range(2));
+  if (smoke && method == 0) plan->max_steps = 2;
+  for (auto _ : state) {
+    auto result = RunOrSkip(state, *setup, *plan);
+    if (!result) return;
+    for (const auto& d : result->identification.derivatives) {
+      if (d.method != "integral") continue;
+      if (d.name == "Cm_q_plus_alphadot") state.counters["Cmq_Cmad"] = d.value;
+      if (d.name == "Cm_alpha") state.counters["Cm_alpha"] = d.value;
+    }
+    int iterations = 0;
+    for (const auto& s : result->harmonic_balance) iterations += s.iterations;
+    state.counters["hb_iterations"] = iterations;
+    state.counters["steps"] = result->steps;
+  }
+  const double cells = double(setup->grid.grid.CellCount());
+  state.counters["cells"] = cells;
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  state.counters["peak_bytes_per_cell"] = 1024.0 * usage.ru_maxrss / cells;
+}
+BENCHMARK(BM_TimeToDerivativeByMethod)
+    ->ArgNames({"grid", "method", "threads"})
+    ->Args({0, 0, 2})
+    ->Args({0, 1, 2})
+    ->Args({0, 2, 2})
+    ->Args({1, 0, 2})
+    ->Args({1, 1, 2})
+    ->Args({1, 2, 2})
     ->Unit(benchmark::kSecond)
     ->UseRealTime()
     ->Iterations(1);

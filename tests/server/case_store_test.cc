@@ -304,6 +304,30 @@ TEST(SchemaMigrationTest, VersionSevenIndexesTheFlowModel) {
                                   v1::FlowSpec::RANS_SA, v1::FlowSpec::EULER}));
 }
 
+// Migration 11: every stored case was marched in time; the time method's
+// default enters the canonical form, so a resubmission of a stored case
+// still finds it once the hashes are made again.
+TEST(SchemaMigrationTest, VersionElevenIndexesTheTimeMethodAndRehashes) {
+  const auto path = test::FreshDatabasePath("dynderiv_time_method_");
+  auto db = Database::Open(path.string());
+  ASSERT_TRUE(db.ok()) << db.status();
+  ASSERT_TRUE(MigrateSchema(**db, 10).ok());
+  const v1::CaseSpec spec = test::DemoSpec();
+  InsertStoredCase(**db, spec.SerializeAsString());
+  ASSERT_TRUE(MigrateSchema(**db).ok());
+  auto select =
+      (*db)->Prepare("SELECT time_method, spec_hash FROM cases ORDER BY id");
+  ASSERT_TRUE(select.ok());
+  auto row = (*select)->Step();
+  ASSERT_TRUE(row.ok() && *row);
+  EXPECT_EQ((*select)->Int(0), int64_t{v1::DUAL_TIME});
+  EXPECT_EQ((*select)->Text(1), HashOf(spec));
+  v1::CaseSpec balance = spec;
+  balance.mutable_numerics()->clear_steps_per_cycle();
+  balance.mutable_numerics()->set_time_method("harmonic_balance");
+  EXPECT_NE(HashOf(balance), HashOf(spec));
+}
+
 // Migration 8: RANS cases that left Newton–Krylov's settings out ran the
 // Euler defaults, which their specs now say; other cases and settings a
 // spec names are left alone.

@@ -341,13 +341,15 @@ class Client:
     def query(self, geometry_family=None, geometry_parameters=None, mach=None,
               alpha_deg=None, reduced_frequency=None, amplitude_deg=None,
               cg_x_fraction=None, names=(), methods=(), qualities=(),
-              flow_models=(), normalization=None, page_size=1000):
+              flow_models=(), time_methods=(), normalization=None,
+              page_size=1000):
         """Rows of the derivative database (QueryResult; .to_dataframe()).
         Ranges are (min, max) with None for an open end, or one number for
         equality; `geometry_parameters` maps a spec path
         ("section.thickness_ratio") to a range; `qualities`
         ("ITERATIONS_CONVERGED", ...) keeps only results of that quality;
-        `flow_models` ("EULER", "LAMINAR", "RANS_SA") those of the models."""
+        `flow_models` ("EULER", "LAMINAR", "RANS_SA") those of the models,
+        `time_methods` ("DUAL_TIME", "HARMONIC_BALANCE") those solved so."""
         request = service_pb2.QueryDerivativesRequest(
             geometry_family=_enum(service_pb2.GeometryFamily, geometry_family,
                                   "geometry_family"),
@@ -356,6 +358,8 @@ class Client:
                        for q in qualities],
             flow_models=[_enum(case_pb2.FlowSpec.Model, m, "flow_models")
                          for m in flow_models],
+            time_methods=[_enum(service_pb2.TimeMethod, m, "time_methods")
+                          for m in time_methods],
             normalization=_normalization(normalization), page_size=page_size)
         for field, value in (("mach", mach), ("alpha_deg", alpha_deg),
                              ("reduced_frequency", reduced_frequency),

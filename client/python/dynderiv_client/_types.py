@@ -307,6 +307,7 @@ class QueryRow:
     cg_x_fraction: float
     case_name: str
     flow_model: str = "EULER"  # EULER, LAMINAR or RANS_SA
+    time_method: str = "DUAL_TIME"  # DUAL_TIME or HARMONIC_BALANCE
 
     @classmethod
     def from_proto(cls, r):
@@ -314,7 +315,9 @@ class QueryRow:
                    r.reduced_frequency, r.amplitude_deg, r.cg_x_fraction,
                    r.case_name,
                    case_pb2.FlowSpec.Model.Name(r.flow_model or
-                                                case_pb2.FlowSpec.EULER))
+                                                case_pb2.FlowSpec.EULER),
+                   service_pb2.TimeMethod.Name(r.time_method or
+                                               service_pb2.DUAL_TIME))
 
 
 class QueryResult(Sequence):
@@ -335,7 +338,7 @@ class QueryResult(Sequence):
     def to_dataframe(self):
         """One row per derivative: its case's condition (mach, alpha_deg,
         reduced_frequency, amplitude_deg, cg_x_fraction, case_name,
-        flow_model), the
+        flow_model, time_method), the
         value and its standard error, normalization and provenance; units in
         `frame.attrs["units"]`."""
         cols = {"case_name": [r.case_name for r in self.rows],
@@ -344,7 +347,8 @@ class QueryResult(Sequence):
                 "reduced_frequency": [r.reduced_frequency for r in self.rows],
                 "amplitude_deg": [r.amplitude_deg for r in self.rows],
                 "cg_x_fraction": [r.cg_x_fraction for r in self.rows],
-                "flow_model": [r.flow_model for r in self.rows]}
+                "flow_model": [r.flow_model for r in self.rows],
+                "time_method": [r.time_method for r in self.rows]}
         cols.update(_derivative_columns(r.derivative for r in self.rows))
         return _frame(cols, DERIVATIVE_UNITS)
 

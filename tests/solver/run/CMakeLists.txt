@@ -17,6 +17,12 @@ target_link_libraries(thin_section_theory_test PRIVATE dynderiv_test_support
 gtest_discover_tests(thin_section_theory_test PROPERTIES LABELS verification
   TIMEOUT 1200 DISCOVERY_TIMEOUT 60)
 
+add_executable(harmonic_balance_test harmonic_balance_test.cc)
+target_link_libraries(harmonic_balance_test PRIVATE dynderiv_test_support
+  GTest::gtest_main dynderiv_options)
+gtest_discover_tests(harmonic_balance_test PROPERTIES LABELS verification
+  TIMEOUT 1200 DISCOVERY_TIMEOUT 60)
+
 add_executable(case_files_test case_files_test.cc)
 target_link_libraries(case_files_test PRIVATE dynderiv_solver
   GTest::gtest_main dynderiv_options)

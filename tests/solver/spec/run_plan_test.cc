@@ -45,6 +45,57 @@ TEST(RunPlanTest, HarmonicDefaults) {
   EXPECT_EQ(plan->checkpoint_interval, 60);
 }
 
+TEST(RunPlanTest, HarmonicBalanceDefaultsAndNoPhysicalSteps) {
+  auto plan = test::ResolvedPlan(
+      Spec(R"({"plunge": {"amplitude_deg": 1, "reduced_frequency": 0.2}})",
+           R"(, "numerics": {"time_method": "harmonic_balance"})"));
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  EXPECT_EQ(plan->time_method, TimeMethod::kHarmonicBalance);
+  EXPECT_EQ(plan->harmonics, 2);
+  EXPECT_EQ(plan->harmonic_diagonal, 1.0);
+  EXPECT_EQ(plan->steps_per_cycle, 0);
+  EXPECT_EQ(plan->max_steps, 0);
+  auto dual = test::ResolvedPlan(
+      Spec(R"({"plunge": {"amplitude_deg": 1, "reduced_frequency": 0.2}})"));
+  ASSERT_TRUE(dual.ok()) << dual.status();
+  EXPECT_EQ(dual->time_method, TimeMethod::kDualTime);
+  EXPECT_EQ(dual->harmonics, 0);
+}
+
+TEST(RunPlanTest, BadHarmonicBalanceFields) {
+  const std::string pitch =
+      R"({"pitch": {"amplitude_deg": 1, "reduced_frequency": 0.1}})";
+  EXPECT_THAT(Error(Spec(pitch, R"(, "numerics": {"time_method":
+                  "harmonic_balance", "harmonics": 0})")),
+              HasSubstr("numerics.harmonics = 0: must be in [1, 10]"));
+  EXPECT_THAT(Error(Spec(pitch, R"(, "numerics": {"time_method":
+                  "harmonic_balance", "harmonics": 11})")),
+              HasSubstr("numerics.harmonics = 11: must be in [1, 10]"));
+  EXPECT_THAT(
+      Error(Spec(pitch, R"(, "numerics": {"time_method": "harmonic_balance",
+                 "steps_per_cycle": 32})")),
+      HasSubstr("numerics.steps_per_cycle = 32: is a dual_time control"));
+  EXPECT_THAT(
+      Error(Spec(pitch, R"(, "numerics": {"time_method":
+                  "harmonic_balance", "harmonic_diagonal": -1})")),
+      HasSubstr("numerics.harmonic_diagonal = -1: must be in [0, 100]"));
+  EXPECT_THAT(
+      Error(Spec(pitch, R"(, "numerics": {"time_method": "spectral"})")),
+      HasSubstr("numerics.time_method = \"spectral\": is not known; "
+                "allowed \"dual_time\", \"harmonic_balance\""));
+  EXPECT_THAT(
+      Error(Spec(R"({"free": {"initial_deg": 2, "inertia": 40,
+                 "duration": 100}})",
+                 R"(, "numerics": {"time_method": "harmonic_balance"})")),
+      HasSubstr("numerics.time_method = \"harmonic_balance\": solves forced "
+                "periodic motions (pitch, plunge, flap); a free case needs "
+                "\"dual_time\""));
+  EXPECT_THAT(
+      Error(Spec(R"({"rotary": {"pitch_rate": 0.01}})",
+                 R"(, "numerics": {"time_method": "harmonic_balance"})")),
+      HasSubstr("a rotary case needs"));
+}
+
 TEST(RunPlanTest, UnknownMotionIsAParseError) {
   auto spec = ParseCaseJson(R"({"name": "t", "motion": {"wobble": {}}})", "x");
   ASSERT_FALSE(spec.ok());

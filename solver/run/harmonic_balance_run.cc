@@ -1,0 +1,539 @@
+#include "solver/run/harmonic_balance_run.h"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <numbers>
+#include <optional>
+
+#include "absl/strings/str_cat.h"
+#include "absl/strings/str_format.h"
+#include "solver/flow/multi_block_flow.h"
+#include "solver/ident/forced_identification.h"
+#include "solver/loads/wall_y_plus.h"
+#include "solver/run/checkpoint.h"
+#include "solver/run/checkpoint_plugin.h"
+#include "solver/run/flow_model.h"
+#include "solver/run/history_channels.h"
+#include "solver/run/thread_governor.h"
+#include "solver/status/status_macros.h"
+#include "solver/time/cauchy_test.h"
+#include "solver/time/harmonic_balance_solver.h"
+#include "solver/time/pseudo_time.h"
+#include "solver/time/solver_registry.h"
+#include "solver/time/time_spectral_operator.h"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace dynderiv::run {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+constexpr int kLoadTestWindow = 5;
+constexpr int kIdentifiedCycles = 2;
+// The iteration part of a standard error: the change of a derivative over
+// the last order of the residual's fall. Converging linearly, the error
+// an order up is ten times the final one, so the change is nine times it.
+constexpr double kOrderChangeToError = 1.0 / 9.0;
+
+using CoefficientsList = std::vector<loads::Coefficients>;
+
+double loads::Coefficients::*const kFields[] = {
+    &loads::Coefficients::CN, &loads::Coefficients::CA,
+    &loads::Coefficients::CY, &loads::Coefficients::Cl,
+    &loads::Coefficients::Cm, &loads::Coefficients::Cn,
+    &loads::Coefficients::CL, &loads::Coefficients::CD};
+const char* const kFieldChannels[] = {channel::kCN, channel::kCA, channel::kCY,
+                                      channel::kCl, channel::kCm, channel::kCn,
+                                      channel::kCL, channel::kCD};
+
+// The instants of one number of harmonics: each its own posed flow and
+// pseudo-time solver, joined in one harmonic-balance solver.
+struct Level {
+  explicit Level(int harmonics, double omega) : op(harmonics, omega) {}
+  time::TimeSpectralOperator op;
+  std::vector<std::unique_ptr<flow::MultiBlockFlow>> flows;
+  std::vector<motion::MotionState> states;
+  std::unique_ptr<time::HarmonicBalanceSolver> solver;
+  size_t state_size = 0;
+};
+
+// What a level's solve ends with.
+struct LevelOutcome {
+  time::ConvergenceReport convergence;
+  CoefficientsList loads;
+  std::optional<CoefficientsList> early_loads;  // an order of residual up
+  ident::IdentificationResult identification;
+  std::optional<ident::IdentificationResult> early_identification;
+};
+
+class HarmonicBalanceRun {
+ public:
+  HarmonicBalanceRun(const spec::FlowSetup& setup, const spec::RunPlan& plan,
+                     const RunControls& controls)
+      : setup_(setup),
+        plan_(plan),
+        controls_(controls),
+        omega_(plan.reduced_frequency),
+        // The motion's ramp-in lies within its first period: the periodic
+        // motion is the one from the second period on.
+        start_(2.0 * std::numbers::pi / plan.reduced_frequency),
+        governor_(setup.threads) {}
+
+  absl::StatusOr<CaseResult> Run();
+
+ private:
+  bool Cancelled() const {
+    return controls_.cancel != nullptr && controls_.cancel->cancelled();
+  }
+  std::unique_ptr<Level> MakeLevel(int harmonics) const;
+  absl::Status SteadyStart(Level& level, std::vector<double>& u);
+  std::vector<double> Interpolate(const Level& from,
+                                  const std::vector<double>& u,
+                                  const Level& to) const;
+  CoefficientsList LoadsOf(
+      const Level& level, loads::LoadPart part = loads::LoadPart::kTotal) const;
+  absl::StatusOr<LevelOutcome> Solve(Level& level, std::vector<double>& u);
+  // `cycles` periods of the response from t_0.
+  ident::TimeHistory Reconstruct(
+      const Level& level, const CoefficientsList& loads,
+      const std::optional<CoefficientsList>& friction, int cycles = 1) const;
+  absl::StatusOr<ident::IdentificationResult> Identify(
+      const Level& level, const CoefficientsList& loads) const;
+  // The checkpoint of a finished N − 1 solve: its states, and in the
+  // dual-time fields its harmonics (step), iterations (stepper_steps),
+  // orders dropped (last_dt) and convergence. A resumed run starts the N
+  // solve from it exactly as an uninterrupted one does, so it is bit for
+  // bit the same; the N solve itself is never checkpointed (resumed
+  // half-way, its solvers' adaptive CFL would start over).
+  absl::Status WriteLevelCheckpoint(const std::vector<double>& u,
+                                    const HarmonicBalanceSolve& solve,
+                                    int64_t cells);
+  absl::StatusOr<CheckpointState> LoadLevelCheckpoint(const Level& level) const;
+
+  const spec::FlowSetup& setup_;
+  const spec::RunPlan& plan_;
+  const RunControls& controls_;
+  const double omega_;
+  const double start_;
+  ThreadGovernor governor_;
+  int iterations_done_ = 0;
+  int checkpoint_step_ = -1;
+};
+
+absl::Status HarmonicBalanceRun::WriteLevelCheckpoint(
+    const std::vector<double>& u, const HarmonicBalanceSolve& solve,
+    int64_t cells) {
+  CheckpointState cp;
+  cp.spec_fingerprint = controls_.spec_fingerprint;
+  cp.cells = cells;
+  cp.step = solve.harmonics;
+  cp.u = u;
+  cp.stepper_steps = solve.iterations;
+  cp.last_dt = solve.orders_dropped;
+  cp.converged = solve.converged;
+  RETURN_IF_ERROR(WriteCheckpoint(controls_.checkpoint_path, cp));
+  checkpoint_step_ = solve.harmonics;
+  for (RunObserver* o : controls_.observers) o->OnCheckpoint(solve.harmonics);
+  return absl::OkStatus();
+}
+
+absl::StatusOr<CheckpointState> HarmonicBalanceRun::LoadLevelCheckpoint(
+    const Level& level) const {
+  if (controls_.checkpoint_path.empty()) {
+    return absl::InvalidArgumentError(
+        "resume needs the checkpoint's path (RunControls::checkpoint_path)");
+  }
+  const CheckpointPlugin plugin(controls_.checkpoint_path,
+                                controls_.spec_fingerprint, 0, {});
+  ASSIGN_OR_RETURN(CheckpointState cp,
+                   plugin.Load(level.flows[0]->CellCount(), false,
+                               level.state_size * level.op.instants()));
+  if (cp.step != level.op.harmonics()) {
+    return absl::FailedPreconditionError(absl::StrCat(
+        controls_.checkpoint_path, ": the checkpoint holds ", cp.step,
+        " harmonics where this run resumes from ", level.op.harmonics(),
+        "; run without --resume to start over"));
+  }
+  return cp;
+}
+
+std::unique_ptr<Level> HarmonicBalanceRun::MakeLevel(int harmonics) const {
+  auto level = std::make_unique<Level>(harmonics, omega_);
+  std::vector<std::unique_ptr<time::PseudoTimeSolver>> solvers;
+  for (int j = 0; j < level->op.instants(); ++j) {
+    auto flow = std::make_unique<flow::MultiBlockFlow>(
+        setup_.grid.grid, setup_.moment_centre, setup_.gas, setup_.scheme,
+        flow::FreestreamState(setup_.mach, setup_.gas.gamma, 0.0, setup_.beta));
+    ApplyFlowModel(setup_, *flow);
+    const motion::MotionState s =
+        plan_.motion->At(start_ + level->op.Offset(j));
+    flow->SetPose(motion::PoseOf(s, setup_.moment_centre));
+    solvers.push_back(time::MakePseudoTimeSolver(setup_.inner_solver, *flow));
+    level->states.push_back(s);
+    level->flows.push_back(std::move(flow));
+  }
+  level->state_size = level->flows[0]->StateSize();
+  level->solver = std::make_unique<time::HarmonicBalanceSolver>(
+      level->op, std::move(solvers), level->state_size,
+      plan_.harmonic_diagonal);
+  return level;
+}
+
+absl::Status HarmonicBalanceRun::SteadyStart(Level& level,
+                                             std::vector<double>& u) {
+  flow::MultiBlockFlow& flow = *level.flows[0];
+  std::vector<double> u0 = flow.UniformState(
+      setup_.gas.ToConservative(flow.residual(0).freestream()));
+  const double alpha = level.states[0].alpha;
+  auto steady = time::IterateToConvergence(
+      level.solver->instant(0), u0, setup_.steady, nullptr,
+      [&](int it, double res) {
+        governor_.Update();
+        if (!controls_.observers.empty()) {
+          const loads::Coefficients c =
+              loads::IntegrateLoads(flow, setup_.reference, alpha, 0.0);
+          for (RunObserver* o : controls_.observers) o->OnIteration(it, res, c);
+        }
+        return !Cancelled();
+      });
+  if (!steady.ok()) {
+    return absl::Status(
+        steady.status().code(),
+        absl::StrCat("initial steady solution: ", steady.status().message()));
+  }
+  level.solver->instant(0).BeginStep();
+  u.clear();
+  for (int j = 0; j < level.op.instants(); ++j) {
+    u.insert(u.end(), u0.begin(), u0.end());
+  }
+  return absl::OkStatus();
+}
+
+std::vector<double> HarmonicBalanceRun::Interpolate(
+    const Level& from, const std::vector<double>& u, const Level& to) const {
+  const int kf = from.op.instants(), kt = to.op.instants();
+  const size_t n = from.state_size;
+  std::vector<double> out(size_t(kt) * n);
+#pragma omp parallel
+  {
+    std::vector<double> values(kf);
+#pragma omp for schedule(static)
+    for (int64_t c = 0; c < int64_t(n); ++c) {
+      for (int m = 0; m < kf; ++m) values[m] = u[m * n + c];
+      for (int j = 0; j < kt; ++j) {
+        out[j * n + c] = from.op.Interpolate(values, to.op.Offset(j));
+      }
+    }
+  }
+  return out;
+}
+
+CoefficientsList HarmonicBalanceRun::LoadsOf(const Level& level,
+                                             loads::LoadPart part) const {
+  CoefficientsList list;
+  for (int j = 0; j < level.op.instants(); ++j) {
+    list.push_back(loads::IntegrateLoads(*level.flows[j], setup_.reference,
+                                         level.states[j].alpha, 0.0, part));
+  }
+  return list;
+}
+
+absl::StatusOr<LevelOutcome> HarmonicBalanceRun::Solve(Level& level,
+                                                       std::vector<double>& u) {
+  time::PseudoTimeControls controls = setup_.steady;
+  // From a converged flow: no ramp.
+  controls.cfl_ramp_iterations = 0;
+  LevelOutcome outcome;
+  time::CauchyTest load_test(kLoadTestWindow, setup_.inner_load_tolerance);
+  std::vector<double> scales;
+  double largest = 0.0;
+  const int k = level.op.instants();
+  auto coupled = [&]() {
+    if (setup_.inner_load_tolerance <= 0.0) return true;
+    const CoefficientsList c = LoadsOf(level);
+    // The scales are the oscillation's half ranges over the instants,
+    // which grow from zero as the start (one steady flow) gives way: the
+    // window starts over while they still move.
+    std::vector<double> now(2, 0.0), values;
+    double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
+    for (const loads::Coefficients& x : c) {
+      values.push_back(x.CN);
+      values.push_back(x.Cm);
+      lo[0] = std::min(lo[0], x.CN), hi[0] = std::max(hi[0], x.CN);
+      lo[1] = std::min(lo[1], x.Cm), hi[1] = std::max(hi[1], x.Cm);
+    }
+    now = {0.5 * (hi[0] - lo[0]), 0.5 * (hi[1] - lo[1])};
+    bool moved = scales.empty();
+    for (size_t i = 0; i < scales.size() && !moved; ++i) {
+      moved = std::abs(now[i] - scales[i]) > 0.1 * scales[i];
+    }
+    if (moved) {
+      scales = now;
+      std::vector<double> per_output;
+      for (int j = 0; j < k; ++j)
+        per_output.insert(per_output.end(), now.begin(), now.end());
+      load_test.Begin(per_output);
+    }
+    return load_test.Add(values);
+  };
+  const auto observer = [&](int it, double res) {
+    governor_.Update();
+    ++iterations_done_;
+    largest = std::max(largest, res);
+    if (!outcome.early_loads && largest > 0.0 &&
+        std::log10(largest / res) >= controls.residual_drop - 1.0) {
+      outcome.early_loads = LoadsOf(level);
+    }
+    if (!controls_.observers.empty()) {
+      const loads::Coefficients c = loads::IntegrateLoads(
+          *level.flows[0], setup_.reference, level.states[0].alpha, 0.0);
+      for (RunObserver* o : controls_.observers) o->OnIteration(it, res, c);
+    }
+    return !Cancelled();
+  };
+  auto report = time::IterateToConvergence(*level.solver, u, controls, nullptr,
+                                           observer, coupled);
+  if (!report.ok()) {
+    return absl::Status(
+        report.status().code(),
+        absl::StrFormat("harmonic balance with %d harmonics: %s",
+                        level.op.harmonics(), report.status().message()));
+  }
+  outcome.convergence = *report;
+  // The loads of the converged states.
+  ASSIGN_OR_RETURN(double final_residual,
+                   level.solver->ResidualNorm(u, nullptr));
+  (void)final_residual;
+  outcome.loads = LoadsOf(level);
+  return outcome;
+}
+
+ident::TimeHistory HarmonicBalanceRun::Reconstruct(
+    const Level& level, const CoefficientsList& loads,
+    const std::optional<CoefficientsList>& friction, int cycles) const {
+  const int m = kReconstructedSamplesPerCycle;
+  const double period = level.op.period();
+  std::vector<double> t;
+  std::map<std::string, std::vector<double>> columns;
+  std::vector<std::vector<double>> at_instants(std::size(kFields));
+  for (size_t f = 0; f < std::size(kFields); ++f) {
+    for (const loads::Coefficients& c : loads) {
+      at_instants[f].push_back(c.*kFields[f]);
+    }
+  }
+  for (int i = 0; i <= m * cycles; ++i) {
+    const double offset = period * i / m;
+    const motion::MotionState s = plan_.motion->At(start_ + offset);
+    t.push_back(s.t);
+    columns[channel::kAlphaDeg].push_back(s.alpha * kRadToDeg);
+    columns[channel::kThetaDeg].push_back(s.theta * kRadToDeg);
+    columns[channel::kQ].push_back(s.q);
+    columns[channel::kZ].push_back(s.z);
+    for (size_t f = 0; f < std::size(kFields); ++f) {
+      columns[kFieldChannels[f]].push_back(
+          level.op.Interpolate(at_instants[f], offset));
+    }
+    if (friction) {
+      std::vector<double> cn, ca, cm;
+      for (const loads::Coefficients& c : *friction) {
+        cn.push_back(c.CN), ca.push_back(c.CA), cm.push_back(c.Cm);
+      }
+      columns[channel::kCNFriction].push_back(level.op.Interpolate(cn, offset));
+      columns[channel::kCAFriction].push_back(level.op.Interpolate(ca, offset));
+      columns[channel::kCmFriction].push_back(level.op.Interpolate(cm, offset));
+    }
+  }
+  return ident::TimeHistory(std::move(t), std::move(columns));
+}
+
+absl::StatusOr<ident::IdentificationResult> HarmonicBalanceRun::Identify(
+    const Level& level, const CoefficientsList& loads) const {
+  ident::ForcedOptions options = spec::ForcedOptionsOf(plan_);
+  // Whole periodic cycles, no transient. Two: over one, the chirp-z
+  // transform's main lobe is as wide as the band it searches for the
+  // peak, and it reports a response not locked to the forcing.
+  options.transient_cycles = 0;
+  options.min_cycles = kIdentifiedCycles;
+  return ident::IdentifyForced(
+      Reconstruct(level, loads, std::nullopt, kIdentifiedCycles), options);
+}
+
+// sqrt(Σ x²) of the parts of a standard error.
+double Quadrature(std::initializer_list<double> parts) {
+  double s = 0.0;
+  for (double p : parts) s += p * p;
+  return std::sqrt(s);
+}
+
+const ident::IdentifiedDerivative* Find(const ident::IdentificationResult& r,
+                                        const ident::IdentifiedDerivative& d) {
+  for (const auto& x : r.derivatives) {
+    if (x.name == d.name && x.method == d.method) return &x;
+  }
+  return nullptr;
+}
+
+absl::StatusOr<CaseResult> HarmonicBalanceRun::Run() {
+  CaseResult result;
+  result.kind = plan_.kind;
+  result.warnings = plan_.warnings;
+  const auto started = std::chrono::steady_clock::now();
+  const int n = plan_.harmonics;
+  // Each level's cap is the steady cap: the progress is that of the
+  // longest the levels can take.
+  const int first = n >= 2 ? n - 1 : n;
+  const int levels = n - first + 1;
+  std::unique_ptr<Level> level = MakeLevel(first);
+  std::vector<double> u;
+  std::optional<ident::IdentificationResult> previous;
+  int resume_at = first;
+  if (controls_.resume && first < n) {
+    ASSIGN_OR_RETURN(CheckpointState cp, LoadLevelCheckpoint(*level));
+    u = std::move(cp.u);
+    ASSIGN_OR_RETURN(double residual, level->solver->ResidualNorm(u, nullptr));
+    (void)residual;
+    auto identified = Identify(*level, LoadsOf(*level));
+    if (!identified.ok()) return identified.status();
+    previous = *identified;
+    result.harmonic_balance.push_back({first, cp.stepper_steps, cp.last_dt,
+                                       cp.converged, identified->derivatives});
+    ++result.solves;
+    if (!cp.converged) ++result.unconverged_solves;
+    result.warnings.push_back(absl::StrFormat(
+        "resumed from the checkpoint of the %d-harmonic solve", first));
+    checkpoint_step_ = first;
+    resume_at = first + 1;
+  } else {
+    if (controls_.resume) {
+      result.warnings.push_back(
+          "nothing to resume: a one-harmonic balance is one solve and keeps "
+          "no checkpoint; it ran from the start");
+    }
+    RETURN_IF_ERROR(SteadyStart(*level, u));
+    if (Cancelled()) {
+      result.cancelled = true;
+      return result;
+    }
+  }
+  LevelOutcome outcome;
+  for (int h = resume_at; h <= n; ++h) {
+    if (h != level->op.harmonics()) {
+      std::unique_ptr<Level> next = MakeLevel(h);
+      u = Interpolate(*level, u, *next);
+      level = std::move(next);
+    }
+    ASSIGN_OR_RETURN(outcome, Solve(*level, u));
+    ++result.solves;
+    if (!outcome.convergence.converged) ++result.unconverged_solves;
+    result.harmonic_balance.push_back({h,
+                                       outcome.convergence.iterations,
+                                       outcome.convergence.orders_dropped,
+                                       outcome.convergence.converged,
+                                       {}});
+    if (Cancelled()) {
+      result.cancelled = true;
+      result.checkpoint_step = checkpoint_step_;
+      return result;
+    }
+    auto identified = Identify(*level, outcome.loads);
+    if (!identified.ok()) {
+      result.warnings.push_back(absl::StrCat("identification failed: ",
+                                             identified.status().message()));
+      break;
+    }
+    outcome.identification = *identified;
+    result.harmonic_balance.back().derivatives = identified->derivatives;
+    if (outcome.early_loads) {
+      auto early = Identify(*level, *outcome.early_loads);
+      if (early.ok()) outcome.early_identification = *early;
+    }
+    for (RunObserver* o : controls_.observers) o->OnCycle(h, *identified);
+    RunProgress progress;
+    progress.step = h - first + 1;
+    progress.max_steps = levels;
+    progress.cycle = 0;
+    progress.percent = 100.0 * progress.step / levels;
+    progress.elapsed_s = std::chrono::duration<double>(
+                             std::chrono::steady_clock::now() - started)
+                             .count();
+    progress.residual = outcome.convergence.final_residual;
+    for (RunObserver* o : controls_.observers) o->OnProgress(progress);
+    if (h < n) {
+      previous = outcome.identification;
+      if (!controls_.checkpoint_path.empty()) {
+        RETURN_IF_ERROR(WriteLevelCheckpoint(u, result.harmonic_balance.back(),
+                                             level->flows[0]->CellCount()));
+      }
+    }
+  }
+  if (outcome.identification.derivatives.empty()) return result;
+  result.identification = outcome.identification;
+  for (auto& d : result.identification.derivatives) {
+    const ident::IdentifiedDerivative* coarser =
+        previous ? Find(*previous, d) : nullptr;
+    const double truncation =
+        coarser ? std::abs(d.value - coarser->value) : 0.0;
+    const ident::IdentifiedDerivative* early =
+        outcome.early_identification ? Find(*outcome.early_identification, d)
+                                     : nullptr;
+    const double iteration =
+        early ? kOrderChangeToError * std::abs(d.value - early->value) : 0.0;
+    d.std_error = Quadrature({d.std_error, truncation, iteration});
+  }
+  result.converged = result.unconverged_solves == 0;
+  if (!result.converged) {
+    result.warnings.push_back(absl::StrFormat(
+        "the harmonic balance with %d harmonics stopped at "
+        "numerics.steady_max_iterations = %d, %.2f orders down of "
+        "numerics.steady_residual_drop = %g",
+        level->op.harmonics(), setup_.steady.max_iterations,
+        outcome.convergence.orders_dropped, setup_.steady.residual_drop));
+  }
+  for (const std::string& w : result.identification.warnings) {
+    result.warnings.push_back(w);
+  }
+  const bool viscous = level->flows[0]->residual(0).viscous() != nullptr;
+  std::optional<CoefficientsList> friction;
+  if (viscous) friction = LoadsOf(*level, loads::LoadPart::kViscous);
+  result.history = Reconstruct(*level, outcome.loads, friction);
+  // The observers (the daemon's store, the CLI) see the reconstruction as
+  // the run's steps: the sample index for the step number.
+  const ident::TimeHistory& h = result.history;
+  for (size_t i = 0; i < h.size(); ++i) {
+    StepSample sample;
+    sample.step = int(i);
+    sample.t = h.time()[i];
+    for (const std::string& name : h.ChannelNames()) {
+      sample.channels[name] = h.Channel(name)[i];
+    }
+    for (RunObserver* o : controls_.observers) o->OnStep(sample);
+  }
+  // The mean over the period is the instants' mean.
+  for (size_t f = 0; f < std::size(kFields); ++f) {
+    double mean = 0.0;
+    for (const loads::Coefficients& c : outcome.loads) mean += c.*kFields[f];
+    result.coefficients.*kFields[f] = mean / outcome.loads.size();
+  }
+  result.y_plus = loads::SummarizeWallYPlus(*level->flows[0]);
+  result.steps = 0;
+  result.cycles = 1;
+  result.checkpoint_step = checkpoint_step_;
+  return result;
+}
+
+}  // namespace
+
+absl::StatusOr<CaseResult> RunHarmonicBalance(const spec::FlowSetup& setup,
+                                              const spec::RunPlan& plan,
+                                              const RunControls& controls) {
+#ifdef _OPENMP
+  if (setup.threads > 0) omp_set_num_threads(setup.threads);
+#endif
+  HarmonicBalanceRun run(setup, plan, controls);
+  return run.Run();
+}
+
+}  // namespace dynderiv::run

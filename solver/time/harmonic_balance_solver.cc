@@ -1,0 +1,130 @@
+#include "solver/time/harmonic_balance_solver.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+#include "absl/strings/str_cat.h"
+
+namespace dynderiv::time {
+
+HarmonicBalanceSolver::HarmonicBalanceSolver(
+    const TimeSpectralOperator& op,
+    std::vector<std::unique_ptr<PseudoTimeSolver>> instants, size_t state_size,
+    double diagonal)
+    : op_(op),
+      solvers_(std::move(instants)),
+      state_size_(state_size),
+      sigma_(diagonal * op.spectral_radius()) {
+  assert(int(solvers_.size()) == op_.instants() && diagonal >= 0.0);
+  const int k = op_.instants();
+  states_.assign(k, std::vector<double>(state_size_));
+  coupling_.assign(k, std::vector<double>(state_size_));
+  physical_.resize(k);
+  instant_residuals_.assign(k, 0.0);
+  for (int j = 0; j < k; ++j) {
+    PhysicalTimeTerms& t = physical_[j];
+    t.dt = 1.0;
+    t.a0 = sigma_;
+    t.a1 = 1.0;
+    t.a2 = 0.0;
+    t.u_n = &coupling_[j];
+  }
+}
+
+void HarmonicBalanceSolver::Scatter(const std::vector<double>& u) {
+  const size_t n = state_size_;
+  for (int j = 0; j < op_.instants(); ++j) {
+    std::copy(u.begin() + j * n, u.begin() + (j + 1) * n, states_[j].begin());
+  }
+}
+
+void HarmonicBalanceSolver::Couple(int j) {
+  const int k = op_.instants();
+  std::vector<double>& b = coupling_[j];
+#pragma omp parallel for schedule(static)
+  for (int64_t c = 0; c < int64_t(state_size_); ++c) {
+    double sum = -sigma_ * states_[j][c];
+    for (int m = 0; m < k; ++m) {
+      if (m != j) sum += op_.Derivative(j, m) * states_[m][c];
+    }
+    b[c] = sum;
+  }
+}
+
+absl::Status HarmonicBalanceSolver::InInstant(
+    int j, const absl::Status& status) const {
+  return absl::Status(status.code(), absl::StrCat("harmonic-balance instant ",
+                                                  j, ": ", status.message()));
+}
+
+absl::StatusOr<IterationReport> HarmonicBalanceSolver::Iterate(
+    std::vector<double>& u, double cfl, const PhysicalTimeTerms* physical) {
+  assert(physical == nullptr && u.size() == state_size_ * op_.instants());
+  (void)physical;
+  Scatter(u);
+  IterationReport report;
+  double squares = 0.0;
+  for (int j = 0; j < op_.instants(); ++j) {
+    Couple(j);
+    auto r = solvers_[j]->Iterate(states_[j], cfl, &physical_[j]);
+    if (!r.ok()) return InInstant(j, r.status());
+    instant_residuals_[j] = r->residual;
+    squares += r->residual * r->residual;
+    report.limited_cells += r->limited_cells;
+    report.linear_iterations =
+        std::max(report.linear_iterations, r->linear_iterations);
+  }
+  report.residual = std::sqrt(squares / op_.instants());
+  const size_t n = state_size_;
+  for (int j = 0; j < op_.instants(); ++j) {
+    std::copy(states_[j].begin(), states_[j].end(), u.begin() + j * n);
+  }
+  residual_.clear();
+  for (const auto& s : solvers_) {
+    residual_.insert(residual_.end(), s->residual().begin(),
+                     s->residual().end());
+  }
+  return report;
+}
+
+absl::StatusOr<double> HarmonicBalanceSolver::ResidualNorm(
+    std::vector<double>& u, const PhysicalTimeTerms* physical) {
+  assert(physical == nullptr && u.size() == state_size_ * op_.instants());
+  (void)physical;
+  Scatter(u);
+  double squares = 0.0;
+  for (int j = 0; j < op_.instants(); ++j) {
+    Couple(j);
+    auto r = solvers_[j]->ResidualNorm(states_[j], &physical_[j]);
+    if (!r.ok()) return InInstant(j, r.status());
+    instant_residuals_[j] = *r;
+    squares += *r * *r;
+  }
+  residual_.clear();
+  for (const auto& s : solvers_) {
+    residual_.insert(residual_.end(), s->residual().begin(),
+                     s->residual().end());
+  }
+  return std::sqrt(squares / op_.instants());
+}
+
+void HarmonicBalanceSolver::BeginStep() {
+  for (auto& s : solvers_) s->BeginStep();
+}
+
+double HarmonicBalanceSolver::last_cfl() const {
+  double cfl = 0.0;
+  for (const auto& s : solvers_) {
+    const double c = s->last_cfl();
+    if (c > 0.0) cfl = cfl > 0.0 ? std::min(cfl, c) : c;
+  }
+  return cfl;
+}
+
+void HarmonicBalanceSolver::SetGoal(double target_residual,
+                                    int iterations_left) {
+  for (auto& s : solvers_) s->SetGoal(target_residual, iterations_left);
+}
+
+}  // namespace dynderiv::time

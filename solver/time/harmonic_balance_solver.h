@@ -1,0 +1,84 @@
+#ifndef DYNDERIV_SOLVER_TIME_HARMONIC_BALANCE_SOLVER_H_
+#define DYNDERIV_SOLVER_TIME_HARMONIC_BALANCE_SOLVER_H_
+
+#include <memory>
+#include <vector>
+
+#include "solver/time/pseudo_time_solver.h"
+#include "solver/time/time_spectral_operator.h"
+
+namespace dynderiv::time {
+
+// The harmonic-balance (time-spectral) system of a periodic flow as one
+// steady problem: for the K = 2N + 1 instants of a period, each on its own
+// posed grid,
+//   R_j(U_j) + V·Σ_m D_jm·U_m = 0,  j = 0 … K − 1,
+// with D the spectral derivative (TimeSpectralOperator). The state is the
+// instants' states one after the other.
+//
+// Each iteration takes one pseudo-time iteration of every instant's own
+// solver (numerics.inner_solver), instant after instant, with the coupling
+// to the others taken from their latest states: Gauss–Seidel over the
+// instants, so every instant's implicit operator is its dual-time one and
+// the spectral coupling is lagged (the block-Jacobi form of Sicot, Puigt &
+// Montagnac, AIAA J. 46(5), 2008, and of SU2, which take the coupling from
+// the last iteration, converged 2–20 times slower here at k = 1 and lost
+// positivity below a larger diagonal; docs/harmonic_balance.md). D_jj = 0
+// gives the instant's operator no term of its own, and a coupling lagged
+// alone is unstable where the pseudo-time step is long next to 1/(N·ω)
+// (large cells at a high CFL, high k·N): the solver adds σ·V·(U_j − U_j^lag)
+// to the instant's residual, σ = `diagonal`·N·ω, which is zero at
+// convergence and puts σ·V on the diagonal of the instant's operator (as
+// the a0/Δt of the dual-time terms: the a0·V/Δt of BDF).
+//
+// The converged solution does not depend on the order of the instants; the
+// iterates do, and are the same for any number of threads.
+class HarmonicBalanceSolver : public PseudoTimeSolver {
+ public:
+  // REQUIRES: instants.size() == op.instants(); instant j's solver was
+  // made on the flow posed at t_0 + op.Offset(j), and every instant's
+  // state has `state_size` doubles; diagonal >= 0.
+  HarmonicBalanceSolver(const TimeSpectralOperator& op,
+                        std::vector<std::unique_ptr<PseudoTimeSolver>> instants,
+                        size_t state_size, double diagonal);
+
+  // `u` holds the K states one after the other. The report's residual is
+  // the RMS over the instants of theirs (each the RMS over the cells of
+  // the density residual per unit volume, the spectral term included);
+  // a positivity failure names the instant. REQUIRES: physical == nullptr
+  // (the spectral term is this problem's time derivative).
+  absl::StatusOr<IterationReport> Iterate(
+      std::vector<double>& u, double cfl,
+      const PhysicalTimeTerms* physical) override;
+  absl::StatusOr<double> ResidualNorm(
+      std::vector<double>& u, const PhysicalTimeTerms* physical) override;
+  const std::vector<double>& residual() const override { return residual_; }
+  void BeginStep() override;
+  double last_cfl() const override;
+  void SetGoal(double target_residual, int iterations_left) override;
+
+  int instants() const { return int(solvers_.size()); }
+  PseudoTimeSolver& instant(int j) { return *solvers_[j]; }
+  // Instant j's residual norm at the last Iterate or ResidualNorm.
+  double instant_residual(int j) const { return instant_residuals_[j]; }
+
+ private:
+  // u into the instants' states.
+  void Scatter(const std::vector<double>& u);
+  // Instant j's spectral term from the states as they are: physical_[j]
+  // adds V·(σ·U_j + B_j) with B_j = Σ_m D_jm·U_m − σ·U_j.
+  void Couple(int j);
+  absl::Status InInstant(int j, const absl::Status& status) const;
+
+  const TimeSpectralOperator op_;
+  std::vector<std::unique_ptr<PseudoTimeSolver>> solvers_;
+  size_t state_size_;
+  double sigma_;
+  std::vector<std::vector<double>> states_, coupling_;
+  std::vector<PhysicalTimeTerms> physical_;
+  std::vector<double> residual_, instant_residuals_;
+};
+
+}  // namespace dynderiv::time
+
+#endif  // DYNDERIV_SOLVER_TIME_HARMONIC_BALANCE_SOLVER_H_

@@ -1,0 +1,72 @@
+#include "solver/time/time_spectral_operator.h"
+
+#include <cassert>
+#include <cmath>
+#include <numbers>
+
+namespace dynderiv::time {
+
+TimeSpectralOperator::TimeSpectralOperator(int harmonics, double omega)
+    : harmonics_(harmonics), omega_(omega) {
+  assert(harmonics >= 1 && omega > 0.0);
+  const int k = instants();
+  d_.assign(size_t(k) * k, 0.0);
+  // For odd K: D_jm = (ω/2)·(−1)^(j−m) / sin(π(j−m)/K), j ≠ m.
+  for (int j = 0; j < k; ++j) {
+    for (int m = 0; m < k; ++m) {
+      if (j == m) continue;
+      const int l = j - m;
+      const double sign = (l % 2 == 0) ? 1.0 : -1.0;
+      d_[j * k + m] =
+          0.5 * omega_ * sign / std::sin(std::numbers::pi * l / double(k));
+    }
+  }
+}
+
+double TimeSpectralOperator::period() const {
+  return 2.0 * std::numbers::pi / omega_;
+}
+
+double TimeSpectralOperator::Offset(int j) const {
+  return period() * j / double(instants());
+}
+
+double TimeSpectralOperator::Interpolate(const std::vector<double>& values,
+                                         double offset) const {
+  assert(int(values.size()) == instants());
+  const int k = instants();
+  // Σ_j f_j·S(t − t_j) with the Dirichlet kernel
+  // S(τ) = sin(Kωτ/2) / (K·sin(ωτ/2)), S(0) = 1.
+  double sum = 0.0;
+  for (int j = 0; j < k; ++j) {
+    const double half = 0.5 * omega_ * (offset - Offset(j));
+    const double s = std::sin(half);
+    if (std::abs(s) < 1e-12) {
+      // At an instant (τ a whole number of periods: S = ±1 with K odd, +1).
+      sum += values[j];
+      continue;
+    }
+    sum += values[j] * std::sin(k * half) / (k * s);
+  }
+  return sum;
+}
+
+TimeSpectralOperator::Fourier TimeSpectralOperator::Coefficients(
+    const std::vector<double>& values) const {
+  assert(int(values.size()) == instants());
+  const int k = instants();
+  Fourier f;
+  f.cosine.assign(harmonics_, 0.0);
+  f.sine.assign(harmonics_, 0.0);
+  for (int j = 0; j < k; ++j) f.mean += values[j] / k;
+  for (int n = 1; n <= harmonics_; ++n) {
+    for (int j = 0; j < k; ++j) {
+      const double phase = 2.0 * std::numbers::pi * n * j / double(k);
+      f.cosine[n - 1] += 2.0 * values[j] * std::cos(phase) / k;
+      f.sine[n - 1] += 2.0 * values[j] * std::sin(phase) / k;
+    }
+  }
+  return f;
+}
+
+}  // namespace dynderiv::time
