@@ -177,10 +177,13 @@ nlohmann::json ResultJson(const v1::CaseSpec& spec, const spec::RunPlan& plan,
   if (!r.harmonic_balance.empty()) {
     nlohmann::json levels = nlohmann::json::array();
     for (const run::HarmonicBalanceSolve& l : r.harmonic_balance) {
-      levels.push_back({{"harmonics", l.harmonics},
-                        {"iterations", l.iterations},
-                        {"residual_drop", l.orders_dropped},
-                        {"converged", l.converged}});
+      levels.push_back(
+          {{"harmonics", l.harmonics},
+           {"iterations", l.iterations},
+           {"residual_drop", l.orders_dropped},
+           {"converged", l.converged},
+           {"derivatives", DerivativesJson(ident::ToNormalization(
+                               l.derivatives, plan.normalization))}});
     }
     doc["harmonic_balance"] = levels;
   }
@@ -303,6 +306,8 @@ int RunRun(const RunFlags& flags, std::ostream& out, std::ostream& err) {
   run::CancelToken cancel;
   CancelOnSignal signals(cancel);
   run::ProgressPrinter progress(err, flags.progress_every, plan->normalization);
+  progress.set_harmonic_balance(plan->time_method ==
+                                spec::TimeMethod::kHarmonicBalance);
   run::RunControls controls;
   controls.cancel = &cancel;
   if (!flags.quiet) controls.observers.push_back(&progress);

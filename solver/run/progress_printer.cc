@@ -1,5 +1,6 @@
 #include "solver/run/progress_printer.h"
 
+#include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "solver/run/history_channels.h"
 
@@ -28,6 +29,12 @@ void ProgressPrinter::OnStep(const StepSample& s) {
 }
 
 void ProgressPrinter::OnProgress(const RunProgress& p) {
+  if (harmonic_balance_) {
+    out_ << absl::StrFormat("solve %d/%d done, residual %.2e, elapsed %s\n",
+                            p.step, p.max_steps, p.residual,
+                            FormatDuration(p.elapsed_s));
+    return;
+  }
   if (p.step % every_ != 0 && p.step != p.max_steps) return;
   out_ << absl::StrFormat(
       "step %6d/%d %5.1f%%  cycle %2d  alpha %+8.4f  Cm %+.5e  residual "
@@ -38,7 +45,8 @@ void ProgressPrinter::OnProgress(const RunProgress& p) {
 
 void ProgressPrinter::OnCycle(int cycle, const ident::IdentificationResult& r) {
   if (r.derivatives.empty()) return;
-  out_ << "cycle " << cycle << ":";
+  out_ << (harmonic_balance_ ? absl::StrCat(cycle, " harmonics:")
+                             : absl::StrCat("cycle ", cycle, ":"));
   for (const auto& d : ident::ToNormalization(r.derivatives, normalization_)) {
     if (d.method == r.derivatives.front().method) {
       out_ << absl::StrFormat("  %s = %.6g", d.name, d.value);

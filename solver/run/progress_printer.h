@@ -11,7 +11,8 @@ namespace dynderiv::run {
 // Progress lines for a person watching a terminal: the steady residual
 // and loads every N pseudo-time iterations, the step, cycle, α, Cm, inner
 // residual, elapsed time and ETA every N physical steps, and the
-// derivatives of each identified cycle.
+// derivatives of each identified cycle — of a harmonic balance, the
+// iterations and derivatives of each of its solves.
 class ProgressPrinter : public RunObserver {
  public:
   // Rate derivatives are shown per `normalization`.
@@ -19,6 +20,10 @@ class ProgressPrinter : public RunObserver {
   ProgressPrinter(std::ostream& out, int every,
                   ident::Normalization normalization)
       : out_(out), every_(every), normalization_(normalization) {}
+
+  // A harmonic balance reports its solves where time marching reports
+  // steps and cycles (OnProgress and OnCycle count solves and harmonics).
+  void set_harmonic_balance(bool on) { harmonic_balance_ = on; }
 
   void OnIteration(int iteration, double residual,
                    const loads::Coefficients& coefficients) override;
@@ -31,6 +36,7 @@ class ProgressPrinter : public RunObserver {
   int every_;
   ident::Normalization normalization_;
   double last_cm_ = 0.0, last_alpha_ = 0.0;
+  bool harmonic_balance_ = false;
 };
 
 // "42s", "3m05s", "1h02m".

@@ -176,6 +176,33 @@ def main():
         r = subprocess.run(gate + ["--baseline-case", cid],
                            capture_output=True, text=True, timeout=120)
         check(r.returncode == 0, f"CI gate against a baseline case: {r.stdout}")
+        # The same case by harmonic balance: another case, its periodic
+        # response stored as a history of one cycle, found by time method.
+        balance = tiny_case(name="e2e harmonic balance")
+        del balance["numerics"]["steps_per_cycle"]
+        balance["numerics"]["time_method"] = "harmonic_balance"
+        balance["numerics"]["harmonics"] = 1
+        hb = c.submit(balance)
+        check(not hb.existing and hb.id != cid,
+              "a harmonic balance was deduplicated onto the dual-time case")
+        states = [e.state for e in c.watch(hb.id) if e.kind == "state"]
+        check(states[-1] == "SUCCEEDED", f"harmonic balance ended {states}")
+        hb_values = derivative_map(c.derivatives(hb.id))
+        hb_damping = hb_values[("Cm_q_plus_alphadot", "integral")]
+        check(abs(hb_damping / damping - 1) < 0.05,
+              f"harmonic balance damping {hb_damping} against dual time "
+              f"{damping}")
+        hh = c.history(hb.id, channels=["t", "Cm"])
+        check(len(hh) == 65, f"harmonic-balance history has {len(hh)} samples")
+        rows = c.query(names=["Cm_q_plus_alphadot"], methods=["integral"],
+                       time_methods=["HARMONIC_BALANCE"])
+        check([r.derivative.provenance.case_id for r in rows] == [hb.id]
+              and rows[0].time_method == "HARMONIC_BALANCE",
+              f"time-method query rows {rows}")
+        r = cli(addr, "query", "--name", "Cm_q_plus_alphadot", "--method",
+                "integral", "--time-method", "DUAL_TIME")
+        check(cid in r.stdout and hb.id not in r.stdout and " DT " in r.stdout,
+              f"CLI query --time-method DUAL_TIME:\n{r.stdout}")
         cli(addr, "cancel", cid, expect=2)
         cli(addr, "show", "c-999999", expect=2)
         r = cli(addr, "health")
