@@ -90,9 +90,10 @@ class HarmonicBalanceRun {
   }
   std::unique_ptr<Level> MakeLevel(int harmonics) const;
   absl::Status SteadyStart(Level& level, std::vector<double>& u);
-  std::vector<double> Interpolate(const Level& from,
-                                  const std::vector<double>& u,
-                                  const Level& to) const;
+  // The states `u` of the instants of `from` at those of `to`.
+  static std::vector<double> Interpolate(const time::TimeSpectralOperator& from,
+                                         const std::vector<double>& u,
+                                         const time::TimeSpectralOperator& to);
   CoefficientsList LoadsOf(
       const Level& level, loads::LoadPart part = loads::LoadPart::kTotal) const;
   absl::StatusOr<LevelOutcome> Solve(Level& level, std::vector<double>& u);
@@ -213,9 +214,10 @@ absl::Status HarmonicBalanceRun::SteadyStart(Level& level,
 }
 
 std::vector<double> HarmonicBalanceRun::Interpolate(
-    const Level& from, const std::vector<double>& u, const Level& to) const {
-  const int kf = from.op.instants(), kt = to.op.instants();
-  const size_t n = from.state_size;
+    const time::TimeSpectralOperator& from, const std::vector<double>& u,
+    const time::TimeSpectralOperator& to) {
+  const int kf = from.instants(), kt = to.instants();
+  const size_t n = u.size() / kf;
   std::vector<double> out(size_t(kt) * n);
 #pragma omp parallel
   {
@@ -224,7 +226,7 @@ std::vector<double> HarmonicBalanceRun::Interpolate(
     for (int64_t c = 0; c < int64_t(n); ++c) {
       for (int m = 0; m < kf; ++m) values[m] = u[m * n + c];
       for (int j = 0; j < kt; ++j) {
-        out[j * n + c] = from.op.Interpolate(values, to.op.Offset(j));
+        out[j * n + c] = from.Interpolate(values, to.Offset(j));
       }
     }
   }
@@ -421,9 +423,12 @@ absl::StatusOr<CaseResult> HarmonicBalanceRun::Run() {
   LevelOutcome outcome;
   for (int h = resume_at; h <= n; ++h) {
     if (h != level->op.harmonics()) {
-      std::unique_ptr<Level> next = MakeLevel(h);
-      u = Interpolate(*level, u, *next);
-      level = std::move(next);
+      // The N − 1 instants go before the N ones are made: at most one
+      // level's flows and solvers are held.
+      const time::TimeSpectralOperator coarser = level->op;
+      level.reset();
+      level = MakeLevel(h);
+      u = Interpolate(coarser, u, level->op);
     }
     ASSIGN_OR_RETURN(outcome, Solve(*level, u));
     ++result.solves;
