@@ -96,7 +96,11 @@ class HarmonicBalanceRun {
                                          const time::TimeSpectralOperator& to);
   CoefficientsList LoadsOf(
       const Level& level, loads::LoadPart part = loads::LoadPart::kTotal) const;
-  absl::StatusOr<LevelOutcome> Solve(Level& level, std::vector<double>& u);
+  // Converges `level` from `u` until its residual is
+  // numerics.steady_residual_drop orders below `reference` or its own
+  // largest, whichever is larger.
+  absl::StatusOr<LevelOutcome> Solve(Level& level, std::vector<double>& u,
+                                     double reference);
   // `cycles` periods of the response from t_0.
   ident::TimeHistory Reconstruct(
       const Level& level, const CoefficientsList& loads,
@@ -105,13 +109,14 @@ class HarmonicBalanceRun {
       const Level& level, const CoefficientsList& loads) const;
   // The checkpoint of a finished N − 1 solve: its states, and in the
   // dual-time fields its harmonics (step), iterations (stepper_steps),
-  // orders dropped (last_dt) and convergence. A resumed run starts the N
+  // orders dropped (last_dt), convergence, and the reference residual of
+  // the N solve (last_values[0]). A resumed run starts the N
   // solve from it exactly as an uninterrupted one does, so it is bit for
   // bit the same; the N solve itself is never checkpointed (resumed
   // half-way, its solvers' adaptive CFL would start over).
   absl::Status WriteLevelCheckpoint(const std::vector<double>& u,
                                     const HarmonicBalanceSolve& solve,
-                                    int64_t cells);
+                                    double reference, int64_t cells);
   absl::StatusOr<CheckpointState> LoadLevelCheckpoint(const Level& level) const;
 
   const spec::FlowSetup& setup_;
@@ -126,7 +131,7 @@ class HarmonicBalanceRun {
 
 absl::Status HarmonicBalanceRun::WriteLevelCheckpoint(
     const std::vector<double>& u, const HarmonicBalanceSolve& solve,
-    int64_t cells) {
+    double reference, int64_t cells) {
   CheckpointState cp;
   cp.spec_fingerprint = controls_.spec_fingerprint;
   cp.cells = cells;
@@ -135,6 +140,7 @@ absl::Status HarmonicBalanceRun::WriteLevelCheckpoint(
   cp.stepper_steps = solve.iterations;
   cp.last_dt = solve.orders_dropped;
   cp.converged = solve.converged;
+  cp.last_values = {reference};
   RETURN_IF_ERROR(WriteCheckpoint(controls_.checkpoint_path, cp));
   checkpoint_step_ = solve.harmonics;
   for (RunObserver* o : controls_.observers) o->OnCheckpoint(solve.harmonics);
@@ -244,10 +250,12 @@ CoefficientsList HarmonicBalanceRun::LoadsOf(const Level& level,
 }
 
 absl::StatusOr<LevelOutcome> HarmonicBalanceRun::Solve(Level& level,
-                                                       std::vector<double>& u) {
+                                                       std::vector<double>& u,
+                                                       double reference) {
   time::PseudoTimeControls controls = setup_.steady;
   // From a converged flow: no ramp.
   controls.cfl_ramp_iterations = 0;
+  controls.reference_residual = reference;
   LevelOutcome outcome;
   time::CauchyTest load_test(kLoadTestWindow, setup_.inner_load_tolerance);
   std::vector<double> scales;
@@ -391,10 +399,12 @@ absl::StatusOr<CaseResult> HarmonicBalanceRun::Run() {
   std::unique_ptr<Level> level = MakeLevel(first);
   std::vector<double> u;
   std::optional<ident::IdentificationResult> previous;
+  double reference = 0.0;  // the largest residual of the solves so far
   int resume_at = first;
   if (controls_.resume && first < n) {
     ASSIGN_OR_RETURN(CheckpointState cp, LoadLevelCheckpoint(*level));
     u = std::move(cp.u);
+    if (!cp.last_values.empty()) reference = cp.last_values[0];
     ASSIGN_OR_RETURN(double residual, level->solver->ResidualNorm(u, nullptr));
     (void)residual;
     auto identified = Identify(*level, LoadsOf(*level));
@@ -430,7 +440,12 @@ absl::StatusOr<CaseResult> HarmonicBalanceRun::Run() {
       level = MakeLevel(h);
       u = Interpolate(coarser, u, level->op);
     }
-    ASSIGN_OR_RETURN(outcome, Solve(*level, u));
+    ASSIGN_OR_RETURN(outcome, Solve(*level, u, reference));
+    // The N solve starts close to its solution: measured from its own
+    // first residual, its drop would ask for a far smaller residual than
+    // the N − 1 solve reached from the steady flow (on the 172k-cell ANSR
+    // grid it started 4 orders down). Both are held to the same residual.
+    reference = std::max(reference, outcome.convergence.initial_residual);
     ++result.solves;
     if (!outcome.convergence.converged) ++result.unconverged_solves;
     result.harmonic_balance.push_back({h,
@@ -470,6 +485,7 @@ absl::StatusOr<CaseResult> HarmonicBalanceRun::Run() {
       previous = outcome.identification;
       if (!controls_.checkpoint_path.empty()) {
         RETURN_IF_ERROR(WriteLevelCheckpoint(u, result.harmonic_balance.back(),
+                                             reference,
                                              level->flows[0]->CellCount()));
       }
     }
