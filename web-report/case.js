@@ -70,8 +70,9 @@ function drawHistories(h, c, frequency) {
   document.getElementById("history-note").textContent =
     n.time_method === "harmonic_balance"
       ? "Harmonic balance: the periodic response over one cycle, " +
-        "reconstructed from the " + (2 * (n.harmonics || 0) + 1) +
-        " instants of the period (no physical steps, no transient)."
+        "reconstructed from the " +
+        (n.harmonics ? (2 * n.harmonics + 1) + " " : "") +
+        "instants of the period (no physical steps, no transient)."
       : "";
   const line = (name, values, color) => ({
     label: name, data: t.map((x, i) => ({ x, y: values[i] })), borderColor: color,

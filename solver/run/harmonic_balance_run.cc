@@ -125,7 +125,6 @@ class HarmonicBalanceRun {
   const double omega_;
   const double start_;
   ThreadGovernor governor_;
-  int iterations_done_ = 0;
   int checkpoint_step_ = -1;
 };
 
@@ -259,7 +258,8 @@ absl::StatusOr<LevelOutcome> HarmonicBalanceRun::Solve(Level& level,
   LevelOutcome outcome;
   time::CauchyTest load_test(kLoadTestWindow, setup_.inner_load_tolerance);
   std::vector<double> scales;
-  double largest = 0.0;
+  // What the drop is measured from (IterateToConvergence's rule).
+  double largest = reference;
   const int k = level.op.instants();
   auto coupled = [&]() {
     if (setup_.inner_load_tolerance <= 0.0) return true;
@@ -267,7 +267,7 @@ absl::StatusOr<LevelOutcome> HarmonicBalanceRun::Solve(Level& level,
     // The scales are the oscillation's half ranges over the instants,
     // which grow from zero as the start (one steady flow) gives way: the
     // window starts over while they still move.
-    std::vector<double> now(2, 0.0), values;
+    std::vector<double> values;
     double lo[2] = {INFINITY, INFINITY}, hi[2] = {-INFINITY, -INFINITY};
     for (const loads::Coefficients& x : c) {
       values.push_back(x.CN);
@@ -275,7 +275,8 @@ absl::StatusOr<LevelOutcome> HarmonicBalanceRun::Solve(Level& level,
       lo[0] = std::min(lo[0], x.CN), hi[0] = std::max(hi[0], x.CN);
       lo[1] = std::min(lo[1], x.Cm), hi[1] = std::max(hi[1], x.Cm);
     }
-    now = {0.5 * (hi[0] - lo[0]), 0.5 * (hi[1] - lo[1])};
+    const std::vector<double> now = {0.5 * (hi[0] - lo[0]),
+                                     0.5 * (hi[1] - lo[1])};
     bool moved = scales.empty();
     for (size_t i = 0; i < scales.size() && !moved; ++i) {
       moved = std::abs(now[i] - scales[i]) > 0.1 * scales[i];
@@ -291,7 +292,6 @@ absl::StatusOr<LevelOutcome> HarmonicBalanceRun::Solve(Level& level,
   };
   const auto observer = [&](int it, double res) {
     governor_.Update();
-    ++iterations_done_;
     largest = std::max(largest, res);
     if (!outcome.early_loads && largest > 0.0 &&
         std::log10(largest / res) >= controls.residual_drop - 1.0) {
@@ -313,10 +313,9 @@ absl::StatusOr<LevelOutcome> HarmonicBalanceRun::Solve(Level& level,
                         level.op.harmonics(), report.status().message()));
   }
   outcome.convergence = *report;
-  // The loads of the converged states.
-  ASSIGN_OR_RETURN(double final_residual,
-                   level.solver->ResidualNorm(u, nullptr));
-  (void)final_residual;
+  // The loads of the converged states: the last iteration's wall pressures
+  // were those of the states before its update.
+  RETURN_IF_ERROR(level.solver->ResidualNorm(u, nullptr).status());
   outcome.loads = LoadsOf(level);
   return outcome;
 }
@@ -392,8 +391,7 @@ absl::StatusOr<CaseResult> HarmonicBalanceRun::Run() {
   result.warnings = plan_.warnings;
   const auto started = std::chrono::steady_clock::now();
   const int n = plan_.harmonics;
-  // Each level's cap is the steady cap: the progress is that of the
-  // longest the levels can take.
+  // The progress counts the solves (N − 1 and N, or the one of N = 1).
   const int first = n >= 2 ? n - 1 : n;
   const int levels = n - first + 1;
   std::unique_ptr<Level> level = MakeLevel(first);
@@ -405,8 +403,7 @@ absl::StatusOr<CaseResult> HarmonicBalanceRun::Run() {
     ASSIGN_OR_RETURN(CheckpointState cp, LoadLevelCheckpoint(*level));
     u = std::move(cp.u);
     if (!cp.last_values.empty()) reference = cp.last_values[0];
-    ASSIGN_OR_RETURN(double residual, level->solver->ResidualNorm(u, nullptr));
-    (void)residual;
+    RETURN_IF_ERROR(level->solver->ResidualNorm(u, nullptr).status());
     auto identified = Identify(*level, LoadsOf(*level));
     if (!identified.ok()) return identified.status();
     previous = *identified;

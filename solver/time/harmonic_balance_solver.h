@@ -22,8 +22,9 @@ namespace dynderiv::time {
 // instants, so every instant's implicit operator is its dual-time one and
 // the spectral coupling is lagged (the block-Jacobi form of Sicot, Puigt &
 // Montagnac, AIAA J. 46(5), 2008, and of SU2, which take the coupling from
-// the last iteration, converged 2–20 times slower here at k = 1 and lost
-// positivity below a larger diagonal; docs/harmonic_balance.md). D_jj = 0
+// the last iteration, took 7 times the iterations here at k = 1, N = 3 at
+// its best diagonal (10, against 1) and lost positivity below 3;
+// docs/harmonic_balance.md). D_jj = 0
 // gives the instant's operator no term of its own, and a coupling lagged
 // alone is unstable where the pseudo-time step is long next to 1/(N·ω)
 // (large cells at a high CFL, high k·N): the solver adds σ·V·(U_j − U_j^lag)
