@@ -104,6 +104,12 @@ absl::Status WriteHistory(const fs::path& dir, const v1::CaseSpec& spec,
   std::vector<std::string> comments = {
       absl::StrCat("dynderiv time history: ", spec.name()),
       absl::StrCat("motion ", spec::MotionKindName(plan.kind))};
+  if (plan.time_method == spec::TimeMethod::kHarmonicBalance) {
+    comments.push_back(absl::StrFormat(
+        "harmonic balance, %d harmonics: one period reconstructed from %d "
+        "instants, not physical steps",
+        plan.harmonics, 2 * plan.harmonics + 1));
+  }
   if (plan.kind == spec::MotionKind::kFree) {
     comments.push_back(absl::StrFormat("inertia %.17g damping %.17g",
                                        plan.inertia, plan.damping));

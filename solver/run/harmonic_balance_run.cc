@@ -5,6 +5,7 @@
 #include <memory>
 #include <numbers>
 #include <optional>
+#include <utility>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
@@ -327,11 +328,21 @@ ident::TimeHistory HarmonicBalanceRun::Reconstruct(
   const double period = level.op.period();
   std::vector<double> t;
   std::map<std::string, std::vector<double>> columns;
-  std::vector<std::vector<double>> at_instants(std::size(kFields));
+  // Each reconstructed channel and its values at the instants.
+  std::vector<std::pair<const char*, std::vector<double>>> series;
+  auto add = [&](const char* name, const CoefficientsList& list,
+                 double loads::Coefficients::*field) {
+    std::vector<double> values;
+    for (const loads::Coefficients& c : list) values.push_back(c.*field);
+    series.emplace_back(name, std::move(values));
+  };
   for (size_t f = 0; f < std::size(kFields); ++f) {
-    for (const loads::Coefficients& c : loads) {
-      at_instants[f].push_back(c.*kFields[f]);
-    }
+    add(kFieldChannels[f], loads, kFields[f]);
+  }
+  if (friction) {
+    add(channel::kCNFriction, *friction, &loads::Coefficients::CN);
+    add(channel::kCAFriction, *friction, &loads::Coefficients::CA);
+    add(channel::kCmFriction, *friction, &loads::Coefficients::Cm);
   }
   for (int i = 0; i <= m * cycles; ++i) {
     const double offset = period * i / m;
@@ -341,18 +352,8 @@ ident::TimeHistory HarmonicBalanceRun::Reconstruct(
     columns[channel::kThetaDeg].push_back(s.theta * kRadToDeg);
     columns[channel::kQ].push_back(s.q);
     columns[channel::kZ].push_back(s.z);
-    for (size_t f = 0; f < std::size(kFields); ++f) {
-      columns[kFieldChannels[f]].push_back(
-          level.op.Interpolate(at_instants[f], offset));
-    }
-    if (friction) {
-      std::vector<double> cn, ca, cm;
-      for (const loads::Coefficients& c : *friction) {
-        cn.push_back(c.CN), ca.push_back(c.CA), cm.push_back(c.Cm);
-      }
-      columns[channel::kCNFriction].push_back(level.op.Interpolate(cn, offset));
-      columns[channel::kCAFriction].push_back(level.op.Interpolate(ca, offset));
-      columns[channel::kCmFriction].push_back(level.op.Interpolate(cm, offset));
+    for (const auto& [name, values] : series) {
+      columns[name].push_back(level.op.Interpolate(values, offset));
     }
   }
   return ident::TimeHistory(std::move(t), std::move(columns));

@@ -21,7 +21,6 @@ HarmonicBalanceSolver::HarmonicBalanceSolver(
   states_.assign(k, std::vector<double>(state_size_));
   coupling_.assign(k, std::vector<double>(state_size_));
   physical_.resize(k);
-  instant_residuals_.assign(k, 0.0);
   for (int j = 0; j < k; ++j) {
     PhysicalTimeTerms& t = physical_[j];
     t.dt = 1.0;
@@ -52,6 +51,14 @@ void HarmonicBalanceSolver::Couple(int j) {
   }
 }
 
+void HarmonicBalanceSolver::GatherResiduals() {
+  residual_.clear();
+  for (const auto& s : solvers_) {
+    residual_.insert(residual_.end(), s->residual().begin(),
+                     s->residual().end());
+  }
+}
+
 absl::Status HarmonicBalanceSolver::InInstant(
     int j, const absl::Status& status) const {
   return absl::Status(status.code(), absl::StrCat("harmonic-balance instant ",
@@ -69,7 +76,6 @@ absl::StatusOr<IterationReport> HarmonicBalanceSolver::Iterate(
     Couple(j);
     auto r = solvers_[j]->Iterate(states_[j], cfl, &physical_[j]);
     if (!r.ok()) return InInstant(j, r.status());
-    instant_residuals_[j] = r->residual;
     squares += r->residual * r->residual;
     report.limited_cells += r->limited_cells;
     report.linear_iterations =
@@ -80,11 +86,7 @@ absl::StatusOr<IterationReport> HarmonicBalanceSolver::Iterate(
   for (int j = 0; j < op_.instants(); ++j) {
     std::copy(states_[j].begin(), states_[j].end(), u.begin() + j * n);
   }
-  residual_.clear();
-  for (const auto& s : solvers_) {
-    residual_.insert(residual_.end(), s->residual().begin(),
-                     s->residual().end());
-  }
+  GatherResiduals();
   return report;
 }
 
@@ -98,14 +100,9 @@ absl::StatusOr<double> HarmonicBalanceSolver::ResidualNorm(
     Couple(j);
     auto r = solvers_[j]->ResidualNorm(states_[j], &physical_[j]);
     if (!r.ok()) return InInstant(j, r.status());
-    instant_residuals_[j] = *r;
     squares += *r * *r;
   }
-  residual_.clear();
-  for (const auto& s : solvers_) {
-    residual_.insert(residual_.end(), s->residual().begin(),
-                     s->residual().end());
-  }
+  GatherResiduals();
   return std::sqrt(squares / op_.instants());
 }
 

@@ -58,10 +58,7 @@ class HarmonicBalanceSolver : public PseudoTimeSolver {
   double last_cfl() const override;
   void SetGoal(double target_residual, int iterations_left) override;
 
-  int instants() const { return int(solvers_.size()); }
   PseudoTimeSolver& instant(int j) { return *solvers_[j]; }
-  // Instant j's residual norm at the last Iterate or ResidualNorm.
-  double instant_residual(int j) const { return instant_residuals_[j]; }
 
  private:
   // u into the instants' states.
@@ -69,6 +66,8 @@ class HarmonicBalanceSolver : public PseudoTimeSolver {
   // Instant j's spectral term from the states as they are: physical_[j]
   // adds V·(σ·U_j + B_j) with B_j = Σ_m D_jm·U_m − σ·U_j.
   void Couple(int j);
+  // The instants' residuals, one after the other, into residual_.
+  void GatherResiduals();
   absl::Status InInstant(int j, const absl::Status& status) const;
 
   const TimeSpectralOperator op_;
@@ -77,7 +76,7 @@ class HarmonicBalanceSolver : public PseudoTimeSolver {
   double sigma_;
   std::vector<std::vector<double>> states_, coupling_;
   std::vector<PhysicalTimeTerms> physical_;
-  std::vector<double> residual_, instant_residuals_;
+  std::vector<double> residual_;
 };
 
 }  // namespace dynderiv::time

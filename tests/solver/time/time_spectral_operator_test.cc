@@ -53,7 +53,6 @@ TEST(TimeSpectralOperatorTest, DifferentiatesTrigonometricPolynomialsExactly) {
 
 TEST(TimeSpectralOperatorTest, DerivativeIsAntisymmetricWithRadiusNOmega) {
   const TimeSpectralOperator op(4, 2.0);
-  double row_max = 0.0;
   for (int j = 0; j < op.instants(); ++j) {
     for (int m = 0; m < op.instants(); ++m) {
       EXPECT_NEAR(op.Derivative(j, m), -op.Derivative(m, j), 1e-14);
@@ -70,10 +69,9 @@ TEST(TimeSpectralOperatorTest, DerivativeIsAntisymmetricWithRadiusNOmega) {
   for (int j = 0; j < k; ++j) {
     double dc = 0.0;
     for (int m = 0; m < k; ++m) dc += op.Derivative(j, m) * c[m];
-    EXPECT_NEAR(dc, -op.spectral_radius() * s[j], 1e-12);
-    row_max = std::max(row_max, std::abs(dc));
+    EXPECT_NEAR(dc, -8.0 * s[j], 1e-12);  // N·ω
   }
-  EXPECT_NEAR(op.spectral_radius(), 8.0, 0.0);
+  EXPECT_EQ(op.spectral_radius(), 8.0);
 }
 
 TEST(TimeSpectralOperatorTest, InterpolatesAndReadsFourierCoefficients) {
