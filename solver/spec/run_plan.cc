@@ -60,6 +60,15 @@ void PlanHarmonicBalance(const v1::CaseSpec& spec, RunPlan& plan,
   if (CheckCount(violations, "numerics.harmonics", n.harmonics(), 1,
                  kMaxHarmonics)) {
     plan.harmonics = int(n.harmonics());
+    if (plan.harmonics == 1) {
+      // Found on the ANSR demo: one harmonic's CN_q + CN_α̇ 2.4 % from dual
+      // time, where its standard error had nothing to say so.
+      plan.warnings.push_back(
+          "numerics.harmonics = 1: the standard errors hold no truncation "
+          "part (that is the change from N - 1 to N harmonics); where the "
+          "flow has moving shocks the damping can be percents off (the ANSR "
+          "demo's CN_q + CN_alphadot by 2.4 %): take 2 or more");
+    }
   }
   if (CheckRange(violations, "numerics.harmonic_diagonal",
                  n.harmonic_diagonal(), Closed(0, 100))) {

@@ -141,6 +141,12 @@ TEST(HarmonicBalanceTest, PitchAgreesWithDualTimeAtMach3) {
 TEST(HarmonicBalanceTest, PlungeAgreesWithDualTimeAtMach2) {
   CompareWithDualTime("plunge", 2.0);
 }
+TEST(HarmonicBalanceTest, PlungeAgreesWithDualTimeAtMach3) {
+  CompareWithDualTime("plunge", 3.0);
+}
+TEST(HarmonicBalanceTest, FlapAgreesWithDualTimeAtMach2) {
+  CompareWithDualTime("flap", 2.0);
+}
 TEST(HarmonicBalanceTest, FlapAgreesWithDualTimeAtMach3) {
   CompareWithDualTime("flap", 3.0);
 }

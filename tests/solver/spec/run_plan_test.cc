@@ -60,6 +60,19 @@ TEST(RunPlanTest, HarmonicBalanceDefaultsAndNoPhysicalSteps) {
   ASSERT_TRUE(dual.ok()) << dual.status();
   EXPECT_EQ(dual->time_method, TimeMethod::kDualTime);
   EXPECT_EQ(dual->harmonics, 0);
+  EXPECT_TRUE(plan->warnings.empty());
+}
+
+TEST(RunPlanTest, OneHarmonicWarnsItsErrorsHoldNoTruncation) {
+  auto plan = test::ResolvedPlan(
+      Spec(R"({"pitch": {"amplitude_deg": 1, "reduced_frequency": 0.1}})",
+           R"(, "numerics": {"time_method": "harmonic_balance",
+                 "harmonics": 1})"));
+  ASSERT_TRUE(plan.ok()) << plan.status();
+  ASSERT_EQ(plan->warnings.size(), 1u);
+  EXPECT_THAT(plan->warnings[0],
+              HasSubstr("numerics.harmonics = 1: the standard errors hold no "
+                        "truncation part"));
 }
 
 TEST(RunPlanTest, BadHarmonicBalanceFields) {
