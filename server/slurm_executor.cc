@@ -191,11 +191,7 @@ void SlurmExecutor::SubmitJob(int64_t id, int attempt, const std::string& why) {
   const std::string name = FormatCaseId(id);
   auto fail = [&](const std::string& error) {
     LogWarning(name, ": failed: ", error);
-    RecordOutcome(
-        name, [&] { return cases_.Transition(id, v1::FAILED, error); },
-        [this] { return Stopping(); })
-        .IgnoreError();
-    jobs_.Remove(id).IgnoreError();
+    EndCase(id, v1::FAILED, error);
     Forget(id, false);
   };
   auto c = cases_.Get(id);
@@ -376,11 +372,7 @@ void SlurmExecutor::JobEnded(int64_t id, const SlurmJobState& state) {
     const std::string reason =
         absl::StrCat(what, ": cancelled outside dynderivd (scancel)");
     LogInfo(name, ": ", reason);
-    RecordOutcome(
-        name, [&] { return cases_.Transition(id, v1::CANCELLED, reason); },
-        [this] { return Stopping(); })
-        .IgnoreError();
-    jobs_.Remove(id).IgnoreError();
+    EndCase(id, v1::CANCELLED, reason);
     Forget(id, true);
     return;
   }
@@ -398,12 +390,17 @@ void SlurmExecutor::JobEnded(int64_t id, const SlurmJobState& state) {
                                          "output: ",
                                          output, ")");
   LogWarning(name, ": failed: ", error);
+  EndCase(id, v1::FAILED, error);
+  Forget(id, false);
+}
+
+void SlurmExecutor::EndCase(int64_t id, v1::CaseState state,
+                            const std::string& why) {
   RecordOutcome(
-      name, [&] { return cases_.Transition(id, v1::FAILED, error); },
+      FormatCaseId(id), [&] { return cases_.Transition(id, state, why); },
       [this] { return Stopping(); })
       .IgnoreError();
   jobs_.Remove(id).IgnoreError();
-  Forget(id, false);
 }
 
 void SlurmExecutor::Forget(int64_t id, bool remove_files) {
@@ -435,11 +432,7 @@ bool SlurmExecutor::Cancel(int64_t id, const std::string& reason) {
                "; its worker is refused from now on");
   }
   LogInfo(name, ": cancelled (", reason, "); Slurm job ", job_id, " cancelled");
-  RecordOutcome(
-      name, [&] { return cases_.Transition(id, v1::CANCELLED, reason); },
-      [this] { return Stopping(); })
-      .IgnoreError();
-  jobs_.Remove(id).IgnoreError();
+  EndCase(id, v1::CANCELLED, reason);
   hub_.Notify(id);
   return true;
 }

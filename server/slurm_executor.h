@@ -84,6 +84,11 @@ class SlurmExecutor : public CaseExecutor {
   void JobEnded(int64_t id, const SlurmJobState& state);
   absl::Status Authenticate(int64_t id, const std::string& token,
                             const std::string& call);
+  // The case's end (FAILED or CANCELLED, `why` its error or reason)
+  // recorded as RecordOutcome does, and its job row dropped: the job is
+  // over either way. A worker's own outcome (FinishRun) keeps the row
+  // where the store refused it, and is written there.
+  void EndCase(int64_t id, v1::CaseState state, const std::string& why);
   void Forget(int64_t id, bool remove_files);
   std::string CaseDir(int64_t id) const;
   bool Stopping() const;

@@ -8,6 +8,16 @@
 
 namespace dynderiv::server {
 
+absl::StatusOr<absl::string_view> BearerToken(absl::string_view authorization) {
+  absl::string_view token = authorization;
+  if (!absl::ConsumePrefix(&token, "Bearer ") &&
+      !absl::ConsumePrefix(&token, "bearer ")) {
+    return absl::UnauthenticatedError(
+        "the authorization metadata must read \"Bearer <token>\"");
+  }
+  return absl::StripAsciiWhitespace(token);
+}
+
 TokenAuthenticator::TokenAuthenticator(const std::vector<TokenEntry>& tokens) {
   for (const TokenEntry& t : tokens) {
     entries_.push_back({TokenDigest(t.token), {t.name, t.role}});
@@ -24,14 +34,9 @@ absl::StatusOr<Principal> TokenAuthenticator::Authorize(
         " needs a bearer token: send the metadata \"authorization: "
         "Bearer <token>\" (dynderiv --token, or DYNDERIV_TOKEN)"));
   }
-  absl::string_view token = authorization;
-  if (!absl::ConsumePrefix(&token, "Bearer ") &&
-      !absl::ConsumePrefix(&token, "bearer ")) {
-    return absl::UnauthenticatedError(
-        "the authorization metadata must read \"Bearer <token>\"");
-  }
-  token = absl::StripAsciiWhitespace(token);
-  const std::string digest = TokenDigest(token);
+  auto token = BearerToken(authorization);
+  if (!token.ok()) return token.status();
+  const std::string digest = TokenDigest(*token);
   const Principal* found = nullptr;
   // Every entry is compared, so the time taken says nothing of which.
   for (const Entry& e : entries_) {

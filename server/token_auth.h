@@ -10,6 +10,12 @@
 
 namespace dynderiv::server {
 
+// The token of an authorization header value "Bearer <token>" ("bearer"
+// too), surrounding blanks stripped; UNAUTHENTICATED for any other form.
+// The one parser of the header, for the clients' tokens and the Slurm
+// workers' alike.
+absl::StatusOr<absl::string_view> BearerToken(absl::string_view authorization);
+
 struct Principal {
   std::string name;
   Role role = Role::kRead;

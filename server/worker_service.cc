@@ -1,21 +1,21 @@
 #include "server/worker_service.h"
 
-#include "absl/strings/ascii.h"
-#include "absl/strings/strip.h"
 #include "server/case_id.h"
 #include "server/grpc_status.h"
+#include "server/token_auth.h"
 
 namespace dynderiv::server {
 namespace {
 
-// The bearer token of the call ("" when there is none).
+// The bearer token of the call ("" when there is none or it is malformed:
+// the executor then refuses the call as one without its job's token).
 std::string WorkerToken(grpc::CallbackServerContext* context) {
   const auto& metadata = context->client_metadata();
   auto it = metadata.find("authorization");
   if (it == metadata.end()) return "";
-  absl::string_view header(it->second.data(), it->second.size());
-  if (!absl::ConsumePrefix(&header, "Bearer ")) return "";
-  return std::string(absl::StripAsciiWhitespace(header));
+  auto token =
+      BearerToken(absl::string_view(it->second.data(), it->second.size()));
+  return token.ok() ? std::string(*token) : "";
 }
 
 }  // namespace

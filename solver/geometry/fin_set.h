@@ -1,21 +1,40 @@
 #ifndef DYNDERIV_SOLVER_GEOMETRY_FIN_SET_H_
 #define DYNDERIV_SOLVER_GEOMETRY_FIN_SET_H_
 
+#include <cmath>
 #include <vector>
 
 namespace dynderiv::geometry {
 
 // Planar fins of zero thickness set evenly around a body of revolution,
-// rectangular in planform (root chord = tip chord, no sweep), their roots
-// on a cylindrical part of the body. Lengths in geometry units.
+// their roots on a cylindrical part of the body. Each is a trapezoid in
+// its own plane: the root chord on the body, the tip chord parallel to it
+// at `span` from the body, the leading edge swept back by
+// `leading_edge_sweep` (rectangular: tip_chord = chord, no sweep; a
+// clipped delta with an unswept trailing edge: tip_chord = chord −
+// span·tan(sweep)). Lengths in geometry units, the sweep in radians.
 struct FinSet {
   int count = 0;       // 3, 4, 6 or 8
   bool cross = false;  // "×": turned by half the fins' spacing from "+"
-  double chord = 0.0;
-  double span = 0.0;             // from the body surface to the tip
+  double chord = 0.0;  // at the root
+  double span = 0.0;   // from the body surface to the tip
   double trailing_edge_x = 0.0;  // of the root; at most the base's x
+  double tip_chord = 0.0;        // 0: the root chord (a rectangular fin)
+  double leading_edge_sweep = 0.0;
 
   double LeadingEdgeX() const { return trailing_edge_x - chord; }
+  double TipChord() const { return tip_chord > 0.0 ? tip_chord : chord; }
+  double TipLeadingEdgeX() const {
+    return LeadingEdgeX() + span * std::tan(leading_edge_sweep);
+  }
+  double TipTrailingEdgeX() const { return TipLeadingEdgeX() + TipChord(); }
+  bool Rectangular() const {
+    return leading_edge_sweep == 0.0 && TipChord() == chord;
+  }
+  // One fin's area, (c_root + c_tip)·span/2.
+  double PlanformArea() const { return 0.5 * (chord + TipChord()) * span; }
+  // The axial position of the planform's centroid.
+  double CentroidX() const;
 };
 
 // The roll angles of the fins, from +z (leeward at α > 0) towards +y,

@@ -1,5 +1,6 @@
 #include "solver/grid/fin_on_wall_grid.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "absl/strings/str_format.h"
@@ -26,6 +27,12 @@ absl::StatusOr<StructuredGrid> GenerateFinOnWallGrid(
   RETURN_IF_ERROR(Positive("outboard_length", o.outboard_length));
   RETURN_IF_ERROR(Positive("height", o.height));
   RETURN_IF_ERROR(Positive("normal_stretching", o.normal_stretching));
+  if (!(o.leading_edge_sweep >= 0.0 && o.leading_edge_sweep < 1.5)) {
+    return absl::InvalidArgumentError(absl::StrFormat(
+        "fin-on-wall grid: leading_edge_sweep is %g rad; it must be in "
+        "[0, 1.5)",
+        o.leading_edge_sweep));
+  }
   if (o.cells_per_chord < 2 || o.normal < 2) {
     return absl::InvalidArgumentError(absl::StrFormat(
         "fin-on-wall grid: cells_per_chord %d and normal %d must each be >= 2",
@@ -53,8 +60,10 @@ absl::StatusOr<StructuredGrid> GenerateFinOnWallGrid(
     const double z = (k < o.normal ? -1.0 : 1.0) * o.height *
                      std::expm1(a * xi) / std::expm1(a);
     for (int j = 0; j < nj; ++j) {
+      const double sweep_shift =
+          std::min(j, tip) * h * std::tan(o.leading_edge_sweep);
       for (int i = 0; i < ni; ++i) {
-        block.SetPoint(i, j, k, {(i - ahead) * h, j * h, z});
+        block.SetPoint(i, j, k, {(i - ahead) * h + sweep_shift, j * h, z});
       }
     }
   }

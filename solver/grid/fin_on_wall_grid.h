@@ -8,8 +8,8 @@ namespace dynderiv::grid {
 
 // A verification geometry: a zero-thickness rectangular fin standing on a
 // plane symmetry wall, which makes it half of a rectangular wing of aspect
-// ratio 2·span/chord (linear supersonic wing theory's case). Lengths in
-// chords.
+// ratio 2·span/chord (linear supersonic wing theory's case), or, swept,
+// half of a swept-back wing. Lengths in chords.
 struct FinOnWallGridOptions {
   double span = 0.0;               // of the fin, from the wall (y = 0)
   double upstream_length = 0.0;    // inflow region ahead of the leading edge
@@ -18,9 +18,14 @@ struct FinOnWallGridOptions {
   int cells_per_chord = 0;         // the spacing along x and y is 1/this
   int normal = 0;                  // cells each side of the fin (z)
   double normal_stretching = 0.0;  // a of z = h·(e^{aξ} − 1)/(e^a − 1), > 0
+  // Of the leading and trailing edges (a parallelogram fin), radians in
+  // [0, π/2): every station x is moved back by min(y, span)·tan(sweep),
+  // so that both edges stay grid lines.
+  double leading_edge_sweep = 0.0;
 };
 
-// The fin is the plane z = 0, 0 <= x <= 1, 0 <= y <= span; the flow runs
+// The fin is the plane z = 0, 0 <= x − y·tan(sweep) <= 1, 0 <= y <= span
+// (unswept: 0 <= x <= 1); the flow runs
 // along +x and the fin's normal force is along z. The domain ends at the
 // trailing edge, x = 1, with supersonic outflow: behind a supersonic
 // trailing edge nothing reaches back to the fin. Uniform spacing in x and

@@ -15,6 +15,8 @@ namespace dynderiv::grid {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
+// 80°, spec/geometry_from_spec.cc's limit.
+constexpr double kMaxSweep = 80.0 * kPi / 180.0;
 
 absl::Status Refuse(const std::string& message) {
   return absl::InvalidArgumentError(message);
@@ -40,6 +42,17 @@ absl::Status CheckFins(const geometry::BodyOfRevolution& body,
   if (!(fins.span > 0.0) || !std::isfinite(fins.span)) {
     return Refuse(absl::StrFormat("%sspan = %g: must be > 0", path, fins.span));
   }
+  if (!(fins.tip_chord >= 0.0) || !std::isfinite(fins.tip_chord)) {
+    return Refuse(
+        absl::StrFormat("%stip_chord = %g: must be > 0 (0: the root chord)",
+                        path, fins.tip_chord));
+  }
+  if (!(fins.leading_edge_sweep >= 0.0 &&
+        fins.leading_edge_sweep < kMaxSweep)) {
+    return Refuse(absl::StrFormat(
+        "%sleading_edge_sweep_deg = %g: must be in [0, %g)", path,
+        fins.leading_edge_sweep * 180.0 / kPi, kMaxSweep * 180.0 / kPi));
+  }
   const double base = body.BaseX(), nose = body.NoseX();
   if (fins.trailing_edge_x > base + 1e-12 * body.Length()) {
     return Refuse(absl::StrFormat(
@@ -53,6 +66,26 @@ absl::Status CheckFins(const geometry::BodyOfRevolution& body,
         "%sroot_chord = %g: the leading edge (x = %g) lies ahead of the "
         "nose (x = %g)",
         path, fins.chord, le, nose));
+  }
+  const double tip_te = fins.TipTrailingEdgeX();
+  const double tolerance = 1e-9 * body.Length();
+  if (fins.trailing_edge_x >= base - tolerance) {
+    // The base plane is a grid plane (the outflow, or the wake block's
+    // start): the edge that ends on it cannot be swept.
+    if (std::abs(tip_te - base) > tolerance) {
+      return Refuse(absl::StrFormat(
+          "%stip_chord = %g: with the root's trailing edge at the base the "
+          "trailing edge must be unswept, its tip at the base too (x = %g, "
+          "not %g): tip_chord = root_chord - span*tan(leading_edge_sweep) "
+          "= %g",
+          path, fins.TipChord(), base, tip_te,
+          fins.chord - fins.span * std::tan(fins.leading_edge_sweep)));
+    }
+  } else if (tip_te >= base - tolerance) {
+    return Refuse(absl::StrFormat(
+        "%stip_chord = %g: the tip's trailing edge (x = %g) lies at or "
+        "behind the base (x = %g); it must end ahead of it",
+        path, fins.TipChord(), tip_te, base));
   }
   // The root must lie on a cylinder: the radial lines that carry the fins'
   // edges leave the wall at right angles only there.
@@ -102,6 +135,44 @@ int PatchOnFace(const StructuredGrid& g, int b, BlockFace face) {
     if (g.patches[n].block == b && g.patches[n].face == face) return int(n);
   }
   return -1;
+}
+
+// Moves the meridian's nodes along x so that a swept or tapered planform's
+// edges are grid lines: on the radial line at x, a node at height d above
+// the wall moves back by a(x)·min(d, span), where a is the edges' slope
+// dx/dd, tan(sweep) at the leading edge and (x_te,tip − x_te)/span at the
+// trailing edge, linear in x along the chord; ahead of the fins a fades
+// smoothly to 0 over the radial lines there, behind them linearly to 0 at
+// the base. Above the tips the move falls linearly to 0 at the outer
+// boundary, which keeps its place. A rectangular fin moves nothing.
+// REQUIRES: CheckFins passed; the lines from `radial_from_x` on radial.
+void ShearToPlanform(const FinSet& fins, double radial_from_x, double base,
+                     Mesh2d& m) {
+  if (fins.Rectangular()) return;
+  const double le = fins.LeadingEdgeX(), te = fins.trailing_edge_x;
+  const double a_le = std::tan(fins.leading_edge_sweep);
+  const double a_te = (fins.TipTrailingEdgeX() - te) / fins.span;
+  for (int i = 0; i < m.ni; ++i) {
+    const double x = m.at(i, 0).x();
+    double a = 0.0;
+    if (x < le) {
+      const double t = (x - radial_from_x) / (le - radial_from_x);
+      if (t > 0.0) a = a_le * t * t * (3.0 - 2.0 * t);
+    } else if (x <= te) {
+      a = a_le + (a_te - a_le) * (x - le) / fins.chord;
+    } else if (base > te) {
+      a = a_te * (base - x) / (base - te);
+    }
+    if (a == 0.0) continue;
+    const Eigen::Vector2d wall = m.at(i, 0);
+    const double outer = (m.at(i, m.nk - 1) - wall).norm();
+    for (int k = 1; k + 1 < m.nk; ++k) {
+      const double d = (m.at(i, k) - wall).norm();
+      const double h =
+          d <= fins.span ? d : fins.span * (outer - d) / (outer - fins.span);
+      m.at(i, k).x() += a * h;
+    }
+  }
 }
 
 }  // namespace
@@ -175,6 +246,7 @@ absl::StatusOr<StructuredGrid> GenerateFinnedBodyGrid(
     }
   }
   const int k_tip = o.pinned->index;
+  ShearToPlanform(fins, o.radial_from_x, body.BaseX(), *meridian);
   StructuredGrid grid = RevolveMeridianMesh(*meridian, options);
 
   const int nc = options.circumferential;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "absl/status/status.h"
 #include "absl/strings/str_cat.h"
@@ -15,6 +16,12 @@
 
 namespace dynderiv::spec {
 namespace {
+
+constexpr double kPi = std::numbers::pi;
+// tan 80° = 5.7: the tip's leading edge 5.7 spans behind the root's.
+// Sweptier than that a fin is a strake, and the grid lines that carry its
+// edges lean too far to make good cells.
+constexpr double kMaxFinSweepDeg = 80.0;
 
 // The factories name the parameter; the spec path goes in front.
 template <typename T>
@@ -97,16 +104,17 @@ absl::StatusOr<geometry::FinSet> FinsFromSpec(
   CheckRange(violations, path + "root_chord", f.root_chord(),
              Open(0, INFINITY));
   CheckRange(violations, path + "span", f.span(), Open(0, INFINITY));
-  if (f.tip_chord() != 0.0 && f.tip_chord() != f.root_chord()) {
+  // 0 is "left out": the root chord. A pointed tip (a full delta) would
+  // collapse the tip's grid line to a point, so a tip chord is > 0.
+  if (!(f.tip_chord() >= 0.0) || !std::isfinite(f.tip_chord())) {
     violations.Add(path + "tip_chord", FieldValue(f.tip_chord()),
-                   "must be 0 or root_chord: only rectangular fins are "
-                   "generated yet (tapered planforms are not)");
+                   "must be > 0 (0 or left out: the root chord)");
   }
-  if (f.leading_edge_sweep_deg() != 0.0) {
-    violations.Add(path + "leading_edge_sweep_deg",
-                   FieldValue(f.leading_edge_sweep_deg()),
-                   "must be 0: swept fins are not generated yet");
-  }
+  // Swept back only: a forward-swept edge would fold the grid lines ahead
+  // of the fins onto those of the fins.
+  CheckRange(violations, path + "leading_edge_sweep_deg",
+             f.leading_edge_sweep_deg(),
+             Range{0, kMaxFinSweepDeg, false, true});
   if (f.thickness() != 0.0) {
     violations.Add(path + "thickness", FieldValue(f.thickness()),
                    "must be 0: fins are zero-thickness plates (finite "
@@ -132,11 +140,14 @@ absl::StatusOr<geometry::FinSet> FinsFromSpec(
                    "must be PLUS or CROSS");
   }
   if (!violations.empty()) return violations.ToStatus();
-  return geometry::FinSet{.count = int(f.count()),
-                          .cross = f.roll() == v1::Fins::CROSS,
-                          .chord = f.root_chord(),
-                          .span = f.span(),
-                          .trailing_edge_x = te};
+  return geometry::FinSet{
+      .count = int(f.count()),
+      .cross = f.roll() == v1::Fins::CROSS,
+      .chord = f.root_chord(),
+      .span = f.span(),
+      .trailing_edge_x = te,
+      .tip_chord = f.tip_chord(),
+      .leading_edge_sweep = f.leading_edge_sweep_deg() * kPi / 180.0};
 }
 
 }  // namespace

@@ -1,12 +1,17 @@
 #include "solver/theory/finned_body_theory.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
 
 #include "absl/strings/str_format.h"
 #include "solver/theory/slender_body_theory.h"
 
 namespace dynderiv::theory {
+namespace {
+constexpr double kPi = std::numbers::pi;
+}  // namespace
 
 InterferenceFactors SlenderBodyInterference(double tau) {
   const double pi = std::numbers::pi;
@@ -27,6 +32,36 @@ RectangularWing RectangularWingTheory(double mach, double aspect_ratio) {
           (0.5 - 2.0 / 3.0 * tip_loss) / (1.0 - tip_loss)};
 }
 
+PanelWing SweptPanelTheory(const geometry::FinSet& fins, double mach) {
+  const double beta = std::sqrt(mach * mach - 1.0);
+  PanelWing wing;
+  wing.centre_of_pressure_x = fins.CentroidX();
+  // Supersonic edges: the Mach line behind the leading edge's normal,
+  // β·cot Λ > 1.
+  const double m = beta / std::tan(std::max(fins.leading_edge_sweep, 1e-12));
+  if (m > 1.0) {
+    // The two tips' cones each take half the two-dimensional load off a
+    // triangle c_t × c_t/β, of the joined wing's area 2·S.
+    const double ct = fins.TipChord();
+    const double loss = ct * ct / (2.0 * beta) / (2.0 * fins.PlanformArea());
+    wing.cn_alpha = 4.0 / beta * (1.0 - loss);
+    wing.note = absl::StrFormat(
+        "swept or tapered panels with supersonic leading edges "
+        "(beta*cot(sweep) = %.3g): Ackeret's 4/beta less the rectangular "
+        "tip-cone loss at the tip chord, loaded at the planform's centroid",
+        m);
+  } else {
+    const double s = 2.0 * fins.span;
+    const double aspect = s * s / (2.0 * fins.PlanformArea());
+    wing.cn_alpha = kPi / 2.0 * aspect;
+    wing.note = absl::StrFormat(
+        "panels with subsonic leading edges (beta*cot(sweep) = %.3g): "
+        "slender-wing theory, pi*A/2, loaded at the planform's centroid",
+        m);
+  }
+  return wing;
+}
+
 TheoryEstimate FinnedBodyEstimate(const geometry::BodyOfRevolution& body,
                                   const geometry::FinSet& fins, double mach,
                                   const ReferenceFrame& frame) {
@@ -36,15 +71,26 @@ TheoryEstimate FinnedBodyEstimate(const geometry::BodyOfRevolution& body,
   const double radius = body.BaseRadius();
   const double tau = radius / (radius + fins.span);
   const InterferenceFactors k = SlenderBodyInterference(tau);
-  const double aspect = 2.0 * fins.span / fins.chord;
   const double beta = std::sqrt(mach * mach - 1.0);
-  const RectangularWing wing = RectangularWingTheory(mach, aspect);
-  // N panels, N/4 planar pairs, each pair a wing of area 2·c·s.
+  // N panels, N/4 planar pairs, each pair a wing of twice a panel's area.
   const double pairs = fins.count / 4.0;
-  const double cn_alpha = (k.wing_in_body + k.body_by_wing) * wing.cn_alpha *
-                          pairs * 2.0 * fins.chord * fins.span / frame.area;
-  const double x_cp =
-      fins.LeadingEdgeX() + wing.centre_of_pressure * fins.chord;
+  const double area = 2.0 * fins.PlanformArea();
+  const double aspect = 2.0 * fins.span * 2.0 * fins.span / area;
+  double wing_cn_alpha = 0.0, x_cp = 0.0;
+  std::string planform;
+  if (fins.Rectangular()) {
+    const RectangularWing wing = RectangularWingTheory(mach, aspect);
+    wing_cn_alpha = wing.cn_alpha;
+    x_cp = fins.LeadingEdgeX() + wing.centre_of_pressure * fins.chord;
+    planform = "rectangular";
+  } else {
+    const PanelWing wing = SweptPanelTheory(fins, mach);
+    wing_cn_alpha = wing.cn_alpha;
+    x_cp = wing.centre_of_pressure_x;
+    planform = wing.note;
+  }
+  const double cn_alpha = (k.wing_in_body + k.body_by_wing) * wing_cn_alpha *
+                          pairs * area / frame.area;
   const double arm = (x_cp - frame.moment_x) / frame.length;
   for (auto& d : e.derivatives) {
     if (d.name == "CN_alpha") d.value += cn_alpha;
@@ -56,16 +102,16 @@ TheoryEstimate FinnedBodyEstimate(const geometry::BodyOfRevolution& body,
   }
   e.notes.push_back(absl::StrFormat(
       "body: slender-body theory; fins: linear supersonic theory of the "
-      "panels joined (aspect ratio %.3g, beta*A = %.3g) with slender-body "
-      "interference K_W(B) = %.3f, K_B(W) = %.3f; quasi-steady fin damping, "
-      "fin Cm_alphadot neglected",
-      aspect, beta * aspect, k.wing_in_body, k.body_by_wing));
+      "panels joined (%s, aspect ratio %.3g, beta*A = %.3g) with "
+      "slender-body interference K_W(B) = %.3f, K_B(W) = %.3f; quasi-steady "
+      "fin damping, fin Cm_alphadot neglected",
+      planform, aspect, beta * aspect, k.wing_in_body, k.body_by_wing));
   if (fins.trailing_edge_x >= body.BaseX()) {
     e.notes.push_back(
         "the fins end at the base: the slender-body carry-over K_B(W) "
         "assumes an afterbody behind them and overstates the load there");
   }
-  if (beta * aspect < 1.0) {
+  if (fins.Rectangular() && beta * aspect < 1.0) {
     e.notes.push_back(
         "beta*A < 1: the panels' tip Mach cones cross and the wing formula "
         "is outside its range");

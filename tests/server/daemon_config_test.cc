@@ -142,5 +142,17 @@ TEST(TokenAuthenticatorTest, RolesAreOrderedAndTokensNeverEchoed) {
   EXPECT_EQ(open.Authorize("", Role::kAdmin, "x")->role, Role::kAdmin);
 }
 
+// The one header parser, the clients' and the Slurm workers'.
+TEST(TokenAuthenticatorTest, BearerTokenReadsBothSpellingsAndNothingElse) {
+  EXPECT_EQ(*BearerToken("Bearer abc "), "abc");
+  EXPECT_EQ(*BearerToken("bearer  abc"), "abc");
+  EXPECT_EQ(BearerToken("Basic abc").status().code(),
+            absl::StatusCode::kUnauthenticated);
+  EXPECT_EQ(BearerToken("Bearerabc").status().code(),
+            absl::StatusCode::kUnauthenticated);
+  EXPECT_EQ(BearerToken("").status().code(),
+            absl::StatusCode::kUnauthenticated);
+}
+
 }  // namespace
 }  // namespace dynderiv::server

@@ -31,16 +31,29 @@ double TheorySlope() {
 
 struct FinResult {
   double cn_alpha = 0.0;  // per radian, on the fin's planform area
-  // The mean pressure jump over the fin's inboard strip y < 0.3, where the
-  // tip's Mach cone never reaches (1 − 1/β > 0.3): two-dimensional flow,
-  // Ackeret's ΔCp = 4α/β.
+  // The mean pressure jump over the fin's two-dimensional region
+  // (InTwoDimensionalRegion), which unswept is Ackeret's ΔCp = 4α/β.
   double inboard_jump = 0.0;
   int64_t cells = 0;
   bool converged = false;
 };
 
-FinResult SolveFin(int cells_per_chord) {
+// The part of the fin where the flow is two-dimensional: unswept, the
+// inboard strip y < 0.3, where the tip's Mach cone never reaches
+// (1 − 1/β > 0.3); swept, the strip 0.3 <= y <= 0.5 between the leading
+// edge and the Mach cone from the root's leading edge (x = β·y), one cell
+// clear of both, where neither the root nor the tip (its cone reaches
+// y = 0.83 by x = 0.87) is felt.
+bool InTwoDimensionalRegion(const Eigen::Vector3d& c, double sweep, double h) {
+  if (sweep == 0.0) return c.y() <= 0.3;
+  const double beta = std::sqrt(kMach * kMach - 1.0);
+  return c.y() >= 0.3 && c.y() <= 0.5 && c.x() >= c.y() * std::tan(sweep) + h &&
+         c.x() <= beta * c.y() - h;
+}
+
+FinResult SolveFin(int cells_per_chord, double sweep = 0.0) {
   grid::FinOnWallGridOptions o;
+  o.leading_edge_sweep = sweep;
   o.span = kSpan;
   o.upstream_length = 0.125;
   // The tip's Mach cone reaches c/β = 0.58 outboard by the trailing edge,
@@ -88,8 +101,9 @@ FinResult SolveFin(int cells_per_chord) {
   const loads::Coefficients c =
       loads::IntegrateLoads(flow, reference, alpha, 0.0);
   result.cn_alpha = c.CN / alpha;
-  // Face-area weights cancel on a uniform strip: the plain means of the two
-  // sides' wall pressures.
+  // Face-area weights cancel on a uniform strip (and on the swept fin's
+  // equal parallelograms): the plain means of the two sides' wall
+  // pressures.
   double sum[2] = {0.0, 0.0};
   int count[2] = {0, 0};
   for (int b = 0; b < flow.size(); ++b) {
@@ -97,7 +111,9 @@ FinResult SolveFin(int cells_per_chord) {
     for (const auto& wall : residual.wall_faces()) {
       const Eigen::Vector3d centre =
           residual.block().Faces(wall.d).centre0[wall.face];
-      if (centre.y() > 0.3) continue;
+      if (!InTwoDimensionalRegion(centre, sweep, 1.0 / cells_per_chord)) {
+        continue;
+      }
       const int side = centre.z() + 1e-9 < 0.0 || b == 0 ? 0 : 1;
       sum[side] += wall.pressure;
       ++count[side];
@@ -106,11 +122,13 @@ FinResult SolveFin(int cells_per_chord) {
   const double q = 0.5;  // ρ∞ = |V∞| = 1
   result.inboard_jump = (sum[0] / count[0] - sum[1] / count[1]) / q;
   std::printf(
-      "fin, %d cells per chord (%lld cells): %d iterations, %.2f "
-      "orders, CNa %.4f (theory %.4f), inboard dCp/(4a/beta) %.4f\n",
-      cells_per_chord, static_cast<long long>(result.cells), report->iterations,
+      "fin, sweep %.0f deg, %d cells per chord (%lld cells): %d iterations, "
+      "%.2f orders, CNa %.4f (unswept theory %.4f), 2-D region dCp/alpha "
+      "%.4f\n",
+      sweep * 180.0 / M_PI, cells_per_chord,
+      static_cast<long long>(result.cells), report->iterations,
       report->orders_dropped, result.cn_alpha, TheorySlope(),
-      result.inboard_jump / (4.0 * alpha / std::sqrt(kMach * kMach - 1.0)));
+      result.inboard_jump / alpha);
   return result;
 }
 
@@ -141,6 +159,22 @@ TEST(FinOnWallTest, NormalForceSlopeConvergesToLinearWingTheory) {
       order, extrapolated, 100.0 * (extrapolated / theory - 1.0), 100 * gci);
   EXPECT_NEAR(fine.cn_alpha / theory, 1.0, 0.03);
   EXPECT_NEAR(extrapolated / theory, 1.0, 0.015);
+}
+
+// The fin swept back 30° (a parallelogram, both edges swept; its grid
+// stations moved back with the height, grid/fin_on_wall_grid.h). Where
+// neither root nor tip is felt the flow is that of an infinite swept wing:
+// the flow normal to the leading edge, M·cos Λ = 1.73, sees the plate's
+// slope α·cos Λ, so ΔCp = 4α·cos Λ/√(M²cos²Λ − 1), 6 % above the unswept
+// 4α/β (Ackeret with simple sweep theory; Ashley & Landahl §7.2). One
+// grid, 16 cells per chord, held to the unswept strip's 1 %.
+TEST(FinOnWallTest, SweptFinMatchesSweptWingTheoryWhereTwoDimensional) {
+  const double sweep = M_PI / 6.0;
+  const FinResult r = SolveFin(16, sweep);
+  EXPECT_TRUE(r.converged);
+  const double mn = kMach * std::cos(sweep);
+  const double theory = 4.0 * std::cos(sweep) / std::sqrt(mn * mn - 1.0);
+  EXPECT_NEAR(r.inboard_jump / (M_PI / 180.0) / theory, 1.0, 0.01);
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 // The finned-body grid against its exact geometry: every face cell covered
 // once, the interfaces matched, positive volumes, and each fin's walls the
-// exact rectangle of the planform (chord × span at its roll angle, both
-// sides); bad fins refused naming the field.
+// exact planform (chord × span at its roll angle, both sides; swept and
+// tapered trapezoids too); bad fins refused naming the field.
 #include "solver/grid/finned_body_grid.h"
 
 #include <gmock/gmock.h>
@@ -126,6 +126,77 @@ INSTANTIATE_TEST_SUITE_P(
              (info.param.cross ? "Cross" : "Plus");
     });
 
+// Swept and tapered: every fin wall is the trapezoid itself — its area
+// (c_root + c_tip)·span/2, its leading edge on x = x_le + h·tan Λ and its
+// trailing edge on the line to the tip's, h the height above the body —
+// and no cell is turned inside out by the nodes moved to get there.
+struct Planform {
+  const char* name;
+  double chord, tip_chord, sweep_deg, span, trailing_edge_x;
+};
+
+class SweptFinGridTest : public ::testing::TestWithParam<Planform> {};
+
+TEST_P(SweptFinGridTest, FinWallsAreTheExactTrapezoid) {
+  const Planform p = GetParam();
+  const auto body = BasicFinnerBody();
+  FinSet fins = BasicFinnerFins(false);
+  fins.chord = p.chord;
+  fins.tip_chord = p.tip_chord;
+  fins.leading_edge_sweep = p.sweep_deg * std::numbers::pi / 180.0;
+  fins.span = p.span;
+  fins.trailing_edge_x = p.trailing_edge_x;
+  for (bool wake : {false, true}) {
+    BodyGridOptions o = Options(true, 24);
+    if (wake) o.wake_length = 3.0;
+    auto grid = GenerateFinnedBodyGrid(*body, fins, o);
+    ASSERT_TRUE(grid.ok()) << grid.status();
+    for (auto& interface : grid->interfaces) {
+      EXPECT_TRUE(CheckInterface(*grid, "interface", interface).ok());
+    }
+    std::vector<BlockMetrics> metrics;
+    for (const auto& b : grid->blocks) metrics.push_back(ComputeMetrics(b));
+    EXPECT_EQ(AssessQuality(*grid, metrics).non_positive_volumes, 0);
+    const double tan_sweep = std::tan(fins.leading_edge_sweep);
+    const double te_slope =
+        (fins.TipTrailingEdgeX() - fins.trailing_edge_x) / fins.span;
+    int fin_walls = 0;
+    for (const BoundaryPatch& patch : grid->patches) {
+      // The fins lie on j faces (the wake's base wall does not).
+      if (patch.kind != BoundaryKind::kWall ||
+          (patch.face != BlockFace::kJMin && patch.face != BlockFace::kJMax)) {
+        continue;
+      }
+      ++fin_walls;
+      EXPECT_NEAR(testing::PatchArea(*grid, patch), fins.PlanformArea(), 1e-10);
+      const StructuredBlock& b = grid->blocks[patch.block];
+      const NodeBox box = PatchBox(b, patch);
+      for (int k = box.lo[2]; k <= box.hi[2]; ++k) {
+        const Eigen::Vector3d le = b.Point(box.lo[0], box.lo[1], k);
+        const Eigen::Vector3d te = b.Point(box.hi[0], box.lo[1], k);
+        const double h = std::hypot(le.y(), le.z()) - 0.5;
+        EXPECT_NEAR(le.x(), fins.LeadingEdgeX() + h * tan_sweep, 1e-12);
+        EXPECT_NEAR(te.x(), fins.trailing_edge_x + h * te_slope, 1e-12);
+      }
+      const Eigen::Vector3d tip = b.Point(box.lo[0], box.lo[1], box.hi[2]);
+      EXPECT_NEAR(std::hypot(tip.y(), tip.z()), 0.5 + fins.span, 1e-12);
+    }
+    EXPECT_EQ(fin_walls, 4) << p.name;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Planforms, SweptFinGridTest,
+    ::testing::Values(
+        // A clipped delta ending at the base: the trailing edge unswept.
+        Planform{"ClippedDelta", 1.0, 1.0 - std::tan(M_PI / 6), 30.0, 1.0,
+                 10.0},
+        // Trapezoidal, both edges swept, ending ahead of the base.
+        Planform{"Trapezoid", 1.0, 0.7, 40.0, 0.8, 9.5},
+        // Tapered and unswept: the trailing edge swept forward.
+        Planform{"Tapered", 1.2, 0.6, 0.0, 1.0, 9.7}),
+    [](const auto& info) { return std::string(info.param.name); });
+
 TEST(FinnedBodyGridTest, RefusesBadFinsNamingTheField) {
   const auto body = BasicFinnerBody();
   const auto refused = [&](FinSet fins, BodyGridOptions o) {
@@ -150,6 +221,25 @@ TEST(FinnedBodyGridTest, RefusesBadFinsNamingTheField) {
               HasSubstr("grid.circumferential = 26"));
   EXPECT_THAT((refused(BasicFinnerFins(true), Options(false, 36))),
               HasSubstr("multiple of 8"));
+  fins = BasicFinnerFins(false);
+  fins.leading_edge_sweep = 85.0 * std::numbers::pi / 180.0;
+  EXPECT_THAT(
+      (refused(fins, Options(true, 24))),
+      HasSubstr("fins.leading_edge_sweep_deg = 85: must be in [0, 80)"));
+  fins = BasicFinnerFins(false);
+  fins.tip_chord = -1.0;
+  EXPECT_THAT((refused(fins, Options(true, 24))),
+              HasSubstr("fins.tip_chord = -1: must be > 0"));
+  fins = BasicFinnerFins(false);  // ends at the base
+  fins.leading_edge_sweep = 30.0 * std::numbers::pi / 180.0;
+  EXPECT_THAT((refused(fins, Options(true, 24))),
+              HasSubstr("the trailing edge must be unswept"));
+  fins = BasicFinnerFins(false);
+  fins.trailing_edge_x = 9.5;
+  fins.leading_edge_sweep = 45.0 * std::numbers::pi / 180.0;
+  EXPECT_THAT((refused(fins, Options(true, 24))),
+              HasSubstr("the tip's trailing edge (x = 10.5) lies at or behind "
+                        "the base"));
   BodyGridOptions smoothed = Options(true, 24);
   smoothed.smoothing_iterations = 10;
   EXPECT_THAT((refused(BasicFinnerFins(false), smoothed)),

@@ -481,8 +481,8 @@ TEST(FinnedBodyCaseTest, BadFinsAreNamedTogether) {
   fins.set_count(5);
   fins.set_span(0);
   fins.set_trailing_edge_x(10.5);
-  fins.set_leading_edge_sweep_deg(30);
-  fins.set_tip_chord(0.5);
+  fins.set_leading_edge_sweep_deg(85);
+  fins.set_tip_chord(-0.5);
   fins.set_thickness(0.08);
   auto r = ResolveCase(spec, NoGrid());
   ASSERT_FALSE(r.ok());
@@ -495,6 +495,9 @@ TEST(FinnedBodyCaseTest, BadFinsAreNamedTogether) {
                                           f + "tip_chord", f + "thickness"}));
   EXPECT_THAT(r.status().message(), HasSubstr("must be 3, 4, 6 or 8"));
   EXPECT_THAT(r.status().message(), HasSubstr("behind the base"));
+  EXPECT_THAT(r.status().message(),
+              HasSubstr("leading_edge_sweep_deg = 85: must be in [0, 80)"));
+  EXPECT_THAT(r.status().message(), HasSubstr("tip_chord = -0.5: must be > 0"));
   // The leading edge ahead of the nose.
   spec = Parse(kFinner);
   spec.mutable_geometry()

@@ -212,5 +212,48 @@ TEST(FinnedBodyTheoryTest, BasicFinnerNearTheRangeValues) {
       e.at("CN_alpha"));
 }
 
+// A trapezoid's area and centroid against a direct quadrature of its strips,
+// and the swept panel's slope: a rectangle through the swept formula is the
+// rectangular wing's (the tip loss at the tip chord is the rectangle's),
+// sweep and taper move the centre of pressure to the centroid, and a
+// leading edge behind its Mach line takes slender-wing theory's πA/2.
+TEST(FinnedBodyTheoryTest, SweptPanelsFromTheirPlanform) {
+  geometry::FinSet fins{.count = 4,
+                        .chord = 1.0,
+                        .span = 0.8,
+                        .trailing_edge_x = 9.5,
+                        .tip_chord = 0.6,
+                        .leading_edge_sweep = 40.0 * kPi / 180.0};
+  double area = 0.0, moment = 0.0;
+  const int n = 2000;
+  for (int a = 0; a < n; ++a) {
+    const double h = (a + 0.5) / n * fins.span;  // height above the root
+    const double le =
+        fins.LeadingEdgeX() + h * std::tan(fins.leading_edge_sweep);
+    const double c =
+        fins.chord + (fins.TipChord() - fins.chord) * h / fins.span;
+    area += c * fins.span / n;
+    moment += c * (le + 0.5 * c) * fins.span / n;
+  }
+  EXPECT_NEAR(fins.PlanformArea(), area, 1e-9);
+  EXPECT_NEAR(fins.CentroidX(), moment / area, 1e-6);
+
+  geometry::FinSet rectangle{
+      .count = 4, .chord = 1.0, .span = 1.0, .trailing_edge_x = 10.0};
+  rectangle.leading_edge_sweep = 1e-9;  // not Rectangular(): the swept path
+  const PanelWing swept = SweptPanelTheory(rectangle, 2.375);
+  EXPECT_NEAR(swept.cn_alpha, RectangularWingTheory(2.375, 2.0).cn_alpha, 1e-9);
+  EXPECT_NEAR(swept.centre_of_pressure_x, 9.5, 1e-9);
+
+  const PanelWing trapezoid = SweptPanelTheory(fins, 2.375);
+  EXPECT_NEAR(trapezoid.centre_of_pressure_x, fins.CentroidX(), 1e-12);
+  EXPECT_NE(trapezoid.note.find("supersonic leading"), std::string::npos);
+  // At Mach 1.2, β·cot 40° = 0.79: subsonic leading edges.
+  const PanelWing slender = SweptPanelTheory(fins, 1.2);
+  const double aspect = std::pow(2.0 * fins.span, 2) / (2.0 * area);
+  EXPECT_NEAR(slender.cn_alpha, kPi / 2.0 * aspect, 1e-6);
+  EXPECT_NE(slender.note.find("subsonic leading"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace dynderiv::theory
