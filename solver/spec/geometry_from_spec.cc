@@ -19,7 +19,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 // tan 80° = 5.7: the tip's leading edge 5.7 spans behind the root's.
-// Sweptier than that a fin is a strake, and the grid lines that carry its
+// Swept further, a fin is a strake, and the grid lines that carry its
 // edges lean too far to make good cells.
 constexpr double kMaxFinSweepDeg = 80.0;
 
