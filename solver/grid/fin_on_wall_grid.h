@@ -19,26 +19,27 @@ struct FinOnWallGridOptions {
   int normal = 0;                  // cells each side of the fin (z)
   double normal_stretching = 0.0;  // a of z = h·(e^{aξ} − 1)/(e^a − 1), > 0
   // Of the leading and trailing edges (a parallelogram fin), radians in
-  // [0, π/2): every station x is moved back by min(y, span)·tan(sweep),
+  // [0, 1.5): every station x is moved back by min(y, span)·tan(sweep),
   // so that both edges stay grid lines.
   double leading_edge_sweep = 0.0;
 };
 
-// The fin is the plane z = 0, 0 <= x − y·tan(sweep) <= 1, 0 <= y <= span
-// (unswept: 0 <= x <= 1); the flow runs
-// along +x and the fin's normal force is along z. The domain ends at the
-// trailing edge, x = 1, with supersonic outflow: behind a supersonic
-// trailing edge nothing reaches back to the fin. Uniform spacing in x and
-// y (the span and the outboard length rounded to whole cells, the first
-// exactly), stretched from the fin in z by one smooth map on every level,
-// so that refining keeps the family of grids. Two blocks, below and above
-// the fin's plane; the cut between them is the fin (a wall patch on each
-// side) and three interfaces around it. Patches: i_min
-// supersonic_inflow, i_max supersonic_outflow, j_min symmetry (the wall
-// the fin stands on), j_max, k_min and k_max far_field.
+// The fin is the plane z = 0, 0 <= x − min(y, span)·tan(sweep) <= 1, 0 <= y <=
+// span; the flow runs along +x and the fin's normal force is along z. The
+// domain ends at the trailing edge, x = 1 + min(y, span)·tan(sweep), with
+// supersonic outflow: behind a supersonic trailing edge nothing reaches back to
+// the fin (swept, the flow normal to the edge, M·cos(sweep), must be supersonic
+// too). Uniform spacing in x and y (the span and the outboard length rounded to
+// whole cells, the first exactly), stretched from the fin in z by one smooth
+// map on every level, so that refining keeps the family of grids. Two blocks,
+// below and above the fin's plane; the cut between them is the fin (a wall
+// patch on each side) and three interfaces around it. Patches: i_min
+// supersonic_inflow, i_max supersonic_outflow, j_min symmetry (the wall the fin
+// stands on), j_max, k_min and k_max far_field.
 //
-// INVALID_ARGUMENT naming the option for a length <= 0, fewer than 2 cells
-// per chord or normal, or a span that is not a whole number of cells.
+// INVALID_ARGUMENT naming the option for a length <= 0, a sweep outside [0,
+// 1.5) rad, fewer than 2 cells per chord or normal, or a span that is not a
+// whole number of cells.
 absl::StatusOr<StructuredGrid> GenerateFinOnWallGrid(
     const FinOnWallGridOptions& options);
 

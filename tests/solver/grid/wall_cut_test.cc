@@ -87,6 +87,11 @@ TEST(FinOnWallGridTest, RefusesASpanOffTheGridLines) {
   o.height = -1.0;
   EXPECT_THAT(GenerateFinOnWallGrid(o).status().message(),
               HasSubstr("height is -1"));
+  o = Fin();
+  o.leading_edge_sweep = -0.1;
+  EXPECT_THAT(GenerateFinOnWallGrid(o).status().message(),
+              HasSubstr("leading_edge_sweep is -0.1 rad; it must be in [0, "
+                        "1.5)"));
 }
 
 StructuredGrid Box() {
