@@ -36,8 +36,8 @@ PanelWing SweptPanelTheory(const geometry::FinSet& fins, double mach) {
   const double beta = std::sqrt(mach * mach - 1.0);
   PanelWing wing;
   wing.centre_of_pressure_x = fins.CentroidX();
-  // Supersonic edges: the Mach line behind the leading edge's normal,
-  // β·cot Λ > 1.
+  // A supersonic leading edge lies ahead of the Mach lines from the
+  // panels' apex: β·cot Λ > 1.
   const double m = beta / std::tan(std::max(fins.leading_edge_sweep, 1e-12));
   if (m > 1.0) {
     // The two tips' cones each take half the two-dimensional load off a
