@@ -14,6 +14,11 @@ namespace dynderiv::geometry {
 // clipped delta with an unswept trailing edge: tip_chord = chord −
 // span·tan(sweep)). Lengths in geometry units, the sweep in radians.
 struct FinSet {
+  // tan 80° = 5.7: the tip's leading edge 5.7 spans behind the root's.
+  // Swept further, a fin is a strake, and the grid lines that carry its
+  // edges lean too far to make good cells.
+  static constexpr double kMaxLeadingEdgeSweepDeg = 80.0;
+
   int count = 0;       // 3, 4, 6 or 8
   bool cross = false;  // "×": turned by half the fins' spacing from "+"
   double chord = 0.0;  // at the root

@@ -15,8 +15,7 @@ namespace dynderiv::grid {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-// 80°, spec/geometry_from_spec.cc's limit.
-constexpr double kMaxSweep = 80.0 * kPi / 180.0;
+constexpr double kMaxSweep = FinSet::kMaxLeadingEdgeSweepDeg * kPi / 180.0;
 
 absl::Status Refuse(const std::string& message) {
   return absl::InvalidArgumentError(message);

@@ -18,10 +18,6 @@ namespace dynderiv::spec {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-// tan 80° = 5.7: the tip's leading edge 5.7 spans behind the root's.
-// Swept further, a fin is a strake, and the grid lines that carry its
-// edges lean too far to make good cells.
-constexpr double kMaxFinSweepDeg = 80.0;
 
 // The factories name the parameter; the spec path goes in front.
 template <typename T>
@@ -114,7 +110,7 @@ absl::StatusOr<geometry::FinSet> FinsFromSpec(
   // of the fins onto those of the fins.
   CheckRange(violations, path + "leading_edge_sweep_deg",
              f.leading_edge_sweep_deg(),
-             Range{0, kMaxFinSweepDeg, false, true});
+             Range{0, geometry::FinSet::kMaxLeadingEdgeSweepDeg, false, true});
   if (f.thickness() != 0.0) {
     violations.Add(path + "thickness", FieldValue(f.thickness()),
                    "must be 0: fins are zero-thickness plates (finite "

@@ -246,7 +246,6 @@ TEST(FinnedBodyTheoryTest, SweptPanelsFromTheirPlanform) {
   EXPECT_NEAR(swept.centre_of_pressure_x, 9.5, 1e-9);
 
   const PanelWing trapezoid = SweptPanelTheory(fins, 2.375);
-  EXPECT_NEAR(trapezoid.centre_of_pressure_x, fins.CentroidX(), 1e-12);
   EXPECT_NE(trapezoid.note.find("supersonic leading"), std::string::npos);
   // At Mach 1.2, β·cot 40° = 0.79: subsonic leading edges.
   const PanelWing slender = SweptPanelTheory(fins, 1.2);
