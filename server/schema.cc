@@ -323,6 +323,9 @@ CREATE INDEX grid_owners_by_owner ON grid_owners (owner, upload_time);
 ALTER TABLE cases ADD COLUMN time_method INTEGER NOT NULL DEFAULT 1;
 )sql",
      &RehashSpecs},
+    // 12: a finned body's left-out tip chord is its root chord in the
+    // canonical form (issue 17), so the finned cases' hashes are made again.
+    {nullptr, &RehashSpecs},
 };
 
 constexpr int kMigrationCount = sizeof(kMigrations) / sizeof(kMigrations[0]);

@@ -146,6 +146,7 @@ constexpr absl::string_view kTimeStep = "numerics.time_step";
 constexpr absl::string_view kCheckpointInterval =
     "numerics.checkpoint_interval";
 constexpr absl::string_view kWallSpacing = "grid.wall_spacing";
+constexpr absl::string_view kTipChord = "geometry.finned_body.fins.tip_chord";
 
 }  // namespace
 
@@ -252,6 +253,9 @@ const std::vector<FieldDefault>& CaseDefaults() {
       // Left out and PLUS are the same fins, and so the same case.
       {"geometry.finned_body.fins.roll", S::kFinnedBody, v1::Fins::PLUS, "",
        ""},
+      // Left out (0) and the root chord are the same rectangular or swept
+      // fin, and so the same case.
+      {kTipChord, S::kFinnedBody, 1, "", "× fins.root_chord"},
       {"identification.convergence_tolerance", S::kAlways, 0.005, "", ""},
       {"identification.min_cycles", S::kAlways, 2, "", ""},
       {kMaxCycles, S::kAlways, 8, "", "at least identification.min_cycles"},
@@ -283,6 +287,11 @@ void ApplyDefaults(v1::CaseSpec* spec) {
           d.number * theory::WallSpacingForYPlus(
                          spec->grid().target_y_plus(), re,
                          spec->flow().model() == v1::FlowSpec::RANS_SA);
+    } else if (d.path == kTipChord) {
+      value.number =
+          d.number * spec->geometry().finned_body().fins().root_chord();
+      // No usable root chord: the validator names it, not a tip set from it.
+      if (!(value.number > 0.0) || !std::isfinite(value.number)) continue;
     } else if (d.path == kCheckpointInterval &&
                d.scope == S::kDualTimeHarmonic) {
       value.number = d.number * spec->numerics().steps_per_cycle();

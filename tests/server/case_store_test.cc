@@ -328,6 +328,37 @@ TEST(SchemaMigrationTest, VersionElevenIndexesTheTimeMethodAndRehashes) {
   EXPECT_NE(HashOf(balance), HashOf(spec));
 }
 
+// Migration 12: a finned body's left-out tip chord became its root chord
+// in the canonical form; a case stored before is found by a submission
+// that states the root chord as its tip chord.
+TEST(SchemaMigrationTest, VersionTwelveRehashesFinnedSpecs) {
+  const auto path = test::FreshDatabasePath("dynderiv_tip_chord_");
+  auto db = Database::Open(path.string());
+  ASSERT_TRUE(db.ok()) << db.status();
+  ASSERT_TRUE(MigrateSchema(**db, 11).ok());
+  v1::CaseSpec finner = test::DemoSpec();
+  const v1::OgiveCylinder ogive = finner.geometry().ogive_cylinder();
+  finner.mutable_geometry()->clear_ogive_cylinder();
+  v1::FinnedBody& body = *finner.mutable_geometry()->mutable_finned_body();
+  *body.mutable_ogive_cylinder() = ogive;
+  body.mutable_fins()->set_count(4);
+  body.mutable_fins()->set_root_chord(0.5);
+  body.mutable_fins()->set_span(0.5);
+  InsertStoredCase(**db, finner.SerializeAsString());
+  ASSERT_TRUE(MigrateSchema(**db).ok());
+  auto select = (*db)->Prepare("SELECT spec_hash FROM cases");
+  ASSERT_TRUE(select.ok());
+  auto row = (*select)->Step();
+  ASSERT_TRUE(row.ok() && *row);
+  v1::CaseSpec stated = finner;
+  stated.mutable_geometry()
+      ->mutable_finned_body()
+      ->mutable_fins()
+      ->set_tip_chord(0.5);
+  EXPECT_EQ((*select)->Text(0), HashOf(stated));
+  EXPECT_EQ(HashOf(stated), HashOf(finner));
+}
+
 // Migration 8: RANS cases that left Newton–Krylov's settings out ran the
 // Euler defaults, which their specs now say; other cases and settings a
 // spec names are left alone.

@@ -474,6 +474,27 @@ TEST(FinnedBodyCaseTest, ALeftOutRollIsPlus) {
   EXPECT_EQ(left_out->fingerprint, given->fingerprint);
 }
 
+// A left-out tip chord is the root chord: the same fin, the same case; a
+// tapered one is another.
+TEST(FinnedBodyCaseTest, ALeftOutTipChordIsTheRootChord) {
+  v1::CaseSpec stated = Parse(kFinner);
+  v1::Fins& fins =
+      *stated.mutable_geometry()->mutable_finned_body()->mutable_fins();
+  fins.set_tip_chord(fins.root_chord());
+  v1::CaseSpec tapered = stated;
+  tapered.mutable_geometry()
+      ->mutable_finned_body()
+      ->mutable_fins()
+      ->set_tip_chord(0.5);
+  auto left_out = ResolveCase(Parse(kFinner), NoGrid());
+  auto given = ResolveCase(stated, NoGrid());
+  auto other = ResolveCase(tapered, NoGrid());
+  ASSERT_TRUE(left_out.ok() && given.ok() && other.ok());
+  EXPECT_EQ(left_out->fingerprint, given->fingerprint);
+  EXPECT_NE(left_out->fingerprint, other->fingerprint);
+  EXPECT_EQ(left_out->spec.geometry().finned_body().fins().tip_chord(), 1.0);
+}
+
 TEST(FinnedBodyCaseTest, BadFinsAreNamedTogether) {
   v1::CaseSpec spec = Parse(kFinner);
   v1::Fins& fins =
