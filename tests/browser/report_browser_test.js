@@ -237,6 +237,31 @@ async function main() {
     await referenceAt("L_OVER_V", -8.0);
     await referenceAt("L_OVER_2V", -16.0);
     await page.selectOption("#normalization", "L_OVER_V");
+    // The Basic Finner's range points versus Mach on the finned family, the
+    // damping per q·d/(2V) as the file holds it and halved per q·d/V.
+    const rangeAt = async (normalization, expected) => {
+      await page.selectOption("#normalization", normalization);
+      try {
+        await page.waitForFunction((want) => {
+          const chart = window.dynderivCharts.database;
+          const ref = chart && chart.data.datasets.find((d) => d.pointStyle === "rectRot");
+          return ref && ref.label.includes("Basic Finner") &&
+                 JSON.stringify(ref.data.map((p) => [p.x, p.y])) === JSON.stringify(want);
+        }, expected, { timeout: 10000 });
+      } catch (e) {
+        const got = await page.evaluate(() => window.dynderivCharts.database.data.datasets
+          .filter((d) => d.pointStyle === "rectRot").map((d) => [d.label, d.data]));
+        check(false, `range points per ${normalization}: ${JSON.stringify(got)}, ` +
+                     `expected ${JSON.stringify(expected)}`);
+      }
+    };
+    await page.selectOption("#family", "FINNED_BODY");
+    await page.selectOption("#parameter", "mach");
+    await page.fill("#reference", "basic_finner_range_damping.json");
+    await page.dispatchEvent("#reference", "change");
+    await rangeAt("L_OVER_2V", [[2.375, -306.5], [3.147, -260.1]]);
+    await rangeAt("L_OVER_V", [[2.375, -153.25], [3.147, -130.05]]);
+    await shot("database_finner_range_1280");
 
     // A narrow screen: no page scrolls sideways (tables scroll in place).
     await page.setViewportSize({ width: 390, height: 800 });
