@@ -21,8 +21,12 @@ const FLAGS = ["--no-sandbox", "--disable-gpu", "--no-first-run",
                "--disable-background-networking", "--disable-component-update",
                "--disable-sync"];
 
+// The daemon under test: a failed check exits at once, past main's
+// finally, and must not leave it running.
+let daemonChild = null;
 function fail(message) {
   console.log("FAIL: " + message);
+  if (daemonChild) daemonChild.kill("SIGTERM");
   process.exit(1);
 }
 function check(condition, message) { if (!condition) fail(message); }
@@ -92,6 +96,7 @@ async function waitFor(base, id, predicate, what) {
 async function main() {
   fs.mkdirSync(ARTIFACTS, { recursive: true });
   const daemon = await startDaemon();
+  daemonChild = daemon.child;
   const base = "http://" + daemon.http;
   try {
     const done = submit(daemon.grpc, CASE);
