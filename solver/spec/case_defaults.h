@@ -54,8 +54,8 @@ const std::vector<FieldDefault>& CaseDefaults();
 // scope holds, then the derived ones: identification.max_cycles is at
 // least min_cycles, numerics.time_step is a fraction of the free
 // motion's duration, numerics.checkpoint_interval one cycle for harmonic
-// motions). Idempotent; never fails; bad values are left for the
-// validators to report.
+// motions, a finned body's tip chord its root chord). Idempotent; never fails;
+// bad values are left for the validators to report.
 void ApplyDefaults(v1::CaseSpec* spec);
 
 // One row's value as people read it: "5", "\"nnd\"", "0.001 × motion.free
