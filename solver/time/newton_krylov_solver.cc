@@ -200,7 +200,17 @@ absl::StatusOr<IterationReport> NewtonKrylovSolver::NewtonIterate(
     }
     cfl_penalty_ = 1.0;
   } else {
-    if (report.residual > last_residual_) {
+    // In a steady solve a rise of less than a tenth (a limiter chattering
+    // while the residual still falls over each pair) is no overshoot:
+    // judged by every rise, the halvings outran the recoveries and took
+    // the TMR plate's CFL from 2000 down to 3, 4.2 orders in 500
+    // iterations, where it had converged 8 orders in 115 before a
+    // round-off change of the line solves put it on that path. A two-cycle
+    // that makes no progress (the split ramp's, 30 % up and down) still
+    // halves at each rise until the pseudo-time term damps it.
+    const double overshoot = physical != nullptr ? 1.0 : 1.1;
+    const bool rose = report.residual > overshoot * last_residual_;
+    if (rose) {
       // A residual that rose: the Newton step overshot (a limiter switching
       // between two stencils makes a cycle of two states at a large CFL),
       // so the CFL halves and the pseudo-time term damps it.

@@ -176,7 +176,7 @@ class NewtonKrylovSolver : public PseudoTimeSolver {
   double u_rms_ = 1.0;
   double first_residual_ = 0.0;
   double last_residual_ = 0.0;
-  double cfl_penalty_ = 1.0;  // halved each time the residual rises
+  double cfl_penalty_ = 1.0;  // halved each time the residual overshoots
   double last_cfl_ = 0.0;
   int since_refresh_ = -1;
   double factored_cfl_ = 0.0;
