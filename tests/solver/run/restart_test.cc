@@ -67,8 +67,11 @@ CaseResult RunTiny(const v1::CaseSpec& spec, const std::string& checkpoint,
   controls.resume = resume;
   controls.spec_fingerprint = test::ResolvedFingerprint(spec);
   auto r = RunCase(*setup, *plan, controls);
-  EXPECT_TRUE(r.ok()) << r.status();
-  return *r;
+  if (!r.ok()) {
+    ADD_FAILURE() << r.status();
+    return CaseResult{};
+  }
+  return *std::move(r);
 }
 
 void ExpectSameRun(const CaseResult& a, const CaseResult& b) {
@@ -132,6 +135,12 @@ TEST(RestartTest, SpalartAllmarasContinuesBitForBit) {
   spec.mutable_grid()->set_wall_spacing(1e-4);
   spec.mutable_grid()->set_normal(40);
   spec.mutable_numerics()->set_max_inner_iterations(4);
+  // The default steady drop, not the Euler cases' 2: the drop counts from
+  // the impulsive start's residual, 1e5 at this no-slip wall, and 2 orders
+  // down (7 iterations) CA was 1.3 on its way to 0.024. The steps started
+  // from that ran away (Cm_q + Cm_α̇ came out +199), and a round-off
+  // change of the line solves' products lost positivity at step 48.
+  spec.mutable_numerics()->set_steady_residual_drop(6);
   const CaseResult whole = CheckRestart(spec, 22);
   // The friction part of the loads and the first cell's y⁺ are channels
   // of a viscous history, finite at every step, and restart with it
