@@ -48,6 +48,13 @@ class ImplicitOperator {
   FluxJacobian Right(int d, int64_t face) const {
     return right_[d][face].cast<double>();
   }
+  // The blocks as stored, for products by Times (flux_jacobian.h).
+  const StoredJacobian& StoredLeft(int d, int64_t face) const {
+    return left_[d][face];
+  }
+  const StoredJacobian& StoredRight(int d, int64_t face) const {
+    return right_[d][face];
+  }
   // True when both ends of direction d are periodic: the neighbour of the
   // last cell is the first.
   bool Periodic(int d) const { return periodic_[d]; }

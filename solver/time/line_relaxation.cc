@@ -153,10 +153,12 @@ void LineRelaxation::SolveLine(int line, const std::vector<double>& b,
   if (operator_.Periodic(d_) && n_ > 1) {
     std::array<int, 3> last = first;
     last[d_] = n_;
-    seam_first = operator_.Left(d_, along.Index(first[0], first[1], first[2])) *
-                 At(x, CellOf(line, n_ - 1));
-    seam_last = -operator_.Right(d_, along.Index(last[0], last[1], last[2])) *
-                At(x, CellOf(line, 0));
+    seam_first = flow::Times(
+        operator_.StoredLeft(d_, along.Index(first[0], first[1], first[2])),
+        At(x, CellOf(line, n_ - 1)));
+    seam_last = -flow::Times(
+        operator_.StoredRight(d_, along.Index(last[0], last[1], last[2])),
+        At(x, CellOf(line, 0)));
   }
   Vector5 previous = Vector5::Zero();  // D'⁻¹·y' of the cell before
   for (int m = 0; m < n_; ++m) {
@@ -172,20 +174,26 @@ void LineRelaxation::SolveLine(int line, const std::vector<double>& b,
       const bool last = ijk[t] == n[t] - 1, start = ijk[t] == 0;
       if (!last || operator_.Periodic(t)) {
         const int64_t nb = last ? c - (n[t] - 1) * s : c + s;
-        y -= operator_.Right(t, faces.Index(up[0], up[1], up[2])) * At(x, nb);
+        y -= flow::Times(
+            operator_.StoredRight(t, faces.Index(up[0], up[1], up[2])),
+            At(x, nb));
       }
       if (!start || operator_.Periodic(t)) {
         const int64_t nb = start ? c + (n[t] - 1) * s : c - s;
-        y += operator_.Left(t, faces.Index(ijk[0], ijk[1], ijk[2])) * At(x, nb);
+        y += flow::Times(
+            operator_.StoredLeft(t, faces.Index(ijk[0], ijk[1], ijk[2])),
+            At(x, nb));
       }
     }
     if (m == 0) y += seam_first;
     if (m == n_ - 1) y += seam_last;
     if (m > 0) {
-      y += operator_.Left(d_, along.Index(ijk[0], ijk[1], ijk[2])) * previous;
+      y += flow::Times(
+          operator_.StoredLeft(d_, along.Index(ijk[0], ijk[1], ijk[2])),
+          previous);
     }
     At(x, c) = y;  // y' until the back substitution
-    previous = inverse_[size_t(line) * n_ + m].cast<double>() * y;
+    previous = flow::Times(inverse_[size_t(line) * n_ + m], y);
   }
   // Back substitution: x = D'⁻¹·(y' − U·x_next).
   At(x, CellOf(line, n_ - 1)) = previous;
@@ -195,8 +203,9 @@ void LineRelaxation::SolveLine(int line, const std::vector<double>& b,
     const int64_t c = CellOf(line, m);
     const Vector5 y =
         At(x, c) -
-        operator_.Right(d_, along.Index(up[0], up[1], up[2])) * At(x, c + step);
-    At(x, c) = inverse_[size_t(line) * n_ + m].cast<double>() * y;
+        flow::Times(operator_.StoredRight(d_, along.Index(up[0], up[1], up[2])),
+                    At(x, c + step));
+    At(x, c) = flow::Times(inverse_[size_t(line) * n_ + m], y);
   }
 }
 
