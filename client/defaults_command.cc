@@ -18,6 +18,8 @@ const char* ScopeName(spec::DefaultScope scope) {
       return "generated bodies";
     case spec::DefaultScope::kGeneratedSection:
       return "generated sections";
+    case spec::DefaultScope::kViscousSection:
+      return "generated sections, viscous";
     case spec::DefaultScope::kGeneratedPlate:
       return "generated flat plates";
     case spec::DefaultScope::kTargetYPlus:

@@ -8,6 +8,7 @@
 #include "absl/strings/str_cat.h"
 #include "server/case_index.h"
 #include "server/spec_hash.h"
+#include "solver/spec/grid_from_spec.h"
 #include "solver/spec/resolved_case.h"
 #include "solver/status/status_macros.h"
 
@@ -141,6 +142,22 @@ absl::Status PinEulerNewtonOnStoredRansSpecs(Database& db) {
       changed = true;
     }
     return changed;
+  });
+}
+
+// Viscous sections stored before their grids were smoothed by default ran
+// on the algebraic grid; a spec that names its sweeps, 0 included, is left
+// alone.
+absl::Status PinUnsmoothedViscousSections(Database& db) {
+  return PinOnStoredSpecs(db, [](v1::CaseSpec& spec) {
+    const v1::FlowSpec::Model model = spec.flow().model();
+    if (!spec.geometry().has_section() || spec::LoadsGrid(spec.grid()) ||
+        !(model == v1::FlowSpec::LAMINAR || model == v1::FlowSpec::RANS_SA) ||
+        spec.grid().has_smoothing_iterations()) {
+      return false;
+    }
+    spec.mutable_grid()->set_smoothing_iterations(0);
+    return true;
   });
 }
 
@@ -326,6 +343,9 @@ ALTER TABLE cases ADD COLUMN time_method INTEGER NOT NULL DEFAULT 1;
     // 12: a finned body's left-out tip chord is its root chord in the
     // canonical form (issue 17), so the finned cases' hashes are made again.
     {nullptr, &RehashSpecs},
+    // 13: viscous sections' grids smoothed by default (issue 15): stored
+    // ones that left the sweeps out ran unsmoothed.
+    {nullptr, &PinUnsmoothedViscousSections},
 };
 
 constexpr int kMigrationCount = sizeof(kMigrations) / sizeof(kMigrations[0]);

@@ -37,6 +37,8 @@ bool Applies(DefaultScope scope, const v1::CaseSpec& s) {
       return Generated(s) && !section && !plate;
     case S::kGeneratedSection:
       return Generated(s) && section;
+    case S::kViscousSection:
+      return Applies(S::kGeneratedSection, s) && Applies(S::kViscous, s);
     case S::kGeneratedPlate:
       return Generated(s) && plate;
     case S::kTargetYPlus:
@@ -158,6 +160,14 @@ const std::vector<FieldDefault>& CaseDefaults() {
       {"grid.circumferential", S::kFullBody, 96, "", ""},
       {"grid.normal", S::kGeneratedBody, 48, "", ""},
       {"grid.normal", S::kGeneratedSection, 64, "", ""},
+      // The algebraic O-grid's cells at a sharp edge (the lines fanned
+      // about the edge's bisector) held laminar inner iterations from
+      // converging: a 3 % diamond at Mach 2, Re 2e4, pitching, had 78 of
+      // 180 steps at the cap and the line iterations diverged from the
+      // trailing-edge wall cell at CFL 5; smoothed, every step converged
+      // in half the time (docs/viscous_flow.md). Euler sections keep their
+      // grids.
+      {"grid.smoothing_iterations", S::kViscousSection, 50, "", ""},
       {kWallSpacing, S::kTargetYPlus, 1, "",
        "× y⁺/(Re·√(Cf/2)) at y⁺ = grid.target_y_plus (flat-plate Cf)"},
       // The plate: Blasius's layer is 5·x/√Re_x thick; 1e-4 plate lengths

@@ -14,6 +14,7 @@ enum class DefaultScope {
   kAlways,
   kGeneratedBody,     // a generated body-of-revolution grid
   kGeneratedSection,  // a generated section grid
+  kViscousSection,    // a generated section grid, flow.model viscous
   kGeneratedPlate,    // a generated flat-plate grid
   kTargetYPlus,       // generated, viscous, grid.target_y_plus given
   kHalfBody,          // generated body, grid.half_body

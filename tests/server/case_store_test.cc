@@ -12,6 +12,7 @@
 #include "server/history_store.h"
 #include "server/schema.h"
 #include "server/spec_hash.h"
+#include "solver/spec/case_file.h"
 #include "solver/spec/resolved_case.h"
 #include "tests/server/server_test_support.h"
 
@@ -357,6 +358,51 @@ TEST(SchemaMigrationTest, VersionTwelveRehashesFinnedSpecs) {
       ->set_tip_chord(0.5);
   EXPECT_EQ((*select)->Text(0), HashOf(stated));
   EXPECT_EQ(HashOf(stated), HashOf(finner));
+}
+
+// Migration 13: viscous sections that left the smoothing out ran on the
+// algebraic grid, which their specs now say, so a new submission (smoothed
+// by default) is a new case; Euler sections and stated sweeps stay.
+TEST(SchemaMigrationTest, VersionThirteenPinsUnsmoothedViscousSections) {
+  const auto path = test::FreshDatabasePath("dynderiv_pin_smoothing_");
+  auto db = Database::Open(path.string());
+  ASSERT_TRUE(db.ok()) << db.status();
+  ASSERT_TRUE(MigrateSchema(**db, 12).ok());
+  auto section = spec::ParseCaseJson(
+      R"({"geometry": {"section": {"shape": "DIAMOND", "thickness_ratio":
+          0.03, "chord": 1}}, "motion": {"steady": {}},
+          "flow": {"mach": 2, "model": "LAMINAR", "reynolds": 2e4}})",
+      "section");
+  ASSERT_TRUE(section.ok()) << section.status();
+  v1::CaseSpec stated = *section;
+  stated.mutable_grid()->set_smoothing_iterations(20);
+  v1::CaseSpec euler = *section;
+  euler.mutable_flow()->set_model(v1::FlowSpec::EULER);
+  euler.mutable_flow()->clear_reynolds();
+  for (const v1::CaseSpec& s : {*section, stated, euler}) {
+    InsertStoredCase(**db, s.SerializeAsString());
+  }
+  ASSERT_TRUE(MigrateSchema(**db).ok());
+  auto select = (*db)->Prepare("SELECT spec, spec_hash FROM cases ORDER BY id");
+  ASSERT_TRUE(select.ok());
+  std::vector<v1::CaseSpec> specs;
+  std::vector<std::string> hashes;
+  for (;;) {
+    auto row = (*select)->Step();
+    ASSERT_TRUE(row.ok());
+    if (!*row) break;
+    specs.emplace_back();
+    ASSERT_TRUE(specs.back().ParseFromString((*select)->Blob(0)));
+    hashes.push_back((*select)->Text(1));
+  }
+  ASSERT_EQ(specs.size(), 3u);
+  EXPECT_TRUE(specs[0].grid().has_smoothing_iterations());
+  EXPECT_EQ(specs[0].grid().smoothing_iterations(), 0u);
+  EXPECT_NE(hashes[0], HashOf(*section));  // resubmitted: smoothed, new
+  EXPECT_EQ(specs[1].grid().smoothing_iterations(), 20u);
+  EXPECT_EQ(hashes[1], HashOf(stated));
+  EXPECT_FALSE(specs[2].grid().has_smoothing_iterations());
+  EXPECT_EQ(hashes[2], HashOf(euler));
 }
 
 // Migration 8: RANS cases that left Newton–Krylov's settings out ran the

@@ -6,7 +6,8 @@ target_link_libraries(flow_test_grids PUBLIC dynderiv_solver
 add_executable(flow_verification_test couette_flow_test.cc
   freestream_preservation_test.cc
   isentropic_vortex_test.cc loads_and_robustness_test.cc
-  laminar_flat_plate_test.cc navier_stokes_mms_test.cc spalart_allmaras_test.cc
+  laminar_flat_plate_test.cc laminar_section_test.cc navier_stokes_mms_test.cc
+  spalart_allmaras_test.cc
   turbulent_flat_plate_test.cc
   fin_on_wall_test.cc oblique_shock_test.cc stokes_second_problem_test.cc taylor_maccoll_test.cc)
 target_link_libraries(flow_verification_test PRIVATE flow_test_grids

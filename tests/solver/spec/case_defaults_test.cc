@@ -59,6 +59,36 @@ TEST(CaseDefaultsTest, DerivedDefaults) {
   EXPECT_EQ(s.identification().max_cycles(), 12u);  // at least min_cycles
 }
 
+// A viscous section's algebraic grid is smoothed unless the case says how
+// many sweeps (0 included); Euler sections, bodies and loaded grids keep
+// theirs unsmoothed.
+TEST(CaseDefaultsTest, ViscousSectionsAreSmoothed) {
+  const std::string section = R"({"geometry": {"section": {"shape":
+      "DIAMOND", "thickness_ratio": 0.03, "chord": 1}}, "motion": {"steady":
+      {}}, )";
+  v1::CaseSpec laminar = Parse(
+      section + R"("flow": {"mach": 2, "model": "LAMINAR", "reynolds": 2e4}})");
+  ApplyDefaults(&laminar);
+  EXPECT_EQ(laminar.grid().smoothing_iterations(), 50u);
+  v1::CaseSpec rans = Parse(
+      section + R"("flow": {"mach": 2, "model": "RANS_SA", "reynolds": 1e6}})");
+  ApplyDefaults(&rans);
+  EXPECT_EQ(rans.grid().smoothing_iterations(), 50u);
+  v1::CaseSpec stated = Parse(section + R"("grid": {"smoothing_iterations": 0},
+      "flow": {"mach": 2, "model": "LAMINAR", "reynolds": 2e4}})");
+  ApplyDefaults(&stated);
+  EXPECT_TRUE(stated.grid().has_smoothing_iterations());
+  EXPECT_EQ(stated.grid().smoothing_iterations(), 0u);
+  v1::CaseSpec euler = Parse(section + R"("flow": {"mach": 2}})");
+  ApplyDefaults(&euler);
+  EXPECT_EQ(euler.grid().smoothing_iterations(), 0u);
+  v1::CaseSpec body = Parse(R"({"geometry": {"sharp_cone": {"half_angle_deg":
+      10, "length": 1}}, "motion": {"steady": {}}, "flow": {"mach": 2,
+      "model": "LAMINAR", "reynolds": 2e4}})");
+  ApplyDefaults(&body);
+  EXPECT_EQ(body.grid().smoothing_iterations(), 0u);
+}
+
 TEST(CaseDefaultsTest, EveryRowNamesARealFieldAndReadsInItsText) {
   ASSERT_GT(CaseDefaults().size(), 20u);
   for (const FieldDefault& d : CaseDefaults()) {
