@@ -163,10 +163,10 @@ const std::vector<FieldDefault>& CaseDefaults() {
       // The algebraic O-grid's cells at a sharp edge (the lines fanned
       // about the edge's bisector) held laminar inner iterations from
       // converging: a 3 % diamond at Mach 2, Re 2e4, pitching, had 78 of
-      // 180 steps at the cap and the line iterations diverged from the
-      // trailing-edge wall cell at CFL 5; smoothed, every step converged
-      // in half the time (docs/viscous_flow.md). Euler sections keep their
-      // grids.
+      // 180 steps at the cap (held steady, its line iterations diverged
+      // from the trailing-edge wall cell at CFL 5); smoothed, every step
+      // converged, in half the time (docs/viscous_flow.md). Euler
+      // sections keep their grids.
       {"grid.smoothing_iterations", S::kViscousSection, 50, "", ""},
       {kWallSpacing, S::kTargetYPlus, 1, "",
        "× y⁺/(Re·√(Cf/2)) at y⁺ = grid.target_y_plus (flat-plate Cf)"},
