@@ -9,8 +9,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <map>
 #include <numbers>
+#include <string>
 
+#include "solver/run/history_channels.h"
 #include "solver/spec/case_file.h"
 #include "solver/spec/resolved_case.h"
 #include "tests/support/resolve_for_test.h"
@@ -59,6 +63,68 @@ TEST(BluntConeRansStartTest, ConvergesFromTheUniformFlowOnTheDefaults) {
   ASSERT_TRUE(result->viscous_coefficients.has_value());
   EXPECT_GT(result->viscous_coefficients->CA, 0.003);
   EXPECT_LT(result->viscous_coefficients->CA, 0.02);
+}
+
+// Stops the run once the steady start is recorded (step 0), keeping it.
+class StartSample : public RunObserver {
+ public:
+  explicit StartSample(CancelToken& token) : token_(token) {}
+  void OnStep(const StepSample& sample) override {
+    if (sample.step != 0) return;
+    start_ = sample.channels;
+    token_.Cancel();
+  }
+  const std::map<std::string, double>& start() const { return start_; }
+
+ private:
+  CancelToken& token_;
+  std::map<std::string, double> start_;
+};
+
+// The free vibration's start: the body pitched 5° in a flow at 0°, the grid
+// rotated rather than the freestream. Newton's residual wanders here (ν̃'s
+// front along the layer); halving the CFL at every rise held it on its
+// floor between 5 and 17 for 1 500 iterations on 32 × 8 × 36 (2026-12-18,
+// docs/viscous_flow.md). Letting rises under 10 % pass, it converges.
+TEST(BluntConeRansStartTest, PitchedBodyOfTheFreeVibrationConverges) {
+  auto spec = spec::ParseCaseJson(kCase, "test case");
+  ASSERT_TRUE(spec.ok()) << spec.status();
+  spec->mutable_flow()->set_alpha_deg(0);
+  spec->clear_motion();
+  v1::FreeMotion& free = *spec->mutable_motion()->mutable_free();
+  free.set_initial_deg(5);
+  free.set_inertia(20);
+  free.set_duration(170);
+  spec->mutable_numerics()->set_time_step(1);
+  auto resolved = spec::ResolveCase(*spec, spec::ResolveOptions());
+  ASSERT_TRUE(resolved.ok()) << resolved.status();
+  CancelToken token;
+  StartSample sample(token);
+  RunControls controls;
+  controls.cancel = &token;
+  controls.observers = {&sample};
+  auto result = RunCase(resolved->flow, resolved->plan, controls);
+  ASSERT_TRUE(result.ok()) << result.status();
+  const std::map<std::string, double>& start = sample.start();
+  ASSERT_TRUE(start.count(channel::kInnerConverged));
+  EXPECT_EQ(start.at(channel::kInnerConverged), 1.0);
+  EXPECT_GE(start.at(channel::kResidualDrop), 6.0);
+  // The same flow as the α 5° start above, in body axes.
+  double newtonian_cn_alpha = 0.0;
+  for (const auto& e : resolved->estimates) {
+    if (e.theory != "newtonian") continue;
+    for (const auto& d : e.derivatives) {
+      if (d.name == "CN_alpha") newtonian_cn_alpha = d.value;
+    }
+  }
+  ASSERT_GT(newtonian_cn_alpha, 0.0);
+  const double cn = newtonian_cn_alpha * 5.0 * std::numbers::pi / 180.0;
+  std::printf(
+      "pitched start: %.0f iterations, %.2f orders, CN %.4f against "
+      "Newtonian %.4f\n",
+      start.at(channel::kInnerIterations), start.at(channel::kResidualDrop),
+      start.at(channel::kCN), cn);
+  EXPECT_NEAR(std::abs(start.at(channel::kCN)), cn, 0.05 * cn);
 }
 
 }  // namespace
