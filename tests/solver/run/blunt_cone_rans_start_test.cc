@@ -32,6 +32,17 @@ constexpr char kCase[] = R"({"name": "blunt cone RANS steady start",
     "reference": {"moment_center": {"x": 1}},
     "numerics": {"steady_max_iterations": 800}})";
 
+// Modified Newtonian theory's CN_α among the case's estimates (0: none).
+double NewtonianCnAlpha(const spec::ResolvedCase& resolved) {
+  for (const auto& e : resolved.estimates) {
+    if (e.theory != "newtonian") continue;
+    for (const auto& d : e.derivatives) {
+      if (d.name == "CN_alpha") return d.value;
+    }
+  }
+  return 0.0;
+}
+
 TEST(BluntConeRansStartTest, ConvergesFromTheUniformFlowOnTheDefaults) {
   auto spec = spec::ParseCaseJson(kCase, "test case");
   ASSERT_TRUE(spec.ok()) << spec.status();
@@ -44,13 +55,7 @@ TEST(BluntConeRansStartTest, ConvergesFromTheUniformFlowOnTheDefaults) {
   ASSERT_TRUE(result->y_plus.has_value());
   EXPECT_LT(result->y_plus->max, 1.0);
 
-  double newtonian_cn_alpha = 0.0;
-  for (const auto& e : resolved->estimates) {
-    if (e.theory != "newtonian") continue;
-    for (const auto& d : e.derivatives) {
-      if (d.name == "CN_alpha") newtonian_cn_alpha = d.value;
-    }
-  }
+  const double newtonian_cn_alpha = NewtonianCnAlpha(*resolved);
   ASSERT_GT(newtonian_cn_alpha, 0.0);
   const double alpha = 5.0 * std::numbers::pi / 180.0;
   // Measured 0.1467 against Newtonian's 0.1450.
@@ -110,13 +115,7 @@ TEST(BluntConeRansStartTest, PitchedBodyOfTheFreeVibrationConverges) {
   EXPECT_EQ(start.at(channel::kInnerConverged), 1.0);
   EXPECT_GE(start.at(channel::kResidualDrop), 6.0);
   // The same flow as the α 5° start above, in body axes.
-  double newtonian_cn_alpha = 0.0;
-  for (const auto& e : resolved->estimates) {
-    if (e.theory != "newtonian") continue;
-    for (const auto& d : e.derivatives) {
-      if (d.name == "CN_alpha") newtonian_cn_alpha = d.value;
-    }
-  }
+  const double newtonian_cn_alpha = NewtonianCnAlpha(*resolved);
   ASSERT_GT(newtonian_cn_alpha, 0.0);
   const double cn = newtonian_cn_alpha * 5.0 * std::numbers::pi / 180.0;
   std::printf(
