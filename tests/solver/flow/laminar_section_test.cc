@@ -2,8 +2,8 @@
 // flow (spec/case_defaults.cc) converges its steady solve, and the friction
 // drag of a thin diamond at zero incidence is that of its two sides as flat
 // plates, by Eckert's reference-temperature estimate (Eckert, J. Aeronaut.
-// Sci. 22, 1955; White, "Viscous Fluid Flow", 3rd ed., sec. 7-8), less the
-// weak leading-edge interaction a plate at Re 1e5 adds to it.
+// Sci. 22, 1955; White, "Viscous Fluid Flow", 3rd ed., sec. 7-8), plus what
+// the weak leading-edge interaction of a plate at Re 1e5 adds to it.
 #include <gtest/gtest.h>
 
 #include <cmath>

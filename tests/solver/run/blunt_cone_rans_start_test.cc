@@ -90,7 +90,8 @@ class StartSample : public RunObserver {
 // rotated rather than the freestream. Newton's residual wanders here (ν̃'s
 // front along the layer); halving the CFL at every rise held it on its
 // floor between 5 and 17 for 1 500 iterations on 32 × 8 × 36 (2026-12-18,
-// docs/viscous_flow.md). Letting rises under 10 % pass, it converges.
+// docs/viscous_flow.md), and on this grid it stopped at the cap of 800,
+// 3.90 orders down. Letting rises under 10 % pass, it converges.
 TEST(BluntConeRansStartTest, PitchedBodyOfTheFreeVibrationConverges) {
   auto spec = spec::ParseCaseJson(kCase, "test case");
   ASSERT_TRUE(spec.ok()) << spec.status();

@@ -60,8 +60,8 @@ TEST(CaseDefaultsTest, DerivedDefaults) {
 }
 
 // A viscous section's algebraic grid is smoothed unless the case says how
-// many sweeps (0 included); Euler sections, bodies and loaded grids keep
-// theirs unsmoothed.
+// many sweeps (0 included); Euler sections and bodies keep theirs
+// unsmoothed.
 TEST(CaseDefaultsTest, ViscousSectionsAreSmoothed) {
   const std::string section = R"({"geometry": {"section": {"shape":
       "DIAMOND", "thickness_ratio": 0.03, "chord": 1}}, "motion": {"steady":
