@@ -136,8 +136,8 @@ TEST(RestartTest, SpalartAllmarasContinuesBitForBit) {
   spec.mutable_grid()->set_normal(40);
   spec.mutable_numerics()->set_max_inner_iterations(4);
   // The default steady drop, not the Euler cases' 2: the drop counts from
-  // the impulsive start's residual, 1e5 at this no-slip wall, and 2 orders
-  // down (7 iterations) CA was 1.3 on its way to 0.024 (on the algebraic
+  // the impulsive start's residual, 3e5 at this no-slip wall, and 2 orders
+  // down (8 iterations) CA was 1.09 on its way to 0.024 (on the algebraic
   // grid, before viscous sections were smoothed). The steps started
   // from that ran away (Cm_q + Cm_α̇ came out +199), and a round-off
   // change of the line solves' products lost positivity at step 48.
