@@ -346,6 +346,10 @@ ALTER TABLE cases ADD COLUMN time_method INTEGER NOT NULL DEFAULT 1;
     // 13: viscous sections' grids smoothed by default (issue 15): stored
     // ones that left the sweeps out ran unsmoothed.
     {nullptr, &PinUnsmoothedViscousSections},
+    // 14: numerics.harmonic_oversampling (issue 18): its default, 1 (what
+    // every stored harmonic balance ran), enters the canonical form of
+    // harmonic-balance cases, so every hash is made again.
+    {nullptr, &RehashSpecs},
 };
 
 constexpr int kMigrationCount = sizeof(kMigrations) / sizeof(kMigrations[0]);

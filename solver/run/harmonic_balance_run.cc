@@ -53,7 +53,8 @@ const char* const kFieldChannels[] = {channel::kCN, channel::kCA, channel::kCY,
 // The instants of one number of harmonics: each its own posed flow and
 // pseudo-time solver, joined in one harmonic-balance solver.
 struct Level {
-  explicit Level(int harmonics, double omega) : op(harmonics, omega) {}
+  Level(int harmonics, double omega, int instants)
+      : op(harmonics, omega, instants) {}
   time::TimeSpectralOperator op;
   std::vector<std::unique_ptr<flow::MultiBlockFlow>> flows;
   std::vector<motion::MotionState> states;
@@ -168,7 +169,15 @@ absl::StatusOr<CheckpointState> HarmonicBalanceRun::LoadLevelCheckpoint(
 }
 
 std::unique_ptr<Level> HarmonicBalanceRun::MakeLevel(int harmonics) const {
-  auto level = std::make_unique<Level>(harmonics, omega_);
+  // Oversampled, the same factor at every level, rounded up to an odd
+  // count: a pitch or plunge of a body symmetric about α = 0 mirrors its
+  // state half a period on, so an even M holds only M/2 distinct states
+  // (measured on the ANSR demo: M = 6 read CN_q + CN_α̇ as M = 3 did,
+  // 2.4 % high; docs/harmonic_balance.md).
+  int instants =
+      int(std::ceil(plan_.harmonic_oversampling * (2 * harmonics + 1) - 1e-9));
+  if (instants % 2 == 0) ++instants;
+  auto level = std::make_unique<Level>(harmonics, omega_, instants);
   std::vector<std::unique_ptr<time::PseudoTimeSolver>> solvers;
   for (int j = 0; j < level->op.instants(); ++j) {
     auto flow = std::make_unique<flow::MultiBlockFlow>(
@@ -183,9 +192,13 @@ std::unique_ptr<Level> HarmonicBalanceRun::MakeLevel(int harmonics) const {
     level->flows.push_back(std::move(flow));
   }
   level->state_size = level->flows[0]->StateSize();
+  std::vector<flow::MultiBlockFlow*> flows;
+  if (level->op.oversampled()) {
+    for (auto& f : level->flows) flows.push_back(f.get());
+  }
   level->solver = std::make_unique<time::HarmonicBalanceSolver>(
-      level->op, std::move(solvers), level->state_size,
-      plan_.harmonic_diagonal);
+      level->op, std::move(solvers), level->state_size, plan_.harmonic_diagonal,
+      std::move(flows));
   return level;
 }
 

@@ -244,6 +244,7 @@ const std::vector<FieldDefault>& CaseDefaults() {
       // (docs/harmonic_balance.md).
       {"numerics.harmonics", S::kHarmonicBalance, 2, "", ""},
       {"numerics.harmonic_diagonal", S::kHarmonicBalance, 1, "", ""},
+      {"numerics.harmonic_oversampling", S::kHarmonicBalance, 1, "", ""},
       {kTimeStep, S::kFree, 1e-3, "", "× motion.free.duration"},
       // With the extrapolated start, the cycle-wide reference and the load
       // test, the 0.5 % biconvex at Mach 3, k = 0.05 gives Cm_q + Cm_α̇ and

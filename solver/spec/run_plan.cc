@@ -60,19 +60,41 @@ void PlanHarmonicBalance(const v1::CaseSpec& spec, RunPlan& plan,
   if (CheckCount(violations, "numerics.harmonics", n.harmonics(), 1,
                  kMaxHarmonics)) {
     plan.harmonics = int(n.harmonics());
-    if (plan.harmonics == 1) {
-      // Found on the ANSR demo: one harmonic's CN_q + CN_α̇ 2.4 % from dual
-      // time, where its standard error had nothing to say so.
-      plan.warnings.push_back(
-          "numerics.harmonics = 1: the standard errors hold no truncation "
-          "part (that is the change from N - 1 to N harmonics); where the "
-          "flow has moving shocks the damping can be percents off (the ANSR "
-          "demo's CN_q + CN_alphadot by 2.4 %): take 2 or more");
-    }
   }
   if (CheckRange(violations, "numerics.harmonic_diagonal",
                  n.harmonic_diagonal(), Closed(0, 100))) {
     plan.harmonic_diagonal = n.harmonic_diagonal();
+  }
+  if (CheckRange(violations, "numerics.harmonic_oversampling",
+                 n.harmonic_oversampling(), Closed(1, 4))) {
+    plan.harmonic_oversampling = n.harmonic_oversampling();
+    // The projection acts on the residual of the five flow variables;
+    // a segregated turbulence model relaxes ν̃ on its own residual, which
+    // would stay unprojected.
+    if (plan.harmonic_oversampling > 1.0 &&
+        spec.flow().model() == v1::FlowSpec::RANS_SA) {
+      violations.Add("numerics.harmonic_oversampling",
+                     absl::StrCat(n.harmonic_oversampling()),
+                     "must be 1 with flow.model RANS_SA (the projection does "
+                     "not reach the turbulence model's equation); Euler and "
+                     "laminar flow take [1, 4]");
+    }
+  }
+  if (plan.harmonics == 1) {
+    // Found on the ANSR demo: one harmonic's CN_q + CN_α̇ 2.4 % from dual
+    // time, where its standard error had nothing to say so; dealiased
+    // (7 instants) it was 0.3 % off, with nothing to say so either.
+    plan.warnings.push_back(
+        plan.harmonic_oversampling > 1.0
+            ? "numerics.harmonics = 1: the standard errors hold no "
+              "truncation part (that is the change from N - 1 to N "
+              "harmonics): take 2 or more for one"
+            : "numerics.harmonics = 1: the standard errors hold no "
+              "truncation part (that is the change from N - 1 to N "
+              "harmonics); where the flow has moving shocks the damping can "
+              "be percents off (the ANSR demo's CN_q + CN_alphadot by "
+              "2.4 %): take 2 or more, or dealias with "
+              "numerics.harmonic_oversampling 2 (0.3 % there)");
   }
   if (n.steps_per_cycle() != 0) {
     violations.Add("numerics.steps_per_cycle",
@@ -247,9 +269,11 @@ absl::StatusOr<RunPlan> MakeRunPlan(const v1::CaseSpec& spec) {
                    "is not known; allowed \"dual_time\", "
                    "\"harmonic_balance\"");
   } else if (spec.numerics().has_harmonics() ||
-             spec.numerics().has_harmonic_diagonal()) {
+             spec.numerics().has_harmonic_diagonal() ||
+             spec.numerics().has_harmonic_oversampling()) {
     plan.warnings.push_back(
-        "numerics.harmonics and numerics.harmonic_diagonal are ignored by "
+        "numerics.harmonics, numerics.harmonic_diagonal and "
+        "numerics.harmonic_oversampling are ignored by "
         "numerics.time_method = dual_time");
   }
   if (plan.kind == MotionKind::kFree) {

@@ -38,6 +38,9 @@ struct RunPlan {
   // units of N·ω.
   int harmonics = 0;
   double harmonic_diagonal = 0.0;
+  // The instants as a multiple of 2N + 1 (1: collocation; above, the
+  // residual projected onto N harmonics).
+  double harmonic_oversampling = 0.0;
   int min_cycles = 0;
   int max_cycles = 0;
   int transient_cycles = -1;  // −1: detect

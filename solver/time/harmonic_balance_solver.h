@@ -4,6 +4,7 @@
 #include <memory>
 #include <vector>
 
+#include "solver/flow/multi_block_flow.h"
 #include "solver/time/pseudo_time_solver.h"
 #include "solver/time/time_spectral_operator.h"
 
@@ -32,16 +33,32 @@ namespace dynderiv::time {
 // convergence and puts σ·V on the diagonal of the instant's operator (as
 // the a0/Δt of the dual-time terms: the a0·V/Δt of BDF).
 //
+// With more instants M than the 2N + 1 of the N harmonics
+// (op.oversampled()), the equations are those of the oversampled harmonic
+// balance (Lindblad et al., J. Sci. Comput. 91:65, 2022): the residuals
+// projected onto the N harmonics, P·R + V·D·U = 0, with U itself of N
+// harmonics. An iteration evaluates every instant's R first and adds
+// V⁻¹·(P·R − R)_j, lagged as the coupling is, to instant j's term, so each
+// instant relaxes its projected residual with its own operator; after the
+// sweep the states are projected, U ← P·U, which removes the modes above N
+// that the projected equations do not determine. Dealiasing: a shock that
+// sweeps over a cell makes its residual a near square wave in time, whose
+// harmonics above N fold back onto the first ones where M = 2N + 1.
+//
 // The converged solution does not depend on the order of the instants; the
 // iterates do, and are the same for any number of threads.
 class HarmonicBalanceSolver : public PseudoTimeSolver {
  public:
   // REQUIRES: instants.size() == op.instants(); instant j's solver was
   // made on the flow posed at t_0 + op.Offset(j), and every instant's
-  // state has `state_size` doubles; diagonal >= 0.
+  // state has `state_size` doubles; diagonal >= 0. Oversampled:
+  // flows.size() == op.instants(), flows[j] instant j's flow (without a
+  // turbulence model: the state is the five flow variables), outliving
+  // this; otherwise `flows` may be empty.
   HarmonicBalanceSolver(const TimeSpectralOperator& op,
                         std::vector<std::unique_ptr<PseudoTimeSolver>> instants,
-                        size_t state_size, double diagonal);
+                        size_t state_size, double diagonal,
+                        std::vector<flow::MultiBlockFlow*> flows = {});
 
   // `u` holds the K states one after the other. The report's residual is
   // the RMS over the instants of theirs (each the RMS over the cells of
@@ -64,8 +81,14 @@ class HarmonicBalanceSolver : public PseudoTimeSolver {
   // u into the instants' states.
   void Scatter(const std::vector<double>& u);
   // Instant j's spectral term from the states as they are: physical_[j]
-  // adds V·(σ·U_j + B_j) with B_j = Σ_m D_jm·U_m − σ·U_j.
+  // adds V·(σ·U_j + B_j) with B_j = Σ_m D_jm·U_m − σ·U_j (and, oversampled,
+  // the projection's part of the residual, alias_[j]).
   void Couple(int j);
+  // Oversampled: every instant's R, then alias_[j] = V⁻¹·(P·R − R)_j.
+  // A positivity failure names the instant.
+  absl::Status ProjectResiduals();
+  // Oversampled: U ← P·U.
+  void ProjectStates();
   // The instants' residuals, one after the other, into residual_.
   void GatherResiduals();
   absl::Status InInstant(int j, const absl::Status& status) const;
@@ -75,6 +98,10 @@ class HarmonicBalanceSolver : public PseudoTimeSolver {
   size_t state_size_;
   double sigma_;
   std::vector<std::vector<double>> states_, coupling_;
+  // Oversampled only.
+  std::vector<flow::MultiBlockFlow*> flows_;
+  std::vector<double> inverse_volume_;  // per state entry; 0 at ghosts
+  std::vector<std::vector<double>> spatial_, alias_;
   std::vector<PhysicalTimeTerms> physical_;
   std::vector<double> residual_;
 };

@@ -6,21 +6,44 @@
 
 namespace dynderiv::time {
 
-TimeSpectralOperator::TimeSpectralOperator(int harmonics, double omega)
-    : harmonics_(harmonics), omega_(omega) {
-  assert(harmonics >= 1 && omega > 0.0);
-  const int k = instants();
+TimeSpectralOperator::TimeSpectralOperator(int harmonics, double omega,
+                                           int instants)
+    : harmonics_(harmonics),
+      instants_(instants == 0 ? 2 * harmonics + 1 : instants),
+      omega_(omega) {
+  assert(harmonics >= 1 && omega > 0.0 && instants_ >= 2 * harmonics + 1);
+  const int k = instants_;
   d_.assign(size_t(k) * k, 0.0);
-  // For odd K: D_jm = (ω/2)·(−1)^(j−m) / sin(π(j−m)/K), j ≠ m.
+  p_.assign(size_t(k) * k, 0.0);
   for (int j = 0; j < k; ++j) {
     for (int m = 0; m < k; ++m) {
+      p_[j * k + m] =
+          oversampled() ? Kernel(Offset(j) - Offset(m)) : (j == m ? 1.0 : 0.0);
       if (j == m) continue;
       const int l = j - m;
-      const double sign = (l % 2 == 0) ? 1.0 : -1.0;
-      d_[j * k + m] =
-          0.5 * omega_ * sign / std::sin(std::numbers::pi * l / double(k));
+      if (!oversampled()) {
+        // For odd K = 2N + 1: D_jm = (ω/2)·(−1)^(j−m) / sin(π(j−m)/K).
+        const double sign = (l % 2 == 0) ? 1.0 : -1.0;
+        d_[j * k + m] =
+            0.5 * omega_ * sign / std::sin(std::numbers::pi * l / double(k));
+        continue;
+      }
+      // The derivative of the kernel at τ = t_j − t_m.
+      double sum = 0.0;
+      for (int n = 1; n <= harmonics_; ++n) {
+        sum += n * std::sin(2.0 * std::numbers::pi * n * l / double(k));
+      }
+      d_[j * k + m] = -2.0 * omega_ * sum / k;
     }
   }
+}
+
+double TimeSpectralOperator::Kernel(double tau) const {
+  double sum = 1.0;
+  for (int n = 1; n <= harmonics_; ++n) {
+    sum += 2.0 * std::cos(n * omega_ * tau);
+  }
+  return sum / instants_;
 }
 
 double TimeSpectralOperator::period() const {
@@ -35,9 +58,13 @@ double TimeSpectralOperator::Interpolate(const std::vector<double>& values,
                                          double offset) const {
   assert(int(values.size()) == instants());
   const int k = instants();
+  double sum = 0.0;
+  if (oversampled()) {
+    for (int j = 0; j < k; ++j) sum += values[j] * Kernel(offset - Offset(j));
+    return sum;
+  }
   // Σ_j f_j·S(t − t_j) with the Dirichlet kernel
   // S(τ) = sin(Kωτ/2) / (K·sin(ωτ/2)), S(0) = 1.
-  double sum = 0.0;
   for (int j = 0; j < k; ++j) {
     const double half = 0.5 * omega_ * (offset - Offset(j));
     const double s = std::sin(half);

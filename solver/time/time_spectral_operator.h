@@ -6,19 +6,27 @@
 namespace dynderiv::time {
 
 // The time-spectral representation of a periodic function by its values at
-// K = 2N + 1 equally spaced instants t_j = j·T/K of one period T = 2π/ω: the
-// trigonometric polynomial of degree N through them, its derivative at the
-// instants (Gopinath & Jameson, "Time spectral method for periodic unsteady
-// computations over two- and three-dimensional bodies", AIAA 2005-1220,
-// eq. 9) and its Fourier coefficients. The harmonic balance of Hall, Thomas
-// & Clark (AIAA J. 40(5), 2002) in its time-domain form.
+// M equally spaced instants t_j = j·T/M of one period T = 2π/ω: the
+// trigonometric polynomial of degree N that fits them (through them for
+// M = 2N + 1; their least-squares fit, the truncated discrete Fourier
+// series, for M > 2N + 1), its derivative at the instants (Gopinath &
+// Jameson, "Time spectral method for periodic unsteady computations over
+// two- and three-dimensional bodies", AIAA 2005-1220, eq. 9, for
+// M = 2N + 1) and its Fourier coefficients. The harmonic balance of Hall,
+// Thomas & Clark (AIAA J. 40(5), 2002) in its time-domain form; M > 2N + 1
+// is its oversampled form (Lindblad, Frey, Junge, Ashcroft & Andersson,
+// "Minimizing aliasing in multiple frequency harmonic balance
+// computations", J. Sci. Comput. 91:65, 2022).
 class TimeSpectralOperator {
  public:
-  // REQUIRES: harmonics >= 1, omega > 0.
-  TimeSpectralOperator(int harmonics, double omega);
+  // `instants` 0 means 2·harmonics + 1.
+  // REQUIRES: harmonics >= 1, omega > 0, instants 0 or >= 2·harmonics + 1.
+  TimeSpectralOperator(int harmonics, double omega, int instants = 0);
 
   int harmonics() const { return harmonics_; }
-  int instants() const { return 2 * harmonics_ + 1; }
+  int instants() const { return instants_; }
+  // More instants than the harmonics need: Project is not the identity.
+  bool oversampled() const { return instants_ > 2 * harmonics_ + 1; }
   double omega() const { return omega_; }
   double period() const;
   // t_j − t_0, the instant's offset into the period.
@@ -29,8 +37,12 @@ class TimeSpectralOperator {
   // enter its derivative; |eigenvalues| ≤ N·ω (spectral_radius).
   double Derivative(int j, int m) const { return d_[j * instants() + m]; }
   double spectral_radius() const { return harmonics_ * omega_; }
+  // The fitted polynomial at instant j: Σ_m P_jm f_m, the projection of
+  // the instants' values onto N harmonics (P = I for M = 2N + 1). D = D·P.
+  double Project(int j, int m) const { return p_[j * instants() + m]; }
 
-  // The polynomial at t − t_0 = `offset` (any real offset: it is periodic).
+  // The fitted polynomial at t − t_0 = `offset` (any real offset: it is
+  // periodic).
   // REQUIRES: values.size() == instants().
   double Interpolate(const std::vector<double>& values, double offset) const;
 
@@ -42,9 +54,14 @@ class TimeSpectralOperator {
   Fourier Coefficients(const std::vector<double>& values) const;
 
  private:
+  // The fitted polynomial's weight of the value at t_m at time t_m + τ:
+  // (1/M)·[1 + 2·Σ_{n=1..N} cos(nωτ)].
+  double Kernel(double tau) const;
+
   int harmonics_;
+  int instants_;
   double omega_;
-  std::vector<double> d_;  // K × K, row-major
+  std::vector<double> d_, p_;  // M × M, row-major
 };
 
 }  // namespace dynderiv::time

@@ -269,7 +269,9 @@ BENCHMARK(BM_BasicFinnerTimeToDerivative)
 // iterations 5 orders down, the first cycle discarded, two more analysed
 // (at the case's 32 steps BDF2's phase error alone is 1–3 % of the
 // damping, docs/harmonic_balance.md) — methods 1 and 2 the harmonic
-// balance with N = 1 and 2 (2 solves N − 1 then N). Counters: the damping
+// balance with N = 1 and 2 (2 solves N − 1 then N), methods 3 and 4 the
+// same oversampled twice (numerics.harmonic_oversampling 2: 7 instants for
+// N = 1, 11 for N = 2), the dealiased form. Counters: the damping
 // sum and Cmα of the run, and the peak resident memory per cell of the
 // process (run one benchmark per process for it to be that one's).
 void BM_TimeToDerivativeByMethod(benchmark::State& state) {
@@ -295,7 +297,8 @@ void BM_TimeToDerivativeByMethod(benchmark::State& state) {
   } else {
     n.clear_steps_per_cycle();
     n.set_time_method("harmonic_balance");
-    n.set_harmonics(uint32_t(method));
+    n.set_harmonics(uint32_t(method > 2 ? method - 2 : method));
+    if (method > 2) n.set_harmonic_oversampling(2.0);
   }
   if (smoke) n.set_steady_max_iterations(3);
   auto setup = test::ResolvedFlow(*spec);
@@ -313,6 +316,9 @@ void BM_TimeToDerivativeByMethod(benchmark::State& state) {
       if (d.method != "integral") continue;
       if (d.name == "Cm_q_plus_alphadot") state.counters["Cmq_Cmad"] = d.value;
       if (d.name == "Cm_alpha") state.counters["Cm_alpha"] = d.value;
+      if (d.name == "CN_q_plus_alphadot") {
+        state.counters["CNq_CNad"] = d.value;
+      }
     }
     int iterations = 0;
     for (const auto& s : result->harmonic_balance) iterations += s.iterations;
@@ -330,9 +336,12 @@ BENCHMARK(BM_TimeToDerivativeByMethod)
     ->Args({0, 0, 2})
     ->Args({0, 1, 2})
     ->Args({0, 2, 2})
+    ->Args({0, 3, 2})
+    ->Args({0, 4, 2})
     ->Args({1, 0, 2})
     ->Args({1, 1, 2})
     ->Args({1, 2, 2})
+    ->Args({1, 4, 2})
     ->Unit(benchmark::kSecond)
     ->UseRealTime()
     ->Iterations(1);

@@ -360,6 +360,32 @@ TEST(SchemaMigrationTest, VersionTwelveRehashesFinnedSpecs) {
   EXPECT_EQ(HashOf(stated), HashOf(finner));
 }
 
+// Migration 14: harmonic_oversampling's default enters the canonical form
+// of harmonic-balance cases; a stored one is found again by its
+// resubmission, with the default stated or left out.
+TEST(SchemaMigrationTest, VersionFourteenRehashesHarmonicBalanceSpecs) {
+  const auto path = test::FreshDatabasePath("dynderiv_oversampling_");
+  auto db = Database::Open(path.string());
+  ASSERT_TRUE(db.ok()) << db.status();
+  ASSERT_TRUE(MigrateSchema(**db, 13).ok());
+  v1::CaseSpec hb = test::DemoSpec();
+  hb.mutable_numerics()->clear_steps_per_cycle();
+  hb.mutable_numerics()->set_time_method("harmonic_balance");
+  InsertStoredCase(**db, hb.SerializeAsString());
+  ASSERT_TRUE(MigrateSchema(**db).ok());
+  auto select = (*db)->Prepare("SELECT spec_hash FROM cases");
+  ASSERT_TRUE(select.ok());
+  auto row = (*select)->Step();
+  ASSERT_TRUE(row.ok() && *row);
+  v1::CaseSpec stated = hb;
+  stated.mutable_numerics()->set_harmonic_oversampling(1.0);
+  EXPECT_EQ((*select)->Text(0), HashOf(stated));
+  EXPECT_EQ(HashOf(stated), HashOf(hb));
+  v1::CaseSpec dealiased = hb;
+  dealiased.mutable_numerics()->set_harmonic_oversampling(2.0);
+  EXPECT_NE(HashOf(dealiased), HashOf(hb));
+}
+
 // Migration 13: viscous sections that left the smoothing out ran on the
 // algebraic grid, which their specs now say, so a new submission (smoothed
 // by default) is a new case; Euler sections and stated sweeps stay.

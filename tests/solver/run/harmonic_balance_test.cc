@@ -80,11 +80,13 @@ Derivatives DualTime(const std::string& motion, double mach, int steps) {
 // The solves of a harmonic-balance run with `harmonics` (N − 1, then N).
 std::vector<HarmonicBalanceSolve> HarmonicBalance(
     const std::string& motion, double mach, int harmonics,
-    double thickness = 0.02, const char* grid = kCoarseGrid) {
+    double thickness = 0.02, const char* grid = kCoarseGrid,
+    double oversampling = 1.0) {
   auto r = test::RunCaseJson(SectionCase(
       motion, mach, thickness, grid,
-      absl::StrFormat(R"({"time_method": "harmonic_balance", "harmonics": %d})",
-                      harmonics),
+      absl::StrFormat(R"({"time_method": "harmonic_balance", "harmonics": %d,
+                          "harmonic_oversampling": %g})",
+                      harmonics, oversampling),
       R"({"methods": ["integral"]})"));
   EXPECT_TRUE(r.ok()) << r.status();
   if (!r.ok()) return {};
@@ -110,7 +112,8 @@ void ExpectAgreement(const Derivatives& hb, const Derivatives& reference,
 }
 
 // N = 1, 2 and 3 against the periodic state of dual time, every derivative
-// within 1 %.
+// within 1 %; N = 1 also oversampled (twice the instants, the residual
+// projected: the dealiased harmonic balance).
 void CompareWithDualTime(const std::string& kind, double mach) {
   const std::string motion = Motion(kind, 0.1);
   const Derivatives coarse = DualTime(motion, mach, 32);
@@ -127,6 +130,11 @@ void CompareWithDualTime(const std::string& kind, double mach) {
   ExpectAgreement(Values(two[0].derivatives), reference, 0.01, what + " N=1");
   ExpectAgreement(Values(two[1].derivatives), reference, 0.01, what + " N=2");
   ExpectAgreement(Values(three[1].derivatives), reference, 0.01, what + " N=3");
+  const auto dealiased =
+      HarmonicBalance(motion, mach, 1, 0.02, kCoarseGrid, 2.0);
+  ASSERT_EQ(dealiased.size(), 1u);
+  ExpectAgreement(Values(dealiased[0].derivatives), reference, 0.01,
+                  what + " N=1 oversampled 2");
   // The N = 2 solve that starts N = 3 is the N = 2 run's.
   ExpectAgreement(Values(three[0].derivatives), Values(two[1].derivatives),
                   1e-4, what + " N=2 twice");

@@ -53,6 +53,7 @@ TEST(RunPlanTest, HarmonicBalanceDefaultsAndNoPhysicalSteps) {
   EXPECT_EQ(plan->time_method, TimeMethod::kHarmonicBalance);
   EXPECT_EQ(plan->harmonics, 2);
   EXPECT_EQ(plan->harmonic_diagonal, 1.0);
+  EXPECT_EQ(plan->harmonic_oversampling, 1.0);
   EXPECT_EQ(plan->steps_per_cycle, 0);
   EXPECT_EQ(plan->max_steps, 0);
   auto dual = test::ResolvedPlan(
@@ -92,6 +93,26 @@ TEST(RunPlanTest, BadHarmonicBalanceFields) {
       Error(Spec(pitch, R"(, "numerics": {"time_method":
                   "harmonic_balance", "harmonic_diagonal": -1})")),
       HasSubstr("numerics.harmonic_diagonal = -1: must be in [0, 100]"));
+  EXPECT_THAT(
+      Error(Spec(pitch, R"(, "numerics": {"time_method":
+                  "harmonic_balance", "harmonic_oversampling": 0.5})")),
+      HasSubstr("numerics.harmonic_oversampling = 0.5: must be in [1, 4]"));
+  EXPECT_THAT(
+      Error(Spec(pitch, R"(, "numerics": {"time_method":
+                  "harmonic_balance", "harmonic_oversampling": 5})")),
+      HasSubstr("numerics.harmonic_oversampling = 5: must be in [1, 4]"));
+  auto rans = ParseCaseJson(
+      R"({"name": "t", "geometry": {"section": {"shape": "DIAMOND",
+          "thickness_ratio": 0.02, "chord": 1}},
+          "flow": {"mach": 2, "model": "RANS_SA", "reynolds": 1e6},
+          "motion": )" +
+          pitch + R"(, "numerics": {"time_method": "harmonic_balance",
+          "harmonic_oversampling": 2}})",
+      "test");
+  ASSERT_TRUE(rans.ok()) << rans.status();
+  EXPECT_THAT(Error(*rans),
+              HasSubstr("numerics.harmonic_oversampling = 2: must be 1 with "
+                        "flow.model RANS_SA"));
   EXPECT_THAT(
       Error(Spec(pitch, R"(, "numerics": {"time_method": "spectral"})")),
       HasSubstr("numerics.time_method = \"spectral\": is not known; "

@@ -102,5 +102,58 @@ TEST(TimeSpectralOperatorTest, AliasesHarmonicsAboveN) {
   EXPECT_NEAR(c.cosine[1], 0.0, 1e-13);
 }
 
+// Oversampled (M > 2N + 1 instants, odd or even M): the fit of degree N is
+// still exact on a polynomial of degree N, its derivative too, and the
+// projection leaves such samples unchanged.
+TEST(TimeSpectralOperatorTest, OversampledFitIsExactUpToN) {
+  for (int m : {6, 7, 8, 15}) {
+    const TimeSpectralOperator op(2, 0.37, m);
+    ASSERT_TRUE(op.oversampled());
+    ASSERT_EQ(op.instants(), m);
+    const std::vector<double> f = Sample(op, 2);
+    for (int j = 0; j < m; ++j) {
+      double d = 0.0, p = 0.0;
+      for (int l = 0; l < m; ++l) {
+        d += op.Derivative(j, l) * f[l];
+        p += op.Project(j, l) * f[l];
+        EXPECT_NEAR(op.Derivative(j, l), -op.Derivative(l, j), 1e-14);
+      }
+      EXPECT_NEAR(d, DF(op.Offset(j), op.omega(), 2), 1e-12) << m << " " << j;
+      EXPECT_NEAR(p, f[j], 1e-13) << m << " " << j;
+      EXPECT_EQ(op.Derivative(j, j), 0.0);
+    }
+    for (double t : {0.0, 0.11, 4.2, -3.0}) {
+      EXPECT_NEAR(op.Interpolate(f, t), F(t, op.omega(), 2), 1e-12) << t;
+    }
+    const TimeSpectralOperator::Fourier c = op.Coefficients(f);
+    EXPECT_NEAR(c.cosine[1], 0.5, 1e-13);
+    EXPECT_NEAR(c.sine[1], -1.0, 1e-13);
+  }
+}
+
+// What oversampling is for: the harmonic that AliasesHarmonicsAboveN reads
+// as the first is removed by the projection onto N harmonics once the
+// instants resolve it (M > 4 + N), and the derivative of the fit ignores
+// it.
+TEST(TimeSpectralOperatorTest, OversampledProjectionRemovesHarmonicsAboveN) {
+  const TimeSpectralOperator op(2, 1.0, 15);
+  std::vector<double> f;
+  for (int j = 0; j < op.instants(); ++j) {
+    f.push_back(std::cos(4 * op.Offset(j)) + std::sin(op.Offset(j)));
+  }
+  const TimeSpectralOperator::Fourier c = op.Coefficients(f);
+  EXPECT_NEAR(c.cosine[0], 0.0, 1e-13);
+  EXPECT_NEAR(c.sine[0], 1.0, 1e-13);
+  for (int j = 0; j < op.instants(); ++j) {
+    double p = 0.0, d = 0.0;
+    for (int m = 0; m < op.instants(); ++m) {
+      p += op.Project(j, m) * f[m];
+      d += op.Derivative(j, m) * f[m];
+    }
+    EXPECT_NEAR(p, std::sin(op.Offset(j)), 1e-13);
+    EXPECT_NEAR(d, std::cos(op.Offset(j)), 1e-13);
+  }
+}
+
 }  // namespace
 }  // namespace dynderiv::time
