@@ -25,6 +25,7 @@
 #include "solver/spec/case_file.h"
 #include "solver/spec/resolved_case.h"
 #include "solver/status/status_macros.h"
+#include "solver/time/time_spectral_operator.h"
 
 namespace dynderiv::client {
 namespace {
@@ -334,7 +335,9 @@ int RunRun(const RunFlags& flags, std::ostream& out, std::ostream& err) {
     if (plan->time_method == spec::TimeMethod::kHarmonicBalance) {
       err << absl::StrFormat(
           ", harmonic balance with %d harmonics (%d instants of the period)",
-          plan->harmonics, 2 * plan->harmonics + 1);
+          plan->harmonics,
+          time::TimeSpectralOperator::OversampledInstants(
+              plan->harmonics, plan->harmonic_oversampling));
     } else if (unsteady) {
       err << absl::StrFormat(", time step %.6g, at most %d steps",
                              plan->time_step, plan->max_steps);

@@ -169,14 +169,9 @@ absl::StatusOr<CheckpointState> HarmonicBalanceRun::LoadLevelCheckpoint(
 }
 
 std::unique_ptr<Level> HarmonicBalanceRun::MakeLevel(int harmonics) const {
-  // Oversampled, the same factor at every level, rounded up to an odd
-  // count: a pitch or plunge of a body symmetric about α = 0 mirrors its
-  // state half a period on, so an even M holds only M/2 distinct states
-  // (measured on the ANSR demo: M = 6 read CN_q + CN_α̇ as M = 3 did,
-  // 2.4 % high; docs/harmonic_balance.md).
-  int instants =
-      int(std::ceil(plan_.harmonic_oversampling * (2 * harmonics + 1) - 1e-9));
-  if (instants % 2 == 0) ++instants;
+  // Oversampled, the same factor at every level.
+  const int instants = time::TimeSpectralOperator::OversampledInstants(
+      harmonics, plan_.harmonic_oversampling);
   auto level = std::make_unique<Level>(harmonics, omega_, instants);
   std::vector<std::unique_ptr<time::PseudoTimeSolver>> solvers;
   for (int j = 0; j < level->op.instants(); ++j) {

@@ -38,6 +38,15 @@ TimeSpectralOperator::TimeSpectralOperator(int harmonics, double omega,
   }
 }
 
+int TimeSpectralOperator::OversampledInstants(int harmonics, double factor) {
+  assert(harmonics >= 1);
+  if (factor <= 1.0) return 2 * harmonics + 1;
+  // Less a little, so that a factor given as 7/3 in decimals is 7.
+  int m = int(std::ceil(factor * (2 * harmonics + 1) - 1e-9));
+  if (m % 2 == 0) ++m;
+  return m;
+}
+
 double TimeSpectralOperator::Kernel(double tau) const {
   double sum = 1.0;
   for (int n = 1; n <= harmonics_; ++n) {

@@ -23,6 +23,13 @@ class TimeSpectralOperator {
   // REQUIRES: harmonics >= 1, omega > 0, instants 0 or >= 2·harmonics + 1.
   TimeSpectralOperator(int harmonics, double omega, int instants = 0);
 
+  // The instants of N harmonics oversampled by `factor`: factor·(2N + 1)
+  // rounded up to an odd count (2N + 1 for factor <= 1). A pitch or plunge of a
+  // body symmetric about α = 0 mirrors its state half a period on, so an even
+  // M holds only M/2 distinct states (measured on the ANSR demo: M = 6
+  // read CN_q + CN_α̇ as M = 3 did, 2.4 % high; docs/harmonic_balance.md).
+  static int OversampledInstants(int harmonics, double factor);
+
   int harmonics() const { return harmonics_; }
   int instants() const { return instants_; }
   // More instants than the harmonics need: Project is not the identity.

@@ -131,6 +131,19 @@ TEST(TimeSpectralOperatorTest, OversampledFitIsExactUpToN) {
   }
 }
 
+// factor·(2N + 1) up to an odd count: an even one would hold half as many
+// distinct states of a symmetric body's pitch.
+TEST(TimeSpectralOperatorTest, OversampledInstantsAreOdd) {
+  EXPECT_EQ(TimeSpectralOperator::OversampledInstants(1, 1.0), 3);
+  EXPECT_EQ(TimeSpectralOperator::OversampledInstants(3, 0.0), 7);
+  EXPECT_EQ(TimeSpectralOperator::OversampledInstants(1, 2.0), 7);
+  EXPECT_EQ(TimeSpectralOperator::OversampledInstants(2, 2.0), 11);
+  EXPECT_EQ(TimeSpectralOperator::OversampledInstants(1, 3.0), 9);
+  EXPECT_EQ(TimeSpectralOperator::OversampledInstants(2, 1.4), 7);
+  EXPECT_EQ(TimeSpectralOperator::OversampledInstants(1, 7.0 / 3.0), 7);
+  EXPECT_EQ(TimeSpectralOperator::OversampledInstants(1, 1.01), 5);
+}
+
 // What oversampling is for: the harmonic that AliasesHarmonicsAboveN reads
 // as the first is removed by the projection onto N harmonics once the
 // instants resolve it (M > 4 + N), and the derivative of the fit ignores
