@@ -111,7 +111,10 @@ void PrintQueryRows(const v1::QueryDerivativesResponse& rows,
         "%-10s %-22s %-13s %-7s %-4s %12.6f%s %10.2e %6.3g %6.3g %6.3g %7.4f  "
         "%s\n",
         d.provenance().case_id(), d.name(), d.method(),
-        v1::FlowSpec::Model_Name(r.flow_model()),
+        // SA-comp fills the column as RANS_SA does.
+        r.sa_compressibility_correction()
+            ? std::string("SA-comp")
+            : v1::FlowSpec::Model_Name(r.flow_model()),
         r.time_method() == v1::HARMONIC_BALANCE ? "HB" : "DT", d.value(),
         QualityMark(d), d.std_error(), r.mach(), r.reduced_frequency(),
         r.amplitude_deg(), r.cg_x_fraction(), r.case_name());

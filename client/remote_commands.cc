@@ -268,6 +268,11 @@ RemoteCommands::RemoteCommands(CLI::App& app) {
       ->add_option("--time-method", time_methods_,
                    "Time method DUAL_TIME or HARMONIC_BALANCE (repeatable)")
       ->type_name(ChoiceValue({"DUAL_TIME", "HARMONIC_BALANCE"}));
+  query_
+      ->add_option("--sa-comp", sa_comp_,
+                   "true: only RANS_SA with Spalart's compressibility "
+                   "correction; false: only the cases without it")
+      ->type_name(ChoiceValue({"true", "false"}));
   query_->add_flag("--converged-only", converged_only_,
                    "Only results whose iterations converged (quality "
                    "ITERATIONS_CONVERGED)");
@@ -543,6 +548,14 @@ int RemoteCommands::RunParsed(std::ostream& out, std::ostream& err) {
         return kExitBadRequest;
       }
       request.add_time_methods(method);
+    }
+    if (!sa_comp_.empty()) {
+      if (sa_comp_ != "true" && sa_comp_ != "false") {
+        err << "dynderiv query: --sa-comp \"" << sa_comp_
+            << "\" is not true or false\n";
+        return kExitBadRequest;
+      }
+      request.set_sa_compressibility_correction(sa_comp_ == "true");
     }
     request.set_normalization(normalization);
     request.set_page_size(limit_);

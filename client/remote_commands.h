@@ -53,6 +53,7 @@ class RemoteCommands {
   std::vector<std::string> parameters_;
   std::vector<std::string> names_, methods_, models_, time_methods_;
   bool converged_only_ = false;
+  std::string sa_comp_;  // "", "true" or "false"
 
   CLI::App* submit_ = nullptr;
   CLI::App* list_ = nullptr;

@@ -83,6 +83,8 @@ absl::StatusOr<CaseIndex> IndexCase(const v1::CaseSpec& spec,
   index.grid_cells = grid_cells;
   index.flow_model = StoredFlowModel(spec.flow().model());
   index.time_method = StoredTimeMethod(spec);
+  index.sa_compressibility_correction =
+      spec.flow().sa_compressibility_correction();
   const auto* reflection = spec.geometry().GetReflection();
   const auto* oneof = spec.geometry().GetDescriptor()->FindOneofByName("shape");
   const auto* shape =

@@ -32,6 +32,8 @@ struct CaseIndex {
   // numerics.time_method (DUAL_TIME for every motion but a harmonic
   // balance).
   v1::TimeMethod time_method = v1::DUAL_TIME;
+  // flow.sa_compressibility_correction (only RANS_SA may set it).
+  bool sa_compressibility_correction = false;
   // Every numeric field of the geometry, by spec path
   // ("ogive_cylinder.total_length_calibers").
   std::map<std::string, double> geometry_parameters;

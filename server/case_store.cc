@@ -188,8 +188,8 @@ absl::StatusOr<SubmitOutcome> CaseStore::Insert(const NewCase& c) {
         "INSERT INTO cases (name, spec, spec_hash, request_id, state, "
         "priority, owner, submit_time, geometry_family, motion, mach, "
         "alpha_deg, reduced_frequency, amplitude_deg, cg_x_fraction, "
-        "grid_cells, flow_model, time_method) VALUES (?, ?, ?, ?, ?, ?, ?, ?, "
-        "?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        "grid_cells, flow_model, time_method, sa_compressibility) VALUES (?, "
+        "?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     if (!insert.ok()) return insert.status();
     Statement& st = **insert;
     st.Bind(1, c.spec.name())
@@ -213,7 +213,8 @@ absl::StatusOr<SubmitOutcome> CaseStore::Insert(const NewCase& c) {
         .Bind(15, c.index.cg_x_fraction)
         .Bind(16, c.index.grid_cells)
         .Bind(17, int64_t{c.index.flow_model})
-        .Bind(18, int64_t{c.index.time_method});
+        .Bind(18, int64_t{c.index.time_method})
+        .Bind(19, int64_t{c.index.sa_compressibility_correction});
     RETURN_IF_ERROR(st.Run());
     const int64_t id = db.LastInsertId();
     for (const std::string& tag : c.spec.tags()) {

@@ -219,7 +219,8 @@ absl::StatusOr<v1::QueryDerivativesResponse> DerivativeStore::Query(
   std::string sql = absl::StrCat(
       "SELECT ", kDerivativeColumns,
       ", c.mach, c.alpha_deg, c.reduced_frequency, c.amplitude_deg, "
-      "c.cg_x_fraction, c.name, c.flow_model, c.time_method FROM derivatives "
+      "c.cg_x_fraction, c.name, c.flow_model, c.time_method, "
+      "c.sa_compressibility FROM derivatives "
       "d JOIN cases c "
       "ON c.id = "
       "d.case_id WHERE d.id > ?");
@@ -260,6 +261,10 @@ absl::StatusOr<v1::QueryDerivativesResponse> DerivativeStore::Query(
   add_in(r.qualities(), "d.quality", numbers_after);
   add_in(r.flow_models(), "c.flow_model", numbers_after);
   add_in(r.time_methods(), "c.time_method", numbers_after);
+  if (r.has_sa_compressibility_correction()) {
+    sql += " AND c.sa_compressibility = ?";
+    numbers_after.push_back(r.sa_compressibility_correction() ? 1 : 0);
+  }
   sql += " ORDER BY d.id LIMIT ?";
 
   v1::QueryDerivativesResponse response;
@@ -296,6 +301,7 @@ absl::StatusOr<v1::QueryDerivativesResponse> DerivativeStore::Query(
       out->set_case_name(st.Text(c + 5));
       out->set_flow_model(static_cast<v1::FlowSpec::Model>(st.Int(c + 6)));
       out->set_time_method(static_cast<v1::TimeMethod>(st.Int(c + 7)));
+      out->set_sa_compressibility_correction(st.Int(c + 8) != 0);
     }
     return absl::OkStatus();
   });

@@ -177,6 +177,23 @@ absl::Status IndexFlowModels(Database& db) {
   return absl::OkStatus();
 }
 
+// Spalart's compressibility correction of every stored case, from its
+// spec (the column's default, 0, is right for the others).
+absl::Status IndexSaCompressibility(Database& db) {
+  ASSIGN_OR_RETURN(auto rows, StoredSpecs(db));
+  for (const auto& [id, bytes] : rows) {
+    v1::CaseSpec spec;
+    if (!spec.ParseFromString(bytes)) continue;
+    if (!spec.flow().sa_compressibility_correction()) continue;
+    ASSIGN_OR_RETURN(
+        auto update,
+        db.Prepare("UPDATE cases SET sa_compressibility = 1 WHERE id = ?"));
+    update->Bind(1, id);
+    RETURN_IF_ERROR(update->Run());
+  }
+  return absl::OkStatus();
+}
+
 // Migration N takes user_version N-1 to N: its SQL, then its code. Append
 // only: a released migration is never edited.
 struct Migration {
@@ -350,6 +367,12 @@ ALTER TABLE cases ADD COLUMN time_method INTEGER NOT NULL DEFAULT 1;
     // every stored harmonic balance ran), enters the canonical form of
     // harmonic-balance cases, so every hash is made again.
     {nullptr, &RehashSpecs},
+    // 15: Spalart's compressibility correction (issue 17) as a column to
+    // search by, so that SA and SA-comp results are told apart.
+    {R"sql(
+ALTER TABLE cases ADD COLUMN sa_compressibility INTEGER NOT NULL DEFAULT 0;
+)sql",
+     &IndexSaCompressibility},
 };
 
 constexpr int kMigrationCount = sizeof(kMigrations) / sizeof(kMigrations[0]);

@@ -291,7 +291,7 @@ WebReply WebApi::Query(const Params& q) {
       "family",     "mach_min", "mach_max",      "alpha_min",     "alpha_max",
       "k_min",      "k_max",    "amplitude_min", "amplitude_max", "cg_min",
       "cg_max",     "name",     "method",        "normalization", "page_size",
-      "page_token", "quality",  "model",         "time_method"};
+      "page_token", "quality",  "model",         "time_method",   "sa_comp"};
   for (const auto& [key, value] : q) {
     if (!known.count(key) && key.rfind("param.", 0) != 0) {
       return ErrorReply(absl::InvalidArgumentError(
@@ -326,6 +326,12 @@ WebReply WebApi::Query(const Params& q) {
           Invalid("time_method", name, "DUAL_TIME or HARMONIC_BALANCE"));
     }
     r.add_time_methods(method);
+  }
+  for (const std::string& flag : All(q, "sa_comp")) {
+    if (flag != "true" && flag != "false") {
+      return ErrorReply(Invalid("sa_comp", flag, "true or false"));
+    }
+    r.set_sa_compressibility_correction(flag == "true");
   }
   auto normalization = NormalizationOf(q);
   if (!normalization.ok()) return ErrorReply(normalization.status());

@@ -9,8 +9,13 @@
 const THEORIES = ["slender_body", "newtonian", "linear_supersonic", "piston",
                   "slender_body_fins"];
 const COLORS = ["#b3261e", "#8a5a00", "#6a3fa0", "#00796b", "#5d4037"];
-const MODELS = ["EULER", "LAMINAR", "RANS_SA"];
-const MODEL_COLORS = { EULER: "#1f5fbf", LAMINAR: "#2e7d32", RANS_SA: "#c2185b" };
+// RANS_SA with Spalart's compressibility correction is a model of its own
+// here: its base pressures differ from standard SA's by a third.
+const MODELS = ["EULER", "LAMINAR", "RANS_SA", "RANS_SA (SA-comp)"];
+const MODEL_COLORS = { EULER: "#1f5fbf", LAMINAR: "#2e7d32", RANS_SA: "#c2185b",
+                       "RANS_SA (SA-comp)": "#ef6c00" };
+const modelOf = (r) => (r.flow_model || "") +
+  (r.sa_compressibility_correction ? " (SA-comp)" : "");
 let rows = [];
 
 function value(id) { return document.getElementById(id).value.trim(); }
@@ -33,9 +38,14 @@ async function refresh() {
   const q = new URLSearchParams({ family: value("family"), name: value("name"),
                                   normalization: value("normalization"),
                                   page_size: "10000" });
-  for (const k of ["mach_min", "mach_max", "model", "time_method"]) {
+  for (const k of ["mach_min", "mach_max", "time_method"]) {
     if (value(k)) q.set(k, value(k));
   }
+  // "RANS_SA standard" and "RANS_SA SA-comp" narrow RANS_SA by the
+  // correction; "RANS_SA" alone takes both.
+  const [model, variant] = value("model").split(" ");
+  if (model) q.set("model", model);
+  if (variant) q.set("sa_comp", variant === "SA-comp" ? "true" : "false");
   let data;
   try {
     data = await api("/api/derivatives?" + q);
@@ -53,11 +63,11 @@ async function refresh() {
   const point = (r) => ({ x: r[parameter], y: r.derivative.value,
                           case: r.derivative.provenance.case_id });
   const cfd = rows.filter((r) => r.derivative.method === method);
-  const datasets = MODELS.filter((m) => cfd.some((r) => r.flow_model === m))
+  const datasets = MODELS.filter((m) => cfd.some((r) => modelOf(r) === m))
     .map((m) => ({
       label: "CFD " + m + " (" + method + ")", borderColor: MODEL_COLORS[m],
       backgroundColor: MODEL_COLORS[m], pointRadius: 5, showLine: true,
-      data: cfd.filter((r) => r.flow_model === m).map(point)
+      data: cfd.filter((r) => modelOf(r) === m).map(point)
                .sort((a, b) => a.x - b.x) }));
   THEORIES.forEach((t, i) => {
     const pts = rows.filter((r) => r.derivative.method === t).map(point)
@@ -101,7 +111,7 @@ async function refresh() {
   body.replaceChildren(...rows.map((r) => el("tr", {},
     el("td", {}, el("a", { href: "case.html?id=" + r.derivative.provenance.case_id,
                            text: r.derivative.provenance.case_id })),
-    el("td", { text: r.case_name }), el("td", { text: r.flow_model || "" }),
+    el("td", { text: r.case_name }), el("td", { text: modelOf(r) }),
     el("td", { text: r.time_method || "" }),
     el("td", { text: r.derivative.method }),
     el("td", { class: "num", text: fmt(r.derivative.value) +
@@ -124,7 +134,7 @@ function csv() {
     return [p.case_id, r.case_name, d.name, d.method, d.value, d.std_error,
             d.normalization, r.mach, r.alpha_deg, r.reduced_frequency,
             r.amplitude_deg, r.cg_x_fraction, p.spec_hash, p.solver_version,
-            p.grid_cells, p.cycles_used, p.quality, r.flow_model,
+            p.grid_cells, p.cycles_used, p.quality, modelOf(r),
             r.time_method].map(quote).join(",");
   }));
   const blob = new Blob([lines.join("\n") + "\n"], { type: "text/csv" });

@@ -238,6 +238,15 @@ async function main() {
     await page.waitForSelector("#status .message");
     check((await page.textContent("#status")).includes("No integral values"),
           "the RANS_SA filter still shows Euler values");
+    // SA-comp narrows RANS_SA through the API's sa_comp filter (a refused
+    // filter would say "Cannot query").
+    await page.selectOption("#model", "");
+    await page.waitForFunction(() => window.dynderivCharts.database.data.datasets
+      .some((d) => d.label.startsWith("CFD EULER")));
+    await page.selectOption("#model", "RANS_SA SA-comp");
+    await page.waitForSelector("#status .message");
+    check((await page.textContent("#status")).includes("No integral values"),
+          `the SA-comp filter: ${await page.textContent("#status")}`);
     await page.selectOption("#model", "");
     await page.waitForFunction(() => window.dynderivCharts.database.data.datasets
       .some((d) => d.label.startsWith("CFD EULER")));

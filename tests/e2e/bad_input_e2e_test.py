@@ -235,6 +235,8 @@ def main():
            carol.query, flow_models=["K_OMEGA"])
     expect("INVALID_ARGUMENT", ["flow_models[0]", "EULER"], carol.query,
            flow_models=["MODEL_UNSPECIFIED"])
+    expect("INVALID_ARGUMENT", ["sa_compressibility_correction", "'yes'"],
+           carol.query, sa_compressibility_correction="yes")
     expect("INVALID_ARGUMENT", ["page_size = 5000"],
            lambda: list(carol.list(page_size=5000)))
 

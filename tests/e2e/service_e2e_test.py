@@ -203,6 +203,19 @@ def main():
                 "integral", "--time-method", "DUAL_TIME")
         check(cid in r.stdout and hb.id not in r.stdout and " DT " in r.stdout,
               f"CLI query --time-method DUAL_TIME:\n{r.stdout}")
+        # Neither case is SA-comp: the correction filters them both out, and
+        # its absence keeps them.
+        check(not c.query(names=["Cm_q_plus_alphadot"],
+                          sa_compressibility_correction=True)
+              and all(not r.sa_compressibility_correction for r in rows)
+              and len(c.query(names=["Cm_q_plus_alphadot"],
+                              sa_compressibility_correction=False))
+              == len(c.query(names=["Cm_q_plus_alphadot"])) > 0,
+              "sa_compressibility_correction query")
+        r = cli(addr, "query", "--name", "Cm_q_plus_alphadot", "--sa-comp",
+                "true")
+        check(cid not in r.stdout and hb.id not in r.stdout,
+              f"CLI query --sa-comp true:\n{r.stdout}")
         cli(addr, "cancel", cid, expect=2)
         cli(addr, "show", "c-999999", expect=2)
         r = cli(addr, "health")

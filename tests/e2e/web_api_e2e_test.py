@@ -124,6 +124,14 @@ def main():
           and not api(base, "/api/derivatives?family=SECTION&model=RANS_SA"
                       "&model=LAMINAR", READ)["rows"],
           "the model filter")
+    # Spalart's compressibility correction: each row says it (an Euler case
+    # is without), and it filters.
+    check(q["rows"][0]["sa_compressibility_correction"] is False,
+          f"sa_compressibility_correction of {q['rows'][0]}")
+    check(api(base, "/api/derivatives?family=SECTION&sa_comp=false", READ)["rows"]
+          and not api(base, "/api/derivatives?family=SECTION&sa_comp=true",
+                      READ)["rows"],
+          "the sa_comp filter")
 
     # Errors.
     for path in ("/api/cases/c-999999", "/api/cases/xyz",
@@ -139,6 +147,7 @@ def main():
             ("/api/derivatives?page_size=20000", "page_size"),
             ("/api/derivatives?normalization=X", "normalization"),
             ("/api/derivatives?model=K_OMEGA", "model"),
+            ("/api/derivatives?sa_comp=yes", "sa_comp"),
             ("/api/cases?state=DONE", "state"),
             ("/api/cases?page_size=-1", "page_size"),
             (f"/api/cases/{cid}/history?channels=nope", "nope"),

@@ -386,6 +386,29 @@ TEST(SchemaMigrationTest, VersionFourteenRehashesHarmonicBalanceSpecs) {
   EXPECT_NE(HashOf(dealiased), HashOf(hb));
 }
 
+// Migration 15: the correction of each stored case, from its spec.
+TEST(SchemaMigrationTest, VersionFifteenIndexesTheCompressibilityCorrection) {
+  const auto path = test::FreshDatabasePath("dynderiv_sa_comp_");
+  auto db = Database::Open(path.string());
+  ASSERT_TRUE(db.ok()) << db.status();
+  ASSERT_TRUE(MigrateSchema(**db, 14).ok());
+  v1::CaseSpec comp = test::DemoSpec();
+  comp.mutable_flow()->set_model(v1::FlowSpec::RANS_SA);
+  comp.mutable_flow()->set_sa_compressibility_correction(true);
+  InsertStoredCase(**db, comp.SerializeAsString());
+  InsertStoredCase(**db, test::DemoSpec().SerializeAsString());
+  ASSERT_TRUE(MigrateSchema(**db).ok());
+  auto select =
+      (*db)->Prepare("SELECT sa_compressibility FROM cases ORDER BY id");
+  ASSERT_TRUE(select.ok());
+  auto row = (*select)->Step();
+  ASSERT_TRUE(row.ok() && *row);
+  EXPECT_EQ((*select)->Int(0), 1);
+  row = (*select)->Step();
+  ASSERT_TRUE(row.ok() && *row);
+  EXPECT_EQ((*select)->Int(0), 0);
+}
+
 // Migration 13: viscous sections that left the smoothing out ran on the
 // algebraic grid, which their specs now say, so a new submission (smoothed
 // by default) is a new case; Euler sections and stated sweeps stay.
@@ -692,6 +715,41 @@ TEST_F(CaseStoreTest, FlowModelComesWithEachRowAndFiltersQueries) {
   EXPECT_DOUBLE_EQ(rans->rows(0).derivative().value(), -4.0);
   q.add_flow_models(v1::FlowSpec::EULER);
   EXPECT_EQ(derivatives_->Query(q, 100)->rows_size(), 2);
+}
+
+// SA and SA-comp are both RANS_SA; the row says which, and the filter
+// keeps them apart (their base pressures differ by a third).
+TEST_F(CaseStoreTest, CompressibilityCorrectionComesWithEachRowAndFilters) {
+  for (bool comp : {false, true}) {
+    NewCase c = Case(comp ? "sa-comp" : "sa");
+    c.index.flow_model = v1::FlowSpec::RANS_SA;
+    c.index.sa_compressibility_correction = comp;
+    const int64_t id = Id(*cases_->Insert(c));
+    v1::GetDerivativesResponse r;
+    auto* d = r.add_derivatives();
+    d->set_name("Cm_alpha");
+    d->set_method("integral");
+    d->set_value(comp ? -2.0 : -1.0);
+    d->set_normalization(v1::L_OVER_V);
+    ASSERT_TRUE(cases_->Succeed(id, r).ok());
+  }
+  v1::QueryDerivativesRequest q;
+  auto all = derivatives_->Query(q, 100);
+  ASSERT_TRUE(all.ok()) << all.status();
+  ASSERT_EQ(all->rows_size(), 2);
+  EXPECT_FALSE(all->rows(0).sa_compressibility_correction());
+  EXPECT_TRUE(all->rows(1).sa_compressibility_correction());
+  q.set_sa_compressibility_correction(true);
+  auto comp = derivatives_->Query(q, 100);
+  ASSERT_TRUE(comp.ok()) << comp.status();
+  ASSERT_EQ(comp->rows_size(), 1);
+  EXPECT_DOUBLE_EQ(comp->rows(0).derivative().value(), -2.0);
+  q.set_sa_compressibility_correction(false);
+  q.add_flow_models(v1::FlowSpec::RANS_SA);
+  auto standard = derivatives_->Query(q, 100);
+  ASSERT_TRUE(standard.ok()) << standard.status();
+  ASSERT_EQ(standard->rows_size(), 1);
+  EXPECT_DOUBLE_EQ(standard->rows(0).derivative().value(), -1.0);
 }
 
 TEST_F(CaseStoreTest, ConcurrentWritersAndReadersNeverSeeBusy) {

@@ -342,14 +342,17 @@ class Client:
               alpha_deg=None, reduced_frequency=None, amplitude_deg=None,
               cg_x_fraction=None, names=(), methods=(), qualities=(),
               flow_models=(), time_methods=(), normalization=None,
-              page_size=1000):
+              page_size=1000, sa_compressibility_correction=None):
         """Rows of the derivative database (QueryResult; .to_dataframe()).
         Ranges are (min, max) with None for an open end, or one number for
         equality; `geometry_parameters` maps a spec path
         ("section.thickness_ratio") to a range; `qualities`
         ("ITERATIONS_CONVERGED", ...) keeps only results of that quality;
         `flow_models` ("EULER", "LAMINAR", "RANS_SA") those of the models,
-        `time_methods` ("DUAL_TIME", "HARMONIC_BALANCE") those solved so."""
+        `time_methods` ("DUAL_TIME", "HARMONIC_BALANCE") those solved so;
+        `sa_compressibility_correction` True keeps the RANS_SA cases run
+        with Spalart's compressibility correction, False the cases without
+        it, None (the default) both."""
         request = service_pb2.QueryDerivativesRequest(
             geometry_family=_enum(service_pb2.GeometryFamily, geometry_family,
                                   "geometry_family"),
@@ -361,6 +364,17 @@ class Client:
             time_methods=[_enum(service_pb2.TimeMethod, m, "time_methods")
                           for m in time_methods],
             normalization=_normalization(normalization), page_size=page_size)
+        if sa_compressibility_correction is not None:
+            if not isinstance(sa_compressibility_correction, bool):
+                raise InvalidArgumentError(
+                    "INVALID_ARGUMENT",
+                    "sa_compressibility_correction: "
+                    f"{sa_compressibility_correction!r} is not True, False "
+                    "or None",
+                    [("sa_compressibility_correction",
+                      f"{sa_compressibility_correction!r} not allowed")])
+            request.sa_compressibility_correction = \
+                sa_compressibility_correction
         for field, value in (("mach", mach), ("alpha_deg", alpha_deg),
                              ("reduced_frequency", reduced_frequency),
                              ("amplitude_deg", amplitude_deg),

@@ -308,6 +308,8 @@ class QueryRow:
     case_name: str
     flow_model: str = "EULER"  # EULER, LAMINAR or RANS_SA
     time_method: str = "DUAL_TIME"  # DUAL_TIME or HARMONIC_BALANCE
+    # RANS_SA run with Spalart's compressibility correction (SA-comp).
+    sa_compressibility_correction: bool = False
 
     @classmethod
     def from_proto(cls, r):
@@ -317,7 +319,8 @@ class QueryRow:
                    case_pb2.FlowSpec.Model.Name(r.flow_model or
                                                 case_pb2.FlowSpec.EULER),
                    service_pb2.TimeMethod.Name(r.time_method or
-                                               service_pb2.DUAL_TIME))
+                                               service_pb2.DUAL_TIME),
+                   r.sa_compressibility_correction)
 
 
 class QueryResult(Sequence):
@@ -338,7 +341,7 @@ class QueryResult(Sequence):
     def to_dataframe(self):
         """One row per derivative: its case's condition (mach, alpha_deg,
         reduced_frequency, amplitude_deg, cg_x_fraction, case_name,
-        flow_model, time_method), the
+        flow_model, time_method, sa_compressibility_correction), the
         value and its standard error, normalization and provenance; units in
         `frame.attrs["units"]`."""
         cols = {"case_name": [r.case_name for r in self.rows],
@@ -348,7 +351,9 @@ class QueryResult(Sequence):
                 "amplitude_deg": [r.amplitude_deg for r in self.rows],
                 "cg_x_fraction": [r.cg_x_fraction for r in self.rows],
                 "flow_model": [r.flow_model for r in self.rows],
-                "time_method": [r.time_method for r in self.rows]}
+                "time_method": [r.time_method for r in self.rows],
+                "sa_compressibility_correction":
+                    [r.sa_compressibility_correction for r in self.rows]}
         cols.update(_derivative_columns(r.derivative for r in self.rows))
         return _frame(cols, DERIVATIVE_UNITS)
 
