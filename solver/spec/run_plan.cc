@@ -83,7 +83,8 @@ void PlanHarmonicBalance(const v1::CaseSpec& spec, RunPlan& plan,
   if (plan.harmonics == 1) {
     // Found on the ANSR demo: one harmonic's CN_q + CN_α̇ 2.4 % from dual
     // time, where its standard error had nothing to say so; dealiased
-    // (7 instants) it was 0.3 % off, with nothing to say so either.
+    // (7 instants) it was 0.3 % off, with nothing to say so either
+    // (docs/harmonic_balance_dealiasing.json, with the laminar section).
     plan.warnings.push_back(
         plan.harmonic_oversampling > 1.0
             ? "numerics.harmonics = 1: the standard errors hold no "
@@ -91,10 +92,12 @@ void PlanHarmonicBalance(const v1::CaseSpec& spec, RunPlan& plan,
               "harmonics): take 2 or more for one"
             : "numerics.harmonics = 1: the standard errors hold no "
               "truncation part (that is the change from N - 1 to N "
-              "harmonics); where the flow has moving shocks the damping can "
-              "be percents off (the ANSR demo's CN_q + CN_alphadot by "
-              "2.4 %): take 2 or more, or dealias with "
-              "numerics.harmonic_oversampling 2 (0.3 % there)");
+              "harmonics); where the flow has moving shocks or boundary "
+              "layers the damping can be percents off (the ANSR demo's "
+              "CN_q + CN_alphadot by 2.4 %, a laminar section's "
+              "Cm_q + Cm_alphadot by 1.7 %): take 2 or more, or dealias "
+              "with numerics.harmonic_oversampling 2 (0.3 % and 0.06 % "
+              "there)");
   }
   if (n.steps_per_cycle() != 0) {
     violations.Add("numerics.steps_per_cycle",
