@@ -39,13 +39,14 @@ class TimeSpectralOperator {
   // t_j − t_0, the instant's offset into the period.
   double Offset(int j) const;
 
-  // d/dt at instant j of the polynomial through the values f_m at the
-  // instants: Σ_m D_jm f_m. D_jj = 0, so an instant's own value does not
+  // d/dt at instant j of the polynomial that fits the values f_m at the
+  // instants: Σ_m D_jm f_m (oversampled, the fit's derivative, so D holds
+  // the projection: D = D·P). D_jj = 0, so an instant's own value does not
   // enter its derivative; |eigenvalues| ≤ N·ω (spectral_radius).
   double Derivative(int j, int m) const { return d_[j * instants() + m]; }
   double spectral_radius() const { return harmonics_ * omega_; }
   // The fitted polynomial at instant j: Σ_m P_jm f_m, the projection of
-  // the instants' values onto N harmonics (P = I for M = 2N + 1). D = D·P.
+  // the instants' values onto N harmonics (P = I for M = 2N + 1).
   double Project(int j, int m) const { return p_[j * instants() + m]; }
 
   // The fitted polynomial at t − t_0 = `offset` (any real offset: it is
