@@ -194,30 +194,12 @@ absl::StatusOr<IterationReport> NewtonKrylovSolver::NewtonIterate(
     if (physical == nullptr) {
       for (double r : recent_) first_residual_ = std::max(first_residual_, r);
     }
-    cfl_penalty_ = 1.0;
+    cfl_penalty_.Reset();
   } else {
-    // In a steady solve a rise of less than a tenth (a limiter chattering
-    // while the residual still falls over each pair) is no overshoot:
-    // judged by every rise, the halvings outran the recoveries and took
-    // the TMR plate's CFL from 2000 down to 3, 4.2 orders in 500
-    // iterations, where it had converged 8 orders in 115 before a
-    // round-off change of the line solves put it on that path. A two-cycle
-    // that makes no progress (the split ramp's, 30 % up and down) still
-    // halves at each rise until the pseudo-time term damps it.
-    const double overshoot = physical != nullptr ? 1.0 : 1.1;
-    const bool rose = report.residual > overshoot * last_residual_;
-    if (rose) {
-      // A residual that rose: the Newton step overshot (a limiter switching
-      // between two stencils makes a cycle of two states at a large CFL),
-      // so the CFL halves and the pseudo-time term damps it.
-      cfl_penalty_ *= 0.5;
-    } else if (physical == nullptr) {
-      // A steady solve runs hundreds of iterations, where the halvings of
-      // a few rises would add up to the floor for good (the laminar plate
-      // at Re 1e7 held CFL 2 and dropped 2 orders in 300 iterations):
-      // each iteration that did not rise gives a factor 1.5 of it back.
-      cfl_penalty_ = std::min(1.0, 1.5 * cfl_penalty_);
-    }
+    // A residual that rose: the Newton step overshot (a limiter switching
+    // between two stencils makes a cycle of two states at a large CFL), so
+    // the CFL halves and the pseudo-time term damps it (CflPenalty).
+    cfl_penalty_.Observe(report.residual, last_residual_);
     // Steady: from the largest residual so far, as the drop is measured
     // (an aligned plate's first one is zero and its growth comes later).
     if (physical == nullptr) {
@@ -240,7 +222,7 @@ absl::StatusOr<IterationReport> NewtonKrylovSolver::NewtonIterate(
     grown =
         cfl * std::pow(first_residual_ / report.residual, options_.cfl_growth);
     grown = std::clamp(grown, cfl, std::max(cfl, options_.cfl_max));
-    grown = std::max(0.1 * cfl, grown * cfl_penalty_);
+    grown = std::max(0.1 * cfl, grown * cfl_penalty_.factor());
   }
   last_cfl_ = grown;
   // V/Δτ = Σλ/CFL, per unit volume like the Krylov vectors, from the

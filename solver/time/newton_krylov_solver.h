@@ -7,6 +7,7 @@
 
 #include "absl/status/statusor.h"
 #include "solver/flow/residual.h"
+#include "solver/time/cfl_penalty.h"
 #include "solver/time/fgmres.h"
 #include "solver/time/line_implicit_solver.h"
 #include "solver/time/line_relaxation.h"
@@ -176,7 +177,7 @@ class NewtonKrylovSolver : public PseudoTimeSolver {
   double u_rms_ = 1.0;
   double first_residual_ = 0.0;
   double last_residual_ = 0.0;
-  double cfl_penalty_ = 1.0;  // halved each time the residual overshoots
+  CflPenalty cfl_penalty_;
   double last_cfl_ = 0.0;
   int since_refresh_ = -1;
   double factored_cfl_ = 0.0;
