@@ -160,6 +160,10 @@ nlohmann::json ResultJson(const v1::CaseSpec& spec, const spec::RunPlan& plan,
     doc["base_pressure"] = {{"cp", r.base_pressure->cp},
                             {"pressure_ratio", r.base_pressure->ratio}};
   }
+  if (r.base_identification) {
+    doc["base_derivatives"] = DerivativesJson(ident::ToNormalization(
+        r.base_identification->derivatives, plan.normalization));
+  }
   if (r.y_plus) {
     doc["y_plus"] = {{"min", r.y_plus->min},
                      {"mean", r.y_plus->mean},
@@ -208,13 +212,29 @@ void PrintSummary(const run::CaseResult& r,
                   ident::Normalization normalization, std::ostream& err) {
   const auto& derivatives = r.identification.derivatives;
   if (derivatives.empty()) return;
+  // A grid with a wake block: the base's part of each, beside the total.
+  std::vector<ident::IdentifiedDerivative> base;
+  if (r.base_identification) {
+    base = ident::ToNormalization(r.base_identification->derivatives,
+                                  normalization);
+  }
   err << absl::StrFormat("\n%-20s %12s %10s", "derivative", "CFD", "std_error");
+  if (!base.empty()) err << absl::StrFormat(" %12s", "of it, base");
   for (const auto& e : estimates) err << absl::StrFormat(" %17s", e.theory);
   err << "\n";
   const std::string& method = derivatives.front().method;
   for (const auto& d : ident::ToNormalization(derivatives, normalization)) {
     if (d.method != method) continue;
     err << absl::StrFormat("%-20s %12.5f %10.2e", d.name, d.value, d.std_error);
+    if (!base.empty()) {
+      std::string cell = "-";
+      for (const auto& b : base) {
+        if (b.name == d.name && b.method == d.method) {
+          cell = absl::StrFormat("%.5f", b.value);
+        }
+      }
+      err << absl::StrFormat(" %12s", cell);
+    }
     for (const auto& e : estimates) {
       std::string cell = "-";
       for (const auto& x : e.derivatives) {

@@ -48,10 +48,15 @@ struct CaseResult {
   loads::Coefficients coefficients;
   // The friction part of a steady viscous case's `coefficients`.
   std::optional<loads::Coefficients> viscous_coefficients;
-  // Steady cases on a grid with a wake block: the base's part.
+  // Grids with a wake block: the base's part (steady: the solution's;
+  // unsteady: the mean over the analysed cycles, as `coefficients`).
   std::optional<loads::Coefficients> base_coefficients;
   // And the base's area-weighted mean pressure (cp, p_b/p∞).
   std::optional<loads::MeanWallPressure> base_pressure;
+  // Forced motions on a grid with a wake block: the derivatives of the
+  // base's loads alone, over the same window as `identification` (the
+  // forebody's are the difference).
+  std::optional<ident::IdentificationResult> base_identification;
   // y⁺ of the first cell over the walls, viscous models: of the steady
   // solution (rotary: the +q one), or of the last physical step.
   std::optional<loads::WallYPlus> y_plus;

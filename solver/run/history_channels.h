@@ -37,6 +37,14 @@ inline constexpr char kCNFriction[] = "CN_friction";
 inline constexpr char kCAFriction[] = "CA_friction";
 inline constexpr char kCmFriction[] = "Cm_friction";
 inline constexpr char kYPlusMax[] = "y_plus_max";
+// Grids with a wake block only: the base wall's part of CN, CA and Cm (in
+// those coefficients already; the forebody's part is the difference), and
+// the base's area-weighted mean pressure as Cp and as p_b/p∞.
+inline constexpr char kCNBase[] = "CN_base";
+inline constexpr char kCABase[] = "CA_base";
+inline constexpr char kCmBase[] = "Cm_base";
+inline constexpr char kBaseCp[] = "base_cp";
+inline constexpr char kBasePressureRatio[] = "base_pressure_ratio";
 
 }  // namespace dynderiv::run::channel
 

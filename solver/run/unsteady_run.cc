@@ -2,8 +2,12 @@
 
 #include <chrono>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
@@ -133,6 +137,7 @@ class UnsteadyRun {
   void FinishFree(CaseResult& result) const;
   void FinishForced(CaseResult& result);
   void Finish(CaseResult& result);
+  void FinishBase(double lo, double hi, CaseResult& result) const;
 
   const spec::FlowSetup& setup_;
   const spec::RunPlan& plan_;
@@ -301,6 +306,18 @@ absl::Status UnsteadyRun::Record(int step, const motion::MotionState& s,
                             {channel::kCmFriction, f.Cm},
                             {channel::kYPlusMax, y_plus ? y_plus->max : 0.0}});
   }
+  if (setup_.grid.base_block >= 0) {
+    const flow::ResidualEvaluator& base =
+        flow_.residual(setup_.grid.base_block);
+    const loads::Coefficients b =
+        loads::IntegrateLoads(base, setup_.reference, s.alpha, 0.0);
+    const loads::MeanWallPressure p = loads::IntegrateMeanWallPressure(base);
+    sample.channels.insert({{channel::kCNBase, b.CN},
+                            {channel::kCABase, b.CA},
+                            {channel::kCmBase, b.Cm},
+                            {channel::kBaseCp, p.cp},
+                            {channel::kBasePressureRatio, p.ratio}});
+  }
   for (StepPlugin* p : plugins_) RETURN_IF_ERROR(p->CheckSample(sample));
   history_.Append(sample);
   for (RunObserver* o : controls_.observers) o->OnStep(sample);
@@ -382,6 +399,48 @@ void UnsteadyRun::FinishForced(CaseResult& result) {
   }
 }
 
+// The base's part: its mean loads and pressure over the analysed window,
+// and for a forced motion its derivatives, identified from the base's
+// channels as the total's are from CN and Cm. The identification is
+// linear in the loads over the same window, so the forebody's derivatives
+// are the total's less these. A free motion's derivatives come from the
+// motion, which the base and forebody move together: it has no base part.
+void UnsteadyRun::FinishBase(double lo, double hi, CaseResult& result) const {
+  loads::Coefficients b;
+  b.CN = history_.Mean(channel::kCNBase, lo, hi);
+  b.CA = history_.Mean(channel::kCABase, lo, hi);
+  b.Cm = history_.Mean(channel::kCmBase, lo, hi);
+  result.base_coefficients = b;
+  result.base_pressure = loads::MeanWallPressure{
+      history_.Mean(channel::kBaseCp, lo, hi),
+      history_.Mean(channel::kBasePressureRatio, lo, hi)};
+  if (free_ || result.identification.derivatives.empty()) return;
+  // The motion's channels, and the base's loads in the place of the
+  // total's. A flat base in inviscid flow carries no normal force (its
+  // pressure acts along x): its CN is left out, so only Cm's derivatives
+  // are identified, where a constant CN would stop the identification.
+  const ident::TimeHistory& all = history_.view();
+  std::map<std::string, std::vector<double>> channels;
+  for (const std::string& name : all.ChannelNames()) {
+    if (name != channel::kCN && name != channel::kCm) {
+      channels[name] = all.Channel(name);
+    }
+  }
+  channels[channel::kCm] = all.Channel(channel::kCmBase);
+  const std::vector<double>& cn = all.Channel(channel::kCNBase);
+  if (ident::RequireVarying(cn, channel::kCNBase).ok()) {
+    channels[channel::kCN] = cn;
+  }
+  const ident::TimeHistory base(all.time(), std::move(channels));
+  auto r = ident::IdentifyForced(base, spec::ForcedOptionsOf(plan_));
+  if (!r.ok()) {
+    result.warnings.push_back(absl::StrCat(
+        "the base's derivatives were not identified: ", r.status().message()));
+    return;
+  }
+  result.base_identification = *std::move(r);
+}
+
 void UnsteadyRun::Finish(CaseResult& result) {
   if (free_) {
     FinishFree(result);
@@ -419,6 +478,10 @@ void UnsteadyRun::Finish(CaseResult& result) {
   c.Cn = history_.Mean(channel::kCn, lo, hi);
   c.CL = history_.Mean(channel::kCL, lo, hi);
   c.CD = history_.Mean(channel::kCD, lo, hi);
+  // (A checkpoint written before the base channels has none.)
+  if (setup_.grid.base_block >= 0 && history_.view().Has(channel::kCNBase)) {
+    FinishBase(lo, hi, result);
+  }
   result.history = history_.Release();
   result.y_plus = loads::SummarizeWallYPlus(flow_);
 }

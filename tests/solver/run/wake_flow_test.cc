@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <functional>
 #include <optional>
+#include <string>
 #include <utility>
 
 #include "absl/strings/str_format.h"
@@ -124,6 +125,99 @@ TEST(WakeFlowTest, RansForebodyIsTheForebodyGridsAndTheBaseNearTheCorrelation) {
   std::printf("RANS SA-comp: base p_b/p_inf = %.4f (Fleeman %.3f)\n",
               pressure_ratio, fleeman);
   EXPECT_NEAR(pressure_ratio, fleeman, 0.25 * fleeman);
+}
+
+// The cone-cylinder on a coarse grid, Euler, α = 0, with `motion`: pitching
+// 1° at k = 0.05 about 3 cal for two cycles of 16 steps takes about 7 s on
+// one thread without the wake, 13 s with it.
+absl::StatusOr<CaseResult> CoarseConeCylinder(double wake_length,
+                                              const std::string& motion) {
+  return test::RunCaseJson(absl::StrFormat(
+      R"({"name": "cone-cylinder, coarse",
+          "geometry": {"cone_cylinder": {"diameter": 1,
+              "nose_length_calibers": 2.84, "total_length_calibers": 6}},
+          "grid": {"axial": 24, "circumferential": 4, "normal": 24,
+                   "half_body": true, "wall_spacing": 0.01,
+                   "growth_limit": 1.25, "wake_length": %g},
+          "flow": {"mach": 2},
+          "reference": {"moment_center": {"x": 3}},
+          "motion": %s,
+          "numerics": {"steps_per_cycle": 16, "steady_residual_drop": 8},
+          "identification": {"min_cycles": 2, "max_cycles": 2}})",
+      wake_length, motion));
+}
+
+constexpr char kPitch[] =
+    R"({"pitch": {"amplitude_deg": 1, "reduced_frequency": 0.05}})";
+
+double ValueOf(const ident::IdentificationResult& id, const std::string& name) {
+  for (const ident::IdentifiedDerivative& d : id.derivatives) {
+    if (d.name == name && d.method == id.derivatives.front().method) {
+      return d.value;
+    }
+  }
+  ADD_FAILURE() << name << " not identified";
+  return NAN;
+}
+
+// A pitching body with its wake reports the base's part apart: the base's
+// loads at every step, their means, and the derivatives of its moment. The
+// forebody's derivatives (the total's less the base's) are those of the
+// forebody-only grid pitching the same way, where nothing behind the base
+// reaches forward (within 0.5 %: measured 0.03 % on Cm_α, 0.19 % on
+// Cm_q + Cm_α̇); the base's mean loads are the steady base's at α = 0. A
+// flat base in Euler flow carries no normal force, so it has no CN
+// derivatives. (The base's Cm_α, −0.0024, is not the steady slope's
+// −0.0038 with inner iterations converged to 5 orders either: its wake
+// lags the motion. It is 0.07 % of the body's.)
+TEST(WakeFlowTest, PitchingBodyReportsItsBasesPartApart) {
+  auto alone = CoarseConeCylinder(0.0, kPitch);
+  auto wake = CoarseConeCylinder(3.0, kPitch);
+  auto steady = CoarseConeCylinder(3.0, R"({"steady": {}})");
+  ASSERT_TRUE(alone.ok()) << alone.status();
+  ASSERT_TRUE(wake.ok()) << wake.status();
+  ASSERT_TRUE(steady.ok()) << steady.status();
+  EXPECT_FALSE(alone->base_identification.has_value());
+  EXPECT_FALSE(alone->history.Has("Cm_base"));
+  ASSERT_TRUE(wake->base_identification.has_value());
+  ASSERT_TRUE(wake->base_coefficients.has_value());
+  ASSERT_TRUE(wake->base_pressure.has_value());
+  for (const char* name :
+       {"CN_base", "CA_base", "Cm_base", "base_cp", "base_pressure_ratio"}) {
+    EXPECT_TRUE(wake->history.Has(name)) << name;
+  }
+  const ident::IdentificationResult& base = *wake->base_identification;
+  for (const ident::IdentifiedDerivative& d : base.derivatives) {
+    EXPECT_NE(d.name.rfind("CN", 0), 0u) << d.name;
+  }
+  for (const std::string name : {"Cm_alpha", "Cm_q_plus_alphadot"}) {
+    const double forebody =
+        ValueOf(wake->identification, name) - ValueOf(base, name);
+    const double forebody_grid = ValueOf(alone->identification, name);
+    std::printf("%s: total %.5f, base %.5f, forebody %.5f (alone %.5f)\n",
+                name.c_str(), ValueOf(wake->identification, name),
+                ValueOf(base, name), forebody, forebody_grid);
+    EXPECT_NEAR(forebody, forebody_grid, 0.005 * std::abs(forebody_grid))
+        << name;
+  }
+  // The base's share is small, and of the body's sign for damping: a
+  // base channel that held the body's loads would fail here.
+  EXPECT_LT(std::abs(ValueOf(base, "Cm_alpha")),
+            0.01 * std::abs(ValueOf(wake->identification, "Cm_alpha")));
+  EXPECT_LT(ValueOf(base, "Cm_q_plus_alphadot"), 0.0);
+  EXPECT_LT(
+      std::abs(ValueOf(base, "Cm_q_plus_alphadot")),
+      0.01 * std::abs(ValueOf(wake->identification, "Cm_q_plus_alphadot")));
+  // Over a ±1° cycle the base's mean loads and pressure are the steady
+  // base's at α = 0 to second order in α (measured 0.1 %).
+  ASSERT_TRUE(steady->base_coefficients.has_value());
+  EXPECT_NEAR(wake->base_coefficients->CA, steady->base_coefficients->CA,
+              0.01 * steady->base_coefficients->CA);
+  EXPECT_NEAR(wake->base_pressure->ratio, steady->base_pressure->ratio,
+              0.01 * steady->base_pressure->ratio);
+  std::printf("base CA %.5f (steady %.5f), p_b/p_inf %.4f (steady %.4f)\n",
+              wake->base_coefficients->CA, steady->base_coefficients->CA,
+              wake->base_pressure->ratio, steady->base_pressure->ratio);
 }
 
 }  // namespace
