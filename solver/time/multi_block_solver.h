@@ -55,6 +55,8 @@ class MultiBlockSolver : public PseudoTimeSolver {
   void BeginStep() override;
   // The smallest CFL a block's solver chose (0 when none chooses its own).
   double last_cfl() const override;
+  // Each block's solver is told the goal times min(1, its residual over
+  // the total's) of the last Iterate.
   void SetGoal(double target_residual, int iterations_left) override;
 
   // False keeps the threads within the blocks whatever ThreadsOverBlocks
@@ -76,6 +78,10 @@ class MultiBlockSolver : public PseudoTimeSolver {
 
   flow::MultiBlockFlow& flow_;
   std::vector<std::unique_ptr<PseudoTimeSolver>> solvers_;
+  // The last Iterate's residual of each block, and of all of them (0:
+  // none yet): SetGoal's shares.
+  std::vector<double> block_residuals_;
+  double total_residual_ = 0.0;
   // The blocks, largest first: the order they are handed to threads.
   std::vector<int> largest_first_;
   std::vector<int64_t> cells_;

@@ -11,6 +11,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <vector>
 
 #include "solver/flow/multi_block_flow.h"
 #include "solver/grid/block_interface.h"
@@ -183,6 +185,65 @@ TEST_P(MultiBlockSolverTest, ThreadsOverBlocksGiveTheBitsOfOneThread) {
   size_t differ = 0;
   for (size_t i = 0; i < one.size(); ++i) differ += one[i] != two[i];
   EXPECT_EQ(differ, 0u);
+}
+
+// A block's solver that reports a fixed residual and records its goals.
+class FixedResidualSolver : public PseudoTimeSolver {
+ public:
+  FixedResidualSolver(int64_t stored, double residual, double* goal)
+      : r_(size_t(stored), 0.0), residual_(residual), goal_(goal) {}
+  absl::StatusOr<IterationReport> Iterate(std::vector<double>&, double,
+                                          const PhysicalTimeTerms*) override {
+    IterationReport report;
+    report.residual = residual_;
+    return report;
+  }
+  absl::StatusOr<double> ResidualNorm(std::vector<double>&,
+                                      const PhysicalTimeTerms*) override {
+    return residual_;
+  }
+  const std::vector<double>& residual() const override { return r_; }
+  void SetGoal(double target, int) override { *goal_ = target; }
+
+ private:
+  std::vector<double> r_;
+  double residual_;
+  double* goal_;
+};
+
+TEST(MultiBlockGoalTest, EachBlockIsAskedForItsShareOfTheGoal) {
+  // Four blocks of the split ramp with residuals 1, 2, 4 and 8 (times
+  // 1e-3): the total is their cell-weighted RMS; a block below it is asked
+  // for the goal times its residual over the total, a block above it for
+  // the goal. Before any iteration every block gets the goal.
+  RampFlow ramp(SplitRamp(flow::testing::Ramp(32, 16, 10.0)));
+  std::vector<double> goals(4, 0.0);
+  std::vector<std::unique_ptr<PseudoTimeSolver>> solvers;
+  for (int b = 0; b < 4; ++b) {
+    solvers.push_back(std::make_unique<FixedResidualSolver>(
+        ramp.flow.block(b).CellCount() * flow::kVars, 1e-3 * (1 << b),
+        &goals[b]));
+  }
+  MultiBlockSolver solver(ramp.flow, std::move(solvers));
+  solver.SetGoal(1e-6, 10);
+  for (double g : goals) EXPECT_EQ(g, 1e-6);
+  std::vector<double> u = ramp.Start();
+  auto report = solver.Iterate(u, 10.0, nullptr);
+  ASSERT_TRUE(report.ok()) << report.status();
+  const double total = report->residual;
+  solver.SetGoal(1e-6, 9);
+  int below = 0;
+  for (int b = 0; b < 4; ++b) {
+    const double r = 1e-3 * (1 << b);
+    if (r < total) {
+      ++below;
+      EXPECT_DOUBLE_EQ(goals[b], 1e-6 * r / total) << "block " << b;
+    } else {
+      EXPECT_EQ(goals[b], 1e-6) << "block " << b;
+    }
+  }
+  EXPECT_GE(below, 1);
+  EXPECT_LE(below, 3);
 }
 
 INSTANTIATE_TEST_SUITE_P(
