@@ -164,7 +164,7 @@ double ValueOf(const ident::IdentificationResult& id, const std::string& name) {
 // loads at every step, their means, and the derivatives of its moment. The
 // forebody's derivatives (the total's less the base's) are those of the
 // forebody-only grid pitching the same way, where nothing behind the base
-// reaches forward (within 0.5 %: measured 0.03 % on Cm_α, 0.19 % on
+// reaches forward (within 0.5 %: measured 0.04 % on Cm_α, 0.20 % on
 // Cm_q + Cm_α̇); the base's mean loads are the steady base's at α = 0. A
 // flat base in Euler flow carries no normal force, so it has no CN
 // derivatives. (The base's Cm_α, −0.0024, is not the steady slope's
