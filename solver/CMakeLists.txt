@@ -92,7 +92,7 @@ dynderiv_module(run
     run/cycle_convergence.cc run/flow_fields.cc run/flow_model.cc
     run/non_finite_load_guard.cc
     run/progress_printer.cc run/run_history.cc run/steady_run.cc
-    run/thread_governor.cc run/unsteady_run.cc run/harmonic_balance_run.cc run/vtk_snapshot_writer.cc
+    run/thread_governor.cc run/base_part.cc run/unsteady_run.cc run/harmonic_balance_run.cc run/vtk_snapshot_writer.cc
   DEPENDS dynderiv_spec OpenMP::OpenMP_CXX)
 
 # The whole core, for the server, the clients and the tests.

@@ -6,12 +6,14 @@
 #include <numbers>
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include "absl/strings/str_cat.h"
 #include "absl/strings/str_format.h"
 #include "solver/flow/multi_block_flow.h"
 #include "solver/ident/forced_identification.h"
 #include "solver/loads/wall_y_plus.h"
+#include "solver/run/base_part.h"
 #include "solver/run/checkpoint.h"
 #include "solver/run/checkpoint_plugin.h"
 #include "solver/run/flow_model.h"
@@ -103,12 +105,20 @@ class HarmonicBalanceRun {
   // largest, whichever is larger.
   absl::StatusOr<LevelOutcome> Solve(Level& level, std::vector<double>& u,
                                      double reference);
-  // `cycles` periods of the response from t_0.
-  ident::TimeHistory Reconstruct(
-      const Level& level, const CoefficientsList& loads,
-      const std::optional<CoefficientsList>& friction, int cycles = 1) const;
+  // Channels beyond the loads' own, by name, their values at the
+  // instants.
+  using Series = std::vector<std::pair<const char*, std::vector<double>>>;
+  // `cycles` periods of the response from t_0: the loads' channels and
+  // `extra`.
+  ident::TimeHistory Reconstruct(const Level& level,
+                                 const CoefficientsList& loads,
+                                 const Series& extra, int cycles = 1) const;
+  ident::ForcedOptions IdentificationOptions() const;
   absl::StatusOr<ident::IdentificationResult> Identify(
       const Level& level, const CoefficientsList& loads) const;
+  // A wake grid's base: its channels at the instants, its means and its
+  // derivatives into `result`.
+  Series BaseSeries(const Level& level, CaseResult& result) const;
   // The checkpoint of a finished N − 1 solve: its states, and in the
   // dual-time fields its harmonics (step), iterations (stepper_steps),
   // orders dropped (last_dt), convergence, and the reference residual of
@@ -329,29 +339,27 @@ absl::StatusOr<LevelOutcome> HarmonicBalanceRun::Solve(Level& level,
   return outcome;
 }
 
+// One channel of a list of coefficients.
+std::vector<double> Field(const CoefficientsList& list,
+                          double loads::Coefficients::*field) {
+  std::vector<double> values;
+  for (const loads::Coefficients& c : list) values.push_back(c.*field);
+  return values;
+}
+
 ident::TimeHistory HarmonicBalanceRun::Reconstruct(
-    const Level& level, const CoefficientsList& loads,
-    const std::optional<CoefficientsList>& friction, int cycles) const {
+    const Level& level, const CoefficientsList& loads, const Series& extra,
+    int cycles) const {
   const int m = kReconstructedSamplesPerCycle;
   const double period = level.op.period();
   std::vector<double> t;
   std::map<std::string, std::vector<double>> columns;
   // Each reconstructed channel and its values at the instants.
-  std::vector<std::pair<const char*, std::vector<double>>> series;
-  auto add = [&](const char* name, const CoefficientsList& list,
-                 double loads::Coefficients::*field) {
-    std::vector<double> values;
-    for (const loads::Coefficients& c : list) values.push_back(c.*field);
-    series.emplace_back(name, std::move(values));
-  };
+  Series series;
   for (size_t f = 0; f < std::size(kFields); ++f) {
-    add(kFieldChannels[f], loads, kFields[f]);
+    series.emplace_back(kFieldChannels[f], Field(loads, kFields[f]));
   }
-  if (friction) {
-    add(channel::kCNFriction, *friction, &loads::Coefficients::CN);
-    add(channel::kCAFriction, *friction, &loads::Coefficients::CA);
-    add(channel::kCmFriction, *friction, &loads::Coefficients::Cm);
-  }
+  series.insert(series.end(), extra.begin(), extra.end());
   for (int i = 0; i <= m * cycles; ++i) {
     const double offset = period * i / m;
     const motion::MotionState s = plan_.motion->At(start_ + offset);
@@ -367,16 +375,60 @@ ident::TimeHistory HarmonicBalanceRun::Reconstruct(
   return ident::TimeHistory(std::move(t), std::move(columns));
 }
 
-absl::StatusOr<ident::IdentificationResult> HarmonicBalanceRun::Identify(
-    const Level& level, const CoefficientsList& loads) const {
+ident::ForcedOptions HarmonicBalanceRun::IdentificationOptions() const {
   ident::ForcedOptions options = spec::ForcedOptionsOf(plan_);
   // Whole periodic cycles, no transient. Two: over one, the chirp-z
   // transform's main lobe is as wide as the band it searches for the
   // peak, and it reports a response not locked to the forcing.
   options.transient_cycles = 0;
   options.min_cycles = kIdentifiedCycles;
-  return ident::IdentifyForced(
-      Reconstruct(level, loads, std::nullopt, kIdentifiedCycles), options);
+  return options;
+}
+
+absl::StatusOr<ident::IdentificationResult> HarmonicBalanceRun::Identify(
+    const Level& level, const CoefficientsList& loads) const {
+  return ident::IdentifyForced(Reconstruct(level, loads, {}, kIdentifiedCycles),
+                               IdentificationOptions());
+}
+
+HarmonicBalanceRun::Series HarmonicBalanceRun::BaseSeries(
+    const Level& level, CaseResult& result) const {
+  const int base = setup_.grid.base_block;
+  const int k = level.op.instants();
+  CoefficientsList loads;
+  std::vector<double> cp, ratio;
+  loads::Coefficients mean;
+  loads::MeanWallPressure pressure{0.0, 0.0};
+  for (int j = 0; j < k; ++j) {
+    const flow::ResidualEvaluator& wall = level.flows[j]->residual(base);
+    loads.push_back(loads::IntegrateLoads(wall, setup_.reference,
+                                          level.states[j].alpha, 0.0));
+    const loads::MeanWallPressure p = loads::IntegrateMeanWallPressure(wall);
+    cp.push_back(p.cp);
+    ratio.push_back(p.ratio);
+    mean.CN += loads.back().CN / k;
+    mean.CA += loads.back().CA / k;
+    mean.Cm += loads.back().Cm / k;
+    pressure.cp += p.cp / k;
+    pressure.ratio += p.ratio / k;
+  }
+  result.base_coefficients = mean;
+  result.base_pressure = pressure;
+  Series series = {{channel::kCNBase, Field(loads, &loads::Coefficients::CN)},
+                   {channel::kCABase, Field(loads, &loads::Coefficients::CA)},
+                   {channel::kCmBase, Field(loads, &loads::Coefficients::Cm)},
+                   {channel::kBaseCp, cp},
+                   {channel::kBasePressureRatio, ratio}};
+  auto r = IdentifyBasePart(Reconstruct(level, CoefficientsList(size_t(k)),
+                                        series, kIdentifiedCycles),
+                            IdentificationOptions());
+  if (r.ok()) {
+    result.base_identification = *std::move(r);
+  } else {
+    result.warnings.push_back(absl::StrCat(
+        "the base's derivatives were not identified: ", r.status().message()));
+  }
+  return series;
 }
 
 // sqrt(Σ x²) of the parts of a standard error.
@@ -523,9 +575,19 @@ absl::StatusOr<CaseResult> HarmonicBalanceRun::Run() {
     result.warnings.push_back(w);
   }
   const bool viscous = level->flows[0]->residual(0).viscous() != nullptr;
-  std::optional<CoefficientsList> friction;
-  if (viscous) friction = LoadsOf(*level, loads::LoadPart::kViscous);
-  result.history = Reconstruct(*level, outcome.loads, friction);
+  Series extra;
+  if (viscous) {
+    const CoefficientsList friction =
+        LoadsOf(*level, loads::LoadPart::kViscous);
+    extra = {{channel::kCNFriction, Field(friction, &loads::Coefficients::CN)},
+             {channel::kCAFriction, Field(friction, &loads::Coefficients::CA)},
+             {channel::kCmFriction, Field(friction, &loads::Coefficients::Cm)}};
+  }
+  if (setup_.grid.base_block >= 0) {
+    const Series base = BaseSeries(*level, result);
+    extra.insert(extra.end(), base.begin(), base.end());
+  }
+  result.history = Reconstruct(*level, outcome.loads, extra);
   // The observers (the daemon's store, the CLI) see the reconstruction as
   // the run's steps: the sample index for the step number.
   const ident::TimeHistory& h = result.history;

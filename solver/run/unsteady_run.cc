@@ -17,6 +17,7 @@
 #include "solver/loads/wall_y_plus.h"
 #include "solver/motion/free_coupling.h"
 #include "solver/motion/free_pitch_oscillator.h"
+#include "solver/run/base_part.h"
 #include "solver/run/checkpoint_plugin.h"
 #include "solver/run/cycle_convergence.h"
 #include "solver/run/flow_model.h"
@@ -400,11 +401,9 @@ void UnsteadyRun::FinishForced(CaseResult& result) {
 }
 
 // The base's part: its mean loads and pressure over the analysed window,
-// and for a forced motion its derivatives, identified from the base's
-// channels as the total's are from CN and Cm. The identification is
-// linear in the loads over the same window, so the forebody's derivatives
-// are the total's less these. A free motion's derivatives come from the
-// motion, which the base and forebody move together: it has no base part.
+// and for a forced motion its derivatives (IdentifyBasePart). A free
+// motion's derivatives come from the motion, which the base and forebody
+// make together: it has no base part.
 void UnsteadyRun::FinishBase(double lo, double hi, CaseResult& result) const {
   loads::Coefficients b;
   b.CN = history_.Mean(channel::kCNBase, lo, hi);
@@ -415,24 +414,7 @@ void UnsteadyRun::FinishBase(double lo, double hi, CaseResult& result) const {
       history_.Mean(channel::kBaseCp, lo, hi),
       history_.Mean(channel::kBasePressureRatio, lo, hi)};
   if (free_ || result.identification.derivatives.empty()) return;
-  // The motion's channels, and the base's loads in the place of the
-  // total's. A flat base in inviscid flow carries no normal force (its
-  // pressure acts along x): its CN is left out, so only Cm's derivatives
-  // are identified, where a constant CN would stop the identification.
-  const ident::TimeHistory& all = history_.view();
-  std::map<std::string, std::vector<double>> channels;
-  for (const std::string& name : all.ChannelNames()) {
-    if (name != channel::kCN && name != channel::kCm) {
-      channels[name] = all.Channel(name);
-    }
-  }
-  channels[channel::kCm] = all.Channel(channel::kCmBase);
-  const std::vector<double>& cn = all.Channel(channel::kCNBase);
-  if (ident::RequireVarying(cn, channel::kCNBase).ok()) {
-    channels[channel::kCN] = cn;
-  }
-  const ident::TimeHistory base(all.time(), std::move(channels));
-  auto r = ident::IdentifyForced(base, spec::ForcedOptionsOf(plan_));
+  auto r = IdentifyBasePart(history_.view(), spec::ForcedOptionsOf(plan_));
   if (!r.ok()) {
     result.warnings.push_back(absl::StrCat(
         "the base's derivatives were not identified: ", r.status().message()));

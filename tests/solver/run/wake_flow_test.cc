@@ -130,8 +130,9 @@ TEST(WakeFlowTest, RansForebodyIsTheForebodyGridsAndTheBaseNearTheCorrelation) {
 // The cone-cylinder on a coarse grid, Euler, α = 0, with `motion`: pitching
 // 1° at k = 0.05 about 3 cal for two cycles of 16 steps takes about 7 s on
 // one thread without the wake, 13 s with it.
-absl::StatusOr<CaseResult> CoarseConeCylinder(double wake_length,
-                                              const std::string& motion) {
+absl::StatusOr<CaseResult> CoarseConeCylinder(
+    double wake_length, const std::string& motion,
+    const std::string& numerics = R"("steps_per_cycle": 16)") {
   return test::RunCaseJson(absl::StrFormat(
       R"({"name": "cone-cylinder, coarse",
           "geometry": {"cone_cylinder": {"diameter": 1,
@@ -142,9 +143,9 @@ absl::StatusOr<CaseResult> CoarseConeCylinder(double wake_length,
           "flow": {"mach": 2},
           "reference": {"moment_center": {"x": 3}},
           "motion": %s,
-          "numerics": {"steps_per_cycle": 16, "steady_residual_drop": 8},
+          "numerics": {%s, "steady_residual_drop": 8},
           "identification": {"min_cycles": 2, "max_cycles": 2}})",
-      wake_length, motion));
+      wake_length, motion, numerics));
 }
 
 constexpr char kPitch[] =
@@ -167,7 +168,7 @@ double ValueOf(const ident::IdentificationResult& id, const std::string& name) {
 // reaches forward (within 0.5 %: measured 0.04 % on Cm_α, 0.20 % on
 // Cm_q + Cm_α̇); the base's mean loads are the steady base's at α = 0. A
 // flat base in Euler flow carries no normal force, so it has no CN
-// derivatives. (The base's Cm_α, −0.0024, is not the steady slope's
+// derivatives. The harmonic balance splits the base as dual time does. (The base's Cm_α, −0.0024, is not the steady slope's
 // −0.0038 with inner iterations converged to 5 orders either: its wake
 // lags the motion. It is 0.07 % of the body's.)
 TEST(WakeFlowTest, PitchingBodyReportsItsBasesPartApart) {
@@ -218,6 +219,25 @@ TEST(WakeFlowTest, PitchingBodyReportsItsBasesPartApart) {
   std::printf("base CA %.5f (steady %.5f), p_b/p_inf %.4f (steady %.4f)\n",
               wake->base_coefficients->CA, steady->base_coefficients->CA,
               wake->base_pressure->ratio, steady->base_pressure->ratio);
+
+  // A second method: the harmonic balance (N = 1) splits the base the same
+  // way; its base derivatives are dual time's within 5 % (measured 2 %),
+  // its mean base CA within 0.1 %.
+  auto balance = CoarseConeCylinder(
+      3.0, kPitch, R"("time_method": "harmonic_balance", "harmonics": 1)");
+  ASSERT_TRUE(balance.ok()) << balance.status();
+  ASSERT_TRUE(balance->base_identification.has_value());
+  ASSERT_TRUE(balance->base_coefficients.has_value());
+  EXPECT_TRUE(balance->history.Has("Cm_base"));
+  for (const std::string name : {"Cm_alpha", "Cm_q_plus_alphadot"}) {
+    const double dual_time = ValueOf(base, name);
+    const double harmonic = ValueOf(*balance->base_identification, name);
+    std::printf("base %s: dual time %.5f, harmonic balance %.5f\n",
+                name.c_str(), dual_time, harmonic);
+    EXPECT_NEAR(harmonic, dual_time, 0.05 * std::abs(dual_time)) << name;
+  }
+  EXPECT_NEAR(balance->base_coefficients->CA, wake->base_coefficients->CA,
+              1e-3 * wake->base_coefficients->CA);
 }
 
 }  // namespace
