@@ -118,7 +118,11 @@ class HarmonicBalanceRun {
       const Level& level, const CoefficientsList& loads) const;
   // A wake grid's base: its channels at the instants, its means and its
   // derivatives into `result`.
-  Series BaseSeries(const Level& level, CaseResult& result) const;
+  // REQUIRES: `total` is the level's identification, over
+  // kIdentifiedCycles reconstructed cycles.
+  Series BaseSeries(const Level& level,
+                    const ident::IdentificationResult& total,
+                    CaseResult& result) const;
   // The checkpoint of a finished N − 1 solve: its states, and in the
   // dual-time fields its harmonics (step), iterations (stepper_steps),
   // orders dropped (last_dt), convergence, and the reference residual of
@@ -392,7 +396,8 @@ absl::StatusOr<ident::IdentificationResult> HarmonicBalanceRun::Identify(
 }
 
 HarmonicBalanceRun::Series HarmonicBalanceRun::BaseSeries(
-    const Level& level, CaseResult& result) const {
+    const Level& level, const ident::IdentificationResult& total,
+    CaseResult& result) const {
   const int base = setup_.grid.base_block;
   const int k = level.op.instants();
   CoefficientsList loads;
@@ -421,7 +426,7 @@ HarmonicBalanceRun::Series HarmonicBalanceRun::BaseSeries(
                    {channel::kBasePressureRatio, ratio}};
   auto r = IdentifyBasePart(Reconstruct(level, CoefficientsList(size_t(k)),
                                         series, kIdentifiedCycles),
-                            IdentificationOptions());
+                            IdentificationOptions(), total);
   if (r.ok()) {
     result.base_identification = *std::move(r);
   } else {
@@ -584,7 +589,7 @@ absl::StatusOr<CaseResult> HarmonicBalanceRun::Run() {
              {channel::kCmFriction, Field(friction, &loads::Coefficients::Cm)}};
   }
   if (setup_.grid.base_block >= 0) {
-    const Series base = BaseSeries(*level, result);
+    const Series base = BaseSeries(*level, outcome.identification, result);
     extra.insert(extra.end(), base.begin(), base.end());
   }
   result.history = Reconstruct(*level, outcome.loads, extra);

@@ -414,7 +414,8 @@ void UnsteadyRun::FinishBase(double lo, double hi, CaseResult& result) const {
       history_.Mean(channel::kBaseCp, lo, hi),
       history_.Mean(channel::kBasePressureRatio, lo, hi)};
   if (free_ || result.identification.derivatives.empty()) return;
-  auto r = IdentifyBasePart(history_.view(), spec::ForcedOptionsOf(plan_));
+  auto r = IdentifyBasePart(history_.view(), spec::ForcedOptionsOf(plan_),
+                            result.identification);
   if (!r.ok()) {
     result.warnings.push_back(absl::StrCat(
         "the base's derivatives were not identified: ", r.status().message()));

@@ -188,6 +188,10 @@ TEST(WakeFlowTest, PitchingBodyReportsItsBasesPartApart) {
     EXPECT_TRUE(wake->history.Has(name)) << name;
   }
   const ident::IdentificationResult& base = *wake->base_identification;
+  // Over the total's window, whatever the base's periodicity would choose.
+  EXPECT_EQ(base.window_start, wake->identification.window_start);
+  EXPECT_EQ(base.window_end, wake->identification.window_end);
+  EXPECT_EQ(base.cycles_used, wake->identification.cycles_used);
   for (const ident::IdentifiedDerivative& d : base.derivatives) {
     EXPECT_NE(d.name.rfind("CN", 0), 0u) << d.name;
   }
