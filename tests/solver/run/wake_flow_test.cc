@@ -168,9 +168,10 @@ double ValueOf(const ident::IdentificationResult& id, const std::string& name) {
 // reaches forward (within 0.5 %: measured 0.04 % on Cm_α, 0.20 % on
 // Cm_q + Cm_α̇); the base's mean loads are the steady base's at α = 0. A
 // flat base in Euler flow carries no normal force, so it has no CN
-// derivatives. The harmonic balance splits the base as dual time does. (The base's Cm_α, −0.0024, is not the steady slope's
-// −0.0038 with inner iterations converged to 5 orders either: its wake
-// lags the motion. It is 0.07 % of the body's.)
+// derivatives. The harmonic balance splits the base as dual time does. (The
+// base's Cm_α, −0.0024, is not the steady slope's −0.0038 with inner iterations
+// converged to 5 orders either: its wake lags the motion. It is 0.07 % of the
+// body's.)
 TEST(WakeFlowTest, PitchingBodyReportsItsBasesPartApart) {
   auto alone = CoarseConeCylinder(0.0, kPitch);
   auto wake = CoarseConeCylinder(3.0, kPitch);
