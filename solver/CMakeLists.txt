@@ -43,7 +43,7 @@ target_link_libraries(dynderiv_grid PRIVATE ${CGNS_LIBRARY})
 dynderiv_module(flow
   SOURCES flow/boundary_conditions.cc flow/flow_block.cc
     flow/flux_jacobian.cc flow/implicit_operator.cc flow/looping_flight.cc
-    flow/residual.cc flow/viscous_flux.cc flow/face_centre_lines.cc
+    flow/residual.cc flow/shock_sensor.cc flow/viscous_flux.cc flow/face_centre_lines.cc
     flow/spalart_allmaras.cc flow/wall_distance.cc flow/interface_exchange.cc flow/multi_block_flow.cc
   DEPENDS dynderiv_grid OpenMP::OpenMP_CXX)
 dynderiv_module(time

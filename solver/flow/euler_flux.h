@@ -169,6 +169,28 @@ inline void HlleFlux(const IdealGas& gas, const Primitive& wl,
   }
 }
 
+// Rusanov's flux (Rusanov, USSR Comput. Math. Math. Phys. 1, 1962; the
+// local Lax–Friedrichs flux) on a moving face: ½(F_L + F_R) − ½·S·(U_R −
+// U_L), every wave carried at S = |Θ̃| + ã of the Roe average `s`. It has
+// no carbuncle (each wave as dissipative as the fastest), and, unlike
+// HLLE's, its one wave speed has no switch at a sonic point: blended into
+// Roe's flux across the blunt cone's bow shock, HLLE's min/max wave
+// estimates held Newton at 4.6 orders (its Krylov solves reduced the
+// residual by 0.3 % in 30 vectors), Rusanov's converged 8 orders.
+inline void RusanovFlux(const IdealGas& gas, const Primitive& wl,
+                        const Primitive& wr, const FaceFrame& f,
+                        const WaveState& s, double* flux) {
+  double fl[5], fr[5];
+  PhysicalFlux(gas, wl, f, fl);
+  PhysicalFlux(gas, wr, f, fr);
+  const Conservative ql = gas.ToConservative(wl);
+  const Conservative qr = gas.ToConservative(wr);
+  const double speed = std::abs(s.un - f.grid_speed) + s.c;
+  for (int m = 0; m < 5; ++m) {
+    flux[m] = 0.5 * (fl[m] + fr[m] - speed * (qr[m] - ql[m]));
+  }
+}
+
 // Whether Roe's linearized Riemann problem between wl and wr has physical
 // intermediate states: ρ > 0 on both sides of the contact and p > 0
 // between the acoustic waves.

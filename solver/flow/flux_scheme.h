@@ -29,6 +29,9 @@ struct SchemeOptions {
   // (round 1's scheme); viscous models: no, the acoustic waves only, so the
   // fix does not add to the boundary layer's viscosity where Θ → 0.
   bool fix_linear_waves = true;
+  // Roe only: Rusanov's flux blended in where ShockSensor finds a shock
+  // (Quirk's hybrid, 1994), against the carbuncle of strong bow shocks.
+  bool carbuncle_fix = false;
   // False: first-order (piecewise-constant) reconstruction.
   bool second_order = true;
 };

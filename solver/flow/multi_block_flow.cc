@@ -101,20 +101,30 @@ void MultiBlockFlow::Exchange(std::vector<std::vector<double>>& parts) const {
   exchange_.Exchange(states);
 }
 
-void MultiBlockFlow::ExchangeGradients(
+void MultiBlockFlow::ExchangeCellFields(
     std::vector<std::vector<double>>& parts) {
-  if (exchange_.size() == 0 || residuals_[0]->viscous() == nullptr) return;
+  const ResidualEvaluator& first = *residuals_[0];
+  if (exchange_.size() == 0 ||
+      (first.viscous() == nullptr && first.shock_weight().empty())) {
+    return;
+  }
   for (int b = 0; b < size(); ++b) residuals_[b]->UpdateGradients(parts[b]);
   for (const InterfaceExchange::GhostCopy& c : exchange_.copies()) {
     if (!c.first_layer) continue;
     ResidualEvaluator& to = *residuals_[c.block];
     const ResidualEvaluator& from = *residuals_[c.donor];
-    std::copy_n(from.viscous()->CellGradient(c.cell), ViscousFluxes::kGradients,
-                to.viscous()->MutableCellGradient(c.ghost));
+    if (to.viscous() != nullptr) {
+      std::copy_n(from.viscous()->CellGradient(c.cell),
+                  ViscousFluxes::kGradients,
+                  to.viscous()->MutableCellGradient(c.ghost));
+    }
     if (to.turbulence() != nullptr) {
       std::copy_n(from.turbulence()->CellGradient(c.cell),
                   SpalartAllmaras::kGradients,
                   to.turbulence()->MutableCellGradient(c.ghost));
+    }
+    if (!to.shock_weight().empty()) {
+      to.SetGhostShockWeight(c.ghost, from.shock_weight()[c.cell]);
     }
   }
 }
@@ -127,7 +137,7 @@ void MultiBlockFlow::Evaluate(std::vector<double>& u, std::vector<double>& r) {
   }
   for (int b = 0; b < size(); ++b) Unpack(u, b, parts_[b]);
   Exchange(parts_);
-  ExchangeGradients(parts_);
+  ExchangeCellFields(parts_);
   for (int b = 0; b < size(); ++b) {
     part_r_[b].resize(parts_[b].size());
     residuals_[b]->Evaluate(parts_[b], part_r_[b]);

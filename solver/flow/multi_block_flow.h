@@ -63,14 +63,16 @@ class MultiBlockFlow {
   // Copies the donors' cells into the interface ghosts of the blocks'
   // own states (parts[b] block b's).
   void Exchange(std::vector<std::vector<double>>& parts) const;
-  // Viscous and turbulent flows, after Exchange: every block's cell
-  // gradients from its part (its boundary ghosts filled on the way), then
-  // the donors' into the first layer of interface ghosts, which each
-  // block's evaluations then keep (ViscousFluxes, SpalartAllmaras). With
-  // the ghosts' centres (FlowBlock::DonorGhostCentre) the diffusive
-  // fluxes across an interface are those inside one block. Nothing for
-  // Euler.
-  void ExchangeGradients(std::vector<std::vector<double>>& parts);
+  // After Exchange, for viscous flows and for Roe with the carbuncle fix:
+  // every block's cell gradients and shock-sensor weights from its part
+  // (its boundary ghosts filled on the way), then the donors' into the
+  // first layer of interface ghosts, which each block's evaluations then
+  // keep (ViscousFluxes, SpalartAllmaras, ResidualEvaluator). With the
+  // ghosts' centres (FlowBlock::DonorGhostCentre) the diffusive fluxes
+  // across an interface are those inside one block, and with the weights
+  // the blend of an interface's faces is the one inside a block (each side
+  // computes their flux). Nothing for Euler with NND.
+  void ExchangeCellFields(std::vector<std::vector<double>>& parts);
 
  private:
   const grid::StructuredGrid& grid_;

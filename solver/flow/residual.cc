@@ -6,6 +6,7 @@
 
 #include "solver/flow/euler_flux.h"
 #include "solver/flow/face_flux.h"
+#include "solver/flow/shock_sensor.h"
 
 namespace dynderiv::flow {
 namespace {
@@ -41,6 +42,9 @@ ResidualEvaluator::ResidualEvaluator(const FlowBlock& block,
     rows_.push_back(BoundaryRows(block, patch));
   }
   walls_.assign(kinds_.size(), WallCondition());
+  if (scheme.carbuncle_fix && scheme.flux == SchemeOptions::Flux::kRoe) {
+    shock_weight_.assign(size_t(block.StoredCells()), 0.0);
+  }
 }
 
 void ResidualEvaluator::SetViscous(const ViscousModel& model) {
@@ -116,6 +120,7 @@ void ResidualEvaluator::UpdateGhostsAndPrimitive(std::vector<double>& u) {
 void ResidualEvaluator::UpdateGradients(std::vector<double>& u) {
   UpdateGhostsAndPrimitive(u);
   if (viscous_) viscous_->CellGradients(w_);
+  if (!shock_weight_.empty()) ShockSensor::Evaluate(block_, w_, shock_weight_);
   if (turbulence_) {
     turbulence_->CellGradients(w_, u.data() + kVars * block_.StoredCells());
   }
@@ -134,6 +139,8 @@ void ResidualEvaluator::ComputeFaceFluxes(int d) {
   double* lambda = lambda_[d].data();
   const SchemeOptions scheme = scheme_;
   const IdealGas gas = gas_;
+  const bool fix = !shock_weight_.empty();
+  const double* shock = shock_weight_.data();
 #pragma omp parallel for schedule(dynamic)
   for (int k = 0; k < faces.nk; ++k) {
     for (int j = 0; j < faces.nj; ++j) {
@@ -177,6 +184,18 @@ void ResidualEvaluator::ComputeFaceFluxes(int d) {
         const Eigen::Vector3d& n = faces.normal[e];
         const FaceFrame frame{n.x(), n.y(), n.z(), faces.grid_speed[e]};
         SchemeFlux(gas, scheme, left, right, frame, area, f);
+        if (fix) {
+          // Either cell's weight, smoothly: 1 − (1 − w₀)(1 − w₁).
+          const double weight = 1.0 - (1.0 - shock[c1 - s]) * (1.0 - shock[c1]);
+          if (weight > 0.0) {
+            double h[kVars];
+            RusanovFlux(gas, left, right, frame,
+                        RoeAverage(gas, left, right, frame), h);
+            for (int m = 0; m < kVars; ++m) {
+              f[m] += weight * (h[m] * area - f[m]);
+            }
+          }
+        }
         // Spectral radius from the mean of the two cell states.
         const double rho = 0.5 * (w0[0] + w1[0]), p = 0.5 * (w0[4] + w1[4]);
         const double un =
@@ -193,6 +212,7 @@ void ResidualEvaluator::ComputeFaceFluxes(int d) {
 void ResidualEvaluator::Evaluate(std::vector<double>& u,
                                  std::vector<double>& r) {
   UpdateGhostsAndPrimitive(u);
+  if (!shock_weight_.empty()) ShockSensor::Evaluate(block_, w_, shock_weight_);
   for (int d = 0; d < 3; ++d) ComputeFaceFluxes(d);
 
   // Walls: exactly impermeable. The pressure is the normal momentum flux

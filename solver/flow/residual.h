@@ -109,9 +109,17 @@ class ResidualEvaluator {
   // what a segregated turbulence solver needs after the flow's update.
   void UpdateGhostsAndPrimitive(std::vector<double>& u);
   // UpdateGhostsAndPrimitive, then the viscous fluxes' and the turbulence
-  // model's cell gradients (none for Euler): what a neighbour block's
-  // interface ghosts take from this one (MultiBlockFlow::ExchangeGradients).
+  // model's cell gradients (none for Euler) and the shock sensor's weights
+  // (with carbuncle_fix): what a neighbour block's interface ghosts take
+  // from this one (MultiBlockFlow::ExchangeCellFields).
   void UpdateGradients(std::vector<double>& u);
+  // ShockSensor's weight of every stored cell (empty unless the scheme
+  // blends Rusanov's in at shocks); an interface's ghosts are set from the
+  // donor block's cells, which Evaluate then leaves as they are.
+  const std::vector<double>& shock_weight() const { return shock_weight_; }
+  void SetGhostShockWeight(int64_t ghost, double weight) {
+    shock_weight_[ghost] = weight;
+  }
   // Each patch's wall condition (slip for Euler).
   const std::vector<WallCondition>& wall_conditions() const { return walls_; }
 
@@ -138,6 +146,7 @@ class ResidualEvaluator {
   SchemeOptions scheme_;
   Primitive freestream_;
   std::vector<double> w_;                      // primitive, stored cells
+  std::vector<double> shock_weight_;           // per stored cell
   std::array<std::vector<double>, 3> flux_;    // 5 per face, × area
   std::array<std::vector<double>, 3> lambda_;  // per face
   std::vector<WallFace> wall_faces_;

@@ -36,6 +36,13 @@ void CheckScheme(const v1::NumericsSpec& n, FlowSetup* s,
                    "one of \"minmod\", \"van_albada\", \"none\" (smooth flows "
                    "only)");
   }
+  o.carbuncle_fix = n.carbuncle_fix();
+  if (n.carbuncle_fix() && n.scheme() != "roe") {
+    violations.Add("numerics.carbuncle_fix", "true",
+                   absl::StrCat("Roe's flux only (numerics.scheme \"roe\"; "
+                                "it is \"",
+                                n.scheme(), "\")"));
+  }
   // Read by Roe's flux only; an explicit 0 is no entropy fix.
   o.entropy_fix = n.entropy_fix();
   if (n.has_entropy_fix()) {

@@ -82,7 +82,7 @@ void MultiBlockSolver::Scatter(const std::vector<double>& u,
     }
   }
   flow_.Exchange(parts_);
-  flow_.ExchangeGradients(parts_);
+  flow_.ExchangeCellFields(parts_);
 }
 
 void MultiBlockSolver::Gather(std::vector<double>& u) {

@@ -2,19 +2,19 @@
 // conditions, second-order fluxes, the relaxation and the update) on the
 // 131 072-cell (64 × 32 × 64) half-body grid of the ANSR 9-caliber case at
 // Mach 2.5, after 20 warm-up LU-SGS iterations. Arguments: scheme (0 = nnd,
-// 1 = roe), threads, and the inner solver: 0 = LU-SGS, 1 = line-implicit
-// with the operator rebuilt every iteration, 2 = line-implicit with the
-// default numerics.operator_refresh of 10 (the cost of a typical inner
-// iteration), 3 = Newton–Krylov on the defaults of its fields (one Newton
-// iteration: its FGMRES solve of up to 10 Jacobian-vector products, each a
-// residual evaluation and a preconditioning; krylov_per_iteration says how
-// many it took); and the flow model: 0 = Euler, 1 = laminar Navier–Stokes
-// at Re = 1e5 per diameter (viscous fluxes, no-slip walls, the thin-layer
-// viscous Jacobians in the operator), 2 = RANS with Spalart–Allmaras at the
-// same Re (the eddy viscosity in the fluxes, and each iteration's ν̃ step
-// of the segregated solver). bytes_per_cell is the resident memory of
-// the grid, the residual and the solver together. Read the numbers; tests never
-// assert them.
+// 1 = roe, 2 = roe with numerics.carbuncle_fix), threads, and the
+// inner solver: 0 = LU-SGS, 1 = line-implicit with the operator rebuilt every
+// iteration, 2 = line-implicit with the default numerics.operator_refresh of 10
+// (the cost of a typical inner iteration), 3 = Newton–Krylov on the defaults of
+// its fields (one Newton iteration: its FGMRES solve of up to 10
+// Jacobian-vector products, each a residual evaluation and a preconditioning;
+// krylov_per_iteration says how many it took); and the flow model: 0 = Euler, 1
+// = laminar Navier–Stokes at Re = 1e5 per diameter (viscous fluxes, no-slip
+// walls, the thin-layer viscous Jacobians in the operator), 2 = RANS with
+// Spalart–Allmaras at the same Re (the eddy viscosity in the fluxes, and each
+// iteration's ν̃ step of the segregated solver). bytes_per_cell is the resident
+// memory of the grid, the residual and the solver together. Read the numbers;
+// tests never assert them.
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
@@ -65,8 +65,7 @@ v1::CaseSpec AnsrNineCalibers(int axial, int circumferential, int normal) {
   return spec;
 }
 
-std::unique_ptr<Solver> MakeSolver(const std::string& scheme, int method,
-                                   int model) {
+std::unique_ptr<Solver> MakeSolver(int scheme, int method, int model) {
   v1::CaseSpec spec = AnsrNineCalibers(64, 32, 64);
   if (model > 0) {
     spec.mutable_flow()->set_model(model == 2 ? v1::FlowSpec::RANS_SA
@@ -76,7 +75,8 @@ std::unique_ptr<Solver> MakeSolver(const std::string& scheme, int method,
     // iteration does not depend on Re.
     spec.mutable_flow()->set_reynolds(1e5);
   }
-  spec.mutable_numerics()->set_scheme(scheme);
+  spec.mutable_numerics()->set_scheme(scheme == 0 ? "nnd" : "roe");
+  if (scheme == 2) spec.mutable_numerics()->set_carbuncle_fix(true);
   auto s = std::make_unique<Solver>();
   s->setup = *test::ResolvedFlow(spec);
   const auto& grid = s->setup.grid.grid;
@@ -122,8 +122,8 @@ double ResidentBytes() {
 
 void BM_InnerIteration(benchmark::State& state) {
   const double before = ResidentBytes();
-  auto solver = MakeSolver(state.range(0) == 0 ? "nnd" : "roe",
-                           int(state.range(2)), int(state.range(3)));
+  auto solver =
+      MakeSolver(int(state.range(0)), int(state.range(2)), int(state.range(3)));
   const double after = ResidentBytes();
   omp_set_num_threads(int(state.range(1)));
   const int64_t cells = solver->block->CellCount();
@@ -162,6 +162,7 @@ BENCHMARK(BM_InnerIteration)
     ->Args({0, 2, 2, 0})
     ->Args({1, 1, 2, 0})
     ->Args({1, 2, 2, 0})
+    ->Args({2, 1, 2, 0})
     ->Args({0, 1, 3, 0})
     ->Args({0, 2, 3, 0})
     ->Args({1, 1, 3, 0})

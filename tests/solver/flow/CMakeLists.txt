@@ -16,7 +16,7 @@ gtest_discover_tests(flow_verification_test PROPERTIES LABELS verification)
 
 add_executable(flow_unit_test euler_flux_test.cc flux_jacobian_test.cc implicit_operator_test.cc
   multi_block_residual_test.cc
-  rigid_pose_test.cc
+  rigid_pose_test.cc shock_sensor_test.cc
   wall_boundary_test.cc)
 target_link_libraries(flow_unit_test PRIVATE flow_test_grids GTest::gmock_main
   dynderiv_options)

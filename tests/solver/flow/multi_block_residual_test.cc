@@ -229,13 +229,17 @@ struct ViscousResiduals {
   std::vector<std::vector<double>> nu_r;
 };
 
+// `shocked`: Roe with the carbuncle fix, and beyond an oblique plane that
+// crosses the splits' interfaces and the seam the state's pressure
+// tripled, density doubled and velocity halved (a compression).
 ViscousResiduals EvaluateViscous(const grid::StructuredGrid& g, bool turbulent,
-                                 const RigidPose& pose) {
+                                 const RigidPose& pose, bool shocked = false) {
   const IdealGas gas;
   const Primitive freestream = FreestreamState(2.0, gas.gamma, 0.1, 0.05);
   SchemeOptions roe;
   roe.flux = SchemeOptions::Flux::kRoe;
   roe.limiter = SchemeOptions::Limiter::kVanAlbada;
+  roe.carbuncle_fix = shocked;
   ViscousResiduals out;
   out.flow = std::make_unique<MultiBlockFlow>(g, kPivot, gas, roe, freestream);
   MultiBlockFlow& flow = *out.flow;
@@ -260,7 +264,14 @@ ViscousResiduals EvaluateViscous(const grid::StructuredGrid& g, bool turbulent,
       for (int j = 0; j < fb.cj(); ++j) {
         for (int i = 0; i < fb.ci(); ++i) {
           const Eigen::Vector3d x = fb.CentreReference(i, j, k);
-          const Conservative q = StateAt(gas, x);
+          Conservative q = StateAt(gas, x);
+          if (shocked && x.x() + 0.6 * x.y() + 0.4 * x.z() > 0.85) {
+            Primitive w = gas.ToPrimitive(q.data());
+            w[0] *= 2.0;
+            for (int m = 1; m < 4; ++m) w[m] *= 0.5;
+            w[4] *= 3.0;
+            q = gas.ToConservative(w);
+          }
           const int64_t c = fb.Cell(i, j, k);
           std::copy(q.begin(), q.end(), part + kVars * c);
           if (turbulent) {
@@ -288,10 +299,12 @@ ViscousResiduals EvaluateViscous(const grid::StructuredGrid& g, bool turbulent,
 // mean-flow (and ν̃) residuals against the single block's.
 std::pair<double, double> ViscousMismatch(const grid::StructuredGrid& single,
                                           const grid::StructuredGrid& split,
-                                          bool turbulent,
-                                          const RigidPose& pose) {
-  const ViscousResiduals one = EvaluateViscous(single, turbulent, pose);
-  const ViscousResiduals many = EvaluateViscous(split, turbulent, pose);
+                                          bool turbulent, const RigidPose& pose,
+                                          bool shocked = false) {
+  const ViscousResiduals one =
+      EvaluateViscous(single, turbulent, pose, shocked);
+  const ViscousResiduals many =
+      EvaluateViscous(split, turbulent, pose, shocked);
   const FlowBlock& whole = one.flow->block(0);
   double worst = 0.0, scale = 0.0, nu_worst = 0.0, nu_scale = 0.0;
   for (int b = 0; b < many.flow->size(); ++b) {
@@ -364,6 +377,40 @@ TEST(MultiBlockResidualTest, ViscousSplitGridsGiveTheSingleBlockResiduals) {
                                << t[1] << " " << t[2];
         }
       }
+    }
+  }
+}
+
+// The carbuncle fix keeps interfaces invisible: each block's shock-sensor
+// weights reach its neighbours' interface ghosts (MultiBlockFlow::
+// ExchangeCellFields), so both sides blend an interface's faces alike.
+TEST(MultiBlockResidualTest, CarbuncleFixKeepsSplitGridsTheSingleBlock) {
+  const grid::StructuredGrid single = ViscousBox();
+  // The sensor finds the jump, and only the jump: Rusanov's flux in full
+  // beside it, Roe's in most of the box.
+  const ViscousResiduals shocked =
+      EvaluateViscous(single, false, RigidPose(), true);
+  const FlowBlock& box = shocked.flow->block(0);
+  const std::vector<double>& weight = shocked.flow->residual(0).shock_weight();
+  int full = 0, none = 0;
+  for (int k = 0; k < box.ck(); ++k) {
+    for (int j = 0; j < box.cj(); ++j) {
+      for (int i = 0; i < box.ci(); ++i) {
+        const double w = weight[box.Cell(i, j, k)];
+        full += w == 1.0;
+        none += w == 0.0;
+      }
+    }
+  }
+  EXPECT_GT(full, 0);
+  EXPECT_GT(none, box.CellCount() / 2);
+  for (const auto& t : grid::RightHandedTransforms()) {
+    for (int blocks : {2, 8}) {
+      const grid::StructuredGrid split = Split(blocks, t, single);
+      const auto [flow, nu] =
+          ViscousMismatch(single, split, false, Pitching(), true);
+      EXPECT_LT(flow, 1e-12) << blocks << " blocks, transform " << t[0] << " "
+                             << t[1] << " " << t[2];
     }
   }
 }

@@ -67,6 +67,12 @@ target_link_libraries(blunt_cone_rans_start_test PRIVATE dynderiv_test_support
 gtest_discover_tests(blunt_cone_rans_start_test PROPERTIES LABELS verification
   TIMEOUT 900)
 
+# Roe's carbuncle at a blunt cone's bow shock, and its fix.
+add_executable(bow_shock_symmetry_test bow_shock_symmetry_test.cc)
+target_link_libraries(bow_shock_symmetry_test PRIVATE dynderiv_test_support
+  GTest::gtest_main dynderiv_options)
+gtest_discover_tests(bow_shock_symmetry_test PROPERTIES LABELS verification)
+
 # The coarse version of docs/basic_finner_study.py: the Basic Finner
 # against the free-flight range on the study's coarsest grid.
 add_executable(basic_finner_test basic_finner_test.cc)

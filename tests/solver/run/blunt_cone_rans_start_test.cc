@@ -134,7 +134,9 @@ TEST(BluntConeRansStartTest, PitchedBodyOfTheFreeVibrationConverges) {
 // 300 iterations with NND and with Roe (2026-12-25, docs/viscous_flow.md).
 // Fully turbulent (flow.sa_ft2 false, as the bundled case) it converges;
 // measured 8 orders in 183 iterations, with the axial force the same to
-// 0.01 %.
+// 0.03 %. Roe's flux alone, as here, converges a carbuncled state (CN
+// 1.3e-4 at α 0); with numerics.carbuncle_fix, 8.22 orders in 154, CN
+// −3.5e-9 (docs/viscous_flow.md).
 TEST(BluntConeRansStartTest, FullyTurbulentNoseConvergesAtZeroIncidence) {
   auto spec = spec::ParseCaseJson(kCase, "test case");
   ASSERT_TRUE(spec.ok()) << spec.status();

@@ -289,6 +289,35 @@ TEST(ResolvedCaseTest, Ft2IsATermOfSpalartAllmaras) {
   EXPECT_THAT(laminar.status().message(), HasSubstr("not LAMINAR"));
 }
 
+// Roe's flux takes Rusanov's at shocks where the spec asks for it (the
+// option is part of the case: a different fingerprint); NND has no such
+// option, and naming it there is refused.
+TEST(ResolvedCaseTest, CarbuncleFixIsRoesOnly) {
+  const std::string laminar = R"(, "flow": {"mach": 2, "model": "LAMINAR",
+      "reynolds": 1e6})";
+  auto roe = ResolveCase(
+      Parse(absl::StrCat("{", kViscousSection, laminar, "}")), NoGrid());
+  auto fixed = ResolveCase(
+      Parse(absl::StrCat("{", kViscousSection, laminar,
+                         R"(, "numerics": {"carbuncle_fix": true}})")),
+      NoGrid());
+  ASSERT_TRUE(roe.ok()) << roe.status();
+  ASSERT_TRUE(fixed.ok()) << fixed.status();
+  EXPECT_EQ(roe->flow.scheme.flux, flow::SchemeOptions::Flux::kRoe);
+  EXPECT_FALSE(roe->flow.scheme.carbuncle_fix);
+  EXPECT_TRUE(fixed->flow.scheme.carbuncle_fix);
+  EXPECT_NE(roe->fingerprint, fixed->fingerprint);
+  auto nnd = ResolveCase(Parse(absl::StrCat("{", kViscousSection, laminar,
+                                            R"(, "numerics": {"scheme": "nnd",
+                             "carbuncle_fix": true}})")),
+                         NoGrid());
+  ASSERT_FALSE(nnd.ok());
+  EXPECT_EQ(nnd.status().code(), absl::StatusCode::kInvalidArgument);
+  EXPECT_THAT(nnd.status().message(),
+              HasSubstr("numerics.carbuncle_fix = true"));
+  EXPECT_THAT(nnd.status().message(), HasSubstr("\"nnd\""));
+}
+
 // The finned grid clusters its cells at the body's wall only: beside a fin
 // they are the circumferential spacing (y⁺ 146 on average, 1524 at most on
 // the Basic Finner at Re_d 1e6, measured), so a viscous finned body is
