@@ -26,7 +26,6 @@ void ShockSensor::Evaluate(const FlowBlock& block, const std::vector<double>& w,
         const int64_t c = block.Cell(i, j, k);
         const double* w0 = wp + kVars * c;
         double nu2 = 0.0, outflow = 0.0;
-        const int ijk[3] = {i, j, k};
         for (int d = 0; d < 3; ++d) {
           const double* lo = w0 - kVars * stride[d];
           const double* hi = w0 + kVars * stride[d];
@@ -37,7 +36,7 @@ void ShockSensor::Evaluate(const FlowBlock& block, const std::vector<double>& w,
           const FaceSet& faces = block.Faces(d);
           int up[3] = {i, j, k};
           ++up[d];
-          const int64_t f0 = faces.Index(ijk[0], ijk[1], ijk[2]);
+          const int64_t f0 = faces.Index(i, j, k);
           const int64_t f1 = faces.Index(up[0], up[1], up[2]);
           const Eigen::Vector3d u0(w0[1], w0[2], w0[3]);
           const Eigen::Vector3d ul(lo[1], lo[2], lo[3]),

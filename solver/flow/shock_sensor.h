@@ -27,8 +27,8 @@ namespace dynderiv::flow {
 // the next (the carbuncle and odd–even decoupling of Quirk, Int. J.
 // Numer. Meth. Fluids 18, 1994). Measured on the 10° blunt cone at Mach 4
 // (docs/viscous_flow.md): held at α 0, the pressure behind the bow shock
-// beside the axis differed by a factor of three between neighbouring
-// meridians after 300 line iterations, and CN grew from 1e-9 to 2e-3;
+// beside the axis reached 3.6 times its mean around the axis in one
+// meridian after 300 line iterations, and CN grew from 1e-9 to 2e-3;
 // with NND's Steger–Warming splitting it stayed symmetric. Quirk's cure is
 // the one taken, with Rusanov's flux for his HLLE (euler_flux.h says
 // why): a flux without that mode in the cells a shock crosses, Roe's

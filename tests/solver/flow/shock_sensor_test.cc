@@ -68,8 +68,8 @@ TEST(ShockSensorTest, NoWeightWhereThePressureIsLinearOrSmooth) {
 }
 
 // A normal shock's jump in x: the pressure doubles between i = 4 and 5 and
-// the velocity halves (a compression of 0.5 sound speeds across each of
-// the two cells, above kCompression).
+// the velocity halves (a compression of about 0.5 across each of the two
+// cells, above kCompression).
 double Doubling(int i, int, int) { return i < 5 ? 1.0 : 2.0; }
 
 TEST(ShockSensorTest, FullWeightBesideACompressiveJump) {

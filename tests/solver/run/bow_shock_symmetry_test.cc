@@ -4,12 +4,11 @@
 // alone let the shock's position decouple from one meridian to the next
 // beside the axis, where the cells are thinnest across the shock: the
 // carbuncle (Quirk, Int. J. Numer. Meth. Fluids 18, 1994). With Rusanov's
-// flux in the shock's cells (numerics.carbuncle_fix, the default) the
-// pressure
-// behind it is as axisymmetric as NND's, whose Steger–Warming splitting
-// has no such mode; both differ from exact symmetry by the pattern that
-// 8 cells around leave on this grid (which grows without bound with Roe
-// alone: 0.53 at 250 iterations, 2.4 at 400).
+// flux in the shock's cells (numerics.carbuncle_fix) the pressure behind
+// it is as axisymmetric as NND's, whose Steger–Warming splitting has no
+// such mode; both differ from exact symmetry by the pattern that 8 cells
+// around leave on this grid (with Roe alone the departure grows: 0.53 at
+// 250 iterations, 2.4 at 400).
 #include <gtest/gtest.h>
 
 #include <algorithm>
