@@ -4,6 +4,7 @@
 
 #include "solver/flow/boundary_conditions.h"
 #include "solver/flow/face_flux.h"
+#include "solver/flow/shock_sensor.h"
 
 namespace dynderiv::flow {
 namespace {
@@ -12,6 +13,21 @@ using Vector5 = Eigen::Matrix<double, 5, 1>;
 
 Primitive PrimitiveAt(const double* w) {
   return {w[0], w[1], w[2], w[3], w[4]};
+}
+
+// Where the residual blends Rusanov's flux into Roe's (carbuncle_fix) with
+// `weight`, the dissipation the operator carries blends the same way:
+// (1 − w)|Â| + w·S·I, S = |Θ̃| + ã at Roe's average `a` (Rusanov's
+// dissipation with its wave speed frozen). Left at Roe's |Â|, the shock's
+// cells were under-damped in the operator, and the blunt cone's free
+// vibration stopped 12 of 170 steps at the inner cap against 7 with Roe
+// alone (docs/viscous_flow.md).
+void BlendRusanovDissipation(double weight, const WaveState& a,
+                             const FaceFrame& frame, FluxJacobian& abs) {
+  if (weight <= 0.0) return;
+  const double speed = std::abs(a.un - frame.grid_speed) + a.c;
+  abs *= 1.0 - weight;
+  abs.diagonal().array() += weight * speed;
 }
 
 }  // namespace
@@ -45,6 +61,7 @@ void ImplicitOperator::LinearizeInteriorFaces(int d) {
   const SchemeOptions& scheme = residual_.scheme();
   const bool roe = scheme.flux == SchemeOptions::Flux::kRoe;
   const ViscousFluxes* viscous = residual_.viscous();
+  const std::vector<double>& shock = residual_.shock_weight();
   std::vector<StoredJacobian>& left = left_[d];
   std::vector<StoredJacobian>& right = right_[d];
 #pragma omp parallel for schedule(dynamic)
@@ -67,8 +84,15 @@ void ImplicitOperator::LinearizeInteriorFaces(int d) {
           const WaveState a = RoeAverage(gas, wl, wr, frame);
           const Primitive average{a.rho, a.u, a.v, a.w,
                                   a.rho * a.c2 / gas.gamma};
-          const FluxJacobian abs = AbsoluteFluxJacobian(
+          FluxJacobian abs = AbsoluteFluxJacobian(
               gas, average, frame, scheme.entropy_fix, scheme.fix_linear_waves);
+          if (!shock.empty()) {
+            BlendRusanovDissipation(
+                ShockSensor::FaceWeight(
+                    shock.data() + ShockSensor::kFields * (c1 - s),
+                    shock.data() + ShockSensor::kFields * c1, n),
+                a, frame, abs);
+          }
           left[e] = ((0.5 * area) * (EulerFluxJacobian(gas, wl, frame) + abs))
                         .cast<float>();
           right[e] = ((0.5 * area) * (EulerFluxJacobian(gas, wr, frame) - abs))
@@ -100,6 +124,7 @@ void ImplicitOperator::LinearizeBoundaryFaces(const std::vector<double>& u) {
   const auto& rows = residual_.boundary_rows();
   const auto& walls = residual_.wall_conditions();
   const ViscousFluxes* viscous = residual_.viscous();
+  const std::vector<double>& shock = residual_.shock_weight();
   const double* q = u.data();
   for (size_t p = 0; p < kinds.size(); ++p) {
     const grid::BoundaryKind kind = kinds[p];
@@ -129,6 +154,13 @@ void ImplicitOperator::LinearizeBoundaryFaces(const std::vector<double>& u) {
       const Eigen::Vector3d& n = faces.normal[row.face];
       const FaceFrame frame{n.x(), n.y(), n.z(), faces.grid_speed[row.face]};
       const double* i1 = q + kVars * row.inside[1];
+      // The residual's blend on this face, its weight frozen.
+      const double weight =
+          shock.empty()
+              ? 0.0
+              : ShockSensor::FaceWeight(
+                    shock.data() + ShockSensor::kFields * row.inside[0],
+                    shock.data() + ShockSensor::kFields * row.ghost[0], n);
       // The whole first-order flux of the face as a function of the cell
       // inside.
       auto flux = [&](const double* i0, double* f) {
@@ -141,6 +173,13 @@ void ImplicitOperator::LinearizeBoundaryFaces(const std::vector<double>& u) {
           SchemeFlux(gas, scheme, inside, ghost, frame, area, f);
         } else {
           SchemeFlux(gas, scheme, ghost, inside, frame, area, f);
+        }
+        if (weight > 0.0) {
+          const Primitive& l = row.outward > 0.0 ? inside : ghost;
+          const Primitive& r = row.outward > 0.0 ? ghost : inside;
+          double h[kVars];
+          RusanovFlux(gas, l, r, frame, RoeAverage(gas, l, r, frame), h);
+          for (int m = 0; m < kVars; ++m) f[m] += weight * (h[m] * area - f[m]);
         }
         if (kind == grid::BoundaryKind::kWall) {
           ImpermeableWallFlux(n, frame.grid_speed, area, f);

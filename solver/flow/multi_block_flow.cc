@@ -124,7 +124,7 @@ void MultiBlockFlow::ExchangeCellFields(
                   to.turbulence()->MutableCellGradient(c.ghost));
     }
     if (!to.shock_weight().empty()) {
-      to.SetGhostShockWeight(c.ghost, from.shock_weight()[c.cell]);
+      to.SetGhostShockFields(c.ghost, from.ShockFields(c.cell));
     }
   }
 }

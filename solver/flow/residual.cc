@@ -43,7 +43,8 @@ ResidualEvaluator::ResidualEvaluator(const FlowBlock& block,
   }
   walls_.assign(kinds_.size(), WallCondition());
   if (scheme.carbuncle_fix && scheme.flux == SchemeOptions::Flux::kRoe) {
-    shock_weight_.assign(size_t(block.StoredCells()), 0.0);
+    shock_weight_.assign(size_t(ShockSensor::kFields * block.StoredCells()),
+                         0.0);
   }
 }
 
@@ -185,8 +186,9 @@ void ResidualEvaluator::ComputeFaceFluxes(int d) {
         const FaceFrame frame{n.x(), n.y(), n.z(), faces.grid_speed[e]};
         SchemeFlux(gas, scheme, left, right, frame, area, f);
         if (fix) {
-          // Either cell's weight, smoothly: 1 − (1 − w₀)(1 − w₁).
-          const double weight = 1.0 - (1.0 - shock[c1 - s]) * (1.0 - shock[c1]);
+          const double weight =
+              ShockSensor::FaceWeight(shock + ShockSensor::kFields * (c1 - s),
+                                      shock + ShockSensor::kFields * c1, n);
           if (weight > 0.0) {
             double h[kVars];
             RusanovFlux(gas, left, right, frame,

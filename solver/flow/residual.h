@@ -1,6 +1,7 @@
 #ifndef DYNDERIV_SOLVER_FLOW_RESIDUAL_H_
 #define DYNDERIV_SOLVER_FLOW_RESIDUAL_H_
 
+#include <algorithm>
 #include <array>
 #include <functional>
 #include <memory>
@@ -12,6 +13,7 @@
 #include "solver/flow/flux_scheme.h"
 #include "solver/flow/ideal_gas.h"
 #include "solver/flow/looping_flight.h"
+#include "solver/flow/shock_sensor.h"
 #include "solver/flow/spalart_allmaras.h"
 #include "solver/flow/viscous_flux.h"
 #include "solver/flow/viscous_model.h"
@@ -113,12 +115,17 @@ class ResidualEvaluator {
   // (with carbuncle_fix): what a neighbour block's interface ghosts take
   // from this one (MultiBlockFlow::ExchangeCellFields).
   void UpdateGradients(std::vector<double>& u);
-  // ShockSensor's weight of every stored cell (empty unless the scheme
-  // blends Rusanov's in at shocks); an interface's ghosts are set from the
-  // donor block's cells, which Evaluate then leaves as they are.
+  // ShockSensor's fields of every stored cell, ShockSensor::kFields each
+  // (empty unless the scheme blends Rusanov's in at shocks); an
+  // interface's ghosts are set from the donor block's cells, which
+  // Evaluate then leaves as they are.
   const std::vector<double>& shock_weight() const { return shock_weight_; }
-  void SetGhostShockWeight(int64_t ghost, double weight) {
-    shock_weight_[ghost] = weight;
+  const double* ShockFields(int64_t cell) const {
+    return shock_weight_.data() + ShockSensor::kFields * cell;
+  }
+  void SetGhostShockFields(int64_t ghost, const double* fields) {
+    std::copy_n(fields, ShockSensor::kFields,
+                shock_weight_.data() + ShockSensor::kFields * ghost);
   }
   // Each patch's wall condition (slip for Euler).
   const std::vector<WallCondition>& wall_conditions() const { return walls_; }

@@ -26,6 +26,7 @@ void ShockSensor::Evaluate(const FlowBlock& block, const std::vector<double>& w,
         const int64_t c = block.Cell(i, j, k);
         const double* w0 = wp + kVars * c;
         double nu2 = 0.0, outflow = 0.0;
+        Eigen::Vector3d thrust = Eigen::Vector3d::Zero();  // ∮ p n dA
         for (int d = 0; d < 3; ++d) {
           const double* lo = w0 - kVars * stride[d];
           const double* hi = w0 + kVars * stride[d];
@@ -43,19 +44,29 @@ void ShockSensor::Evaluate(const FlowBlock& block, const std::vector<double>& w,
               uh(hi[1], hi[2], hi[3]);
           outflow += 0.5 * ((u0 + uh).dot(faces.normal[f1]) * faces.area[f1] -
                             (u0 + ul).dot(faces.normal[f0]) * faces.area[f0]);
+          thrust += 0.5 * ((w0[4] + hi[4]) * faces.area[f1] * faces.normal[f1] -
+                           (w0[4] + lo[4]) * faces.area[f0] * faces.normal[f0]);
         }
         const double volume = block.Volume(i, j, k);
         // −(∇·u)·h/√(p/ρ): the compression across the cell, in units of
         // the sound speed over √γ.
+        const double h = std::cbrt(volume);
         const double compression =
-            -outflow / std::cbrt(volume * volume) / std::sqrt(w0[4] / w0[0]);
-        weight[c] = Smoothstep((std::sqrt(nu2) - kOnset) / (kFull - kOnset)) *
-                    Smoothstep(compression / kCompression);
+            -outflow / (h * h) / std::sqrt(w0[4] / w0[0]);
+        double* out = weight.data() + kFields * c;
+        out[0] = Smoothstep((std::sqrt(nu2) - kOnset) / (kFull - kOnset)) *
+                 Smoothstep(compression / kCompression);
+        // ∇p·h/p: the pressure's relative change across the cell.
+        const Eigen::Vector3d g = thrust / (volume * w0[4]) * h;
+        out[1] = g.x();
+        out[2] = g.y();
+        out[3] = g.z();
       }
     }
   }
   for (const auto& [ghost, partner] : block.periodic_partners()) {
-    weight[ghost] = weight[partner];
+    std::copy_n(weight.data() + kFields * partner, kFields,
+                weight.data() + kFields * ghost);
   }
 }
 

@@ -18,6 +18,18 @@ namespace dynderiv::flow {
 //     under-resolved expansion, which ν alone takes for a shock (the blunt
 //     cone's sphere–cone junction on 32 stations: ν above kFull from the
 //     wall out to the shock layer), expands.
+// A face takes the weight only as far as it lies along the shock: with
+// g = ∇p·h/p of each of its cells, t = 1 − (n̂·g)²/(|g|² + kGradientFloor²)
+// (FaceWeight). The faces across the shock keep Roe's flux, and with it
+// Roe's shock structure, and the faces along it, where the carbuncle's
+// odd–even mode grows (Quirk's analysis; the H-correction of Sanders,
+// Morano & Druguet, J. Comput. Phys. 145, 1998, damps those faces only
+// too), take Rusanov's. With the weight on every face, Rusanov's
+// dissipation across the bow shock changed the entropy layer the body sees
+// as the shock slid through the sensor's ramps: the blunt cone's RANS
+// Cm/α came out −0.44 at α 0.25°, −0.51 at 1° and −0.57 at 4° (NND, which
+// has no such switch: −0.60, −0.58, −0.58), and its free vibration's
+// Cm_α −0.50 to −0.54 by the three identifications (docs/viscous_flow.md).
 // Smooth in the state (C¹), so that Newton's difference quotients see a
 // differentiable residual.
 //
@@ -35,22 +47,44 @@ namespace dynderiv::flow {
 // everywhere else, so a boundary layer keeps Roe's
 // resolution (no wall-normal pressure gradient, and no compression).
 //
-// Each interior cell of `weight` (FlowBlock::Cell indexing, one double per
-// stored cell) is written from the primitive variables `w` (ghosts
-// filled) and the block's current faces; a periodic seam's ghosts take
-// their partners' weights, an interface's come from the donor block
-// (MultiBlockFlow), and every other ghost keeps what `weight` held (0
-// where it was sized with 0).
+// Each interior cell of `weight` (FlowBlock::Cell indexing, kFields
+// doubles per stored cell: the weight, then g) is written from the
+// primitive variables `w` (ghosts filled) and the block's current faces; a
+// periodic seam's ghosts take their partners' fields, an interface's come
+// from the donor block (MultiBlockFlow: g is a physical vector, so no
+// index transform applies), and every other ghost keeps what `weight` held
+// (0 where it was sized with 0: no blend on a boundary's faces beyond the
+// inside cell's).
 class ShockSensor {
  public:
+  static constexpr int kFields = 4;
   static constexpr double kOnset = 0.05;
   static constexpr double kFull = 0.15;
   static constexpr double kCompression = 0.1;
+  // Below it a cell's pressure gradient has no direction to speak of, and
+  // all its faces take its weight: a captured shock has |g| of order 1
+  // and more (the jump over one or two cells), a resolved flow O(h).
+  static constexpr double kGradientFloor = 0.05;
 
   // REQUIRES: w holds kVars doubles per stored cell of `block`;
-  // weight.size() == block.StoredCells().
+  // weight.size() == kFields * block.StoredCells().
   static void Evaluate(const FlowBlock& block, const std::vector<double>& w,
                        std::vector<double>& weight);
+
+  // The blend of the face between the cells whose fields are `a` and `b`
+  // (kFields each), its unit normal `n`: either cell's weight, smoothly,
+  // 1 − (1 − t_a·w_a)(1 − t_b·w_b).
+  static double FaceWeight(const double* a, const double* b,
+                           const Eigen::Vector3d& n) {
+    return 1.0 - (1.0 - Along(a, n) * a[0]) * (1.0 - Along(b, n) * b[0]);
+  }
+
+ private:
+  static double Along(const double* cell, const Eigen::Vector3d& n) {
+    const double across = n.x() * cell[1] + n.y() * cell[2] + n.z() * cell[3];
+    const double g2 = cell[1] * cell[1] + cell[2] * cell[2] + cell[3] * cell[3];
+    return 1.0 - across * across / (g2 + kGradientFloor * kGradientFloor);
+  }
 };
 
 }  // namespace dynderiv::flow

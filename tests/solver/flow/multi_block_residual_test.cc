@@ -396,7 +396,7 @@ TEST(MultiBlockResidualTest, CarbuncleFixKeepsSplitGridsTheSingleBlock) {
   for (int k = 0; k < box.ck(); ++k) {
     for (int j = 0; j < box.cj(); ++j) {
       for (int i = 0; i < box.ci(); ++i) {
-        const double w = weight[box.Cell(i, j, k)];
+        const double w = weight[ShockSensor::kFields * box.Cell(i, j, k)];
         full += w == 1.0;
         none += w == 0.0;
       }

@@ -1,11 +1,13 @@
 // The shock sensor's weights against Jameson's sensor worked by hand: none
 // where the pressure is linear or smooth, Rusanov's flux in full beside a
-// jump that compresses the flow and none beside one that expands it, and a
-// periodic seam's ghosts as their partners.
+// jump that compresses the flow and none beside one that expands it, only
+// on the faces that lie along a shock, and a periodic seam's ghosts as
+// their partners.
 #include "solver/flow/shock_sensor.h"
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <functional>
 
@@ -18,10 +20,11 @@ namespace {
 
 constexpr int kCi = 10, kCj = 8, kCk = 6;
 
-// Weights of the patched box (periodic in j) for the pressure p(i, j, k)
-// of every stored cell, ghosts included, ρ = 1 and the velocity
-// velocity(i, j, k) (uniform unless given).
-std::vector<double> Weights(
+// The sensor's fields (ShockSensor::kFields a cell) of the patched box
+// (periodic in j) for the pressure p(i, j, k) of every stored cell, ghosts
+// included, ρ = 1 and the velocity velocity(i, j, k) (uniform unless
+// given).
+std::vector<double> Fields(
     const std::function<double(int, int, int)>& p,
     const std::function<Eigen::Vector3d(int, int, int)>& velocity =
         [](int, int, int) { return Eigen::Vector3d(1.0, 0.0, 0.0); }) {
@@ -41,8 +44,22 @@ std::vector<double> Weights(
       }
     }
   }
-  std::vector<double> weight(size_t(block.StoredCells()), -1.0);
-  ShockSensor::Evaluate(block, w, weight);
+  std::vector<double> fields(size_t(ShockSensor::kFields * block.StoredCells()),
+                             -1.0);
+  ShockSensor::Evaluate(block, w, fields);
+  return fields;
+}
+
+// The weights alone, one a stored cell.
+std::vector<double> Weights(
+    const std::function<double(int, int, int)>& p,
+    const std::function<Eigen::Vector3d(int, int, int)>& velocity =
+        [](int, int, int) { return Eigen::Vector3d(1.0, 0.0, 0.0); }) {
+  const std::vector<double> fields = Fields(p, velocity);
+  std::vector<double> weight;
+  for (size_t c = 0; c < fields.size(); c += ShockSensor::kFields) {
+    weight.push_back(fields[c]);
+  }
   return weight;
 }
 
@@ -88,6 +105,35 @@ TEST(ShockSensorTest, FullWeightBesideACompressiveJump) {
       EXPECT_EQ(weight[Cell(6, j, k)], 0.0);
     }
   }
+}
+
+TEST(ShockSensorTest, OnlyTheFacesAlongAShockTakeItsWeight) {
+  // The compressive jump in x of the test above: the faces across it (i
+  // faces, their normals near x) keep nearly all of Roe's flux, those along
+  // it (j and k faces) take the cell's weight in full, and a face at 45°
+  // lies between. Away from a shock no face takes any.
+  const auto fields = Fields(Doubling, [](int i, int, int) {
+    return Eigen::Vector3d(i < 5 ? 2.0 : 1.0, 0.0, 0.0);
+  });
+  const double* shocked = fields.data() + ShockSensor::kFields * Cell(4, 3, 2);
+  const double* behind = fields.data() + ShockSensor::kFields * Cell(5, 3, 2);
+  const double* ahead = fields.data() + ShockSensor::kFields * Cell(3, 3, 2);
+  ASSERT_EQ(shocked[0], 1.0);
+  // ∇p·h/p across the jump: about (1.5 − 1)/1 in the shocked cell, mostly
+  // along x on the distorted box.
+  const Eigen::Vector3d g(shocked[1], shocked[2], shocked[3]);
+  EXPECT_GT(std::abs(g.x()), 0.3);
+  EXPECT_LT(std::hypot(g.y(), g.z()), 0.2 * std::abs(g.x()));
+  const Eigen::Vector3d across = g.normalized();
+  const Eigen::Vector3d along = across.unitOrthogonal();
+  EXPECT_LT(ShockSensor::FaceWeight(shocked, behind, across), 0.05);
+  EXPECT_NEAR(ShockSensor::FaceWeight(shocked, ahead, along), 1.0, 1e-12);
+  const double oblique =
+      ShockSensor::FaceWeight(shocked, ahead, (across + along).normalized());
+  EXPECT_GT(oblique, 0.45);
+  EXPECT_LT(oblique, 0.55);
+  const double* far = fields.data() + ShockSensor::kFields * Cell(8, 3, 2);
+  EXPECT_EQ(ShockSensor::FaceWeight(ahead, far, along), 0.0);
 }
 
 TEST(ShockSensorTest, NoWeightBesideAJumpThatExpands) {
