@@ -161,6 +161,22 @@ absl::Status PinUnsmoothedViscousSections(Database& db) {
   });
 }
 
+// Cases stored before the carbuncle fix became Roe's default ran Roe's
+// flux everywhere: those whose scheme is Roe's, named or the viscous
+// default, and that left the fix out. NND cases and stated fixes stay.
+absl::Status PinRoeWithoutCarbuncleFix(Database& db) {
+  return PinOnStoredSpecs(db, [](v1::CaseSpec& spec) {
+    v1::NumericsSpec* n = spec.mutable_numerics();
+    const v1::FlowSpec::Model model = spec.flow().model();
+    const bool viscous =
+        model == v1::FlowSpec::LAMINAR || model == v1::FlowSpec::RANS_SA;
+    const bool roe = n->scheme() == "roe" || (n->scheme().empty() && viscous);
+    if (!roe || n->has_carbuncle_fix()) return false;
+    n->set_carbuncle_fix(false);
+    return true;
+  });
+}
+
 // The flow model of every stored case, from its spec (the column's
 // default, EULER, is right for the Euler cases alone).
 absl::Status IndexFlowModels(Database& db) {
@@ -373,6 +389,9 @@ ALTER TABLE cases ADD COLUMN time_method INTEGER NOT NULL DEFAULT 1;
 ALTER TABLE cases ADD COLUMN sa_compressibility INTEGER NOT NULL DEFAULT 0;
 )sql",
      &IndexSaCompressibility},
+    // 16: numerics.carbuncle_fix true by default with Roe's flux (issue
+    // 14): stored Roe cases that left it out ran without it.
+    {nullptr, &PinRoeWithoutCarbuncleFix},
 };
 
 constexpr int kMigrationCount = sizeof(kMigrations) / sizeof(kMigrations[0]);

@@ -7,7 +7,7 @@
 namespace dynderiv::server {
 
 // The store's schema version this build writes.
-inline constexpr int kSchemaVersion = 15;
+inline constexpr int kSchemaVersion = 16;
 
 // Brings the database to `target` (kSchemaVersion; tests stop earlier) by
 // applying each migration after PRAGMA user_version in its own

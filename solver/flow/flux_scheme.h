@@ -29,8 +29,10 @@ struct SchemeOptions {
   // (round 1's scheme); viscous models: no, the acoustic waves only, so the
   // fix does not add to the boundary layer's viscosity where Θ → 0.
   bool fix_linear_waves = true;
-  // Roe only: Rusanov's flux blended in where ShockSensor finds a shock
-  // (Quirk's hybrid, 1994), against the carbuncle of strong bow shocks.
+  // Roe only: Rusanov's flux blended in on the faces along a shock that
+  // ShockSensor finds (Quirk's hybrid, 1994), against the carbuncle of
+  // strong bow shocks. (The case default, true with Roe, is in
+  // spec/case_defaults.cc.)
   bool carbuncle_fix = false;
   // False: first-order (piecewise-constant) reconstruction.
   bool second_order = true;

@@ -104,6 +104,20 @@ Message* ParentOf(Message* root, absl::string_view path,
   return *leaf == nullptr ? nullptr : m;
 }
 
+// Whether the field at `path` of a case spec is a bool (its row's number
+// then reads as true or false).
+bool IsBool(absl::string_view path) {
+  const google::protobuf::Descriptor* m = v1::CaseSpec::descriptor();
+  const FieldDescriptor* f = nullptr;
+  for (absl::string_view part : absl::StrSplit(path, '.')) {
+    if (m == nullptr) return false;
+    f = m->FindFieldByName(std::string(part));
+    if (f == nullptr) return false;
+    m = f->message_type();
+  }
+  return f != nullptr && f->cpp_type() == FieldDescriptor::CPPTYPE_BOOL;
+}
+
 bool IsLeftOut(const Message& m, const FieldDescriptor* f) {
   const auto* r = m.GetReflection();
   if (f->has_presence()) return !r->HasField(m, f);
@@ -135,6 +149,9 @@ void Set(Message* m, const FieldDescriptor* f, const FieldDefault& d) {
       break;
     case FieldDescriptor::CPPTYPE_ENUM:
       r->SetEnumValue(m, f, static_cast<int>(d.number));
+      break;
+    case FieldDescriptor::CPPTYPE_BOOL:
+      r->SetBool(m, f, d.number != 0.0);
       break;
     default:
       break;
@@ -198,6 +215,11 @@ const std::vector<FieldDefault>& CaseDefaults() {
       {"numerics.limiter", S::kNnd, 0, "minmod", ""},
       {"numerics.limiter", S::kRoe, 0, "van_albada", ""},
       {"numerics.entropy_fix", S::kRoe, 0.1, "", ""},
+      // Roe's flux alone let the blunt cone's bow shock decouple from one
+      // meridian to the next (the carbuncle): its RANS free vibration
+      // converged 163 of 170 steps, 406 s; with the fix 170 of 170, 129 s,
+      // and the derivatives within 0.6 % (docs/viscous_flow.md).
+      {"numerics.carbuncle_fix", S::kRoe, 1, "", ""},
       // Line-implicit iterations while they converge well, Newton–Krylov
       // once they stall or would miss the cap: on the ANSR demo all 96 steps
       // converge in 114 s against 95 of 96 in 138 s for line_implicit alone
@@ -312,8 +334,14 @@ void ApplyDefaults(v1::CaseSpec* spec) {
 }
 
 std::string DefaultValueText(const FieldDefault& row) {
-  std::string t = row.text.empty() ? absl::StrFormat("%g", row.number)
-                                   : absl::StrCat("\"", row.text, "\"");
+  std::string t;
+  if (!row.text.empty()) {
+    t = absl::StrCat("\"", row.text, "\"");
+  } else if (IsBool(row.path)) {
+    t = row.number != 0.0 ? "true" : "false";
+  } else {
+    t = absl::StrFormat("%g", row.number);
+  }
   if (!row.rule.empty()) t = absl::StrCat(t, " ", row.rule);
   return t;
 }

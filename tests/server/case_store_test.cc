@@ -431,7 +431,8 @@ TEST(SchemaMigrationTest, VersionThirteenPinsUnsmoothedViscousSections) {
   for (const v1::CaseSpec& s : {*section, stated, euler}) {
     InsertStoredCase(**db, s.SerializeAsString());
   }
-  ASSERT_TRUE(MigrateSchema(**db).ok());
+  // Not beyond 13: migration 16 pins the carbuncle fix on viscous cases.
+  ASSERT_TRUE(MigrateSchema(**db, 13).ok());
   auto select = (*db)->Prepare("SELECT spec, spec_hash FROM cases ORDER BY id");
   ASSERT_TRUE(select.ok());
   std::vector<v1::CaseSpec> specs;
@@ -452,6 +453,53 @@ TEST(SchemaMigrationTest, VersionThirteenPinsUnsmoothedViscousSections) {
   EXPECT_EQ(hashes[1], HashOf(stated));
   EXPECT_FALSE(specs[2].grid().has_smoothing_iterations());
   EXPECT_EQ(hashes[2], HashOf(euler));
+}
+
+// Migration 16: Roe cases that left the carbuncle fix out ran without it,
+// which their specs now say, so a new submission (with the fix by default)
+// is a new case; NND cases and a stated fix stay.
+TEST(SchemaMigrationTest, VersionSixteenPinsRoeWithoutTheCarbuncleFix) {
+  const auto path = test::FreshDatabasePath("dynderiv_pin_carbuncle_");
+  auto db = Database::Open(path.string());
+  ASSERT_TRUE(db.ok()) << db.status();
+  ASSERT_TRUE(MigrateSchema(**db, 15).ok());
+  v1::CaseSpec viscous = test::DemoSpec();  // the scheme left out
+  viscous.mutable_flow()->set_model(v1::FlowSpec::RANS_SA);
+  viscous.mutable_flow()->set_reynolds(1e6);
+  viscous.mutable_grid()->set_wall_spacing(1e-5);  // y⁺ below 1
+  v1::CaseSpec named = test::DemoSpec();           // Euler, Roe named
+  named.mutable_numerics()->set_scheme("roe");
+  v1::CaseSpec stated = named;
+  stated.mutable_numerics()->set_carbuncle_fix(true);
+  const v1::CaseSpec euler = test::DemoSpec();  // NND, the Euler default
+  for (const v1::CaseSpec& s : {viscous, named, stated, euler}) {
+    InsertStoredCase(**db, s.SerializeAsString());
+  }
+  ASSERT_TRUE(MigrateSchema(**db).ok());
+  auto select = (*db)->Prepare("SELECT spec, spec_hash FROM cases ORDER BY id");
+  ASSERT_TRUE(select.ok());
+  std::vector<v1::CaseSpec> specs;
+  std::vector<std::string> hashes;
+  for (;;) {
+    auto row = (*select)->Step();
+    ASSERT_TRUE(row.ok());
+    if (!*row) break;
+    specs.emplace_back();
+    ASSERT_TRUE(specs.back().ParseFromString((*select)->Blob(0)));
+    hashes.push_back((*select)->Text(1));
+  }
+  ASSERT_EQ(specs.size(), 4u);
+  for (int i : {0, 1}) {
+    EXPECT_TRUE(specs[i].numerics().has_carbuncle_fix()) << i;
+    EXPECT_FALSE(specs[i].numerics().carbuncle_fix()) << i;
+  }
+  EXPECT_NE(hashes[0], HashOf(viscous));  // resubmitted: with the fix, new
+  EXPECT_NE(hashes[1], HashOf(named));
+  EXPECT_TRUE(specs[2].numerics().carbuncle_fix());
+  EXPECT_EQ(hashes[2], HashOf(stated));
+  EXPECT_EQ(hashes[2], HashOf(named));  // the fix stated is the default
+  EXPECT_FALSE(specs[3].numerics().has_carbuncle_fix());
+  EXPECT_EQ(hashes[3], HashOf(euler));
 }
 
 // Migration 8: RANS cases that left Newton–Krylov's settings out ran the

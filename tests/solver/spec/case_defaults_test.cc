@@ -111,6 +111,7 @@ TEST(CaseDefaultsTest, EveryRowNamesARealFieldAndReadsInItsText) {
   EXPECT_EQ(DefaultText("numerics.scheme"),
             "\"roe\" or \"nnd\"");  // viscous or not
   EXPECT_EQ(DefaultText("flow.mach"), "");
+  EXPECT_EQ(DefaultText("numerics.carbuncle_fix"), "true");  // a bool
   // A misspelt path would never apply: the empty spec gets every
   // always-scoped row.
   v1::CaseSpec empty;

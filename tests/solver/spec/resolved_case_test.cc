@@ -289,24 +289,30 @@ TEST(ResolvedCaseTest, Ft2IsATermOfSpalartAllmaras) {
   EXPECT_THAT(laminar.status().message(), HasSubstr("not LAMINAR"));
 }
 
-// Roe's flux takes Rusanov's at shocks where the spec asks for it (the
+// Roe's flux takes Rusanov's at shocks unless the spec says false (the
 // option is part of the case: a different fingerprint); NND has no such
-// option, and naming it there is refused.
+// option, and asking for it there is refused.
 TEST(ResolvedCaseTest, CarbuncleFixIsRoesOnly) {
   const std::string laminar = R"(, "flow": {"mach": 2, "model": "LAMINAR",
       "reynolds": 1e6})";
-  auto roe = ResolveCase(
-      Parse(absl::StrCat("{", kViscousSection, laminar, "}")), NoGrid());
   auto fixed = ResolveCase(
+      Parse(absl::StrCat("{", kViscousSection, laminar, "}")), NoGrid());
+  auto plain = ResolveCase(
       Parse(absl::StrCat("{", kViscousSection, laminar,
-                         R"(, "numerics": {"carbuncle_fix": true}})")),
+                         R"(, "numerics": {"carbuncle_fix": false}})")),
       NoGrid());
-  ASSERT_TRUE(roe.ok()) << roe.status();
   ASSERT_TRUE(fixed.ok()) << fixed.status();
-  EXPECT_EQ(roe->flow.scheme.flux, flow::SchemeOptions::Flux::kRoe);
-  EXPECT_FALSE(roe->flow.scheme.carbuncle_fix);
-  EXPECT_TRUE(fixed->flow.scheme.carbuncle_fix);
-  EXPECT_NE(roe->fingerprint, fixed->fingerprint);
+  ASSERT_TRUE(plain.ok()) << plain.status();
+  EXPECT_EQ(fixed->flow.scheme.flux, flow::SchemeOptions::Flux::kRoe);
+  EXPECT_TRUE(fixed->flow.scheme.carbuncle_fix);  // the default
+  EXPECT_FALSE(plain->flow.scheme.carbuncle_fix);
+  EXPECT_NE(plain->fingerprint, fixed->fingerprint);
+  // The Euler default, NND, gets no fix and may say false.
+  auto euler = ResolveCase(Parse(absl::StrCat("{", kViscousSection, R"(,
+      "flow": {"mach": 2}, "numerics": {"carbuncle_fix": false}})")),
+                           NoGrid());
+  ASSERT_TRUE(euler.ok()) << euler.status();
+  EXPECT_FALSE(euler->flow.scheme.carbuncle_fix);
   auto nnd = ResolveCase(Parse(absl::StrCat("{", kViscousSection, laminar,
                                             R"(, "numerics": {"scheme": "nnd",
                              "carbuncle_fix": true}})")),
