@@ -93,6 +93,21 @@ void InsertStoredCase(Database& db, const std::string& bytes) {
   ASSERT_TRUE((*insert)->Run().ok());
 }
 
+// Every stored case's spec and hash, in the order they were stored.
+void StoredSpecsAndHashes(Database& db, std::vector<v1::CaseSpec>& specs,
+                          std::vector<std::string>& hashes) {
+  auto select = db.Prepare("SELECT spec, spec_hash FROM cases ORDER BY id");
+  ASSERT_TRUE(select.ok());
+  for (;;) {
+    auto row = (*select)->Step();
+    ASSERT_TRUE(row.ok());
+    if (!*row) break;
+    specs.emplace_back();
+    ASSERT_TRUE(specs.back().ParseFromString((*select)->Blob(0)));
+    hashes.push_back((*select)->Text(1));
+  }
+}
+
 // The spec hash a submission of `s` looks its case up by.
 std::string HashOf(const v1::CaseSpec& s) {
   spec::ResolveOptions cheap;
@@ -433,18 +448,9 @@ TEST(SchemaMigrationTest, VersionThirteenPinsUnsmoothedViscousSections) {
   }
   // Not beyond 13: migration 16 pins the carbuncle fix on viscous cases.
   ASSERT_TRUE(MigrateSchema(**db, 13).ok());
-  auto select = (*db)->Prepare("SELECT spec, spec_hash FROM cases ORDER BY id");
-  ASSERT_TRUE(select.ok());
   std::vector<v1::CaseSpec> specs;
   std::vector<std::string> hashes;
-  for (;;) {
-    auto row = (*select)->Step();
-    ASSERT_TRUE(row.ok());
-    if (!*row) break;
-    specs.emplace_back();
-    ASSERT_TRUE(specs.back().ParseFromString((*select)->Blob(0)));
-    hashes.push_back((*select)->Text(1));
-  }
+  StoredSpecsAndHashes(**db, specs, hashes);
   ASSERT_EQ(specs.size(), 3u);
   EXPECT_TRUE(specs[0].grid().has_smoothing_iterations());
   EXPECT_EQ(specs[0].grid().smoothing_iterations(), 0u);
@@ -476,18 +482,9 @@ TEST(SchemaMigrationTest, VersionSixteenPinsRoeWithoutTheCarbuncleFix) {
     InsertStoredCase(**db, s.SerializeAsString());
   }
   ASSERT_TRUE(MigrateSchema(**db).ok());
-  auto select = (*db)->Prepare("SELECT spec, spec_hash FROM cases ORDER BY id");
-  ASSERT_TRUE(select.ok());
   std::vector<v1::CaseSpec> specs;
   std::vector<std::string> hashes;
-  for (;;) {
-    auto row = (*select)->Step();
-    ASSERT_TRUE(row.ok());
-    if (!*row) break;
-    specs.emplace_back();
-    ASSERT_TRUE(specs.back().ParseFromString((*select)->Blob(0)));
-    hashes.push_back((*select)->Text(1));
-  }
+  StoredSpecsAndHashes(**db, specs, hashes);
   ASSERT_EQ(specs.size(), 4u);
   for (int i : {0, 1}) {
     EXPECT_TRUE(specs[i].numerics().has_carbuncle_fix()) << i;
