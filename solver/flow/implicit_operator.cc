@@ -19,9 +19,10 @@ Primitive PrimitiveAt(const double* w) {
 // `weight`, the dissipation the operator carries blends the same way:
 // (1 − w)|Â| + w·S·I, S = |Θ̃| + ã at Roe's average `a` (Rusanov's
 // dissipation with its wave speed frozen). Left at Roe's |Â|, the shock's
-// cells were under-damped in the operator, and the blunt cone's free
-// vibration stopped 12 of 170 steps at the inner cap against 7 with Roe
-// alone (docs/viscous_flow.md).
+// cells were under-damped in the operator: the blunt cone's RANS free
+// vibration stopped 12 of 170 steps at the inner cap (none with it), and
+// Newton on the coarse Euler blunt cone at α 1° fell 1.0 order in 400
+// iterations (4.7 with it; docs/viscous_flow.md).
 void BlendRusanovDissipation(double weight, const WaveState& a,
                              const FaceFrame& frame, FluxJacobian& abs) {
   if (weight <= 0.0) return;
