@@ -69,10 +69,32 @@ TEST(BowShockSymmetryTest, RoesCarbuncleIsGoneWithCarbuncleFix) {
   const double nnd = AxisPressureAsymmetry("nnd", false);
   const double roe = AxisPressureAsymmetry("roe", false);
   const double fixed = AxisPressureAsymmetry("roe", true);
-  // Measured: 0.061, 0.53 and 0.040.
+  // Measured: 0.061, 0.53 and 0.030.
   EXPECT_LT(nnd, 0.1);        // the pattern of 8 cells around
   EXPECT_GT(roe, 5.0 * nnd);  // the carbuncle
   EXPECT_LT(fixed, nnd);
+}
+
+// At an angle the bow shock's cells are no longer symmetric and Newton's
+// linear solves lean on the implicit operator there: with Roe's |Â| alone
+// in the faces the residual blends with Rusanov's, Newton–Krylov (the
+// default inner solver) fell 0.0 orders in 400 iterations at α 1° on this
+// grid; with the blend in the operator too, 8 orders in 332.
+TEST(BowShockSymmetryTest, NewtonConvergesRoeWithTheFixAtAnAngle) {
+  auto spec = spec::ParseCaseJson(kCase, "test case");
+  ASSERT_TRUE(spec.ok()) << spec.status();
+  spec->mutable_numerics()->set_scheme("roe");  // the fix by default
+  spec->mutable_numerics()->clear_inner_solver();
+  spec->mutable_numerics()->clear_cfl();
+  spec->mutable_numerics()->set_steady_max_iterations(400);
+  spec->mutable_flow()->set_alpha_deg(1.0);
+  auto resolved = spec::ResolveCase(*spec, spec::ResolveOptions());
+  ASSERT_TRUE(resolved.ok()) << resolved.status();
+  ASSERT_TRUE(resolved->flow.scheme.carbuncle_fix);
+  auto result = RunCase(resolved->flow, resolved->plan, RunControls());
+  ASSERT_TRUE(result.ok()) << result.status();
+  EXPECT_TRUE(result->steady.convergence.converged);
+  EXPECT_GE(result->steady.convergence.orders_dropped, 8.0);
 }
 
 }  // namespace
