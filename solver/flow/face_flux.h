@@ -27,6 +27,17 @@ inline void SchemeFlux(const IdealGas& gas, const SchemeOptions& scheme,
   }
 }
 
+// Blends Rusanov's flux into the scheme's flux `f` (× area) of the same
+// states with `weight` (ShockSensor::FaceWeight): f + w·(F_Rusanov·A − f).
+inline void BlendRusanovFlux(const IdealGas& gas, const Primitive& left,
+                             const Primitive& right, const FaceFrame& frame,
+                             double area, double weight, double* f) {
+  if (weight <= 0.0) return;
+  double h[5];
+  RusanovFlux(gas, left, right, frame, RoeAverage(gas, left, right, frame), h);
+  for (int m = 0; m < 5; ++m) f[m] += weight * (h[m] * area - f[m]);
+}
+
 // Makes a wall face's flux `f` (× area) exactly impermeable: only the
 // pressure the scheme computed (the normal momentum flux, Riemann-solver
 // compression included) is kept, and the work it does on the moving face.

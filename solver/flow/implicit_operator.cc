@@ -4,7 +4,6 @@
 
 #include "solver/flow/boundary_conditions.h"
 #include "solver/flow/face_flux.h"
-#include "solver/flow/shock_sensor.h"
 
 namespace dynderiv::flow {
 namespace {
@@ -62,7 +61,7 @@ void ImplicitOperator::LinearizeInteriorFaces(int d) {
   const SchemeOptions& scheme = residual_.scheme();
   const bool roe = scheme.flux == SchemeOptions::Flux::kRoe;
   const ViscousFluxes* viscous = residual_.viscous();
-  const std::vector<double>& shock = residual_.shock_weight();
+  const bool fix = !residual_.shock_fields().empty();
   std::vector<StoredJacobian>& left = left_[d];
   std::vector<StoredJacobian>& right = right_[d];
 #pragma omp parallel for schedule(dynamic)
@@ -87,12 +86,9 @@ void ImplicitOperator::LinearizeInteriorFaces(int d) {
                                   a.rho * a.c2 / gas.gamma};
           FluxJacobian abs = AbsoluteFluxJacobian(
               gas, average, frame, scheme.entropy_fix, scheme.fix_linear_waves);
-          if (!shock.empty()) {
-            BlendRusanovDissipation(
-                ShockSensor::FaceWeight(
-                    shock.data() + ShockSensor::kFields * (c1 - s),
-                    shock.data() + ShockSensor::kFields * c1, n),
-                a, frame, abs);
+          if (fix) {
+            BlendRusanovDissipation(residual_.ShockFaceWeight(c1 - s, c1, n), a,
+                                    frame, abs);
           }
           left[e] = ((0.5 * area) * (EulerFluxJacobian(gas, wl, frame) + abs))
                         .cast<float>();
@@ -125,7 +121,7 @@ void ImplicitOperator::LinearizeBoundaryFaces(const std::vector<double>& u) {
   const auto& rows = residual_.boundary_rows();
   const auto& walls = residual_.wall_conditions();
   const ViscousFluxes* viscous = residual_.viscous();
-  const std::vector<double>& shock = residual_.shock_weight();
+  const bool fix = !residual_.shock_fields().empty();
   const double* q = u.data();
   for (size_t p = 0; p < kinds.size(); ++p) {
     const grid::BoundaryKind kind = kinds[p];
@@ -157,11 +153,7 @@ void ImplicitOperator::LinearizeBoundaryFaces(const std::vector<double>& u) {
       const double* i1 = q + kVars * row.inside[1];
       // The residual's blend on this face, its weight frozen.
       const double weight =
-          shock.empty()
-              ? 0.0
-              : ShockSensor::FaceWeight(
-                    shock.data() + ShockSensor::kFields * row.inside[0],
-                    shock.data() + ShockSensor::kFields * row.ghost[0], n);
+          fix ? residual_.ShockFaceWeight(row.inside[0], row.ghost[0], n) : 0.0;
       // The whole first-order flux of the face as a function of the cell
       // inside.
       auto flux = [&](const double* i0, double* f) {
@@ -170,18 +162,10 @@ void ImplicitOperator::LinearizeBoundaryFaces(const std::vector<double>& u) {
                     wall);
         const Primitive inside = gas.ToPrimitive(i0);
         const Primitive ghost = gas.ToPrimitive(g0);
-        if (row.outward > 0.0) {
-          SchemeFlux(gas, scheme, inside, ghost, frame, area, f);
-        } else {
-          SchemeFlux(gas, scheme, ghost, inside, frame, area, f);
-        }
-        if (weight > 0.0) {
-          const Primitive& l = row.outward > 0.0 ? inside : ghost;
-          const Primitive& r = row.outward > 0.0 ? ghost : inside;
-          double h[kVars];
-          RusanovFlux(gas, l, r, frame, RoeAverage(gas, l, r, frame), h);
-          for (int m = 0; m < kVars; ++m) f[m] += weight * (h[m] * area - f[m]);
-        }
+        const Primitive& left = row.outward > 0.0 ? inside : ghost;
+        const Primitive& right = row.outward > 0.0 ? ghost : inside;
+        SchemeFlux(gas, scheme, left, right, frame, area, f);
+        BlendRusanovFlux(gas, left, right, frame, area, weight, f);
         if (kind == grid::BoundaryKind::kWall) {
           ImpermeableWallFlux(n, frame.grid_speed, area, f);
         }

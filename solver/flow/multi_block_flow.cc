@@ -105,7 +105,7 @@ void MultiBlockFlow::ExchangeCellFields(
     std::vector<std::vector<double>>& parts) {
   const ResidualEvaluator& first = *residuals_[0];
   if (exchange_.size() == 0 ||
-      (first.viscous() == nullptr && first.shock_weight().empty())) {
+      (first.viscous() == nullptr && first.shock_fields().empty())) {
     return;
   }
   for (int b = 0; b < size(); ++b) residuals_[b]->UpdateGradients(parts[b]);
@@ -123,7 +123,7 @@ void MultiBlockFlow::ExchangeCellFields(
                   SpalartAllmaras::kGradients,
                   to.turbulence()->MutableCellGradient(c.ghost));
     }
-    if (!to.shock_weight().empty()) {
+    if (!to.shock_fields().empty()) {
       to.SetGhostShockFields(c.ghost, from.ShockFields(c.cell));
     }
   }

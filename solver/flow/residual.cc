@@ -43,7 +43,7 @@ ResidualEvaluator::ResidualEvaluator(const FlowBlock& block,
   }
   walls_.assign(kinds_.size(), WallCondition());
   if (scheme.carbuncle_fix && scheme.flux == SchemeOptions::Flux::kRoe) {
-    shock_weight_.assign(size_t(ShockSensor::kFields * block.StoredCells()),
+    shock_fields_.assign(size_t(ShockSensor::kFields * block.StoredCells()),
                          0.0);
   }
 }
@@ -121,7 +121,7 @@ void ResidualEvaluator::UpdateGhostsAndPrimitive(std::vector<double>& u) {
 void ResidualEvaluator::UpdateGradients(std::vector<double>& u) {
   UpdateGhostsAndPrimitive(u);
   if (viscous_) viscous_->CellGradients(w_);
-  if (!shock_weight_.empty()) ShockSensor::Evaluate(block_, w_, shock_weight_);
+  if (!shock_fields_.empty()) ShockSensor::Evaluate(block_, w_, shock_fields_);
   if (turbulence_) {
     turbulence_->CellGradients(w_, u.data() + kVars * block_.StoredCells());
   }
@@ -140,8 +140,7 @@ void ResidualEvaluator::ComputeFaceFluxes(int d) {
   double* lambda = lambda_[d].data();
   const SchemeOptions scheme = scheme_;
   const IdealGas gas = gas_;
-  const bool fix = !shock_weight_.empty();
-  const double* shock = shock_weight_.data();
+  const bool fix = !shock_fields_.empty();
 #pragma omp parallel for schedule(dynamic)
   for (int k = 0; k < faces.nk; ++k) {
     for (int j = 0; j < faces.nj; ++j) {
@@ -186,17 +185,8 @@ void ResidualEvaluator::ComputeFaceFluxes(int d) {
         const FaceFrame frame{n.x(), n.y(), n.z(), faces.grid_speed[e]};
         SchemeFlux(gas, scheme, left, right, frame, area, f);
         if (fix) {
-          const double weight =
-              ShockSensor::FaceWeight(shock + ShockSensor::kFields * (c1 - s),
-                                      shock + ShockSensor::kFields * c1, n);
-          if (weight > 0.0) {
-            double h[kVars];
-            RusanovFlux(gas, left, right, frame,
-                        RoeAverage(gas, left, right, frame), h);
-            for (int m = 0; m < kVars; ++m) {
-              f[m] += weight * (h[m] * area - f[m]);
-            }
-          }
+          BlendRusanovFlux(gas, left, right, frame, area,
+                           ShockFaceWeight(c1 - s, c1, n), f);
         }
         // Spectral radius from the mean of the two cell states.
         const double rho = 0.5 * (w0[0] + w1[0]), p = 0.5 * (w0[4] + w1[4]);
@@ -214,7 +204,7 @@ void ResidualEvaluator::ComputeFaceFluxes(int d) {
 void ResidualEvaluator::Evaluate(std::vector<double>& u,
                                  std::vector<double>& r) {
   UpdateGhostsAndPrimitive(u);
-  if (!shock_weight_.empty()) ShockSensor::Evaluate(block_, w_, shock_weight_);
+  if (!shock_fields_.empty()) ShockSensor::Evaluate(block_, w_, shock_fields_);
   for (int d = 0; d < 3; ++d) ComputeFaceFluxes(d);
 
   // Walls: exactly impermeable. The pressure is the normal momentum flux

@@ -119,13 +119,19 @@ class ResidualEvaluator {
   // (empty unless the scheme blends Rusanov's in at shocks); an
   // interface's ghosts are set from the donor block's cells, which
   // Evaluate then leaves as they are.
-  const std::vector<double>& shock_weight() const { return shock_weight_; }
+  const std::vector<double>& shock_fields() const { return shock_fields_; }
   const double* ShockFields(int64_t cell) const {
-    return shock_weight_.data() + ShockSensor::kFields * cell;
+    return shock_fields_.data() + ShockSensor::kFields * cell;
   }
   void SetGhostShockFields(int64_t ghost, const double* fields) {
     std::copy_n(fields, ShockSensor::kFields,
-                shock_weight_.data() + ShockSensor::kFields * ghost);
+                shock_fields_.data() + ShockSensor::kFields * ghost);
+  }
+  // The blend of Rusanov's flux on the face with unit normal `n` between
+  // stored cells `a` and `b` (ShockSensor::FaceWeight).
+  // REQUIRES: !shock_fields().empty().
+  double ShockFaceWeight(int64_t a, int64_t b, const Eigen::Vector3d& n) const {
+    return ShockSensor::FaceWeight(ShockFields(a), ShockFields(b), n);
   }
   // Each patch's wall condition (slip for Euler).
   const std::vector<WallCondition>& wall_conditions() const { return walls_; }
@@ -153,7 +159,7 @@ class ResidualEvaluator {
   SchemeOptions scheme_;
   Primitive freestream_;
   std::vector<double> w_;                      // primitive, stored cells
-  std::vector<double> shock_weight_;           // per stored cell
+  std::vector<double> shock_fields_;           // kFields per stored cell
   std::array<std::vector<double>, 3> flux_;    // 5 per face, × area
   std::array<std::vector<double>, 3> lambda_;  // per face
   std::vector<WallFace> wall_faces_;

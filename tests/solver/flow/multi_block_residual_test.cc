@@ -391,7 +391,7 @@ TEST(MultiBlockResidualTest, CarbuncleFixKeepsSplitGridsTheSingleBlock) {
   const ViscousResiduals shocked =
       EvaluateViscous(single, false, RigidPose(), true);
   const FlowBlock& box = shocked.flow->block(0);
-  const std::vector<double>& weight = shocked.flow->residual(0).shock_weight();
+  const std::vector<double>& weight = shocked.flow->residual(0).shock_fields();
   int full = 0, none = 0;
   for (int k = 0; k < box.ck(); ++k) {
     for (int j = 0; j < box.cj(); ++j) {
